@@ -1,0 +1,25 @@
+//! # kinolab — optimal motion planning you can touch
+//!
+//! A pure-Rust planning core. Each method family lives in one module; they share one
+//! vocabulary (see [`geometry`] and [`path`]) and one error type ([`Error`]).
+//!
+//! | module | method |
+//! |---|---|
+//! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//!
+//! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
+//! else in the crate knows about JavaScript.
+
+pub mod error;
+pub mod eta;
+pub mod geometry;
+pub mod path;
+pub mod profile;
+
+pub use error::{Error, ErrorKind, Result};
+pub use geometry::Pose;
+pub use path::{Path, PathPoint, PathSamples};
+pub use profile::{MotionState, ProfileSamples, SpeedProfile};
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
