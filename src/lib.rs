@@ -13,6 +13,7 @@
 pub mod error;
 pub mod eta;
 pub mod geometry;
+pub mod numeric;
 pub mod path;
 pub mod profile;
 

@@ -1,0 +1,61 @@
+// A static file server for the playground, bound to 127.0.0.1. No dependencies.
+//   /            -> www/
+//   /pkg/...     -> pkg/        (the generated wasm module)
+//   /vendor/...  -> node_modules/ (third-party JS installed from npm, served locally)
+// Used by scripts/serve.sh and by the end-to-end tests (startServer).
+import { createServer } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { extname, join, normalize, resolve, sep } from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const root = resolve(fileURLToPath(new URL('..', import.meta.url)));
+const mounts = [
+  ['/pkg/', join(root, 'pkg')],
+  ['/vendor/', join(root, 'node_modules')],
+  ['/', join(root, 'www')],
+];
+const types = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8', '.css': 'text/css; charset=utf-8',
+  '.wasm': 'application/wasm', '.json': 'application/json', '.png': 'image/png',
+  '.svg': 'image/svg+xml', '.ts': 'text/plain; charset=utf-8', '.map': 'application/json',
+};
+
+async function resolveFile(urlPath) {
+  for (const [prefix, dir] of mounts) {
+    if (!urlPath.startsWith(prefix)) continue;
+    const rel = normalize(decodeURIComponent(urlPath.slice(prefix.length)));
+    const file = resolve(dir, rel);
+    if (file !== dir && !file.startsWith(dir + sep)) return null;
+    try {
+      const st = await stat(file);
+      return st.isDirectory() ? join(file, 'index.html') : file;
+    } catch {
+      return null;
+    }
+  }
+  return null;
+}
+
+export function startServer(port = 0, host = '127.0.0.1') {
+  const server = createServer(async (req, res) => {
+    const path = new URL(req.url, 'http://x').pathname;
+    const file = await resolveFile(path);
+    if (!file) { res.writeHead(404).end('not found'); return; }
+    try {
+      const body = await readFile(file);
+      res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' });
+      res.end(body);
+    } catch {
+      res.writeHead(404).end('not found');
+    }
+  });
+  return new Promise((ok) => server.listen(port, host, () => ok(server)));
+}
+
+if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {
+  const port = Number(process.argv[2] ?? 8080);
+  const server = await startServer(port);
+  const { port: p } = server.address();
+  console.log(`kinolab playground: http://127.0.0.1:${p}/`);
+}

@@ -1,0 +1,9 @@
+//! Small numerical tools shared by the planners: Gauss–Legendre quadrature and arc-length
+//! reparametrisation of a parametric curve.
+//!
+//! These are written here rather than taken from a crate because they are a few dozen lines
+//! each and sit on the hot path of every redraw (a generic quadrature crate would allocate or
+//! box the integrand per call).
+
+pub mod arclength;
+pub mod quadrature;

@@ -1,0 +1,168 @@
+//! `eta3Spline`, `eta4Spline`.
+
+use super::{js_error, parse, reject_unknown, Obj};
+use js_sys::Reflect;
+use crate::eta::{EndpointData, EtaOrder, EtaSpline};
+use crate::path::Path;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS: &'static str = r#"
+/** Data at one end of an η-spline. `kappa` = curvature κ (1/m), `dkappa` = dκ/ds (1/m²),
+ *  `ddkappa` = d²κ/ds² (1/m³, η⁴ only); all default to 0. `theta` is the heading (rad). */
+export interface EtaEnd {
+  x: number; y: number; theta: number;
+  kappa?: number; dkappa?: number; ddkappa?: number;
+}
+/** Options of {@link eta3Spline}. */
+export interface Eta3Options {
+  start: EtaEnd; end: EtaEnd;
+  /** [η1 … η6], or [η1, η2] for the simplified spline (η3 … η6 = 0). η1, η2 > 0. */
+  eta: number[];
+  /** Number of samples, uniform in arc length, 2 … 1e6 (default 200). */
+  samples?: number;
+}
+/** Options of {@link eta4Spline}: as {@link Eta3Options} with [η1 … η8]. */
+export interface Eta4Options {
+  start: EtaEnd; end: EtaEnd;
+  /** [η1 … η8], or [η1, η2] (η3 … η8 = 0). η1, η2 > 0. */
+  eta: number[];
+  samples?: number;
+}
+/** A sampled η-spline. Arrays hold `samples` points uniform in arc length from start to end. */
+export interface EtaSplineResult {
+  /** Arc length (m). */
+  length: number;
+  /** Arc length at each sample (m). */
+  s: Float64Array;
+  x: Float64Array; y: Float64Array;
+  /** Tangent angle, continuous, starting at the start heading (rad). */
+  theta: Float64Array;
+  /** Curvature κ (1/m). */
+  kappa: Float64Array;
+  /** dκ/ds (1/m²). */
+  dkappa: Float64Array;
+  /** The curve parameter u ∈ [0, 1] at each sample (its spacing shows the parametric speed). */
+  u: Float64Array;
+  /** Bernstein control points (degree 7 or 9). */
+  control: { x: Float64Array; y: Float64Array };
+  /** max |κ| and max |κ̇| over the samples. */
+  kappaMax: number; dkappaMax: number;
+  /** Smallest parametric speed |p′(u)| met; near 0 means a cusp or loop. */
+  minSpeed: number;
+  /** False when |p′(u)| nearly vanishes somewhere (κ is then unbounded there). */
+  regular: boolean;
+  /** Human-readable warnings (e.g. not regular). */
+  warnings: string[];
+}
+/** As {@link EtaSplineResult}, plus d²κ/ds². */
+export interface Eta4SplineResult extends EtaSplineResult {
+  /** d²κ/ds² (1/m³). */
+  ddkappa: Float64Array;
+}
+"#;
+
+#[derive(Deserialize)]
+struct EndOptions {
+    x: f64,
+    y: f64,
+    theta: f64,
+    #[serde(default)]
+    kappa: f64,
+    #[serde(default)]
+    dkappa: f64,
+    #[serde(default)]
+    ddkappa: f64,
+}
+
+impl From<EndOptions> for EndpointData {
+    fn from(e: EndOptions) -> Self {
+        EndpointData::new(e.x, e.y, e.theta, e.kappa, e.dkappa, e.ddkappa)
+    }
+}
+
+fn default_samples() -> usize {
+    200
+}
+
+#[derive(Deserialize)]
+struct EtaOptions {
+    start: EndOptions,
+    end: EndOptions,
+    eta: Vec<f64>,
+    #[serde(default = "default_samples")]
+    samples: usize,
+}
+
+fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown(&options, "options", &["start", "end", "eta", "samples"])?;
+    for end in ["start", "end"] {
+        let v = Reflect::get(&options, &end.into()).unwrap_or(JsValue::UNDEFINED);
+        reject_unknown(&v, &format!("options.{end}"), &["x", "y", "theta", "kappa", "dkappa", "ddkappa"])?;
+    }
+    let o: EtaOptions = parse(options)?;
+    let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta).map_err(|e| js_error(&e))?;
+    let samples = sp.sample(o.samples).map_err(|e| js_error(&e))?;
+    let p = &samples.path;
+    let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let ctrl = sp.bezier().control_points();
+    let cx: Vec<f64> = ctrl.iter().map(|c| c.x).collect();
+    let cy: Vec<f64> = ctrl.iter().map(|c| c.y).collect();
+    let mut warnings = Vec::new();
+    if !sp.is_regular() {
+        warnings.push(
+            "the curve is not regular: its parametric speed nearly vanishes (a cusp or a loop), so the curvature is unbounded there; change η".to_string(),
+        );
+    }
+    let mut out = Obj::new()
+        .num("length", sp.length())
+        .f64s("s", &p.s)
+        .f64s("x", &p.x)
+        .f64s("y", &p.y)
+        .f64s("theta", &p.theta)
+        .f64s("kappa", &p.kappa)
+        .f64s("dkappa", &p.dkappa)
+        .f64s("u", &samples.u)
+        .obj("control", Obj::new().f64s("x", &cx).f64s("y", &cy))
+        .num("kappaMax", max_abs(&p.kappa))
+        .num("dkappaMax", max_abs(&p.dkappa))
+        .num("minSpeed", sp.min_speed())
+        .bool("regular", sp.is_regular())
+        .strs("warnings", &warnings);
+    if order == EtaOrder::Eta4 {
+        out = out.f64s("ddkappa", &samples.ddkappa);
+    }
+    Ok(out.build())
+}
+
+/// Build an η³-spline (G³, degree 7) between two poses with curvature data and sample it
+/// uniformly in arc length.
+///
+/// ```js
+/// const r = eta3Spline({
+///   start: { x: 0, y: 0, theta: 0, kappa: 0, dkappa: 0 },
+///   end: { x: 10, y: 4, theta: 0.5 },
+///   eta: [11, 11, 0, 0, 0, 0],
+///   samples: 200,
+/// });
+/// r.length; r.x[199]; // 10 (the end pose)
+/// ```
+/// Throws an `Error` with a readable message on bad input (η1 ≤ 0, non-finite values, …).
+#[wasm_bindgen(js_name = eta3Spline, unchecked_return_type = "EtaSplineResult")]
+pub fn eta3_spline(#[wasm_bindgen(unchecked_param_type = "Eta3Options")] options: JsValue) -> Result<JsValue, JsValue> {
+    spline(EtaOrder::Eta3, options)
+}
+
+/// Build an η⁴-spline (G⁴, degree 9) between two poses with curvature data up to d²κ/ds²
+/// and sample it uniformly in arc length.
+///
+/// ```js
+/// const r = eta4Spline({ start: { x: 18, y: 3, theta: 2.356, kappa: -0.25 },
+///                        end: { x: 0, y: 0, theta: Math.PI }, eta: [30.33, 17.31] });
+/// r.ddkappa; // Float64Array
+/// ```
+#[wasm_bindgen(js_name = eta4Spline, unchecked_return_type = "Eta4SplineResult")]
+pub fn eta4_spline(#[wasm_bindgen(unchecked_param_type = "Eta4Options")] options: JsValue) -> Result<JsValue, JsValue> {
+    spline(EtaOrder::Eta4, options)
+}
