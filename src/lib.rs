@@ -5,11 +5,13 @@
 //!
 //! | module | method |
 //! |---|---|
+//! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
 //! else in the crate knows about JavaScript.
 
+pub mod dubins;
 pub mod error;
 pub mod eta;
 pub mod geometry;

@@ -1,0 +1,459 @@
+//! The dimensional Dubins airplane (spec §1.2, §3.3–§3.5).
+//!
+//! Model: `ẋ = v cos θ, ẏ = v sin θ, ż ∈ [−w⁻, w⁺], |θ̇| ≤ v/ρ`, minimum time. The horizontal
+//! speed `v` is constant, so time = ground length / v. With `h = |Δz|·v/w` (the horizontal
+//! length needed to change altitude at the rate limit) and `Δ` the shortest Dubins length:
+//!
+//! * **low** (`h ≤ Δ`): the shortest Dubins path at the constant climb rate `Δz·v/Δ` (Lemma 1);
+//! * **high** (`h ≥ Δ + 2πρ`): the shortest path plus a helix, climb saturated, `T = h/v`;
+//! * **medium** (otherwise): a planar path of length exactly `h` (spec §3.5), climb saturated;
+//! * **medium-gap**: no such path exists; the shortest known path longer than `h` (length
+//!   `L₂ ≤ Δ + 2πρ`), climb not saturated.
+//!
+//! The altitude profile is always the constant slope `z(s) = z0 + Δz·s/Lh`, which is also
+//! optimal in the Owen–Beard–McLain constant-airspeed model ([`AirplanePath::fixed_wing`]).
+
+use std::f64::consts::TAU;
+
+use serde::{Deserialize, Serialize};
+
+use super::prescribed::{gap_fallback, search, smoothest, Family, GapChoice};
+use super::segment::point_on_chain;
+use super::words::{normalise, shortest_normalised, word_segments};
+use super::{check_planar, Segment, Word, MAX_MAGNITUDE, MAX_RELATIVE_SIZE};
+use crate::error::{check, Error, Result};
+use crate::geometry::Pose;
+
+/// A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+pub struct Pose3 {
+    pub x: f64,
+    pub y: f64,
+    pub z: f64,
+    pub theta: f64,
+}
+
+impl Pose3 {
+    pub const fn new(x: f64, y: f64, z: f64, theta: f64) -> Self {
+        Self { x, y, z, theta }
+    }
+    /// The horizontal projection.
+    pub fn planar(&self) -> Pose {
+        Pose::new(self.x, self.y, self.theta)
+    }
+}
+
+/// How the high-altitude case spends its extra length.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HelixStyle {
+    /// The paper (spec §3.4 H-paper): the shortest path, then one full circle of radius
+    /// `(h − Δ)/2π ≥ ρ` at the goal. Closed form, never fails.
+    #[default]
+    Single,
+    /// Owen–Beard–McLain: `k = ⌊(h − Δ)/2πρ⌋` turns at a radius `R ∈ [ρ, 2ρ)` with
+    /// `L(R) + 2πkR = h`, the helix at the start when climbing and at the end when descending;
+    /// falls back to `k − 1` turns, then to [`HelixStyle::Single`].
+    Owen,
+}
+
+/// How hard the medium case searches.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MediumMode {
+    /// Scan every family and return the exact candidate with the smallest ∫κ² ds.
+    #[default]
+    Smoothest,
+    /// Return the first exact candidate (families in the order F1-L, F1-R, F2-L, F2-R, F3, F4).
+    /// Equally time-optimal, several times faster.
+    First,
+}
+
+/// A Dubins-airplane query. Lengths in m, speeds in m/s, angles in rad.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AirplaneRequest {
+    pub start: Pose3,
+    pub goal: Pose3,
+    /// Minimum horizontal turning radius ρ (m), > 0.
+    pub radius: f64,
+    /// Horizontal speed v (m/s), > 0.
+    pub speed: f64,
+    /// Maximum climb rate w⁺ (m/s), > 0.
+    pub climb_rate: f64,
+    /// Maximum sink rate w⁻ (m/s, a positive number), > 0; defaults to `climb_rate`.
+    #[serde(default)]
+    pub sink_rate: Option<f64>,
+    #[serde(default)]
+    pub helix: HelixStyle,
+    #[serde(default)]
+    pub medium: MediumMode,
+}
+
+impl AirplaneRequest {
+    /// A request with a symmetric climb/sink limit and default options.
+    pub fn new(start: Pose3, goal: Pose3, radius: f64, speed: f64, climb_rate: f64) -> Self {
+        Self {
+            start,
+            goal,
+            radius,
+            speed,
+            climb_rate,
+            sink_rate: None,
+            helix: HelixStyle::Single,
+            medium: MediumMode::Smoothest,
+        }
+    }
+    /// The rate limit (m/s, positive) that applies to this query's altitude change.
+    pub fn rate_limit(&self) -> f64 {
+        if self.goal.z - self.start.z >= 0.0 {
+            self.climb_rate
+        } else {
+            self.sink_rate.unwrap_or(self.climb_rate)
+        }
+    }
+}
+
+/// The altitude case of spec Def. 2.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Regime {
+    Low,
+    Medium,
+    MediumGap,
+    High,
+}
+
+impl Regime {
+    /// "low", "medium", "medium-gap", "high".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Regime::Low => "low",
+            Regime::Medium => "medium",
+            Regime::MediumGap => "medium-gap",
+            Regime::High => "high",
+        }
+    }
+}
+
+/// The lengths bounding a gap of achievable lengths: no planar path has a length in
+/// `(l_max, l2)` (m). `l2` is the ground length actually flown.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Gap {
+    /// The longest path of the shortest path's family: the longest short unit CCC (Δ if none).
+    pub l_max: f64,
+    /// The shortest path found that is at least as long as required.
+    pub l2: f64,
+}
+
+/// How the horizontal path was built.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Method {
+    /// Low: the shortest Dubins path.
+    Shortest,
+    /// Medium: a prescribed-length family member.
+    Prescribed(Family),
+    /// High: the paper's single circle.
+    HelixSingle,
+    /// High: Owen's k turns at an adjusted radius.
+    HelixOwen,
+    /// Gap: a (non-shortest) Dubins word.
+    GapWord(Word),
+    /// Gap: one unit loop plus the shortest word.
+    GapLoop,
+    /// Gap: a sampled family member.
+    GapFamily(Family),
+}
+
+/// A time-optimal Dubins-airplane path, flown at constant horizontal speed and constant climb
+/// rate.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct AirplanePath {
+    pub start: Pose3,
+    pub goal: Pose3,
+    /// Horizontal speed v (m/s).
+    pub speed: f64,
+    /// The minimum turning radius ρ of the request (m).
+    pub radius: f64,
+    /// Flight time (s) = `ground_length / speed`.
+    pub duration: f64,
+    /// Length of the horizontal projection (m) = Σ segment lengths.
+    pub ground_length: f64,
+    pub regime: Regime,
+    /// The constant climb rate ż (m/s, signed: negative when descending); |ż| ≤ the limit.
+    pub climb: f64,
+    /// The constant slope angle atan(Δz / ground length) (rad, signed).
+    pub flight_path_angle: f64,
+    /// Horizontal segments. A helix is one arc whose length spans all its turns; its radius
+    /// may exceed ρ.
+    pub segments: Vec<Segment>,
+    /// Full helix turns (0 unless high).
+    pub helix_turns: u32,
+    /// Radius of the helix (m), if any.
+    pub helix_radius: Option<f64>,
+    /// Present in the medium-gap case.
+    pub gap: Option<Gap>,
+    /// Δ: length of the shortest planar Dubins path (m).
+    pub shortest_length: f64,
+    /// The shortest Dubins word.
+    pub shortest_word: Word,
+    /// h = |Δz|·v/w: the horizontal length needed at the rate limit (m).
+    pub required_length: f64,
+    /// ∫κ² ds of the horizontal path (1/m).
+    pub bending: f64,
+    pub method: Method,
+}
+
+/// Samples of an airplane path, uniform in time.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct AirplaneSamples {
+    pub t: Vec<f64>,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub z: Vec<f64>,
+    /// Heading, continuous (not wrapped).
+    pub theta: Vec<f64>,
+}
+
+/// The same path seen in the Owen–Beard–McLain model (constant airspeed V, spec §1.3).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "camelCase")]
+pub struct FixedWingView {
+    /// 3-D length `√(Lh² + Δz²)` (m) of the constant-slope path.
+    pub length_3d: f64,
+    /// `length_3d / V` (s).
+    pub duration: f64,
+    /// Flight-path angle γ = atan(Δz/Lh) (rad).
+    pub flight_path_angle: f64,
+}
+
+impl AirplanePath {
+    /// The state `(x, y, z, θ)` at time `t` (s), clamped to `[0, duration]`.
+    pub fn state_at(&self, t: f64) -> Pose3 {
+        let s = if self.duration > 0.0 { t.clamp(0.0, self.duration) * self.speed } else { 0.0 };
+        let p = point_on_chain(self.start.planar(), &self.segments, s);
+        let frac = if self.ground_length > 0.0 { (s / self.ground_length).min(1.0) } else { 1.0 };
+        let z = self.start.z + (self.goal.z - self.start.z) * frac;
+        Pose3::new(p.x, p.y, z, p.theta)
+    }
+
+    /// `n ≥ 2` samples uniform in time from 0 to `duration` (inclusive).
+    pub fn sample(&self, n: usize) -> AirplaneSamples {
+        let n = n.clamp(2, 1_000_000);
+        let mut out = AirplaneSamples {
+            t: Vec::with_capacity(n),
+            x: Vec::with_capacity(n),
+            y: Vec::with_capacity(n),
+            z: Vec::with_capacity(n),
+            theta: Vec::with_capacity(n),
+        };
+        for i in 0..n {
+            let t = if i + 1 == n { self.duration } else { self.duration * i as f64 / (n - 1) as f64 };
+            let p = self.state_at(t);
+            out.t.push(t);
+            out.x.push(p.x);
+            out.y.push(p.y);
+            out.z.push(p.z);
+            out.theta.push(p.theta);
+        }
+        out
+    }
+
+    /// 3-D length and time in the constant-airspeed (Owen) model at airspeed `airspeed` (m/s).
+    pub fn fixed_wing(&self, airspeed: f64) -> Result<FixedWingView> {
+        check::positive("airspeed", airspeed)?;
+        let dz = self.goal.z - self.start.z;
+        let length_3d = self.ground_length.hypot(dz);
+        Ok(FixedWingView {
+            length_3d,
+            duration: length_3d / airspeed,
+            flight_path_angle: self.flight_path_angle,
+        })
+    }
+}
+
+fn check_pose3(name: &str, p: &Pose3) -> Result<()> {
+    check::bounded(&format!("{name}.z"), p.z, MAX_MAGNITUDE)?;
+    super::check_pose(name, &p.planar())
+}
+
+/// Validate a request; returns the rate limit that applies.
+fn validate(r: &AirplaneRequest) -> Result<f64> {
+    check_pose3("start", &r.start)?;
+    check_pose3("goal", &r.goal)?;
+    check_planar(&r.start.planar(), &r.goal.planar(), r.radius)?;
+    check::positive("speed", r.speed)?;
+    check::bounded("speed", r.speed, MAX_MAGNITUDE)?;
+    check::positive("climb rate", r.climb_rate)?;
+    check::bounded("climb rate", r.climb_rate, MAX_MAGNITUDE)?;
+    if let Some(s) = r.sink_rate {
+        check::positive("sink rate", s)?;
+        check::bounded("sink rate", s, MAX_MAGNITUDE)?;
+    }
+    let w = r.rate_limit();
+    let dz = r.goal.z - r.start.z;
+    let h = dz.abs() * (r.speed / w);
+    if !(h / r.radius <= MAX_RELATIVE_SIZE) {
+        return Err(Error::invalid(format!(
+            "the altitude change of {dz} m needs {h:e} m of horizontal flight at the rate limit, \
+             more than {MAX_RELATIVE_SIZE:e} turning radii; increase the climb rate or the radius"
+        )));
+    }
+    Ok(w)
+}
+
+/// Owen's helix with `k ≥ 1` turns: find R with `L(R) + 2πkR = h` by bisection on `[ρ, hi]`;
+/// `None` if the length function jumps over `h` (no root).
+fn owen(
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    h: f64,
+    k: u32,
+    climb: bool,
+) -> Option<(Vec<Segment>, f64)> {
+    let kf = f64::from(k);
+    let f = |r: f64| shortest_normalised(&normalise(start, goal, r)).2 * r + TAU * kf * r - h;
+    let mut lo = rho;
+    let mut hi = (rho * (1.0 + 1.0 / kf)).max(h / (TAU * kf));
+    let mut flo = f(lo);
+    let mut fhi = f(hi);
+    if !(flo <= 0.0 && fhi >= 0.0) {
+        return None;
+    }
+    for _ in 0..200 {
+        let m = 0.5 * (lo + hi);
+        if m <= lo || m >= hi {
+            break;
+        }
+        let fm = f(m);
+        if !fm.is_finite() {
+            return None;
+        }
+        if fm <= 0.0 {
+            lo = m;
+            flo = fm;
+        } else {
+            hi = m;
+            fhi = fm;
+        }
+    }
+    // Take the side that is at least h long (the climb then stays within its limit).
+    let (r, fr) = if flo == 0.0 { (lo, flo) } else { (hi, fhi) };
+    if !(fr >= 0.0 && fr <= 1e-9 * h.max(rho)) {
+        return None;
+    }
+    let (w, tpq, _) = shortest_normalised(&normalise(start, goal, r));
+    let segs = word_segments(r, w, tpq);
+    let kinds = w.kinds();
+    let helix = Segment::arc(if climb { kinds[0] } else { kinds[2] }, TAU * kf * r, r);
+    let mut v = Vec::with_capacity(4);
+    if climb {
+        v.push(helix);
+        v.extend_from_slice(&segs);
+    } else {
+        v.extend_from_slice(&segs);
+        v.push(helix);
+    }
+    Some((v, r))
+}
+
+/// Plan the time-optimal Dubins-airplane path (spec §3.3).
+///
+/// The result always passes [`super::verify_airplane`] (the planner checks it before
+/// returning; a failure is reported as a numerical error, never as a wrong path).
+///
+/// Errors: non-finite, non-positive or huge parameters ("climb rate must be > 0 (got 0)"),
+/// start and goal more than 1e7 radii apart, or an altitude change that needs more than 1e7
+/// radii of horizontal flight.
+pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
+    let w = validate(req)?;
+    let rho = req.radius;
+    let (s, g) = (req.start.planar(), req.goal.planar());
+    let dz = req.goal.z - req.start.z;
+    let climbing = dz >= 0.0;
+    let h = dz.abs() * (req.speed / w);
+    let (sw, stpq, sl) = shortest_normalised(&normalise(s, g, rho));
+    let delta = sl * rho;
+    let shortest_segs = word_segments(rho, sw, stpq).to_vec();
+    let eps = 1e-12 * rho.max(delta);
+
+    let mut helix_turns = 0;
+    let mut helix_radius = None;
+    let mut gap = None;
+    let (regime, method, segments) = if h <= delta {
+        (Regime::Low, Method::Shortest, shortest_segs)
+    } else if h >= delta + TAU * rho - eps {
+        let mut out = None;
+        if req.helix == HelixStyle::Owen {
+            let k0 = ((h - delta) / (TAU * rho)).floor().max(1.0) as u32;
+            for k in [k0, k0 - 1] {
+                if k == 0 {
+                    continue;
+                }
+                if let Some((segs, r)) = owen(s, g, rho, h, k, climbing) {
+                    helix_turns = k;
+                    helix_radius = Some(r);
+                    out = Some((Regime::High, Method::HelixOwen, segs));
+                    break;
+                }
+            }
+        }
+        match out {
+            Some(o) => o,
+            None => {
+                let r = ((h - delta) / TAU).max(rho);
+                let mut segs = shortest_segs;
+                segs.push(Segment::arc(sw.kinds()[2], TAU * r, r));
+                helix_turns = 1;
+                helix_radius = Some(r);
+                (Regime::High, Method::HelixSingle, segs)
+            }
+        }
+    } else {
+        let found = search(s, g, rho, h, req.medium == MediumMode::First);
+        match smoothest(found.candidates) {
+            Some(p) => (Regime::Medium, Method::Prescribed(p.family), p.segments),
+            None => {
+                let fb = gap_fallback(s, g, rho, h, climbing, found.above);
+                gap = Some(Gap { l_max: fb.l_max, l2: fb.l2 });
+                let m = match fb.choice {
+                    GapChoice::Word(w) => Method::GapWord(w),
+                    GapChoice::Loop => Method::GapLoop,
+                    GapChoice::Family(f) => Method::GapFamily(f),
+                };
+                (Regime::MediumGap, m, fb.segments)
+            }
+        }
+    };
+
+    let ground_length: f64 = segments.iter().map(|x| x.length).sum();
+    let duration = ground_length / req.speed;
+    let climb = if duration > 0.0 { dz / duration } else { 0.0 };
+    let flight_path_angle = if ground_length > 0.0 { dz.atan2(ground_length) } else { 0.0 };
+    let bending = segments.iter().map(|x| x.bending()).sum();
+    let path = AirplanePath {
+        start: req.start,
+        goal: req.goal,
+        speed: req.speed,
+        radius: rho,
+        duration,
+        ground_length,
+        regime,
+        climb,
+        flight_path_angle,
+        segments,
+        helix_turns,
+        helix_radius,
+        gap,
+        shortest_length: delta,
+        shortest_word: sw,
+        required_length: h,
+        bending,
+        method,
+    };
+    super::verify::verify_airplane(req, &path)
+        .map_err(|e| Error::numerical(format!("internal check failed: {}", e.message())))?;
+    Ok(path)
+}

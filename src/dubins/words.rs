@@ -1,0 +1,190 @@
+//! The six Dubins words in closed form (radius normalised to 1; spec §3.2).
+//!
+//! Each word returns `(t, p, q)`: the arcs in radians, and `p` the straight length in units of
+//! the radius for CSC words or the middle arc in radians for CCC words. The length is
+//! `radius·(t + p + q)`.
+
+use std::f64::consts::{PI, TAU};
+
+use super::{Segment, SegmentKind, Word};
+use crate::geometry::Pose;
+
+/// Results of `mod 2π` this close to 2π are snapped to 0, so a straight-ahead goal does not
+/// acquire a spurious full loop.
+const SNAP: f64 = 1e-10;
+
+/// `a mod 2π` in `[0, 2π)`, snapped to 0 near 2π.
+pub(crate) fn mod2pi(a: f64) -> f64 {
+    let r = a.rem_euclid(TAU);
+    if r >= TAU - SNAP {
+        0.0
+    } else {
+        r
+    }
+}
+
+/// A planar query in normalised coordinates: `d = D/ρ`, `α = θ0 − φ`, `β = θ1 − φ`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WordParams {
+    pub d: f64,
+    pub alpha: f64,
+    pub beta: f64,
+    sa: f64,
+    ca: f64,
+    sb: f64,
+    cb: f64,
+    cab: f64,
+}
+
+impl WordParams {
+    /// Normalise a query: inputs must be finite and `radius > 0` (no validation here).
+    pub fn new(start: Pose, goal: Pose, radius: f64) -> Self {
+        normalise(start, goal, radius)
+    }
+}
+
+/// Normalise a query (inputs assumed finite, radius > 0).
+pub(crate) fn normalise(start: Pose, goal: Pose, radius: f64) -> WordParams {
+    let dx = goal.x - start.x;
+    let dy = goal.y - start.y;
+    let dist = dx.hypot(dy);
+    let phi = if dist > 0.0 { dy.atan2(dx) } else { 0.0 };
+    let d = dist / radius;
+    let alpha = mod2pi(start.theta - phi);
+    let beta = mod2pi(goal.theta - phi);
+    let (sa, ca) = alpha.sin_cos();
+    let (sb, cb) = beta.sin_cos();
+    WordParams { d, alpha, beta, sa, ca, sb, cb, cab: (alpha - beta).cos() }
+}
+
+/// `(t, p, q)` of one word, or `None` if the word is infeasible for this query.
+pub fn word_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
+    let WordParams { d, alpha: a, beta: b, sa, ca, sb, cb, cab } = *n;
+    match word {
+        Word::LSL => {
+            let p2 = (2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb)).max(0.0);
+            let tau = (cb - ca).atan2(d + sa - sb);
+            Some([mod2pi(tau - a), p2.sqrt(), mod2pi(b - tau)])
+        }
+        Word::RSR => {
+            let p2 = (2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa)).max(0.0);
+            let tau = (ca - cb).atan2(d - sa + sb);
+            Some([mod2pi(a - tau), p2.sqrt(), mod2pi(tau - b)])
+        }
+        Word::LSR => {
+            let p2 = -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb);
+            if !(p2 >= 0.0) {
+                return None;
+            }
+            let p = p2.sqrt();
+            let tau = (-ca - cb).atan2(d + sa + sb) - (-2.0f64).atan2(p);
+            Some([mod2pi(tau - a), p, mod2pi(tau - b)])
+        }
+        Word::RSL => {
+            let p2 = d * d - 2.0 + 2.0 * cab - 2.0 * d * (sa + sb);
+            if !(p2 >= 0.0) {
+                return None;
+            }
+            let p = p2.sqrt();
+            let tau = (ca + cb).atan2(d - sa - sb) - 2.0f64.atan2(p);
+            Some([mod2pi(a - tau), p, mod2pi(b - tau)])
+        }
+        Word::RLR => {
+            let c = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb)) / 8.0;
+            if !(c.abs() <= 1.0) {
+                return None;
+            }
+            let p = TAU - c.acos();
+            Some(rlr_tq(n, p))
+        }
+        Word::LRL => {
+            let c = (6.0 - d * d + 2.0 * cab + 2.0 * d * (sb - sa)) / 8.0;
+            if !(c.abs() <= 1.0) {
+                return None;
+            }
+            let p = TAU - c.acos();
+            Some(lrl_tq(n, p))
+        }
+    }
+}
+
+fn rlr_tq(n: &WordParams, p: f64) -> [f64; 3] {
+    let t = mod2pi(n.alpha - (n.ca - n.cb).atan2(n.d - n.sa + n.sb) + p / 2.0);
+    let q = mod2pi(n.alpha - n.beta - t + p);
+    [t, p, q]
+}
+
+fn lrl_tq(n: &WordParams, p: f64) -> [f64; 3] {
+    let t = mod2pi(-n.alpha + (n.cb - n.ca).atan2(n.d + n.sa - n.sb) + p / 2.0);
+    let q = mod2pi(n.beta - n.alpha - t + p);
+    [t, p, q]
+}
+
+/// The "short" CCC of a CCC word (middle arc `acos(c)` instead of `2π − acos(c)`), kept only
+/// if all three arcs are shorter than π: a locally longest curve (spec §2.4, §2.7).
+pub fn short_ccc_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
+    let WordParams { d, sa, sb, cab, .. } = *n;
+    let c = match word {
+        Word::RLR => (6.0 - d * d + 2.0 * cab + 2.0 * d * (sa - sb)) / 8.0,
+        Word::LRL => (6.0 - d * d + 2.0 * cab + 2.0 * d * (sb - sa)) / 8.0,
+        _ => return None,
+    };
+    if !(c.abs() <= 1.0) {
+        return None;
+    }
+    let p = c.acos();
+    let tpq = if word == Word::RLR { rlr_tq(n, p) } else { lrl_tq(n, p) };
+    if tpq.iter().all(|&a| a < PI) {
+        Some(tpq)
+    } else {
+        None
+    }
+}
+
+/// The shortest word for a normalised query: `(word, tpq, normalised length)`.
+/// Ties go to the first word in [`Word::ALL`].
+pub(crate) fn shortest_normalised(n: &WordParams) -> (Word, [f64; 3], f64) {
+    let mut best = (Word::LSL, [0.0; 3], f64::INFINITY);
+    for w in Word::ALL {
+        if let Some(tpq) = word_tpq(w, n) {
+            let l = tpq[0] + tpq[1] + tpq[2];
+            if l < best.2 {
+                best = (w, tpq, l);
+            }
+        }
+    }
+    best
+}
+
+/// The shortest word between validated poses.
+pub(crate) fn shortest_unchecked(start: Pose, goal: Pose, radius: f64) -> (Word, [f64; 3]) {
+    let (w, tpq, _) = shortest_normalised(&normalise(start, goal, radius));
+    (w, tpq)
+}
+
+/// The length (m) of the shortest Dubins path between two poses with radius `radius`.
+/// No validation: inputs must be finite and `radius > 0` (returns NaN otherwise).
+pub fn shortest_length(start: Pose, goal: Pose, radius: f64) -> f64 {
+    if !(radius > 0.0) {
+        return f64::NAN;
+    }
+    shortest_normalised(&normalise(start, goal, radius)).2 * radius
+}
+
+/// The three segments (m) of a word with parameters `tpq` at radius `radius`.
+pub(crate) fn word_segments(radius: f64, word: Word, tpq: [f64; 3]) -> [Segment; 3] {
+    let k = word.kinds();
+    let mk = |i: usize| {
+        if k[i] == SegmentKind::S {
+            Segment::straight(tpq[i] * radius)
+        } else {
+            Segment::arc(k[i], tpq[i] * radius, radius)
+        }
+    };
+    [mk(0), mk(1), mk(2)]
+}
+
+/// Build a [`super::DubinsPath`] from a word and its normalised parameters.
+pub fn word_path(start: Pose, radius: f64, word: Word, tpq: [f64; 3]) -> super::DubinsPath {
+    super::DubinsPath { start, radius, word, segments: word_segments(radius, word, tpq).to_vec() }
+}
