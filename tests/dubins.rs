@@ -1,6 +1,9 @@
 //! Tests of the Dubins car / Dubins airplane core against the spec (seed003) and independent
 //! computations.
 
+// Spec tables are quoted verbatim (6-digit values such as 0.785398 are data, not π/4).
+#![allow(clippy::approx_constant, clippy::type_complexity)]
+
 use std::f64::consts::{PI, TAU};
 
 use kinolab::dubins::{
@@ -389,6 +392,52 @@ fn spec_helix_cases() {
 }
 
 #[test]
+fn spec_medium_sample_solutions() {
+    let plan = |g: Pose3, m: MediumMode| {
+        let mut q = req(g);
+        q.medium = m;
+        let p = plan_airplane(&q).unwrap();
+        verify_airplane(&q, &p).unwrap();
+        let (pe, he) = pose_err(end_rot(q.start.planar(), &p.segments), q.goal.planar());
+        assert!(pe < 1e-9 && he < 1e-9);
+        p
+    };
+    let lens = |p: &AirplanePath| p.segments.iter().map(|s| s.length).collect::<Vec<_>>();
+    // case 2, first found: F1-L φ = 2.0852: L2.0852 R2.0725 S1.2841 L1.5582, ∫κ² 5.7159
+    let p = plan(Pose3::new(4.0, 4.0, 7.0, PI / 2.0), MediumMode::First);
+    assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
+    for (a, b) in lens(&p).iter().zip([2.0852, 2.0725, 1.2841, 1.5582]) {
+        assert_close!(*a, b, 1e-4);
+    }
+    assert_close!(p.bending, 5.7159, 1e-4);
+    // case 2, smoothest: an F4 path (R, large L, R) bends far less than the spec's elastica
+    // (4.9585), so that elastica is not the global minimiser of ∫κ².
+    let p = plan(Pose3::new(4.0, 4.0, 7.0, PI / 2.0), MediumMode::Smoothest);
+    assert!(matches!(p.method, Method::Prescribed(dubins::Family::F4 { .. })));
+    assert!(p.bending < 1.3, "{}", p.bending);
+    // case 6, smoothest: F3 with R = 1.6329: R0.4675 L6.0650 R0.4675, ∫κ² 2.6252
+    let p = plan(Pose3::new(0.0, 3.0, 7.0, PI), MediumMode::Smoothest);
+    assert_eq!(p.method, Method::Prescribed(dubins::Family::F3));
+    for (a, b) in lens(&p).iter().zip([0.4675, 6.0650, 0.4675]) {
+        assert_close!(*a, b, 1e-4);
+    }
+    assert_close!(p.segments[0].radius, 1.6329, 1e-4);
+    assert_close!(p.bending, 2.6252, 1e-4);
+    // case 9 and case 15: F1 (L or its mirror R) with the spec's segment lengths
+    let p = plan(Pose3::new(4.0, 0.0, 6.0, 0.0), MediumMode::First);
+    for (a, b) in lens(&p).iter().zip([1.4997, 2.8994, 0.2012, 1.3998]) {
+        assert_close!(*a, b, 1e-4);
+    }
+    let p = plan(Pose3::new(3.0, 0.0, 9.2, 0.0), MediumMode::First);
+    for (a, b) in lens(&p).iter().zip([2.3042, 4.4542, 0.2917, 2.1500]) {
+        assert_close!(*a, b, 1e-4);
+    }
+    // case 12 (inside [2, 2π/3]): only the short-CCC side reaches it
+    let p = plan(Pose3::new(2.0, 0.0, 2.05, 0.0), MediumMode::Smoothest);
+    assert_close!(p.ground_length, 2.05, 1e-9);
+}
+
+#[test]
 fn spec_dimensional_scaling_example() {
     // §4.2: case 13 with ρ = 50 m, v = 20 m/s, w = 4 m/s: z = 30 m, T = 20.7080 s.
     let r = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(100.0, 0.0, 30.0, 0.0), 50.0, 20.0, 4.0);
@@ -566,6 +615,15 @@ fn check_random(q: &AirplaneRequest, p: &AirplanePath) {
             assert!(p.duration >= g.l2 / q.speed * (1.0 - 1e-12));
             assert!(p.duration > lb);
             assert!(g.l2 <= delta + TAU * q.radius + 1e-9 * q.radius);
+            // the gap law of spec §2.7: L_max < h < L₂ = min(word lengths > L_max, Δ + 2πρ)
+            assert!(g.l_max < h && h < g.l2, "{q:?}: {g:?}");
+            let words = all_words(q.start.planar(), q.goal.planar(), q.radius).unwrap();
+            let law = words
+                .iter()
+                .map(|w| w.length())
+                .filter(|&l| l > g.l_max + 1e-9 * q.radius)
+                .fold(delta + TAU * q.radius, f64::min);
+            assert!(close(g.l2, law, 1e-7 * q.radius), "{q:?}: {g:?} vs law {law}");
         }
     }
     assert!(p.climb.abs() <= q.rate_limit() * (1.0 + 1e-12));

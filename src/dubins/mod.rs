@@ -23,6 +23,9 @@
 //! segment chains), `prescribed.rs` (prescribed length, gap detection), `airplane.rs` (the
 //! dimensional airplane planner, helices), `verify.rs` (the verifiers).
 
+// `!(x <= limit)` is deliberate throughout: it is also true when x is NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 mod airplane;
 mod prescribed;
 mod segment;
