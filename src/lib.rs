@@ -6,6 +6,7 @@
 //! | module | method |
 //! |---|---|
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
 //! else in the crate knows about JavaScript.
@@ -15,6 +16,7 @@ pub mod eta;
 pub mod geometry;
 pub mod path;
 pub mod profile;
+pub mod velocity;
 
 pub use error::{Error, ErrorKind, Result};
 pub use geometry::Pose;

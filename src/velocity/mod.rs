@@ -1,0 +1,378 @@
+//! Minimum-time velocity planning along a path (thesis Ch. 1, corrected; see the spec
+//! `ch1_ch3_velocity_and_inversion.md`).
+//!
+//! The motion is 1-D: distance `s`, velocity `v`, acceleration `a`, jerk `j`, from
+//! `(s, v, a) = (0, v0, a0)` to `(sf, vf, af)`, with `|j| <= jMax` and optionally
+//! `|a| <= aMax`, `vMin <= v <= vMax`.
+//!
+//! | file | piece of math |
+//! |---|---|
+//! | [`poly`] | real roots of a polynomial (derivative-isolation + safeguarded Newton) |
+//! | [`jerk_only`] | jerk bound only: the corrected algebraic MTVP (two quartics + single bangs) |
+//! | [`bounded`] | jerk + acceleration + velocity bounds: driver, verification, infeasibility diagnosis |
+//! | `bounded_ramps` | profiles without a cruise: three jerk ramps with optional acceleration plateaus |
+//! | `bounded_cruise` | profiles with a cruise at `vMax`/`vMin`: two velocity-level halves |
+//! | [`lp`] | the thesis' discretised LP (teaching mode) on Clarabel, with robust searches |
+//!
+//! Entry point: [`plan`] with a [`VelocityRequest`]. All internal solving is done in normalised
+//! units (length `sf`, time `(sf/jMax)^(1/3)`, so that `sf = 1` and `jMax = 1`), which is exact by
+//! scaling invariance and keeps the polynomials well conditioned.
+
+pub mod bounded;
+mod bounded_cruise;
+mod bounded_ramps;
+pub mod jerk_only;
+pub mod lp;
+pub mod poly;
+
+use crate::error::{check, Error, Result};
+use crate::profile::{MotionState, ProfileSamples, SpeedProfile};
+
+/// Largest magnitude accepted for any numeric input (guards the arithmetic against overflow).
+pub const INPUT_LIMIT: f64 = 1e9;
+/// Smallest accepted value of a strictly positive bound (`jMax`, `aMax`, `distance`, ...).
+pub const MIN_POSITIVE: f64 = 1e-9;
+
+/// One constant-jerk piece of a profile.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    /// Duration (s), `>= 0`.
+    pub duration: f64,
+    /// Constant jerk on the piece (m/s³).
+    pub jerk: f64,
+}
+
+/// Kinematic state `(s, v, a)`.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Kin {
+    pub s: f64,
+    pub v: f64,
+    pub a: f64,
+}
+
+impl Kin {
+    pub fn new(s: f64, v: f64, a: f64) -> Self {
+        Self { s, v, a }
+    }
+    /// Exact propagation over `d` seconds of constant jerk `u`.
+    pub fn step(self, d: f64, u: f64) -> Kin {
+        Kin {
+            s: self.s + self.v * d + self.a * d * d / 2.0 + u * d * d * d / 6.0,
+            v: self.v + self.a * d + u * d * d / 2.0,
+            a: self.a + u * d,
+        }
+    }
+}
+
+/// Exact forward propagation of `start` through `segments`.
+pub fn propagate(start: Kin, segments: &[Segment]) -> Kin {
+    segments.iter().fold(start, |k, g| k.step(g.duration, g.jerk))
+}
+
+/// Drops zero-length pieces and merges consecutive pieces with the same jerk.
+pub fn canonical(segments: &[Segment]) -> Vec<Segment> {
+    let mut out: Vec<Segment> = Vec::with_capacity(segments.len());
+    for g in segments {
+        if !(g.duration > 0.0) {
+            continue;
+        }
+        match out.last_mut() {
+            Some(last) if last.jerk == g.jerk => last.duration += g.duration,
+            _ => out.push(*g),
+        }
+    }
+    out
+}
+
+/// A piecewise-constant-jerk speed profile; implements [`SpeedProfile`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct VelocityProfile {
+    start: Kin,
+    segments: Vec<Segment>,
+    /// Start time and start state of every segment.
+    knots: Vec<(f64, Kin)>,
+    duration: f64,
+}
+
+impl VelocityProfile {
+    /// A profile from `(s, v, a) = start` through `segments` (negative or non-finite durations
+    /// are treated as 0).
+    pub fn new(start: Kin, segments: Vec<Segment>) -> Self {
+        let segments: Vec<Segment> = segments
+            .into_iter()
+            .map(|g| Segment { duration: if g.duration > 0.0 && g.duration.is_finite() { g.duration } else { 0.0 }, jerk: g.jerk })
+            .collect();
+        let mut knots = Vec::with_capacity(segments.len());
+        let mut t = 0.0;
+        let mut k = start;
+        for g in &segments {
+            knots.push((t, k));
+            t += g.duration;
+            k = k.step(g.duration, g.jerk);
+        }
+        Self { start, segments, knots, duration: t }
+    }
+    /// The constant-jerk pieces.
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+    /// The initial state.
+    pub fn start(&self) -> Kin {
+        self.start
+    }
+    /// The final state, by exact propagation.
+    pub fn end(&self) -> Kin {
+        propagate(self.start, &self.segments)
+    }
+}
+
+impl SpeedProfile for VelocityProfile {
+    fn duration(&self) -> f64 {
+        self.duration
+    }
+    fn state_at(&self, t: f64) -> MotionState {
+        let t = if t > 0.0 { t.min(self.duration) } else { 0.0 };
+        if self.segments.is_empty() {
+            return MotionState { t, s: self.start.s, v: self.start.v, a: self.start.a, j: 0.0 };
+        }
+        // Last segment whose start time is <= t.
+        let idx = self.knots.partition_point(|(t0, _)| *t0 <= t).saturating_sub(1);
+        let (t0, k0) = self.knots[idx];
+        let g = self.segments[idx];
+        let k = k0.step((t - t0).clamp(0.0, g.duration), g.jerk);
+        MotionState { t, s: k.s, v: k.v, a: k.a, j: g.jerk }
+    }
+}
+
+/// Which solver [`plan`] uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Method {
+    /// The exact continuous-time optimum (closed forms + safeguarded 1-D roots).
+    #[default]
+    Exact,
+    /// The thesis' discretised LP (teaching mode): [`lp`].
+    Lp,
+}
+
+/// A velocity-planning request. Mirrors the binding-level call
+/// `planVelocity({ distance, v0, a0, vf, af, jMax, aMax?, vMax?, vMin?, method?, ts?, steps? })`.
+///
+/// * `a_max == None && v_max == None`: the jerk-only problem (velocity may go negative).
+/// * `a_max` given, `v_max == None`: acceleration and jerk bounded, velocity free.
+/// * `v_max` given requires `a_max`. `v_min` defaults to `-v_max` (thesis Ch. 1, `|v| <= vMax`);
+///   use `Some(0.0)` for "no reversing" (Ch. 3).
+/// * `ts` (LP only): fixed sampling time, search over the number of steps (thesis mode).
+///   Otherwise `steps` (LP only, default 100): fixed number of steps, bisection on `tf`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct VelocityRequest {
+    pub distance: f64,
+    pub v0: f64,
+    pub a0: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub j_max: f64,
+    pub a_max: Option<f64>,
+    pub v_max: Option<f64>,
+    pub v_min: Option<f64>,
+    pub method: Method,
+    pub ts: Option<f64>,
+    pub steps: Option<usize>,
+}
+
+impl VelocityRequest {
+    /// The jerk-only problem, exact method.
+    pub fn jerk_only(distance: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Self {
+        Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None }
+    }
+    /// The fully bounded problem, exact method.
+    #[allow(clippy::too_many_arguments)]
+    pub fn bounded(distance: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64, a_max: f64, v_max: f64, v_min: f64) -> Self {
+        Self { a_max: Some(a_max), v_max: Some(v_max), v_min: Some(v_min), ..Self::jerk_only(distance, v0, a0, vf, af, j_max) }
+    }
+    /// The same request solved with the LP teaching mode (`ts` or `steps`, see the type doc).
+    pub fn with_lp(self, ts: Option<f64>, steps: Option<usize>) -> Self {
+        Self { method: Method::Lp, ts, steps, ..self }
+    }
+}
+
+/// Validated problem data in physical units. `a_max`, `v_max`, `-v_min` may be `+inf`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Problem {
+    pub sf: f64,
+    pub v0: f64,
+    pub a0: f64,
+    pub vf: f64,
+    pub af: f64,
+    pub j_max: f64,
+    pub a_max: f64,
+    pub v_max: f64,
+    pub v_min: f64,
+}
+
+impl Problem {
+    /// Validates a request (finite, in range, consistent). Messages name the offending field.
+    pub fn from_request(r: &VelocityRequest) -> Result<Self> {
+        let sf = check::positive("distance", r.distance)?;
+        check::bounded("distance", sf, INPUT_LIMIT)?;
+        let v0 = check::bounded("initial velocity v0", r.v0, INPUT_LIMIT)?;
+        let a0 = check::bounded("initial acceleration a0", r.a0, INPUT_LIMIT)?;
+        let vf = check::bounded("final velocity vf", r.vf, INPUT_LIMIT)?;
+        let af = check::bounded("final acceleration af", r.af, INPUT_LIMIT)?;
+        let j_max = positive_in_range("jMax", r.j_max)?;
+        if sf < MIN_POSITIVE {
+            return Err(Error::invalid(format!("distance must be at least {MIN_POSITIVE:e} (got {sf})")));
+        }
+        let a_max = match r.a_max {
+            Some(x) => positive_in_range("aMax", x)?,
+            None => f64::INFINITY,
+        };
+        let (v_max, v_min) = match (r.v_max, r.a_max) {
+            (Some(_), None) => {
+                return Err(Error::invalid("vMax needs aMax: give aMax as well (or omit both for the jerk-only problem)"))
+            }
+            (Some(vm), Some(_)) => {
+                let vm = positive_in_range("vMax", vm)?;
+                let vmin = match r.v_min {
+                    Some(x) => check::bounded("vMin", x, INPUT_LIMIT)?,
+                    None => -vm,
+                };
+                if vmin >= vm {
+                    return Err(Error::invalid(format!("vMin must be < vMax (got vMin = {vmin}, vMax = {vm})")));
+                }
+                (vm, vmin)
+            }
+            (None, _) => {
+                if let Some(x) = r.v_min {
+                    check::bounded("vMin", x, INPUT_LIMIT)?;
+                    return Err(Error::invalid("vMin needs vMax: give vMax as well"));
+                }
+                (f64::INFINITY, f64::NEG_INFINITY)
+            }
+        };
+        Ok(Self { sf, v0, a0, vf, af, j_max, a_max, v_max, v_min })
+    }
+
+    /// True when only the jerk is bounded.
+    pub fn is_jerk_only(&self) -> bool {
+        self.a_max.is_infinite() && self.v_max.is_infinite() && self.v_min.is_infinite()
+    }
+
+    /// Time scale `(sf/jMax)^(1/3)` of the normalisation.
+    pub fn time_scale(&self) -> f64 {
+        (self.sf / self.j_max).cbrt()
+    }
+
+    /// The same problem in normalised units (`sf = 1`, `jMax = 1`).
+    pub fn normalized(&self) -> Problem {
+        let l = self.sf;
+        let t = self.time_scale();
+        let vs = t / l;
+        let as_ = t * t / l;
+        Problem {
+            sf: 1.0,
+            v0: self.v0 * vs,
+            a0: self.a0 * as_,
+            vf: self.vf * vs,
+            af: self.af * as_,
+            j_max: 1.0,
+            a_max: self.a_max * as_,
+            v_max: self.v_max * vs,
+            v_min: self.v_min * vs,
+        }
+    }
+
+    /// Converts normalised segments back to physical units.
+    pub fn denormalize(&self, segs: &[Segment]) -> Vec<Segment> {
+        let t = self.time_scale();
+        let js = self.j_max; // jerk scale L/T³ = jMax
+        segs.iter().map(|g| Segment { duration: g.duration * t, jerk: g.jerk * js }).collect()
+    }
+
+    pub fn start(&self) -> Kin {
+        Kin::new(0.0, self.v0, self.a0)
+    }
+    pub fn target(&self) -> Kin {
+        Kin::new(self.sf, self.vf, self.af)
+    }
+}
+
+fn positive_in_range(name: &str, x: f64) -> Result<f64> {
+    let x = check::positive(name, x)?;
+    check::bounded(name, x, INPUT_LIMIT)?;
+    if x < MIN_POSITIVE {
+        return Err(Error::invalid(format!("{name} must be at least {MIN_POSITIVE:e} (got {x})")));
+    }
+    Ok(x)
+}
+
+/// Relative end-state residual of a profile of duration `tf` in normalised units
+/// (each component divided by the magnitude of the terms that produce it).
+pub(crate) fn residual(p: &Problem, end: Kin, tf: f64) -> f64 {
+    let j = p.j_max;
+    let ss = 1.0 + p.sf.abs() + p.v0.abs() * tf + p.a0.abs() * tf * tf / 2.0 + j * tf * tf * tf / 6.0;
+    let vs = 1.0 + p.v0.abs() + p.vf.abs() + p.a0.abs() * tf + j * tf * tf / 2.0;
+    let as_ = 1.0 + p.a0.abs() + p.af.abs() + j * tf;
+    let r = ((end.s - p.sf).abs() / ss).max((end.v - p.vf).abs() / vs).max((end.a - p.af).abs() / as_);
+    if r.is_nan() {
+        f64::INFINITY
+    } else {
+        r
+    }
+}
+
+/// The result of [`plan`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct VelocityPlan {
+    /// Total duration (s).
+    pub tf: f64,
+    /// Constant-jerk pieces (physical units). For the LP these are the `N` sampling steps.
+    pub segments: Vec<Segment>,
+    /// The profile, for sampling and animation.
+    pub profile: VelocityProfile,
+    /// The method used.
+    pub method: Method,
+    /// Jerk-only details (candidate table for teaching) when the problem is jerk-only and exact.
+    pub jerk_only: Option<jerk_only::JerkPlan>,
+    /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
+    pub lp: Option<lp::LpReport>,
+}
+
+impl VelocityPlan {
+    /// `n >= 2` samples uniform in time.
+    pub fn sample(&self, n: usize) -> ProfileSamples {
+        self.profile.sample_uniform(n)
+    }
+}
+
+impl SpeedProfile for VelocityPlan {
+    fn duration(&self) -> f64 {
+        self.tf
+    }
+    fn state_at(&self, t: f64) -> MotionState {
+        self.profile.state_at(t)
+    }
+}
+
+/// Plans a minimum-time velocity profile. See [`VelocityRequest`] for the meaning of the fields.
+pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
+    let p = Problem::from_request(req)?;
+    match req.method {
+        Method::Exact => {
+            if p.is_jerk_only() {
+                let jp = jerk_only::solve_problem(&p)?;
+                let profile = VelocityProfile::new(p.start(), jp.segments.clone());
+                Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, jerk_only: Some(jp), lp: None })
+            } else {
+                let segs = bounded::solve_problem(&p)?;
+                let profile = VelocityProfile::new(p.start(), segs.clone());
+                Ok(VelocityPlan { tf: profile.duration(), segments: segs, profile, method: Method::Exact, jerk_only: None, lp: None })
+            }
+        }
+        Method::Lp => {
+            let opts = lp::LpOptions::from_request(req)?;
+            let rep = lp::solve_problem(&p, &opts)?;
+            let profile = VelocityProfile::new(p.start(), rep.segments.clone());
+            Ok(VelocityPlan { tf: rep.tf, segments: rep.segments.clone(), profile, method: Method::Lp, jerk_only: None, lp: Some(rep) })
+        }
+    }
+}
