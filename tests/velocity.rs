@@ -204,3 +204,148 @@ fn jerk_only_random_and_brute_force() {
         }
     }
 }
+
+// ---------------------------------------------------------------- bounded (spec §3.7, §3.6, §4.5)
+
+use kinolab::velocity::bounded;
+
+fn check_bounded(plan: &bounded::BoundedPlan, sf: f64, v0: f64, a0: f64, vf: f64, af: f64, jm: f64, am: f64, vm: f64, vmin: f64) {
+    let e = end_of(v0, a0, &plan.segments);
+    let tf = plan.tf;
+    assert!((e.s - sf).abs() <= 1e-8 * (1.0 + sf + vm * tf), "s {} vs {sf}", e.s);
+    assert!((e.v - vf).abs() <= 1e-8 * (1.0 + vm + am * tf), "v {} vs {vf}", e.v);
+    assert!((e.a - af).abs() <= 1e-8 * (1.0 + am + jm * tf), "a {} vs {af}", e.a);
+    let prof = velocity::VelocityProfile::new(Kin::new(0.0, v0, a0), plan.segments.clone());
+    let smp = prof.sample_uniform(2001);
+    for i in 0..smp.t.len() {
+        assert!(smp.v[i] <= vm * (1.0 + 1e-9) + 1e-12 && smp.v[i] >= vmin - 1e-9 * vm, "v = {} outside [{vmin}, {vm}]", smp.v[i]);
+        assert!(smp.a[i].abs() <= am * (1.0 + 1e-9), "a = {}", smp.a[i]);
+        assert!(smp.j[i].abs() <= jm * (1.0 + 1e-12));
+    }
+    for g in &plan.segments {
+        assert!(g.duration > 0.0);
+        assert!(g.jerk == 0.0 || (g.jerk.abs() - jm).abs() <= 1e-12 * jm);
+    }
+}
+
+#[test]
+fn bounded_thesis_examples() {
+    // (sf, v0, a0, vf, af, jM, aM, vM, tf)
+    let cases = [
+        (2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, 4.6 + 0.505 / 0.65),
+        (2.0, 0.0, 0.0, 1.0, 0.25, 0.5, 0.6, 1.5, 3.498603),
+        (13.0 / 6.0, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, 4.0),
+        (2.167, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, 4.000444),
+    ];
+    for (sf, v0, a0, vf, af, jm, am, vm, tf) in cases {
+        for vmin in [-vm, 0.0] {
+            let p = bounded::solve(sf, v0, a0, vf, af, jm, am, vm, vmin).unwrap();
+            assert!(close(p.tf, tf, 2e-6), "tf = {} expected {tf} ({})", p.tf, p.family);
+            check_bounded(&p, sf, v0, a0, vf, af, jm, am, vm, vmin);
+        }
+    }
+    // Ex1 shape: 7-piece S-curve with the cruise at 0.65 on [2.3, 3.077].
+    let p = bounded::solve(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65).unwrap();
+    let d: Vec<f64> = p.segments.iter().map(|g| g.duration).collect();
+    let j: Vec<f64> = p.segments.iter().map(|g| g.jerk).collect();
+    assert_eq!(j, vec![0.5, 0.0, -0.5, 0.0, -0.5, 0.0, 0.5]);
+    for (a, b) in d.iter().zip([1.0, 0.3, 1.0, 0.505 / 0.65, 1.0, 0.3, 1.0]) {
+        assert!(close(*a, b, 1e-9), "{d:?}");
+    }
+    // Ex2 switch times 1.2, 1.573095, 2.885849, 3.498603.
+    let p = bounded::solve(2.0, 0.0, 0.0, 1.0, 0.25, 0.5, 0.6, 1.5, -1.5).unwrap();
+    let mut t = 0.0;
+    let sw: Vec<f64> = p.segments.iter().map(|g| { t += g.duration; t }).collect();
+    for (a, b) in sw.iter().zip([1.2, 1.573095, 2.885849, 3.498603]) {
+        assert!((a - b).abs() < 2e-6, "{sw:?}");
+    }
+    // Ex3 with sf = 13/6: jerk +,-,+ for 1, 1, 2 s.
+    let p = bounded::solve(13.0 / 6.0, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, 0.0).unwrap();
+    assert_eq!(p.segments.len(), 3);
+    for (g, (d, j)) in p.segments.iter().zip([(1.0, 0.5), (1.0, -0.5), (2.0, 0.5)]) {
+        assert!(close(g.duration, d, 1e-8) && g.jerk == j, "{:?}", p.segments);
+    }
+}
+
+#[test]
+fn bounded_agv_and_pathological_cases() {
+    // AGV of Ch. 3: continuous optimum 7 + (sf − 49/6)/3 with a full stop at t = 2.
+    let sf = 19.117523;
+    let p = bounded::solve(sf, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0).unwrap();
+    assert!(close(p.tf, 7.0 + (sf - 49.0 / 6.0) / 3.0, 1e-9), "tf = {}", p.tf);
+    check_bounded(&p, sf, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0);
+    let prof = velocity::VelocityProfile::new(Kin::new(0.0, 1.0, -1.0), p.segments.clone());
+    assert!(prof.state_at(2.0).v.abs() < 1e-9 && close(prof.state_at(7.0).s, 49.0 / 6.0, 1e-9));
+    // §3.6 case 1: you cannot stop within 1 m: tf = 1 (pure cruise).
+    let p = bounded::solve(1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, -1.0).unwrap();
+    assert!(close(p.tf, 1.0, 1e-12));
+    // §3.6 case 2 (blocked intervals): 2.531348 with either velocity floor.
+    let c2 = (3.455320447589241, 1.091406311711255, 0.1529089077889767, 2.1468243611942213, 1.0948366812546666, 0.5719518305339967, 1.177710902989223, 2.4597964023876493);
+    for vmin in [-c2.7, 0.0] {
+        let p = bounded::solve(c2.0, c2.1, c2.2, c2.3, c2.4, c2.5, c2.6, c2.7, vmin).unwrap();
+        assert!(close(p.tf, 2.531348, 1e-6), "tf = {}", p.tf);
+        check_bounded(&p, c2.0, c2.1, c2.2, c2.3, c2.4, c2.5, c2.6, c2.7, vmin);
+    }
+    // §3.6 case 3: window [2.203202, 2.209067]: the optimum is the jerk-only one.
+    let p = bounded::solve(2.87, 1.0, 0.0, 2.0, 1.0, 0.5, 1.2, 2.5, 0.0).unwrap();
+    let j = jerk_only::solve(2.87, 1.0, 0.0, 2.0, 1.0, 0.5).unwrap();
+    assert!(close(p.tf, 2.203202, 1e-6) && close(p.tf, j.tf, 1e-10), "tf = {}", p.tf);
+}
+
+/// Random bounded problem whose boundary states pass the necessary checks.
+fn random_bounded(rng: &mut SmallRng, vmin_zero: bool) -> (f64, f64, f64, f64, f64, f64, f64, f64, f64) {
+    loop {
+        let jm = rng.gen_range(0.3..3.0);
+        let am = rng.gen_range(0.3..2.0);
+        let vm = rng.gen_range(0.5..3.0);
+        let vmin = if vmin_zero { 0.0 } else { -vm };
+        let sf = rng.gen_range(0.05..8.0);
+        let v0 = rng.gen_range(vmin..vm);
+        let vf = rng.gen_range(vmin..vm);
+        let a0: f64 = rng.gen_range(-am..am);
+        let af: f64 = rng.gen_range(-am..am);
+        let peak0 = v0 + a0 * a0.abs() / (2.0 * jm);
+        let pre = vf - af * af.abs() / (2.0 * jm);
+        if peak0 < vm && peak0 > vmin && pre < vm && pre > vmin {
+            return (sf, v0, a0, vf, af, jm, am, vm, vmin);
+        }
+    }
+}
+
+#[test]
+fn bounded_random_valid_and_symmetric() {
+    let mut rng = SmallRng::seed_from_u64(11);
+    let mut infeasible = 0;
+    for i in 0..1500 {
+        let vmin_zero = i % 3 == 0;
+        let (sf, v0, a0, vf, af, jm, am, vm, vmin) = random_bounded(&mut rng, vmin_zero);
+        let args = (sf, v0, a0, vf, af, jm, am, vm, vmin);
+        let p = match bounded::solve(sf, v0, a0, vf, af, jm, am, vm, vmin) {
+            Ok(p) => p,
+            Err(e) => {
+                assert!(vmin_zero && e.kind() == ErrorKind::Infeasible, "{e} for {args:?}");
+                assert!(e.message().contains("too short"), "{e}");
+                infeasible += 1;
+                continue;
+            }
+        };
+        check_bounded(&p, sf, v0, a0, vf, af, jm, am, vm, vmin);
+        // Lower bound: the jerk-only optimum; equal when it respects the bounds.
+        let j = jerk_only::solve(sf, v0, a0, vf, af, jm).unwrap();
+        assert!(p.tf >= j.tf * (1.0 - 1e-9), "bounded {} < jerk-only {} for {args:?}", p.tf, j.tf);
+        let jp = velocity::VelocityProfile::new(Kin::new(0.0, v0, a0), j.segments.clone());
+        let js = jp.sample_uniform(3001);
+        let inside = js.v.iter().all(|&v| v < vm * (1.0 - 1e-6) && v > vmin + 1e-6 * vm) && js.a.iter().all(|&a| a.abs() < am * (1.0 - 1e-6));
+        if inside {
+            assert!(close(p.tf, j.tf, 1e-9), "jerk-only profile is admissible but bounded gave {} vs {} for {args:?}", p.tf, j.tf);
+        }
+        // Time reversal maps the problem onto (vf, −af) → (v0, −a0) with the same optimum.
+        let r = bounded::solve(sf, vf, -af, v0, -a0, jm, am, vm, vmin).unwrap();
+        assert!(close(r.tf, p.tf, 1e-7), "reversal {} vs {} for {args:?}", r.tf, p.tf);
+        // Loosening the bounds never makes it slower.
+        let l = bounded::solve(sf, v0, a0, vf, af, jm, am * 1.5, vm * 1.5, vmin * 1.5).unwrap();
+        assert!(l.tf <= p.tf * (1.0 + 1e-9), "looser bounds slower: {} vs {} for {args:?}", l.tf, p.tf);
+    }
+    eprintln!("infeasible: {infeasible}");
+    assert!(infeasible < 300, "{infeasible} infeasible");
+}

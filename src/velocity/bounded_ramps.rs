@@ -1,1 +1,128 @@
+//! Bounded profiles **without a cruise** (normalised units, `jMax = 1`).
+//!
+//! Acceleration goes `a0 → a1 → a2 → af` with jerk `σ, −σ, σ` (`σ = ±1`), i.e. up to a peak
+//! `a1` on the `σ` side, down to a trough `a2`, back to `af`, optionally holding an
+//! acceleration plateau at `a1 = σ·aMax` (duration `t2`) and/or at `a2 = −σ·aMax` (`t6`):
+//!
+//! ```text
+//! jerk:  σ (a0→a1) | 0 (t2, a = a1) | −σ (a1→a2) | 0 (t6, a = a2) | σ (a2→af)
+//! ```
+//!
+//! The acceleration condition holds by construction. The velocity condition
+//! `Δv = (2a1² − 2a2² − a0² + af²)/(2σ) + a1 t2 + a2 t6` is solved for one unknown, leaving
+//! the distance condition as a 1-D equation in the remaining unknown:
+//! * no plateau: exactly the jerk-only extremals (all real roots of both quartics, see
+//!   [`super::jerk_only`]),
+//! * plateau at `a1` only: 1-D in `a2` on the exact sub-intervals where `t2 >= 0`,
+//! * plateau at `a2` only: 1-D in `a1` on the exact sub-intervals where `t6 >= 0`,
+//! * both plateaus: the distance is quadratic in `t2`, solved in closed form.
+//!
+//! 1-D equations are solved by a dense sign-change scan plus bisection ([`super::poly::scan_roots`]).
 
+use super::{jerk_only, poly, propagate, Problem, Segment};
+
+/// Samples per sub-interval of the 1-D scans.
+const SCAN: usize = 160;
+
+/// The five pieces of the family, or `None` if a ramp would have negative duration.
+fn build(p: &Problem, sigma: f64, a1: f64, t2: f64, a2: f64, t6: f64) -> Option<Vec<Segment>> {
+    let d1 = sigma * (a1 - p.a0);
+    let d3 = sigma * (a1 - a2);
+    let d5 = sigma * (p.af - a2);
+    let eps = -1e-12 * (1.0 + p.a_max);
+    if !(d1 >= eps && d3 >= eps && d5 >= eps && t2 >= eps && t6 >= eps) {
+        return None;
+    }
+    Some(vec![
+        Segment { duration: d1.max(0.0), jerk: sigma },
+        Segment { duration: t2.max(0.0), jerk: 0.0 },
+        Segment { duration: d3.max(0.0), jerk: -sigma },
+        Segment { duration: t6.max(0.0), jerk: 0.0 },
+        Segment { duration: d5.max(0.0), jerk: sigma },
+    ])
+}
+
+fn miss(p: &Problem, segs: Option<Vec<Segment>>) -> f64 {
+    match segs {
+        Some(s) => propagate(p.start(), &s).s - p.sf,
+        None => f64::NAN,
+    }
+}
+
+/// Intervals of `[lo, hi]` where `|x| >= r` (r may be <= 0 meaning everywhere).
+fn outside(lo: f64, hi: f64, r2: f64) -> Vec<(f64, f64)> {
+    if r2 <= 0.0 {
+        return vec![(lo, hi)];
+    }
+    let r = r2.sqrt();
+    let mut v = Vec::new();
+    if lo <= -r {
+        v.push((lo, hi.min(-r)));
+    }
+    if hi >= r {
+        v.push((lo.max(r), hi));
+    }
+    v
+}
+
+/// Every candidate of the family (unverified: the caller checks bounds and residuals).
+pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
+    let mut out = Vec::new();
+    let dv = p.vf - p.v0;
+    let (a0, af, am) = (p.a0, p.af, p.a_max);
+    // No plateau: the jerk-only extremals.
+    for c in jerk_only::candidates(p) {
+        if c.valid {
+            out.push(("three ramps", c.segments));
+        }
+    }
+    if !am.is_finite() {
+        return out;
+    }
+    for sigma in [1.0, -1.0] {
+        // Plateau at a1 = σ aMax; unknown a2, t2 from the velocity condition.
+        let a1 = sigma * am;
+        let t2_of = |a2: f64| (dv - (2.0 * am * am - 2.0 * a2 * a2 - a0 * a0 + af * af) / (2.0 * sigma)) / (sigma * am);
+        let m = am * am - sigma * dv + (af * af - a0 * a0) / 2.0;
+        let (lo, hi) = if sigma > 0.0 { (-am, af.min(am)) } else { (af.max(-am), am) };
+        for (l, h) in outside(lo, hi, m) {
+            let f = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
+            for a2 in poly::scan_roots(&f, l, h, SCAN) {
+                if let Some(s) = build(p, sigma, a1, t2_of(a2), a2, 0.0) {
+                    out.push(("plateau at the first acceleration peak", s));
+                }
+            }
+        }
+        // Plateau at a2 = −σ aMax; unknown a1, t6 from the velocity condition.
+        let a2 = -sigma * am;
+        let t6_of = |a1: f64| (dv - (2.0 * a1 * a1 - 2.0 * am * am - a0 * a0 + af * af) / (2.0 * sigma)) / (-sigma * am);
+        let m2 = am * am + sigma * dv + (a0 * a0 - af * af) / 2.0;
+        let (lo, hi) = if sigma > 0.0 { (a0.max(-am), am) } else { (-am, a0.min(am)) };
+        for (l, h) in outside(lo, hi, m2) {
+            let f = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
+            for a1 in poly::scan_roots(&f, l, h, SCAN) {
+                if let Some(s) = build(p, sigma, a1, 0.0, a2, t6_of(a1)) {
+                    out.push(("plateau at the second acceleration peak", s));
+                }
+            }
+        }
+        // Both plateaus: t6 = t2 − c; distance quadratic in t2.
+        let cc = (af * af - a0 * a0) / (2.0 * sigma);
+        let c = sigma * (dv - cc) / am;
+        let base = c.max(0.0);
+        let g = |x: f64| miss(p, build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c));
+        let (f0, f1, f2) = (g(0.0), g(1.0), g(2.0));
+        if f0.is_finite() && f1.is_finite() && f2.is_finite() {
+            let qa = (f2 - 2.0 * f1 + f0) / 2.0;
+            let qb = f1 - f0 - qa;
+            let coeffs = [f0, qb, qa];
+            let bound = poly::cauchy_bound(&coeffs).max(1.0);
+            for x in poly::real_roots(&coeffs, 0.0, bound) {
+                if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
+                    out.push(("plateaus at both acceleration peaks", s));
+                }
+            }
+        }
+    }
+    out
+}
