@@ -349,3 +349,53 @@ fn bounded_random_valid_and_symmetric() {
     eprintln!("infeasible: {infeasible}");
     assert!(infeasible < 300, "{infeasible} infeasible");
 }
+
+// ---------------------------------------------------------------- LP teaching mode (spec §3.5-§3.7)
+
+use kinolab::velocity::lp::{self, LpOptions, Search};
+use kinolab::velocity::Problem;
+
+fn lp_problem(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, jm: f64, am: f64, vm: f64, vmin: f64) -> Problem {
+    Problem::from_request(&VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, vmin)).unwrap()
+}
+
+fn check_lp(r: &lp::LpReport, p: &Problem) {
+    let e = end_of(p.v0, p.a0, &r.segments);
+    assert!((e.s - p.sf).abs() < 1e-7 * (1.0 + p.sf) && (e.v - p.vf).abs() < 1e-7 && (e.a - p.af).abs() < 1e-7, "{e:?}");
+    assert!(r.terminal_error <= 1e-8);
+    assert_eq!(r.segments.len(), r.steps);
+    let mut k = Kin::new(0.0, p.v0, p.a0);
+    for g in &r.segments {
+        assert!(g.jerk.abs() <= p.j_max * (1.0 + 1e-12) && close(g.duration, r.ts, 1e-12));
+        k = k.step(g.duration, g.jerk);
+        assert!(k.v <= p.v_max + 1e-6 && k.v >= p.v_min - 1e-6 && k.a.abs() <= p.a_max + 1e-6, "{k:?}");
+    }
+    assert!(r.tf >= r.lower_bound * (1.0 - 1e-9));
+    assert!(r.calls.iter().filter(|c| c.feasible).count() >= 1);
+    assert!(r.calls.last().is_some());
+}
+
+#[test]
+fn lp_fixed_steps_table() {
+    // (problem, N=100 tf of the spec, continuous optimum)
+    let c2 = (3.455320447589241, 1.091406311711255, 0.1529089077889767, 2.1468243611942213, 1.0948366812546666, 0.5719518305339967, 1.177710902989223, 2.4597964023876493);
+    let cases = [
+        (lp_problem(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65), 5.377485, 5.376923),
+        (lp_problem(2.0, 0.0, 0.0, 1.0, 0.25, 0.5, 0.6, 1.5, -1.5), 3.498784, 3.498603),
+        (lp_problem(2.167, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, -1.0), 4.000451, 4.000444),
+        (lp_problem(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0), 10.650747, 10.650285),
+        (lp_problem(1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, -1.0), 1.0, 1.0),
+        (lp_problem(c2.0, c2.1, c2.2, c2.3, c2.4, c2.5, c2.6, c2.7, 0.0), 2.531376, 2.531348),
+        (lp_problem(2.87, 1.0, 0.0, 2.0, 1.0, 0.5, 1.2, 2.5, 0.0), 2.203206, 2.203202),
+    ];
+    for (p, tf100, opt) in cases {
+        let r = lp::solve_problem(&p, &LpOptions::default()).unwrap();
+        check_lp(&r, &p);
+        assert!((r.tf - tf100).abs() <= 3e-6 * tf100, "N=100 tf {} expected {tf100}", r.tf);
+        assert!(r.tf >= opt * (1.0 - 1e-7));
+        let exact = bounded::solve_detailed(&p).unwrap();
+        assert!(close(exact.tf, opt, 1e-6), "exact {} vs {opt}", exact.tf);
+        assert!(r.tf >= exact.tf * (1.0 - 1e-7), "LP {} below the exact optimum {}", r.tf, exact.tf);
+        assert!(r.calls.len() <= 40, "{} LP calls", r.calls.len());
+    }
+}

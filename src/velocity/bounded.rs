@@ -9,12 +9,15 @@
 //! than 1e-9 relative, checked at the knots and at interior velocity extrema) and return the
 //! fastest.
 //!
-//! Initial or final states outside the bounds, and states whose velocity must overshoot a
-//! bound whatever the jerk does, are rejected up front with an error that names the bound.
+//! Initial or final states outside the bounds are rejected up front with an error that names
+//! the bound. When no profile exists, the error explains why: the initial velocity must
+//! overshoot a bound before the acceleration can be cut, the final state cannot be entered
+//! from inside the bounds, or the distance is too short to stop and restart without reversing
+//! below `vMin`.
 //! Where no profile exists the error says why (typically: the distance is too short to stop
 //! and restart without reversing below `vMin`).
 
-use super::{bounded_cruise, bounded_ramps, canonical, residual, Kin, Problem, Segment, VelocityRequest};
+use super::{bounded_cruise, bounded_ramps, canonical, residual, Problem, Segment, VelocityRequest};
 use crate::error::{Error, Result};
 
 /// Tolerance on the normalised end-state residual.
@@ -129,6 +132,13 @@ pub fn check_boundary(p: &Problem) -> Result<()> {
     if p.af.abs() > p.a_max + tol(p.a_max) {
         return Err(Error::infeasible(format!("final acceleration af = {} exceeds aMax = {} in magnitude", p.af, p.a_max)));
     }
+    Ok(())
+}
+
+/// Overshoot conditions (Prop. 2 (1.39)-(1.42)): not necessary in general (a short
+/// trajectory can end before the overshoot), so they only explain a failure.
+fn overshoot(p: &Problem) -> Result<()> {
+    let tol = |x: f64| 1e-12 * (1.0 + x.abs());
     let j = p.j_max;
     let peak0 = p.v0 + p.a0 * p.a0.abs() / (2.0 * j);
     if p.a0 > 0.0 && peak0 > p.v_max + tol(p.v_max) {
@@ -161,6 +171,9 @@ pub fn check_boundary(p: &Problem) -> Result<()> {
 
 /// Error when no candidate survived verification.
 fn diagnose(p: &Problem) -> Error {
+    if let Err(e) = overshoot(p) {
+        return e;
+    }
     if p.v_min.is_finite() && p.v_min >= 0.0 {
         return Error::infeasible(format!(
             "no profile within the bounds covers exactly distance {}: it is too short to go from (v0 = {}, a0 = {}) to (vf = {}, af = {}) without the velocity dropping below vMin = {} (reversing would need vMin < 0)",
@@ -173,9 +186,3 @@ fn diagnose(p: &Problem) -> Error {
     ))
 }
 
-/// The Prop. 2 reference start: the state reached by cutting the initial acceleration to 0 at
-/// full jerk (used by the LP teaching mode's report).
-pub fn brake_state(v: f64, a: f64, j: f64) -> Kin {
-    let d = a.abs() / j;
-    Kin::new(0.0, v, a).step(d, -a.signum() * j)
-}
