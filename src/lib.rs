@@ -7,6 +7,7 @@
 //! |---|---|
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
 //! else in the crate knows about JavaScript.
@@ -18,6 +19,7 @@ pub mod geometry;
 pub mod numeric;
 pub mod path;
 pub mod profile;
+pub mod velocity;
 
 pub use error::{Error, ErrorKind, Result};
 pub use geometry::Pose;
