@@ -298,6 +298,8 @@ document.body.dataset.ready = 'true';
 window.kinolab = {
   state,
   get result() { return result; },
+  get carPose() { return carPose; },
+  animator,
   view,
   handles,
   plots,
