@@ -42,6 +42,11 @@ export function startServer(port = 0, host = '127.0.0.1') {
     const path = new URL(req.url, 'http://x').pathname;
     const file = await resolveFile(path);
     if (!file) { res.writeHead(404).end('not found'); return; }
+    // a folder without its trailing slash: redirect, so the page's relative URLs resolve
+    if (file.endsWith(`${sep}index.html`) && !path.endsWith('/') && !path.endsWith('index.html')) {
+      res.writeHead(301, { location: `${path}/` }).end();
+      return;
+    }
     try {
       const body = await readFile(file);
       res.writeHead(200, { 'content-type': types[extname(file)] ?? 'application/octet-stream', 'cache-control': 'no-cache' });

@@ -23,7 +23,7 @@ run_suite() {
   if [ "$kind" = cargo ]; then
     passed=$(grep -Eo 'test result: [a-zA-Z]+\. [0-9]+ passed' "$log" | awk '{s += $4} END {print s + 0}')
     # criterion benchmarks in test mode print "Success" per benchmark
-    passed=$((passed + $(grep -c '^Testing .*Success' "$log" || true)))
+    passed=$((passed + $(grep -c '^Success$' "$log" || true)))
   else
     passed=$(grep -Eo '^# pass [0-9]+' "$log" | awk '{s += $3} END {print s + 0}')
   fi

@@ -39,6 +39,9 @@ pub fn unit(theta: f64) -> DVec2 {
 
 /// Wrap an angle to `(-π, π]`.
 pub fn wrap_angle(a: f64) -> f64 {
+    if (-PI..=PI).contains(&a) && a != -PI {
+        return a; // the common case, without a floating-point remainder
+    }
     let r = a.rem_euclid(TAU);
     if r > PI {
         r - TAU

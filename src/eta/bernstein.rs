@@ -184,6 +184,7 @@ mod tests {
         let a = b.monomial();
         for &u in &[0.0, 0.13, 0.5, 0.77, 1.0] {
             let d = b.eval(u, 4);
+            #[allow(clippy::needless_range_loop)]
             for k in 0..=4 {
                 // k-th derivative of Σ a_i u^i.
                 let mut m = DVec2::ZERO;

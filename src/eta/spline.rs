@@ -164,6 +164,11 @@ impl EtaSpline {
         self.table.converged() && self.table.min_speed() > 1e-9 * self.curve.polygon_length()
     }
 
+    /// Number of panels of the arc-length table (a measure of how hard the curve is to integrate).
+    pub fn arc_length_panels(&self) -> usize {
+        self.table.panels()
+    }
+
     /// p(u) and its derivatives with respect to u up to the 4th.
     pub fn derivatives(&self, u: f64) -> Derivatives {
         self.local.eval(u.clamp(0.0, 1.0), 4)
@@ -200,11 +205,15 @@ impl EtaSpline {
         };
         let mut hint = 0;
         let mut prev_theta = self.start.theta;
+        let (mut prev_u, mut prev_s, mut prev_speed) = (0.0, 0.0, 0.0);
         for i in 0..n {
             let s = if i + 1 == n { len } else { len * i as f64 / (n - 1) as f64 };
-            let (u, k) = self.table.u_of_s(s, hint);
+            // Newton from the previous sample's u advanced by Δs / |p′|: about two steps.
+            let guess = if prev_speed > 0.0 { prev_u + (s - prev_s) / prev_speed } else { -1.0 };
+            let (u, k) = self.table.u_of_s_near(s, hint, guess);
             hint = k;
             let p = self.at_u(u);
+            (prev_u, prev_s, prev_speed) = (u, s, p.speed);
             let theta = prev_theta + wrap_angle(p.theta - prev_theta);
             prev_theta = theta;
             out.path.push(PathPoint { s, x: p.x, y: p.y, theta, kappa: p.kappa, dkappa: p.dkappa });

@@ -23,6 +23,9 @@ pub(crate) struct TwoSidedTaylor {
     origin_b: DVec2,
     /// p(u) = origin_b + Σ cb[k] wᵏ with w = 1 − u.
     cb: [DVec2; 10],
+    /// Coefficients of dp/du about each end: da[k] = (k + 1)·ca[k + 1], likewise db.
+    da: [DVec2; 9],
+    db: [DVec2; 9],
 }
 
 impl TwoSidedTaylor {
@@ -56,26 +59,38 @@ impl TwoSidedTaylor {
             let sign = if k % 2 == 1 { -1.0 } else { 1.0 };
             cb[k] = (sign / FACT[k]) * b[k];
         }
-        Self { degree: n, origin_a: pa, ca, origin_b: pb, cb }
+        let deriv = |c: &[DVec2; 10]| std::array::from_fn(|k| c[k + 1] * (k + 1) as f64);
+        let (da, db) = (deriv(&ca), deriv(&cb));
+        Self { degree: n, origin_a: pa, ca, origin_b: pb, cb, da, db }
     }
 
     /// p(u) and its u-derivatives up to order `order` (≤ 4).
     #[inline]
     pub(crate) fn eval(&self, u: f64, order: usize) -> Derivatives {
-        let r = order.min(4);
+        match order {
+            0 | 1 => self.eval_up_to::<1>(u),
+            2 => self.eval_up_to::<2>(u),
+            3 => self.eval_up_to::<3>(u),
+            _ => self.eval_up_to::<4>(u),
+        }
+    }
+
+    /// `eval` with the derivative order fixed at compile time, so the Horner loops unroll.
+    #[inline]
+    fn eval_up_to<const R: usize>(&self, u: f64) -> Derivatives {
         let (t, c, origin, reversed) =
             if u <= 0.5 { (u, &self.ca, self.origin_a, false) } else { (1.0 - u, &self.cb, self.origin_b, true) };
         // Horner with derivatives: d[k] ends as the k-th Taylor coefficient at t.
         let mut d = [DVec2::ZERO; 5];
-        for i in (0..=self.degree).rev() {
-            for k in (1..=r).rev() {
+        for &ci in c[..=self.degree.min(9)].iter().rev() {
+            for k in (1..=R).rev() {
                 d[k] = d[k] * t + d[k - 1];
             }
-            d[0] = d[0] * t + c[i];
+            d[0] = d[0] * t + ci;
         }
-        for k in 1..=r {
+        for (k, dk) in d.iter_mut().enumerate().take(R + 1).skip(1) {
             let sign = if reversed && k % 2 == 1 { -1.0 } else { 1.0 };
-            d[k] *= sign * FACT[k];
+            *dk *= sign * FACT[k];
         }
         d[0] += origin;
         d
@@ -91,11 +106,12 @@ impl ParametricSpeed for TwoSidedTaylor {
     }
     #[inline]
     fn speed(&self, u: f64) -> f64 {
-        let (t, c) = if u <= 0.5 { (u, &self.ca) } else { (1.0 - u, &self.cb) };
-        let n = self.degree;
-        let mut acc = c[n] * n as f64;
-        for k in (1..n).rev() {
-            acc = acc * t + c[k] * k as f64;
+        // |p′|: Horner on the derivative's coefficients k·c_k (the sign flip of the reversed
+        // side does not change the length).
+        let (t, d) = if u <= 0.5 { (u, &self.da) } else { (1.0 - u, &self.db) };
+        let mut acc = DVec2::ZERO;
+        for &dk in d[..self.degree.min(9)].iter().rev() {
+            acc = acc * t + dk;
         }
         acc.length()
     }

@@ -4,7 +4,10 @@
 //! at the ends to quadrature accuracy (8-point Gauss–Legendre, checked by halving), and in
 //! between it is represented by the quintic Hermite interpolant of s, s′ = |p′| and
 //! s″ = ⟨p′, p″⟩ / |p′| at the panel ends. A panel is split until both the quadrature and the
-//! interpolant agree with a finer computation to `1e-12` of the curve's size. Inverting s(u)
+//! quadrature agrees with a finer computation to `1e-12` of the curve's size (so the length is
+//! that accurate) and the interpolant to `1e-10` (so samples placed by arc length are within
+//! 10⁻¹⁰ of the curve's size of their target; tightening this to 1e-12 doubles the panels and
+//! the build time for no visible gain). Inverting s(u)
 //! is then a safeguarded Newton iteration on one quintic, which is what makes sampling at
 //! uniform arc length cheap enough to run on every pointer move.
 
@@ -37,6 +40,12 @@ const MAX_DEPTH: u32 = 24;
 const INITIAL_PANELS: usize = 8;
 
 #[derive(Clone, Copy)]
+struct Tolerance {
+    quadrature: f64,
+    interpolant: f64,
+}
+
+#[derive(Clone, Copy)]
 struct Knot {
     u: f64,
     s: f64,
@@ -47,7 +56,8 @@ struct Knot {
 impl ArcLengthTable {
     /// Build the table for a curve whose size (e.g. control-polygon length) is `scale`.
     pub fn new<C: ParametricSpeed + ?Sized>(curve: &C, scale: f64) -> Self {
-        let tol = 1e-12 * scale.max(f64::MIN_POSITIVE);
+        let scale = scale.max(f64::MIN_POSITIVE);
+        let tol = Tolerance { quadrature: 1e-12 * scale, interpolant: 1e-10 * scale };
         let mut table = Self { u: vec![0.0], coef: Vec::new(), min_speed: f64::INFINITY, converged: true };
         let knot = |u: f64, s: f64| {
             let (ds, dds) = curve.speed_and_rate(u);
@@ -57,24 +67,27 @@ impl ArcLengthTable {
         table.min_speed = left.ds;
         for i in 1..=INITIAL_PANELS {
             let ub = i as f64 / INITIAL_PANELS as f64;
-            left = table.refine(curve, left, ub, tol, 0, &knot);
+            let whole = gauss_legendre_8(left.u, ub, |u| curve.speed(u));
+            left = table.refine(curve, left, ub, whole, tol, 0, &knot);
         }
         table
     }
 
-    /// Add the panels covering [left.u, ub] and return the knot at ub.
+    /// Add the panels covering [left.u, ub] and return the knot at ub; `whole` is the
+    /// Gauss–Legendre estimate over [left.u, ub] (computed by the caller, reused here).
+    #[allow(clippy::too_many_arguments)]
     fn refine<C: ParametricSpeed + ?Sized>(
         &mut self,
         curve: &C,
         left: Knot,
         ub: f64,
-        tol: f64,
+        whole: f64,
+        tol: Tolerance,
         depth: u32,
         knot: &impl Fn(f64, f64) -> Knot,
     ) -> Knot {
         let speed = |u: f64| curve.speed(u);
         let um = 0.5 * (left.u + ub);
-        let whole = gauss_legendre_8(left.u, ub, speed);
         let first = gauss_legendre_8(left.u, um, speed);
         let second = gauss_legendre_8(um, ub, speed);
         let right = knot(ub, left.s + first + second);
@@ -82,8 +95,8 @@ impl ArcLengthTable {
         self.min_speed = self.min_speed.min(right.ds).min(mid.ds);
         let coef = hermite5(left, right);
         let predicted_mid = eval5(&coef, 0.5);
-        let quad_ok = (whole - (first + second)).abs() <= tol;
-        let interp_ok = (predicted_mid - mid.s).abs() <= tol;
+        let quad_ok = (whole - (first + second)).abs() <= tol.quadrature;
+        let interp_ok = (predicted_mid - mid.s).abs() <= tol.interpolant;
         if (quad_ok && interp_ok) || depth >= MAX_DEPTH {
             if !(quad_ok && interp_ok) {
                 self.converged = false;
@@ -92,8 +105,8 @@ impl ArcLengthTable {
             self.coef.push(coef);
             return right;
         }
-        let mid = self.refine(curve, left, um, tol, depth + 1, knot);
-        self.refine(curve, mid, ub, tol, depth + 1, knot)
+        let mid = self.refine(curve, left, um, first, tol, depth + 1, knot);
+        self.refine(curve, mid, ub, second, tol, depth + 1, knot)
     }
 
     /// Total arc length.
@@ -155,8 +168,24 @@ impl ArcLengthTable {
         }
         let k = self.panel_of_s(s, hint);
         let c = &self.coef[k];
-        let t = solve_monotone5(c, s);
+        let t = solve_monotone5(c, s, None);
         let (a, b) = (self.u[k], self.u[k + 1]);
+        (a + t * (b - a), k)
+    }
+
+    /// As [`u_of_s`](Self::u_of_s), starting Newton's iteration from `guess` (e.g. the previous
+    /// sample's u plus Δs / |p′|), which saves most iterations when marching along the curve.
+    pub fn u_of_s_near(&self, s: f64, hint: usize, guess: f64) -> (f64, usize) {
+        let len = self.length();
+        if s <= 0.0 {
+            return (0.0, 0);
+        }
+        if s >= len {
+            return (1.0, self.coef.len() - 1);
+        }
+        let k = self.panel_of_s(s, hint);
+        let (a, b) = (self.u[k], self.u[k + 1]);
+        let t = solve_monotone5(&self.coef[k], s, Some((guess - a) / (b - a)));
         (a + t * (b - a), k)
     }
 }
@@ -188,23 +217,32 @@ fn deriv5(c: &[f64; 6], t: f64) -> f64 {
 
 /// Solve eval5(c, t) = target for t ∈ [0, 1], where eval5(c, 0) ≤ target ≤ eval5(c, 1):
 /// Newton's method kept inside a bisection bracket.
-fn solve_monotone5(c: &[f64; 6], target: f64) -> f64 {
+fn solve_monotone5(c: &[f64; 6], target: f64, guess: Option<f64>) -> f64 {
     let (mut lo, mut hi) = (0.0_f64, 1.0_f64);
     let total = eval5(c, 1.0) - c[0];
-    let mut t = if total > 0.0 { ((target - c[0]) / total).clamp(0.0, 1.0) } else { 0.5 };
-    for _ in 0..60 {
+    let mut t = match guess {
+        Some(g) if (0.0..=1.0).contains(&g) => g,
+        _ if total > 0.0 => ((target - c[0]) / total).clamp(0.0, 1.0),
+        _ => 0.5,
+    };
+    for _ in 0..100 {
         let f = eval5(c, t) - target;
+        if f.abs() <= 2.0 * f64::EPSILON * target.abs() {
+            return t; // s(t) equals the target to rounding
+        }
         if f > 0.0 {
             hi = t;
         } else {
             lo = t;
         }
         let d = deriv5(c, t);
+        // A Newton step, kept inside the bracket [lo, hi] (inclusive: a converged step may
+        // land exactly on an end); otherwise bisect.
         let mut next = if d > 0.0 { t - f / d } else { f64::NAN };
-        if !(next > lo && next < hi) {
+        if !(next >= lo && next <= hi) {
             next = 0.5 * (lo + hi);
         }
-        if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
+        if (next - t).abs() <= 4.0 * f64::EPSILON || hi - lo <= 4.0 * f64::EPSILON {
             return next;
         }
         t = next;

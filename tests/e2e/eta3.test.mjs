@@ -36,6 +36,10 @@ test('gallery lists the demos and links to the η³ page', async () => {
   await page.click('a.card[href="demos/eta3/"]');
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
   assert.match(page.url(), /\/demos\/eta3\/$/);
+  // a demo URL without its trailing slash still works (the server redirects)
+  await page.goto(`${env.base}/demos/eta3`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
+  assert.match(page.url(), /\/demos\/eta3\/$/);
   assert.deepEqual(problems, []);
   await page.close();
 });
