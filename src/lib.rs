@@ -5,6 +5,7 @@
 //!
 //! | module | method |
 //! |---|---|
+//! | [`agv`] | time-optimal dynamic path inversion of an AGV: rear η³ path, forward path, speed plan, steering δ(t) |
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
@@ -12,6 +13,7 @@
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
 //! else in the crate knows about JavaScript.
 
+pub mod agv;
 pub mod dubins;
 pub mod error;
 pub mod eta;
