@@ -466,7 +466,7 @@ impl AgvInversion {
         let mut out: Vec<f64> = Vec::new();
         let mut k: Kin = prof.start();
         let mut t0 = 0.0;
-        let mut push = |t: f64, out: &mut Vec<f64>| {
+        let push = |t: f64, out: &mut Vec<f64>| {
             if t > 1e-9 * tf && t < tf * (1.0 - 1e-9) && out.last().map_or(true, |&l| t - l > 1e-6 * tf) {
                 out.push(t);
             }

@@ -12,8 +12,10 @@ use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+mod agv;
 mod eta;
 
+pub use agv::agv_inversion;
 pub use eta::{eta3_spline, eta4_spline};
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns

@@ -82,3 +82,47 @@ export function car(ctx, view, { x, y, theta }, {
   ctx.beginPath(); ctx.arc(rx, ry, 3, 0, 2 * Math.PI); ctx.fill();
   ctx.restore();
 }
+
+/**
+ * A tricycle AGV seen from above (thesis ch. 3): two fixed rear wheels on the rear axle and one
+ * steered, driven front wheel at distance `wheelbase` ahead, turned by `steer` (rad). The pose is
+ * the rear-axle midpoint and heading. The front wheel is drawn in `wheelColor`.
+ */
+export function tricycle(ctx, view, { x, y, theta }, {
+  wheelbase = 1.1, rearOverhang = 0.35, frontOverhang = 0.35, width = 0.9, steer = 0,
+  color = '#0d9488', wheelColor = '#dc2626',
+} = {}) {
+  const c = Math.cos(theta), s = Math.sin(theta);
+  const pt = (a, b) => view.toScreen(x + a * c - b * s, y + a * s + b * c);
+  const poly = (pts) => {
+    ctx.beginPath();
+    pts.forEach(([a, b], i) => { const [px, py] = pt(a, b); if (i) ctx.lineTo(px, py); else ctx.moveTo(px, py); });
+    ctx.closePath();
+  };
+  const w2 = width / 2;
+  const wheel = (ax, ay, ang, l, t) => {
+    const ca = Math.cos(ang), sa = Math.sin(ang);
+    poly([[-l, -t], [l, -t], [l, t], [-l, t]].map(([a, b]) => [ax + a * ca - b * sa, ay + a * sa + b * ca]));
+    ctx.fill();
+  };
+  ctx.save();
+  ctx.fillStyle = color + '40';
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 2;
+  poly([[-rearOverhang, -w2], [wheelbase + frontOverhang, -w2 * 0.6], [wheelbase + frontOverhang, w2 * 0.6], [-rearOverhang, w2]]);
+  ctx.fill(); ctx.stroke();
+  // rear axle and the link to the front wheel
+  ctx.beginPath();
+  let [ax, ay] = pt(0, -w2); ctx.moveTo(ax, ay); [ax, ay] = pt(0, w2); ctx.lineTo(ax, ay);
+  [ax, ay] = pt(0, 0); ctx.moveTo(ax, ay); [ax, ay] = pt(wheelbase, 0); ctx.lineTo(ax, ay);
+  ctx.stroke();
+  ctx.fillStyle = '#1f2937';
+  const r = Math.min(0.3, wheelbase * 0.25), t = Math.min(0.09, width * 0.1);
+  wheel(0, -w2, 0, r, t); wheel(0, w2, 0, r, t);
+  ctx.fillStyle = wheelColor;
+  wheel(wheelbase, 0, steer, r, t * 1.3);
+  const [rx, ry] = pt(0, 0);
+  ctx.fillStyle = color;
+  ctx.beginPath(); ctx.arc(rx, ry, 3, 0, 2 * Math.PI); ctx.fill();
+  ctx.restore();
+}
