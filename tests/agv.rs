@@ -1,10 +1,12 @@
 //! Tests of the AGV dynamic path inversion (spec §4, invariants §5 "TOPI"): the thesis example
 //! (§4.5) with the spec's corrected numbers, the endpoint and consistency invariants, an
 //! open-loop integration of the model with the computed inputs, random cases and bad input.
+// Native only (rand is a native dev-dependency); the wasm side is tests/wasm_common/agv.rs.
+#![cfg(not(target_arch = "wasm32"))]
 
 use kinolab::agv::{self, AgvRequest, AgvState};
 use kinolab::numeric::quadrature::gauss_legendre_8;
-use kinolab::{ErrorKind, Path};
+use kinolab::ErrorKind;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 

@@ -21,22 +21,77 @@ pub struct ForwardPath {
     table: ArcLengthTable,
 }
 
-/// ‖p_f′(u)‖ and its derivative, from the rear spline's derivatives.
-struct Speed<'a> {
-    rear: &'a EtaSpline,
+/// ‖p_f′(u)‖ and its derivative, for the arc-length table. The table evaluates the integrand
+/// thousands of times, so p′, p″, p‴ come from the monomial coefficients of the rear curve
+/// expanded about u = 0 (for u ≤ ½) and about u = 1 (for u > ½), by Horner, rather than from
+/// the spline's general derivative evaluation; positions and curvature for output still come
+/// from the spline.
+struct Speed {
     l: f64,
+    degree: usize,
+    /// Coefficients of p about u = 0 and about u = 1 (in powers of u − 1).
+    c0: [DVec2; 10],
+    c1: [DVec2; 10],
 }
 
-impl ParametricSpeed for Speed<'_> {
+impl Speed {
+    fn new(rear: &EtaSpline, l: f64) -> Self {
+        let m = rear.coefficients();
+        let degree = m.len() - 1;
+        let mut c0 = [DVec2::ZERO; 10];
+        let mut c1 = [DVec2::ZERO; 10];
+        c0[..m.len()].copy_from_slice(&m);
+        // Taylor shift to u = 1: b_k = Σ_{j ≥ k} C(j, k) c_j.
+        for (k, b) in c1.iter_mut().enumerate().take(degree + 1) {
+            let mut binom = 1.0; // C(k, k)
+            for j in k..=degree {
+                *b += binom * m[j];
+                binom = binom * (j + 1) as f64 / (j + 1 - k) as f64;
+            }
+        }
+        Self { l, degree, c0, c1 }
+    }
+
+    /// p′, p″, p‴ at u.
+    #[inline]
+    fn derivs(&self, u: f64) -> (DVec2, DVec2, DVec2) {
+        let (x, c) = if u <= 0.5 { (u, &self.c0) } else { (u - 1.0, &self.c1) };
+        let n = self.degree;
+        let (mut d1, mut d2, mut d3) = (DVec2::ZERO, DVec2::ZERO, DVec2::ZERO);
+        for k in (1..=n).rev() {
+            let kf = k as f64;
+            d1 = d1 * x + c[k] * kf;
+            if k >= 2 {
+                d2 = d2 * x + c[k] * (kf * (kf - 1.0));
+            }
+            if k >= 3 {
+                d3 = d3 * x + c[k] * (kf * (kf - 1.0) * (kf - 2.0));
+            }
+        }
+        (d1, d2, d3)
+    }
+}
+
+impl ParametricSpeed for Speed {
     fn speed_and_rate(&self, u: f64) -> (f64, f64) {
-        let d = self.rear.derivatives(u);
+        let (d1, d2, d3) = self.derivs(u);
+        let d = [DVec2::ZERO, d1, d2, d3, DVec2::ZERO];
         let (kappa, dkappa, _) = curvature(&d, false);
-        let sp = d[1].length();
+        let sp = d1.length();
         let w = (1.0 + self.l * self.l * kappa * kappa).sqrt();
         // d‖p′‖/du = ⟨p′, p″⟩/‖p′‖ and dκ/du = κ̇ ‖p′‖.
-        let dsp = if sp > 0.0 { d[1].dot(d[2]) / sp } else { 0.0 };
+        let dsp = if sp > 0.0 { d1.dot(d2) / sp } else { 0.0 };
         let rate = dsp * w + sp * self.l * self.l * kappa * dkappa * sp / w;
         (sp * w, rate)
+    }
+
+    #[inline]
+    fn speed(&self, u: f64) -> f64 {
+        let (d1, d2, _) = self.derivs(u);
+        let dd = d1.length_squared().max(f64::MIN_POSITIVE);
+        // l κ ‖p′‖ = l (p′ × p″) / ‖p′‖²
+        let lk_sp = self.l * d1.perp_dot(d2) / dd;
+        (dd + lk_sp * lk_sp).sqrt()
     }
 }
 
@@ -44,7 +99,7 @@ impl ForwardPath {
     /// Γf for the rear path `rear` and wheelbase `wheelbase` (> 0, validated by the caller).
     pub fn new(rear: &EtaSpline, wheelbase: f64) -> Self {
         let scale = rear.bezier().polygon_length() + wheelbase;
-        let table = ArcLengthTable::new(&Speed { rear, l: wheelbase }, scale);
+        let table = ArcLengthTable::new(&Speed::new(rear, wheelbase), scale);
         Self { wheelbase, table }
     }
 
@@ -56,6 +111,11 @@ impl ForwardPath {
     /// Whether the arc-length table met its accuracy target everywhere.
     pub fn converged(&self) -> bool {
         self.table.converged()
+    }
+
+    /// Number of panels of the arc-length table.
+    pub fn panels(&self) -> usize {
+        self.table.panels()
     }
 
     /// The curve parameter u at forward arc length `s`; `hint` as in

@@ -505,8 +505,9 @@ impl AgvInversion {
         let tf = self.tf();
         let poses = model::integrate(self.request.start.pose(), l, tf, steps, inputs);
         let mut max_dev: f64 = 0.0;
+        let mut h = 0;
         for (i, q) in poses.iter().enumerate() {
-            let p = self.state_at(tf * i as f64 / steps as f64);
+            let p = self.state_hint(tf * i as f64 / steps as f64, &mut h);
             max_dev = max_dev.max((q.x - p.x).hypot(q.y - p.y));
         }
         let last = poses.last().copied().unwrap_or_default();

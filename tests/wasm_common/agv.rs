@@ -87,7 +87,7 @@ fn agv_bad_input_throws_and_the_module_keeps_working() {
         (format!(r#"{{"start":{{"x":0,"y":0,"theta":0,"vv":1}},"end":{{"x":5,"y":0,"theta":0}},{base}}}"#), "options.start: unknown field `vv`"),
         (format!(r#"{{"start":{{"x":0,"y":0,"theta":0}},"end":{{"x":5,"y":0,"theta":0}},{base},"wheelBase":2}}"#), "options: unknown field `wheelBase`"),
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":5,"y":0,"theta":0},"wheelbase":1.1,"vMax":3,"aMax":1}"#.to_string(), "options: missing field `jMax`"),
-        (format!(r#"{{"start":{{"x":0,"y":0,"theta":0}},"end":{{"x":5,"y":0,"theta":0}},"wheelbase":-1,"vMax":3,"aMax":1,"jMax":0.5}}"#), "wheelbase must be > 0 (got -1)"),
+        (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":5,"y":0,"theta":0},"wheelbase":-1,"vMax":3,"aMax":1,"jMax":0.5}"#.to_string(), "wheelbase must be > 0 (got -1)"),
         (format!(r#"{{"start":{{"x":0,"y":0,"theta":0}},"end":{{"x":5,"y":0,"theta":0}},{base},"samples":1}}"#), "samples must be between 2 and 100000 (got 1)"),
         (format!(r#"{{"start":{{"x":0,"y":0,"theta":0}},"end":{{"x":5,"y":0,"theta":0}},{base},"eta":[1,2,3]}}"#), "eta takes 2 values"),
     ];
