@@ -103,6 +103,17 @@ test('agv page: thesis example, drag the end pose, bad input, no console problem
   const ol = await page.evaluate(() => window.kinolab.result.openLoop);
   assert.ok(ol && ol.finalPositionError < 1e-4, JSON.stringify(ol && ol.finalPositionError));
 
+  // Presets solve without an error; the thesis preset restores the thesis numbers.
+  for (const name of ['S-bend', 'start at rest, curved end']) {
+    await page.getByRole('button', { name, exact: true }).click();
+    assert.equal(await banner.isVisible(), false, `${name}: ${await banner.textContent()}`);
+    const r = await page.evaluate(() => ({ tf: window.kinolab.result.tf, end: window.kinolab.state.end }));
+    assert.ok(r.tf > 0 && Math.abs(r.tf - 10.650285) > 1e-3, `${name}: tf = ${r.tf}`);
+  }
+  await page.getByRole('button', { name: 'thesis example', exact: true }).click();
+  const back = await snapshot(page);
+  assert.ok(Math.abs(back.tf - 10.650285) < 1e-6 && Math.abs(back.sf - 19.117523) < 1e-6, `tf = ${back.tf}`);
+
   assert.deepEqual(problems, []);
   await page.close();
 });
