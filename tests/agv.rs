@@ -366,3 +366,46 @@ fn infeasible_speed_plan_is_explained() {
     assert_eq!(e.kind(), ErrorKind::Infeasible);
     assert!(e.message().starts_with("no speed profile along the forward path (length 1.0000 m): "), "{}", e.message());
 }
+
+#[test]
+fn extreme_inputs_never_panic() {
+    let base = general();
+    let with = |f: &dyn Fn(&mut AgvRequest)| {
+        let mut r = base.clone();
+        f(&mut r);
+        r
+    };
+    let cases = [
+        // The same pose at both ends (η = chord heuristic would be 1e-3 m: a tiny loop).
+        with(&|r| { r.end = AgvState { theta: r.start.theta, ..r.start }; r.eta = AgvRequest::chord_eta(&r.start, &r.end) }),
+        with(&|r| { r.start.delta = 1.570796; r.end.delta = -1.570796 }),
+        with(&|r| r.wheelbase = 1e-9),
+        with(&|r| r.wheelbase = 1e6),
+        with(&|r| r.eta = vec![1e6, 1e6]),
+        with(&|r| r.eta = vec![1e-6, 1e-6]),
+        with(&|r| { r.end.x = 1e8; r.end.y = -1e8 }),
+        with(&|r| { r.j_max = 1e-9; r.a_max = 1e-9; r.start.a = 0.0; r.end.a = 0.0 }),
+        with(&|r| { r.start.v = 0.0; r.start.a = 0.0; r.start.delta_rate = 0.0; r.end.v = 0.0; r.end.a = 0.0; r.end.delta_rate = 0.0 }),
+        with(&|r| r.eta = vec![13.0, 12.0, 1e3, -1e3, 1e4, -1e4]),
+    ];
+    for req in &cases {
+        match agv::invert(req) {
+            Ok(inv) => {
+                // Whatever was accepted samples to finite numbers and meets the end pose.
+                let s = inv.sample(50).unwrap();
+                assert!(inv.tf().is_finite() && inv.tf() > 0.0);
+                assert!(s.delta.iter().chain(&s.x).chain(&s.y).all(|v| v.is_finite()), "{req:?}");
+                let e = inv.state_at(inv.tf());
+                assert!((e.x - req.end.x).abs() <= 1e-6 * (1.0 + req.end.x.abs()), "{req:?}: {}", e.x);
+                let _ = inv.steering_extremes();
+                let _ = inv.stops();
+            }
+            Err(e) => {
+                if std::env::var("AGV_DEBUG").is_ok() {
+                    eprintln!("{:?}: {}", e.kind(), e.message());
+                }
+                assert!(!e.message().is_empty())
+            }
+        }
+    }
+}
