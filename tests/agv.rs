@@ -29,6 +29,7 @@ fn general() -> AgvRequest {
         a_max: 0.8,
         j_max: 0.6,
         eta: vec![13.0, 12.0],
+        rest_dkappa: [0.0, 0.0],
     }
 }
 
@@ -283,6 +284,7 @@ fn random_requests_never_panic_and_meet_the_invariants() {
             a_max,
             j_max,
             eta: vec![d * rng.gen_range(0.5..1.5), d * rng.gen_range(0.5..1.5)],
+            rest_dkappa: [rng.gen_range(-0.1..0.1), rng.gen_range(-0.1..0.1)],
         };
         match agv::invert(&req) {
             Ok(inv) => {
@@ -361,6 +363,7 @@ fn infeasible_speed_plan_is_explained() {
         a_max: 1.0,
         j_max: 0.5,
         eta: vec![1.0, 1.0],
+        rest_dkappa: [0.0, 0.0],
     };
     let e = agv::invert(&req).expect_err("too short to reach 2 m/s");
     assert_eq!(e.kind(), ErrorKind::Infeasible);
@@ -407,5 +410,26 @@ fn extreme_inputs_never_panic() {
                 assert!(!e.message().is_empty())
             }
         }
+    }
+}
+
+#[test]
+fn curvature_derivative_is_free_at_standstill() {
+    // At an end with v = 0 (and δ̇ = 0) dκ/ds is a free path parameter: it shapes Γ there but
+    // δ(0) = δA and δ̇(0) = 0 regardless; with v > 0 it is ignored.
+    let mut req = general();
+    req.start = AgvState { v: 0.0, a: 0.0, delta_rate: 0.0, ..req.start };
+    let mut bent = req.clone();
+    bent.rest_dkappa = [0.05, 0.7];
+    let (a, b) = (agv::invert(&req).unwrap(), agv::invert(&bent).unwrap());
+    near(a.rear().at_u(0.0).dkappa, 0.0, 1e-12);
+    near(b.rear().at_u(0.0).dkappa, 0.05, 1e-9);
+    assert!((a.forward_length() - b.forward_length()).abs() > 1e-6);
+    for inv in [&a, &b] {
+        let p = inv.state_at(0.0);
+        near(p.delta, req.start.delta, 1e-9);
+        near(p.delta_rate, 0.0, 0.0);
+        // The end moves (v > 0): its κ′ follows δ̇, not rest_dkappa[1].
+        near(inv.state_at(inv.tf()).delta_rate, req.end.delta_rate, 1e-8);
     }
 }

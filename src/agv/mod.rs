@@ -73,6 +73,10 @@ pub struct AgvRequest {
     pub j_max: f64,
     /// η of the rear η³-spline: `[η1, η2]` (the simplified spline, η3 … η6 = 0) or `[η1 … η6]`.
     pub eta: Vec<f64>,
+    /// dκ/ds of Γ at the start and at the end, used only at an end where `v = 0`: there
+    /// κ′ = δ̇/(l v cos³δ) is 0/0, so it is a free design parameter of the path (spec §4.1, §4.4
+    /// step 1; default 0). Where `v > 0` it is fixed by δ̇ and this value is ignored.
+    pub rest_dkappa: [f64; 2],
 }
 
 impl AgvRequest {
@@ -89,6 +93,7 @@ impl AgvRequest {
             a_max: 1.0,
             j_max: 0.5,
             eta: vec![d, d],
+            rest_dkappa: [0.0, 0.0],
         }
     }
 
@@ -133,16 +138,11 @@ fn validate_state(which: &str, s: &AgvState, v_max: f64, a_max: f64) -> Result<(
     Ok(())
 }
 
-/// The curvature data of the rear path at one end (§4.4 step 1).
-fn endpoint(s: &AgvState, l: f64) -> EndpointData {
-    EndpointData::new(
-        s.x,
-        s.y,
-        s.theta,
-        model::curvature_of_steering(s.delta, l),
-        model::dcurvature_of_steering_rate(s.delta, s.delta_rate, s.v, l),
-        0.0,
-    )
+/// The curvature data of the rear path at one end (§4.4 step 1); `rest_dkappa` is dκ/ds where
+/// `v = 0` (free there).
+fn endpoint(s: &AgvState, l: f64, rest_dkappa: f64) -> EndpointData {
+    let dkappa = if s.v == 0.0 { rest_dkappa } else { model::dcurvature_of_steering_rate(s.delta, s.delta_rate, s.v, l) };
+    EndpointData::new(s.x, s.y, s.theta, model::curvature_of_steering(s.delta, l), dkappa, 0.0)
 }
 
 /// Solves the path inversion; see the module documentation.
@@ -159,7 +159,9 @@ pub fn invert(req: &AgvRequest) -> Result<AgvInversion> {
         return Err(Error::invalid(format!("eta takes 2 values [η1, η2] or 6 values [η1 … η6] (got {})", req.eta.len())));
     }
 
-    let rear = EtaSpline::eta3(endpoint(&req.start, l), endpoint(&req.end, l), &req.eta)?;
+    check::bounded("restDkappa[0]", req.rest_dkappa[0], INPUT_LIMIT)?;
+    check::bounded("restDkappa[1]", req.rest_dkappa[1], INPUT_LIMIT)?;
+    let rear = EtaSpline::eta3(endpoint(&req.start, l, req.rest_dkappa[0]), endpoint(&req.end, l, req.rest_dkappa[1]), &req.eta)?;
     if !rear.is_regular() {
         return Err(Error::invalid(
             "the rear path is not regular: its parametric speed nearly vanishes (a cusp or loop), so the steering would jump; change η or the end poses",

@@ -26,6 +26,9 @@ export interface AgvOptions {
   /** η of the rear η³-spline: [η1, η2] (η3 … η6 = 0) or [η1 … η6]. Default [d, d], d = distance
    *  between the two positions (the thesis' choice). */
   eta?: number[];
+  /** dκ/ds of the rear path (1/m²) at [start, end], used only at an end where v = 0: there it is
+   *  free (κ′ = δ̇/(l v cos³δ) is 0/0). Default [0, 0]. */
+  restDkappa?: [number, number];
   /** Number of time samples, 2 … 1e5 (default 400). */
   samples?: number;
   /** Number of samples of each path (uniform in its arc length), 2 … 1e5 (default 200). */
@@ -115,6 +118,8 @@ struct AgvOptions {
     j_max: f64,
     #[serde(default)]
     eta: Option<Vec<f64>>,
+    #[serde(default)]
+    rest_dkappa: [f64; 2],
     #[serde(default = "default_samples")]
     samples: usize,
     #[serde(default = "default_path_samples")]
@@ -153,7 +158,7 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
     reject_unknown(
         &options,
         "options",
-        &["start", "end", "wheelbase", "vMax", "aMax", "jMax", "eta", "samples", "pathSamples", "simulate"],
+        &["start", "end", "wheelbase", "vMax", "aMax", "jMax", "eta", "restDkappa", "samples", "pathSamples", "simulate"],
     )?;
     for end in ["start", "end"] {
         let v = Reflect::get(&options, &end.into()).unwrap_or(JsValue::UNDEFINED);
@@ -162,7 +167,16 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
     let o: AgvOptions = parse(options)?;
     let (start, end): (AgvState, AgvState) = (o.start.into(), o.end.into());
     let eta = o.eta.unwrap_or_else(|| AgvRequest::chord_eta(&start, &end));
-    let req = AgvRequest { start, end, wheelbase: o.wheelbase, v_max: o.v_max, a_max: o.a_max, j_max: o.j_max, eta };
+    let req = AgvRequest {
+        start,
+        end,
+        wheelbase: o.wheelbase,
+        v_max: o.v_max,
+        a_max: o.a_max,
+        j_max: o.j_max,
+        eta,
+        rest_dkappa: o.rest_dkappa,
+    };
     let inv = agv::invert(&req).map_err(|e| js_error(&e))?;
     let smp = inv.sample(o.samples).map_err(|e| js_error(&e))?;
     let rear = inv.rear_samples(o.path_samples).map_err(|e| js_error(&e))?;

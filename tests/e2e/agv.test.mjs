@@ -84,6 +84,11 @@ test('agv page: thesis example, drag the end pose, bad input, no console problem
   const d = await snapshot(page);
   assert.ok(d.tf > 0 && Number.isFinite(d.tf));
   assert.equal(await page.evaluate(() => window.kinolab.state.start.v), 0);
+  // At rest the path's κ′ at A is free: changing it reshapes Γ (and Γf) there.
+  await page.getByRole('textbox', { name: 'κ′rest', exact: true }).first().fill('0.3');
+  const e = await snapshot(page);
+  assert.ok(Math.abs(e.sf - d.sf) > 1e-6, `sf ${d.sf} -> ${e.sf}`);
+  assert.ok(Math.abs(await page.evaluate(() => window.kinolab.result.rear.dkappa[0]) - 0.3) < 1e-9);
 
   // Not a number: the page passes it on and shows the message.
   await startV.fill('abc');

@@ -75,6 +75,17 @@ fn defaults_sample_counts_and_open_loop() {
     let ox = arr(&ol, "x");
     assert!(ox.len() >= 51);
     near(*ox.last().unwrap(), 16.0, 1e-5);
+    // restDkappa shapes the path at an end at rest only.
+    let rest = |dk: &str| {
+        let r = wasm::agv_inversion(js(&format!(r#"{{"start":{{"x":0,"y":0,"theta":0}},"end":{{"x":8,"y":3,"theta":0.3,"v":1}},
+            "wheelbase":1,"vMax":2,"aMax":1,"jMax":1,"restDkappa":{dk}}}"#))).expect("valid options");
+        (num(&r, "forwardLength"), arr(&get(&r, "rear"), "dkappa")[0])
+    };
+    let (l0, d0) = rest("[0, 0]");
+    let (l1, d1) = rest("[0.1, 5]");
+    near(d0, 0.0, 1e-12);
+    near(d1, 0.1, 1e-9);
+    assert!((l1 - l0).abs() > 1e-6);
 }
 
 #[wasm_bindgen_test]

@@ -20,6 +20,7 @@ const copy = (o) => JSON.parse(JSON.stringify(o));
 const state = {
   ...copy(THESIS),
   eta: [Math.hypot(16, 8), Math.hypot(16, 8)],
+  restDkappa: [0, 0], // dκ/ds at an end at rest (free there)
   etaChord: true, // η = (d, d) with d the distance between the positions (the thesis' choice)
   simulate: false,
   samples: 400,
@@ -82,6 +83,9 @@ for (const [which, name] of [['start', 'A (start)'], ['end', 'B (end)']]) {
     a: slider(panel, { label: 'a', min: -3, max: 3, step: 0.01, value: state[which].a, unit: 'm/s²', title: 'front-wheel acceleration', onInput: on('a') }),
     delta: slider(panel, { label: 'δ', min: -1.2, max: 1.2, step: 0.001, value: state[which].delta, unit: 'rad', title: 'steering angle', onInput: on('delta') }),
     deltaRate: slider(panel, { label: 'δ̇', min: -1, max: 1, step: 0.001, value: state[which].deltaRate, unit: 'rad/s', title: 'steering rate (must be 0 when v = 0)', onInput: on('deltaRate') }),
+    restDkappa: slider(panel, { label: 'κ′<sub>rest</sub>', min: -0.5, max: 0.5, step: 0.001, value: 0, unit: '1/m²',
+      title: 'dκ/ds of the path at this end, used only when v = 0 (then it is free: δ̇/(l v cos³δ) is 0/0)',
+      onInput: (v) => { state.restDkappa[which === 'start' ? 0 : 1] = v; solve(); } }),
   };
 }
 
@@ -131,7 +135,7 @@ function options() {
   const end = (e) => ({ x: e.x, y: e.y, theta: e.theta, v: e.v, a: e.a, delta: e.delta, deltaRate: e.deltaRate });
   return {
     start: end(state.start), end: end(state.end), wheelbase: state.wheelbase,
-    vMax: state.vMax, aMax: state.aMax, jMax: state.jMax, eta: state.eta.slice(),
+    vMax: state.vMax, aMax: state.aMax, jMax: state.jMax, eta: state.eta.slice(), restDkappa: state.restDkappa.slice(),
     samples: state.samples, simulate: state.simulate,
   };
 }
@@ -197,7 +201,9 @@ function loadPreset(p) {
   handles.end.set(state.end, { silent: true });
   for (const which of ['start', 'end']) {
     for (const k of ['v', 'a', 'delta', 'deltaRate']) endSliders[which][k].set(state[which][k]);
+    endSliders[which].restDkappa.set(0);
   }
+  state.restDkappa = [0, 0];
   state.etaChord = true;
   etaToggle.checked = true;
   setChordEta(false);
