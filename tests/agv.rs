@@ -381,7 +381,7 @@ fn extreme_inputs_never_panic() {
     let cases = [
         // The same pose at both ends (η = chord heuristic would be 1e-3 m: a tiny loop).
         with(&|r| { r.end = AgvState { theta: r.start.theta, ..r.start }; r.eta = AgvRequest::chord_eta(&r.start, &r.end) }),
-        with(&|r| { r.start.delta = 1.570796; r.end.delta = -1.570796 }),
+        with(&|r| { r.start.delta = std::f64::consts::FRAC_PI_2 - 1e-6; r.end.delta = -(std::f64::consts::FRAC_PI_2 - 1e-6) }),
         with(&|r| r.wheelbase = 1e-9),
         with(&|r| r.wheelbase = 1e6),
         with(&|r| r.eta = vec![1e6, 1e6]),

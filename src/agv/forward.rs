@@ -44,8 +44,8 @@ impl Speed {
         // Taylor shift to u = 1: b_k = Σ_{j ≥ k} C(j, k) c_j.
         for (k, b) in c1.iter_mut().enumerate().take(degree + 1) {
             let mut binom = 1.0; // C(k, k)
-            for j in k..=degree {
-                *b += binom * m[j];
+            for (j, mj) in m.iter().enumerate().skip(k) {
+                *b += binom * *mj;
                 binom = binom * (j + 1) as f64 / (j + 1 - k) as f64;
             }
         }
