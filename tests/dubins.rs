@@ -600,6 +600,7 @@ fn random_request(rng: &mut SmallRng) -> AirplaneRequest {
         sink_rate: sink,
         helix: if rng.gen_bool(0.5) { HelixStyle::Single } else { HelixStyle::Owen },
         medium: MediumMode::First,
+        prefer: None,
     }
 }
 
@@ -795,4 +796,33 @@ fn degenerate_inputs_do_not_panic() {
         }
     }
     let _ = dubins::MAX_RELATIVE_SIZE;
+}
+
+#[test]
+fn medium_prefer_keeps_the_previous_family() {
+    // spec §4.2 case 2: the smoothest exact path is an F4 path; F1-L also reaches h exactly.
+    let g = Pose3::new(4.0, 4.0, 7.0, PI / 2.0);
+    let smooth = plan_airplane(&req(g)).unwrap();
+    assert!(matches!(smooth.method, Method::Prescribed(dubins::Family::F4 { .. })));
+    let mut q = req(g);
+    q.prefer = Some("F1-L".parse().unwrap());
+    let p = plan_airplane(&q).unwrap();
+    verify_airplane(&q, &p).unwrap();
+    assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
+    assert_close!(p.ground_length, 7.0, 1e-9);
+    assert_close!(p.bending, 5.7159, 1e-4);
+    assert!(p.bending > smooth.bending);
+    // A preferred family without an exact candidate falls back to the smoothest one.
+    q.prefer = Some(dubins::Family::Loop);
+    assert_eq!(plan_airplane(&q).unwrap(), smooth);
+    // Outside the medium case the preference is ignored.
+    let mut lo = req(Pose3::new(4.0, 4.0, 3.0, PI / 2.0));
+    lo.prefer = Some(dubins::Family::F3);
+    assert_eq!(plan_airplane(&lo).unwrap().method, Method::Shortest);
+    // Labels round-trip; unknown labels are explained.
+    for f in ["shortest", "F1-L", "F1-R", "F2-L", "F2-R", "F3", "F4-LRL+", "F4-RLR-", "loop"] {
+        assert_eq!(f.parse::<dubins::Family>().unwrap().label(), f);
+    }
+    let e = "F9".parse::<dubins::Family>().unwrap_err();
+    assert!(e.message().starts_with("unknown family `F9`"), "{}", e.message());
 }

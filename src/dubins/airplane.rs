@@ -88,6 +88,12 @@ pub struct AirplaneRequest {
     pub helix: HelixStyle,
     #[serde(default)]
     pub medium: MediumMode,
+    /// Medium case only (with [`MediumMode::Smoothest`]): when this family has an exact
+    /// candidate, return it instead of the smoothest one. A page passes the previous result's
+    /// family while the user drags, so the path does not flip between equally fast shapes
+    /// (spec §6, "warm-start medium solutions").
+    #[serde(default)]
+    pub prefer: Option<Family>,
 }
 
 impl AirplaneRequest {
@@ -102,6 +108,7 @@ impl AirplaneRequest {
             sink_rate: None,
             helix: HelixStyle::Single,
             medium: MediumMode::Smoothest,
+            prefer: None,
         }
     }
     /// The rate limit (m/s, positive) that applies to this query's altitude change.
@@ -412,8 +419,12 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
             }
         }
     } else {
-        let found = search(s, g, rho, h, req.medium == MediumMode::First);
-        match smoothest(found.candidates) {
+        let mut found = search(s, g, rho, h, req.medium == MediumMode::First);
+        let preferred = req
+            .prefer
+            .and_then(|f| found.candidates.iter().position(|c| c.family == f))
+            .map(|i| found.candidates.swap_remove(i));
+        match preferred.or_else(|| smoothest(found.candidates)) {
             Some(p) => (Regime::Medium, Method::Prescribed(p.family), p.segments),
             None => {
                 let fb = gap_fallback(s, g, rho, h, climbing, found.above);

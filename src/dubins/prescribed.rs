@@ -73,6 +73,22 @@ impl Family {
     }
 }
 
+impl std::str::FromStr for Family {
+    type Err = Error;
+    /// Parse a [`Family::label`] ("F1-L", "F3", "F4-LRL+", "shortest", "loop").
+    fn from_str(s: &str) -> Result<Self> {
+        std::iter::once(Family::Shortest)
+            .chain(FAMILIES)
+            .chain(std::iter::once(Family::Loop))
+            .find(|f| f.label() == s)
+            .ok_or_else(|| {
+                Error::invalid(format!(
+                    "unknown family `{s}`, expected one of shortest, F1-L, F1-R, F2-L, F2-R, F3, F4-LRL+, F4-LRL-, F4-RLR+, F4-RLR-, loop"
+                ))
+            })
+    }
+}
+
 /// The scanned families, in tie-break order.
 const FAMILIES: [Family; 9] = [
     Family::F1L,
