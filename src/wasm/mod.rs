@@ -12,8 +12,10 @@ use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+mod dubins;
 mod eta;
 
+pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns
@@ -103,6 +105,10 @@ impl Obj {
     pub(crate) fn strs(self, key: &str, v: &[String]) -> Self {
         let arr: Array = v.iter().map(|s| JsValue::from_str(s)).collect();
         self.set(key, &arr.into())
+    }
+    /// Any JS value (an array, `null`, …).
+    pub(crate) fn val(self, key: &str, v: &JsValue) -> Self {
+        self.set(key, v)
     }
     pub(crate) fn obj(self, key: &str, v: Obj) -> Self {
         self.set(key, &v.0.into())
