@@ -4,14 +4,15 @@
 export class Animator {
   /**
    * @param {HTMLElement} parent where the controls go
-   * @param {{ onFrame: (t: number) => void, loop?: boolean }} opts
+   * @param {{ onFrame: (t: number) => void, loop?: boolean, speeds?: number[], speed?: number }} opts
+   *   speeds: the playback speeds offered (default 0.25× … 4×); speed: the initial one.
    */
-  constructor(parent, { onFrame, loop = true }) {
+  constructor(parent, { onFrame, loop = true, speeds = [0.25, 0.5, 1, 2, 4], speed = 1 }) {
     this.onFrame = onFrame;
     this.loop = loop;
     this.duration = 0;
     this.t = 0;
-    this.speed = 1;
+    this.speed = speed;
     this.playing = false;
     this._last = null;
     const bar = document.createElement('div');
@@ -31,10 +32,10 @@ export class Animator {
     });
     this.speedSel = document.createElement('select');
     this.speedSel.setAttribute('aria-label', 'playback speed');
-    for (const s of [0.25, 0.5, 1, 2, 4]) {
+    for (const s of speeds) {
       const o = document.createElement('option');
       o.value = String(s); o.textContent = `${s}×`;
-      if (s === 1) o.selected = true;
+      if (s === speed) o.selected = true;
       this.speedSel.append(o);
     }
     this.speedSel.addEventListener('change', () => (this.speed = Number(this.speedSel.value)));
