@@ -31,6 +31,7 @@ const state = {
 let result = null; // the last successful dubinsAirplane result
 let shortest = null; // the last dubinsPath result (the Δ path)
 let plane = null; // the animated airplane state { x, y, z, theta, s }
+let P = null; // the parameters of `result` (what is drawn; the inputs may be invalid meanwhile)
 
 const banner = new ErrorBanner(document.getElementById('error'));
 const panel = document.getElementById('panel');
@@ -89,11 +90,11 @@ class SideView {
   /** Choose the altitude range from the thresholds and the goal (not while dragging). */
   autoRange() {
     if (this.dragging || !result) return;
-    const z0 = state.start.z, th = result.thresholds;
-    const hi = Math.max(z0 + 1.6 * th.climbHigh, state.goal.z + 0.25 * th.climbHigh);
-    const lo = Math.min(z0 - 1.6 * th.sinkHigh, state.goal.z - 0.25 * th.sinkHigh);
+    const z0 = P.start.z, th = result.thresholds;
+    const hi = Math.max(z0 + 1.6 * th.climbHigh, P.goal.z + 0.25 * th.climbHigh);
+    const lo = Math.min(z0 - 1.6 * th.sinkHigh, P.goal.z - 0.25 * th.sinkHigh);
     this.range = [lo, hi];
-    this.sMax = 1.08 * Math.max(result.groundLength, result.shortestLength + TAU * state.radius, 1e-9);
+    this.sMax = 1.08 * Math.max(result.groundLength, result.shortestLength + TAU * P.radius, 1e-9);
   }
   zToY(z) {
     const [lo, hi] = this.range;
@@ -114,7 +115,7 @@ class SideView {
   }
   /** Screen position (CSS px, canvas-relative) of the goal-altitude handle. */
   handle() {
-    return [this.sToX(result ? result.groundLength : 0), this.zToY(state.goal.z)];
+    return [this.sToX(result ? result.groundLength : 0), this.zToY(P.goal.z)];
   }
   requestDraw() {
     if (this._pending) return;
@@ -127,7 +128,7 @@ class SideView {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, W, H);
     if (!result || !this.range) return;
-    const z0 = state.start.z, th = result.thresholds;
+    const z0 = P.start.z, th = result.thresholds;
     const x0 = pad.l, x1 = W - pad.r;
     const band = (za, zb, color) => {
       const ya = this.zToY(Math.max(za, zb)), yb = this.zToY(Math.min(za, zb));
@@ -142,7 +143,7 @@ class SideView {
     band(lo, z0 - th.sinkHigh, BAND.high);
     if (result.gap) {
       // No planar path has a length in (lMax, l2): these altitude changes cost the L₂ plateau.
-      const k = result.rateLimit / state.speed, sgn = state.goal.z >= z0 ? 1 : -1;
+      const k = result.rateLimit / P.speed, sgn = P.goal.z >= z0 ? 1 : -1;
       ctx.save();
       ctx.globalAlpha = 0.8;
       band(z0 + sgn * result.gap.lMax * k, z0 + sgn * result.gap.l2 * k, BAND.gap);
@@ -186,14 +187,17 @@ class SideView {
     lab('medium', mid(z0 + th.climbLow, z0 + th.climbHigh));
     lab('high', mid(z0 + th.climbHigh, Math.min(hi, z0 + th.climbHigh * 2)));
     // the slope cone from the start: the reachable altitudes after flying s
+    ctx.save();
+    ctx.beginPath(); ctx.rect(x0, pad.t, x1 - x0, H - pad.t - pad.b); ctx.clip();
     const sEnd = this.sMax;
     ctx.strokeStyle = '#9ca3af'; ctx.setLineDash([3, 3]);
     ctx.beginPath();
-    ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(sEnd), this.zToY(z0 + (sEnd * state.climbRate) / state.speed));
-    ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(sEnd), this.zToY(z0 - (sEnd * sinkRate()) / state.speed));
+    ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(sEnd), this.zToY(z0 + (sEnd * P.climbRate) / P.speed));
+    ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(sEnd), this.zToY(z0 - (sEnd * P.sinkRate) / P.speed));
     ctx.stroke(); ctx.setLineDash([]);
+    ctx.restore();
     // Δ and Δ + 2πρ on the s axis
-    for (const [s, t] of [[result.shortestLength, 'Δ'], [result.shortestLength + TAU * state.radius, 'Δ+2πρ']]) {
+    for (const [s, t] of [[result.shortestLength, 'Δ'], [result.shortestLength + TAU * P.radius, 'Δ+2πρ']]) {
       const x = this.sToX(s);
       ctx.strokeStyle = '#9ca3af';
       ctx.beginPath(); ctx.moveTo(x, H - pad.b); ctx.lineTo(x, H - pad.b - 6); ctx.stroke();
@@ -201,7 +205,7 @@ class SideView {
     }
     // the altitude profile (constant slope)
     ctx.strokeStyle = '#111827'; ctx.lineWidth = 2.5;
-    ctx.beginPath(); ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(result.groundLength), this.zToY(state.goal.z)); ctx.stroke();
+    ctx.beginPath(); ctx.moveTo(this.sToX(0), this.zToY(z0)); ctx.lineTo(this.sToX(result.groundLength), this.zToY(P.goal.z)); ctx.stroke();
     // the airplane
     if (plane) {
       ctx.fillStyle = '#f59e0b';
@@ -212,7 +216,7 @@ class SideView {
     ctx.fillStyle = '#fff'; ctx.strokeStyle = '#dc2626'; ctx.lineWidth = 2;
     ctx.beginPath(); ctx.arc(hx, hy, 8, 0, TAU); ctx.fill(); ctx.stroke();
     ctx.fillStyle = '#dc2626'; ctx.font = '600 12px system-ui, sans-serif';
-    ctx.fillText(`B  z = ${state.goal.z.toFixed(1)} m`, hx + 12, hy - 8);
+    ctx.fillText(`B  z = ${P.goal.z.toFixed(1)} m`, hx + 12, hy - 8);
     ctx.fillStyle = '#2563eb';
     ctx.beginPath(); ctx.arc(this.sToX(0), this.zToY(z0), 5, 0, TAU); ctx.fill();
   }
@@ -293,7 +297,7 @@ const animator = new Animator(document.getElementById('anim'), {
   onFrame: (t) => {
     if (!result) return;
     const p = sampleAt(result, 't', t, ['x', 'y', 'z', 'theta']);
-    plane = { ...p, s: Math.min(t * state.speed, result.groundLength) };
+    plane = { ...p, s: Math.min(t * P.speed, result.groundLength) };
     top.requestDraw();
     side.requestDraw();
     view3d.requestDraw();
@@ -342,6 +346,8 @@ function solve() {
   banner.clear();
   const first = result === null;
   result = r.value;
+  const o = options();
+  P = { ...o, start: { ...o.start }, goal: { ...o.goal }, sinkRate: o.sinkRate ?? o.climbRate };
   const s = call('dubinsPath', { start: { x: state.start.x, y: state.start.y, theta: state.start.theta }, goal: { x: state.goal.x, y: state.goal.y, theta: state.goal.theta }, radius: state.radius, samples: 300 });
   shortest = s.ok ? s.value : null;
   if (first) side.autoRange();
@@ -358,7 +364,7 @@ function showResult() {
   regimeEl.textContent = label;
   regimeEl.className = `regime ${R.regime}`;
   regimeEl.dataset.regime = R.regime;
-  const dz = state.goal.z - state.start.z;
+  const dz = P.goal.z - P.start.z;
   const deg = (a) => `${((a * 180) / Math.PI).toFixed(2)}°`;
   readout.set({
     regime: R.regime,
@@ -402,8 +408,7 @@ function presetAltitude(which) {
   zSliders.goal.set(state.goal.z);
   side.autoRange();
   solve();
-  side.autoRange();
-  redraw();
+  fitViews();
 }
 
 function setPoses(start, goal) {
@@ -448,7 +453,7 @@ function segmentRuns() {
     acc = b;
     if (seg.length <= 0) continue;
     const from = Math.max(0, i - 1);
-    while (i < n - 1 && R.t[i] * state.speed < b) i++;
+    while (i < n - 1 && R.t[i] * P.speed < b) i++;
     const full = seg.kind !== 'S' && seg.length >= TAU * seg.radius * (1 - 1e-9);
     runs.push({ from, to: i, color: full ? COLORS.helix : COLORS[seg.kind], seg, a, b });
   }
@@ -472,14 +477,15 @@ const PLANE = (() => {
 })();
 
 function drawTop(ctx, v) {
+  if (!P) return;
   if (shortest) draw.polyline(ctx, v, shortest.x, shortest.y, { color: '#9ca3af', width: 1.5, dash: [6, 5] });
   // the minimum turning circles at the start and goal
-  for (const p of [state.start, state.goal]) {
+  for (const p of [P.start, P.goal]) {
     for (const side of [1, -1]) {
-      const cx = p.x - side * state.radius * Math.sin(p.theta), cy = p.y + side * state.radius * Math.cos(p.theta);
+      const cx = p.x - side * P.radius * Math.sin(p.theta), cy = p.y + side * P.radius * Math.cos(p.theta);
       const [sx, sy] = v.toScreen(cx, cy);
       ctx.save(); ctx.strokeStyle = '#cbd5e1'; ctx.setLineDash([2, 4]); ctx.lineWidth = 1;
-      ctx.beginPath(); ctx.arc(sx, sy, state.radius * v.scale, 0, TAU); ctx.stroke(); ctx.restore();
+      ctx.beginPath(); ctx.arc(sx, sy, P.radius * v.scale, 0, TAU); ctx.stroke(); ctx.restore();
     }
   }
   if (!result) return;
@@ -502,19 +508,20 @@ function drawTop(ctx, v) {
 }
 
 function bounds3d() {
-  const xs = [state.start.x, state.goal.x], ys = [state.start.y, state.goal.y], zs = [state.start.z, state.goal.z];
+  const xs = [P.start.x, P.goal.x], ys = [P.start.y, P.goal.y], zs = [P.start.z, P.goal.z];
   if (result) {
     for (let i = 0; i < result.x.length; i += 5) { xs.push(result.x[i]); ys.push(result.y[i]); }
   }
-  const r = state.radius;
+  const r = P.radius;
   return [Math.min(...xs) - r, Math.min(...ys) - r, Math.min(...zs, groundZ()), Math.max(...xs) + r, Math.max(...ys) + r, Math.max(...zs)];
 }
 
 function groundZ() {
-  return Math.min(0, state.start.z, state.goal.z);
+  return Math.min(0, P.start.z, P.goal.z);
 }
 
 function draw3d(ctx, v) {
+  if (!P) return;
   const [x0, y0, , x1, y1] = bounds3d();
   const g = groundZ();
   const step = niceStep(Math.max(x1 - x0, y1 - y0) / 8);
@@ -527,15 +534,15 @@ function draw3d(ctx, v) {
     const sl = (a) => a.subarray(run.from, run.to + 1);
     v.polyline(sl(result.x), sl(result.y), sl(result.z), { color: run.color, width: 2.5 });
   }
-  for (const [p, color, name] of [[state.start, '#2563eb', 'A'], [state.goal, '#dc2626', 'B']]) {
+  for (const [p, color, name] of [[P.start, '#2563eb', 'A'], [P.goal, '#dc2626', 'B']]) {
     v.line([p.x, p.y, g], [p.x, p.y, p.z], { color, width: 1, dash: [3, 3] });
     v.dot(p.x, p.y, p.z, { color, r: 4 });
     v.label(p.x, p.y, p.z, name, { color, font: '600 12px system-ui, sans-serif' });
   }
   if (plane) {
-    const L = 0.5 * state.radius;
-    const gamma = Math.atan2(result.climb, state.speed);
-    const phi = Math.atan((state.speed ** 2 * kappaAt(plane.s)) / 9.81) * 0.8;
+    const L = 0.8 * P.radius;
+    const gamma = Math.atan2(result.climb, P.speed);
+    const phi = Math.atan((P.speed ** 2 * kappaAt(plane.s)) / 9.81) * 0.5;
     const f = [Math.cos(gamma) * Math.cos(plane.theta), Math.cos(gamma) * Math.sin(plane.theta), Math.sin(gamma) / state.zScale];
     const l0 = [-Math.sin(plane.theta), Math.cos(plane.theta), 0];
     const u0 = [f[1] * l0[2] - f[2] * l0[1], f[2] * l0[0] - f[0] * l0[2], f[0] * l0[1] - f[1] * l0[0]];
@@ -561,7 +568,11 @@ function fitViews() {
 // ---- start ----------------------------------------------------------------------------------
 await ready;
 solve();
-animator.seek(0);
+// ?preset=low|medium|high|gap|beard6 (for links from teaching pages); ?t=0.4 seeks the animation.
+const params = new URLSearchParams(location.search);
+const presets = { low: () => presetAltitude('low'), medium: () => presetAltitude('medium'), high: () => presetAltitude('high'), gap: gapPreset, beard6: beardCase6 };
+presets[params.get('preset')]?.();
+animator.seek(Math.min(1, Math.max(0, Number(params.get('t')) || 0)) * animator.duration);
 document.body.dataset.ready = 'true';
 
 // Hooks for the end-to-end tests and for the curious (window.kinolab in the console).
