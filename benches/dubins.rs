@@ -34,6 +34,14 @@ fn bench_airplane(c: &mut Criterion) {
         ("high-single", req(Pose3::new(0.0, 3.0, 30.0, PI), Single, Smoothest)),
         ("high-owen", req(Pose3::new(0.0, 3.0, 30.0, PI), Owen, Smoothest)),
     ];
+    // A drag step in the medium case: prefer the previous family, start at its parameter.
+    let prev = plan_airplane(&cases[1].1).unwrap();
+    let mut warm = req(Pose3::new(4.0, 4.0, 7.01, PI / 2.0), Single, Smoothest);
+    if let kinolab::dubins::Method::Prescribed(f) = prev.method {
+        warm.prefer = Some(f);
+    }
+    warm.warm_start = prev.family_parameter;
+    let cases: Vec<_> = cases.into_iter().chain([("medium-warm-start", warm)]).collect();
     for (name, r) in cases {
         c.bench_function(&format!("dubins/airplane/{name}"), |bn| {
             bn.iter(|| plan_airplane(black_box(&r)).map(|p| p.duration))

@@ -601,6 +601,7 @@ fn random_request(rng: &mut SmallRng) -> AirplaneRequest {
         helix: if rng.gen_bool(0.5) { HelixStyle::Single } else { HelixStyle::Owen },
         medium: MediumMode::First,
         prefer: None,
+        warm_start: None,
     }
 }
 
@@ -819,10 +820,64 @@ fn medium_prefer_keeps_the_previous_family() {
     let mut lo = req(Pose3::new(4.0, 4.0, 3.0, PI / 2.0));
     lo.prefer = Some(dubins::Family::F3);
     assert_eq!(plan_airplane(&lo).unwrap().method, Method::Shortest);
+    // Warm start: dragging the altitude from 7 to 7.3 in small steps keeps F1-L, each step
+    // starting from the previous parameter; the result equals a cold F1-L query's length.
+    let mut q = req(g);
+    q.prefer = Some(dubins::Family::F1L);
+    let mut prev = plan_airplane(&q).unwrap();
+    assert_close!(prev.family_parameter.unwrap(), 2.0852, 1e-4);
+    for i in 1..=30 {
+        q.goal.z = 7.0 + 0.01 * f64::from(i);
+        q.warm_start = prev.family_parameter;
+        let p = plan_airplane(&q).unwrap();
+        verify_airplane(&q, &p).unwrap();
+        assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
+        assert_close!(p.ground_length, q.goal.z, 1e-9);
+        // the parameter moves a little (continuity), not to another branch
+        assert!((p.family_parameter.unwrap() - prev.family_parameter.unwrap()).abs() < 0.05);
+        prev = p;
+    }
+    // A warm start outside the family's domain, or for a family without a solution, falls back.
+    q.warm_start = Some(-5.0);
+    assert_eq!(plan_airplane(&q).unwrap().method, Method::Prescribed(dubins::Family::F1L));
+    q.prefer = Some(dubins::Family::Loop);
+    q.warm_start = Some(1.0);
+    q.goal.z = 7.0;
+    assert_eq!(plan_airplane(&q).unwrap(), smooth);
     // Labels round-trip; unknown labels are explained.
     for f in ["shortest", "F1-L", "F1-R", "F2-L", "F2-R", "F3", "F4-LRL+", "F4-RLR-", "loop"] {
         assert_eq!(f.parse::<dubins::Family>().unwrap().label(), f);
     }
     let e = "F9".parse::<dubins::Family>().unwrap_err();
     assert!(e.message().starts_with("unknown family `F9`"), "{}", e.message());
+}
+
+#[test]
+fn warm_start_random_matches_cold_queries() {
+    // Random medium queries, then a small altitude step warm-started from the result: the same
+    // regime and ground length as a cold query of the stepped request, and a verified path.
+    let mut rng = SmallRng::seed_from_u64(0x6172_6d73);
+    let (mut medium, mut kept) = (0, 0);
+    for _ in 0..3000 {
+        let mut q = random_request(&mut rng);
+        q.medium = MediumMode::Smoothest;
+        let p = plan_airplane(&q).unwrap();
+        let Method::Prescribed(fam) = p.method else { continue };
+        medium += 1;
+        let step = rng.gen_range(-0.02..0.02) * q.radius * q.rate_limit() / q.speed;
+        q.goal.z += step;
+        let cold = plan_airplane(&q).unwrap();
+        q.prefer = Some(fam);
+        q.warm_start = p.family_parameter;
+        let warm = plan_airplane(&q).unwrap();
+        verify_airplane(&q, &warm).unwrap();
+        assert_eq!(warm.regime, cold.regime, "{q:?}");
+        assert_close!(warm.ground_length, cold.ground_length, 1e-9);
+        if warm.method == Method::Prescribed(fam) {
+            kept += 1;
+        }
+    }
+    assert!(medium > 300, "{medium} medium queries");
+    // the shape survives almost every small step
+    assert!(kept as f64 >= 0.95 * medium as f64, "kept the family in {kept} of {medium}");
 }

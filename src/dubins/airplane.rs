@@ -17,7 +17,7 @@ use std::f64::consts::TAU;
 
 use serde::{Deserialize, Serialize};
 
-use super::prescribed::{gap_fallback, search, smoothest, Family, GapChoice};
+use super::prescribed::{gap_fallback, search, search_in, search_near, smoothest, Family, GapChoice};
 use super::segment::point_on_chain;
 use super::words::{normalise, shortest_normalised, word_segments};
 use super::{check_planar, Segment, Word, MAX_MAGNITUDE, MAX_RELATIVE_SIZE};
@@ -94,6 +94,11 @@ pub struct AirplaneRequest {
     /// (spec §6, "warm-start medium solutions").
     #[serde(default)]
     pub prefer: Option<Family>,
+    /// With `prefer`: the previous result's [`AirplanePath::family_parameter`]. The search then
+    /// starts next to it (a few dozen evaluations instead of thousands) and falls back to the
+    /// full search when that finds nothing.
+    #[serde(default)]
+    pub warm_start: Option<f64>,
 }
 
 impl AirplaneRequest {
@@ -109,6 +114,7 @@ impl AirplaneRequest {
             helix: HelixStyle::Single,
             medium: MediumMode::Smoothest,
             prefer: None,
+            warm_start: None,
         }
     }
     /// The rate limit (m/s, positive) that applies to this query's altitude change.
@@ -210,6 +216,9 @@ pub struct AirplanePath {
     /// ∫κ² ds of the horizontal path (1/m).
     pub bending: f64,
     pub method: Method,
+    /// Medium case: the parameter of the family member ([`super::PrescribedPath::parameter`]);
+    /// pass it back as [`AirplaneRequest::warm_start`].
+    pub family_parameter: Option<f64>,
 }
 
 /// Samples of an airplane path, uniform in time.
@@ -389,6 +398,7 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
     let mut helix_turns = 0;
     let mut helix_radius = None;
     let mut gap = None;
+    let mut family_parameter = None;
     let (regime, method, segments) = if h <= delta {
         (Regime::Low, Method::Shortest, shortest_segs)
     } else if h >= delta + TAU * rho - eps {
@@ -419,15 +429,29 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
             }
         }
     } else {
-        let mut found = search(s, g, rho, h, req.medium == MediumMode::First);
-        let preferred = req
-            .prefer
-            .and_then(|f| found.candidates.iter().position(|c| c.family == f))
-            .map(|i| found.candidates.swap_remove(i));
-        match preferred.or_else(|| smoothest(found.candidates)) {
-            Some(p) => (Regime::Medium, Method::Prescribed(p.family), p.segments),
+        // A preferred family is tried first: near the previous parameter, then over its grid.
+        let warm = match (req.prefer, req.warm_start) {
+            (Some(f), Some(p0)) => search_near(s, g, rho, h, f, p0),
+            _ => None,
+        };
+        let warm = warm.or_else(|| {
+            let f = req.prefer?;
+            search_in(s, g, rho, h, &[f], true).candidates.pop()
+        });
+        let (pick, above) = match warm {
+            Some(p) => (Some(p), None),
             None => {
-                let fb = gap_fallback(s, g, rho, h, climbing, found.above);
+                let found = search(s, g, rho, h, req.medium == MediumMode::First);
+                (smoothest(found.candidates), found.above)
+            }
+        };
+        match pick {
+            Some(p) => {
+                family_parameter = Some(p.parameter);
+                (Regime::Medium, Method::Prescribed(p.family), p.segments)
+            }
+            None => {
+                let fb = gap_fallback(s, g, rho, h, climbing, above);
                 gap = Some(Gap { l_max: fb.l_max, l2: fb.l2 });
                 let m = match fb.choice {
                     GapChoice::Word(w) => Method::GapWord(w),
@@ -463,6 +487,7 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
         required_length: h,
         bending,
         method,
+        family_parameter,
     };
     super::verify::verify_airplane(req, &path)
         .map_err(|e| Error::numerical(format!("internal check failed: {}", e.message())))?;

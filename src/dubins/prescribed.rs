@@ -335,11 +335,23 @@ pub(crate) struct Search {
 /// Scan the families for paths of length `ell` (m), `ell` assumed in `(Δ, Δ + 2πρ)`.
 /// With `first_only`, stop at the first exact candidate.
 pub(crate) fn search(start: Pose, goal: Pose, rho: f64, ell: f64, first_only: bool) -> Search {
+    search_in(start, goal, rho, ell, &FAMILIES, first_only)
+}
+
+/// [`search`] over the given families only.
+pub(crate) fn search_in(
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    ell: f64,
+    families: &[Family],
+    first_only: bool,
+) -> Search {
     let q = Query { start, goal, rho };
     let tol = 1e-9 * ell.max(rho);
     let mut candidates = Vec::new();
     let mut above: Option<(Family, f64, f64)> = None;
-    for fam in FAMILIES {
+    for &fam in families {
         let s = scan(&q, fam, ell, tol);
         if let Some(p) = s.found {
             if let Some(segs) = q.segments(fam, p) {
@@ -361,6 +373,78 @@ pub(crate) fn search(start: Pose, goal: Pose, rho: f64, ell: f64, first_only: bo
     let above = above
         .and_then(|(f, p, _)| q.segments(f, p).map(|segs| PrescribedPath::new(f, p, segs)));
     Search { candidates, above }
+}
+
+/// Warm start (spec §6): a member of family `fam` of length `ell`, searched outwards from the
+/// parameter `p0` of a previous solution (steps of one grid cell doubling up to the whole
+/// domain, on both sides), then bisected. `None` when no sign change is met that way; the
+/// caller then runs the full [`search`]. Used while the user drags: the path keeps its shape and
+/// the query costs a few dozen length evaluations instead of thousands.
+pub(crate) fn search_near(
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    ell: f64,
+    fam: Family,
+    p0: f64,
+) -> Option<PrescribedPath> {
+    let q = Query { start, goal, rho };
+    let tol = 1e-9 * ell.max(rho);
+    let (lo, hi) = match fam {
+        Family::F1L | Family::F1R | Family::F2L | Family::F2R => (0.0, TAU),
+        Family::F3 => (1.0, F3_MAX),
+        Family::F4 { .. } => (1.0, F4_MAX),
+        Family::Shortest | Family::Loop => return None,
+    };
+    if !(p0 >= lo && p0 <= hi) {
+        return None;
+    }
+    let f = |p: f64| q.length(fam, p) - ell;
+    let build = |p: f64| {
+        let segs = q.segments(fam, p)?;
+        let c = PrescribedPath::new(fam, p, segs);
+        (c.length >= ell - tol).then_some(c)
+    };
+    let g0 = f(p0);
+    if !g0.is_finite() {
+        return None;
+    }
+    if g0 >= 0.0 && g0 <= tol {
+        return build(p0);
+    }
+    // One grid cell of the full scan at p0 (the F3/F4 grids are geometric).
+    let cell = match fam {
+        Family::F3 => p0 * (F3_MAX.powf(1.0 / GRID as f64) - 1.0),
+        Family::F4 { .. } => p0 * (F4_MAX.powf(1.0 / GRID as f64) - 1.0),
+        _ => TAU / GRID as f64,
+    };
+    let mut sides = [Some((p0, g0)), Some((p0, g0))];
+    for k in 0..14 {
+        let d = cell * f64::from(1u32 << k);
+        for (i, dir) in [1.0, -1.0].into_iter().enumerate() {
+            let Some((pp, pg)) = sides[i] else { continue };
+            let p = (p0 + dir * d).clamp(lo, hi);
+            if p == pp {
+                sides[i] = None; // reached the end of the domain
+                continue;
+            }
+            let g = f(p);
+            if !g.is_finite() {
+                sides[i] = None;
+                continue;
+            }
+            if pg * g <= 0.0 {
+                if let Some(c) = bisect(&f, pp, pg, p, g, tol).and_then(build) {
+                    return Some(c);
+                }
+            }
+            sides[i] = Some((p, g));
+        }
+        if sides.iter().all(Option::is_none) {
+            break;
+        }
+    }
+    None
 }
 
 /// The candidate with the smallest ∫κ² (ties: family order).

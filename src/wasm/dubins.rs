@@ -70,6 +70,9 @@ export interface DubinsAirplaneOptions {
   /** Medium altitude: prefer this family (a previous result's `family`, e.g. "F1-L") when it
    *  has an exact path, so a dragged path does not flip between equally fast shapes. */
   prefer?: string;
+  /** With `prefer`: the previous result's `familyParameter`; the search starts next to it
+   *  (a few dozen length evaluations instead of thousands) and falls back to the full search. */
+  warmStart?: number;
   /** Airspeed V (m/s) of the fixed-wing (Owen) view; defaults to `speed`. */
   airspeed?: number;
   /** Number of samples, uniform in time, 2 … 1e6 (default 400). */
@@ -104,6 +107,9 @@ export interface DubinsAirplaneResult {
   method: string;
   /** The prescribed-length family ("F1-L", …) in the medium case (pass it back as `prefer`). */
   family: string | null;
+  /** The family parameter of the medium path (φ rad for F1/F2, R/ρ for F3, r for F4), or null;
+   *  pass it back as `warmStart` together with `prefer: family`. */
+  familyParameter: number | null;
   /** Δ: the shortest planar Dubins length (m), and its word. */
   shortestLength: number; shortestWord: string;
   /** h = |Δz|·v/w: the horizontal length needed at the rate limit (m). */
@@ -153,6 +159,8 @@ struct AirplaneOptions {
     medium: MediumMode,
     #[serde(default)]
     prefer: Option<String>,
+    #[serde(default)]
+    warm_start: Option<f64>,
     #[serde(default)]
     airspeed: Option<f64>,
     #[serde(default = "default_airplane_samples")]
@@ -240,7 +248,9 @@ fn method_label(m: &Method) -> (String, Option<String>) {
 /// constant horizontal speed `speed`, minimum turning radius `radius`, climb rate at most
 /// `climbRate` (sink rate at most `sinkRate`). The flight time equals the ground length divided
 /// by the speed; the altitude changes at a constant rate. Every result is verified by the core
-/// (goal pose reached, radius and climb within bounds, duration optimal) before it is returned.
+/// before it is returned: goal pose reached, radius and climb within bounds, duration equal to
+/// the lower bound max(Δ/v, |Δz|/w) except in the "medium-gap" case (no path of length h
+/// exists), where it lies between h/v and (Δ + 2πρ)/v.
 ///
 /// ```js
 /// const r = dubinsAirplane({
@@ -263,7 +273,7 @@ pub fn dubins_airplane(
         &options,
         &[
             "start", "goal", "radius", "speed", "climbRate", "sinkRate", "helix", "medium", "prefer",
-            "airspeed", "samples",
+            "warmStart", "airspeed", "samples",
         ],
         &["x", "y", "z", "theta"],
     )?;
@@ -283,6 +293,7 @@ pub fn dubins_airplane(
         helix: o.helix,
         medium: o.medium,
         prefer,
+        warm_start: o.warm_start,
     };
     let p = plan_airplane(&req).map_err(|e| js_error(&e))?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
@@ -321,6 +332,7 @@ fn airplane_result(
         .val("helixRadius", &p.helix_radius.map_or(JsValue::NULL, JsValue::from_f64))
         .str("method", &method)
         .val("family", &family.map_or(JsValue::NULL, |f| JsValue::from_str(&f)))
+        .val("familyParameter", &p.family_parameter.map_or(JsValue::NULL, JsValue::from_f64))
         .num("shortestLength", delta)
         .str("shortestWord", p.shortest_word.as_str())
         .num("requiredLength", p.required_length)

@@ -111,6 +111,15 @@ fn airplane_regimes_match_native_numbers() {
     assert_eq!(text(&p, "family"), "F1-L");
     close(num(&p, "bending"), 5.7159, 1e-4);
     close(num(&p, "duration"), 7.0, 1e-9);
+    // spec §4.2 case 2, first found: F1-L with φ = 2.0852; a warm-started drag step keeps it
+    close(num(&p, "familyParameter"), 2.0852, 1e-4);
+    let extra = format!(r#","prefer":"F1-L","warmStart":{}"#, num(&p, "familyParameter"));
+    let w = airplane((4.0, 4.0, 7.05, PI / 2.0), &extra);
+    assert_eq!(text(&w, "family"), "F1-L");
+    close(num(&w, "duration"), 7.05, 1e-9);
+    assert!((num(&w, "familyParameter") - 2.0852).abs() < 0.05);
+    let low = airplane((4.0, 4.0, 3.0, PI / 2.0), "");
+    assert!(get(&low, "family").is_null() && get(&low, "familyParameter").is_null());
     // case 13, medium-gap: S = [2, 2π/3] ∪ [2 + 2π, ∞): fly L₂ = 2 + 2π at a reduced climb
     let r = airplane((2.0, 0.0, 3.0, 0.0), "");
     assert_eq!(text(&r, "regime"), "medium-gap");

@@ -328,7 +328,10 @@ function options() {
     samples: state.samples,
   };
   if (state.separateSink) o.sinkRate = state.sinkRate;
-  if (state.keepShape && dragging() && result?.family) o.prefer = result.family;
+  if (state.keepShape && dragging() && result?.family) {
+    o.prefer = result.family;
+    o.warmStart = result.familyParameter;
+  }
   if (state.airspeed !== null) o.airspeed = state.airspeed;
   return o;
 }
@@ -540,7 +543,7 @@ function draw3d(ctx, v) {
     v.label(p.x, p.y, p.z, name, { color, font: '600 12px system-ui, sans-serif' });
   }
   if (plane) {
-    const L = 0.8 * P.radius;
+    const L = Math.max(0.8 * P.radius, 26 / v.pixelsPerMetre());
     const gamma = Math.atan2(result.climb, P.speed);
     const phi = Math.atan((P.speed ** 2 * kappaAt(plane.s)) / 9.81) * 0.5;
     const f = [Math.cos(gamma) * Math.cos(plane.theta), Math.cos(gamma) * Math.sin(plane.theta), Math.sin(gamma) / state.zScale];
