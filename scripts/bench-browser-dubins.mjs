@@ -14,6 +14,8 @@ const cases = [
   ['airplane medium (smoothest)', 'dubinsAirplane', air({ x: 4, y: 4, z: 7, theta: P / 2 }, { samples: 2 })],
   ['airplane medium (first)', 'dubinsAirplane', air({ x: 4, y: 4, z: 7, theta: P / 2 }, { samples: 2, medium: 'first' })],
   ['airplane medium (prefer F1-L)', 'dubinsAirplane', air({ x: 4, y: 4, z: 7, theta: P / 2 }, { samples: 2, prefer: 'F1-L' })],
+  // a drag step: the previous result (z = 7, smoothest: an F4 path) warm-starts z = 7.01
+  ['airplane medium (warm start, drag)', 'dubinsAirplane', null],
   ['airplane medium-gap', 'dubinsAirplane', air({ x: 2, y: 0, z: 3, theta: 0 }, { samples: 2 })],
   ['airplane high (single)', 'dubinsAirplane', air({ x: 0, y: 3, z: 30, theta: P }, { samples: 2 })],
   ['airplane high (owen)', 'dubinsAirplane', air({ x: 0, y: 3, z: 30, theta: P }, { samples: 2, helix: 'owen' })],
@@ -28,8 +30,13 @@ try {
     const m = await import('/pkg/kinolab.js');
     await m.default();
     const out = [];
-    for (const [name, fn, opts] of cases) {
+    for (let [name, fn, opts] of cases) {
       const f = m[fn];
+      if (!opts) {
+        const base = { start: { x: 0, y: 0, z: 0, theta: 0 }, goal: { x: 4, y: 4, z: 7, theta: Math.PI / 2 }, radius: 1, speed: 1, climbRate: 1, samples: 2 };
+        const prev = f(base);
+        opts = { ...base, goal: { ...base.goal, z: 7.01 }, prefer: prev.family, warmStart: prev.familyParameter };
+      }
       for (let i = 0; i < 200; i++) f(opts); // warm-up
       const runs = [];
       for (let r = 0; r < 5; r++) {

@@ -872,7 +872,9 @@ fn warm_start_random_matches_cold_queries() {
         let warm = plan_airplane(&q).unwrap();
         verify_airplane(&q, &warm).unwrap();
         assert_eq!(warm.regime, cold.regime, "{q:?}");
-        assert_close!(warm.ground_length, cold.ground_length, 1e-9);
+        // both are exact to the prescribed-length tolerance 1e-9·max(ℓ, ρ) (never shorter)
+        let tol = 1e-9 * cold.ground_length.max(q.radius);
+        assert_close!(warm.ground_length, cold.ground_length, tol);
         if warm.method == Method::Prescribed(fam) {
             kept += 1;
         }

@@ -434,7 +434,7 @@ pub(crate) fn search_near(
                 continue;
             }
             if pg * g <= 0.0 {
-                if let Some(c) = bisect(&f, pp, pg, p, g, tol).and_then(build) {
+                if let Some(c) = illinois(&f, pp, pg, p, g, tol).and_then(build) {
                     return Some(c);
                 }
             }
@@ -445,6 +445,59 @@ pub(crate) fn search_near(
         }
     }
     None
+}
+
+/// Regula falsi with the Illinois modification on a bracket `(g(a), g(b))` of opposite signs:
+/// superlinear where λ is smooth (a warm start is a short bracket on one smooth branch), so a
+/// handful of evaluations instead of bisection's ~45. Like [`bisect`] it never leaves the
+/// bracket and returns the end with `λ ≥ ℓ` only if its residual is within `tol`; a bracket
+/// that straddles a jump of λ fails that test and the caller falls back to the full search.
+fn illinois(
+    f: &dyn Fn(f64) -> f64,
+    mut a: f64,
+    mut ga: f64,
+    mut b: f64,
+    mut gb: f64,
+    tol: f64,
+) -> Option<f64> {
+    // (wa, wb): the residuals used for the interpolation, halved by the Illinois rule; (ga, gb)
+    // stay the true residuals, which alone decide acceptance.
+    let (mut wa, mut wb) = (ga, gb);
+    let mut side = 0i8;
+    for _ in 0..100 {
+        for (p, g) in [(a, ga), (b, gb)] {
+            if g >= 0.0 && g <= tol {
+                return Some(p);
+            }
+        }
+        let m = (a * wb - b * wa) / (wb - wa);
+        if !(m > a.min(b) && m < a.max(b)) {
+            break;
+        }
+        let gm = f(m);
+        if !gm.is_finite() {
+            return None;
+        }
+        if (gm > 0.0) == (gb > 0.0) {
+            b = m;
+            gb = gm;
+            wb = gm;
+            if side == -1 {
+                wa *= 0.5;
+            }
+            side = -1;
+        } else {
+            a = m;
+            ga = gm;
+            wa = gm;
+            if side == 1 {
+                wb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    // Not converged (a jump, or a flat spot): finish by bisection, which checks the residual.
+    bisect(f, a, ga, b, gb, tol)
 }
 
 /// The candidate with the smallest ∫κ² (ties: family order).
