@@ -8,10 +8,11 @@ use crate::dubins::{
 use crate::error::check;
 use crate::geometry::Pose;
 use crate::path::Path;
-use js_sys::{Array, Reflect};
+use js_sys::{Array, Object, Reflect};
 use serde::Deserialize;
 use std::f64::consts::TAU;
 use wasm_bindgen::prelude::*;
+use wasm_bindgen::{intern, JsCast};
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
@@ -174,18 +175,34 @@ fn default_airplane_samples() -> usize {
 const MAX_SAMPLES: usize = 1_000_000;
 
 fn check_fields(options: &JsValue, top: &[&str], pose: &[&str]) -> Result<(), JsValue> {
-    reject_unknown(options, "options", top)?;
+    if !only_known(options, top) {
+        reject_unknown(options, "options", top)?;
+    }
     for end in ["start", "goal"] {
-        let v = Reflect::get(options, &end.into()).unwrap_or(JsValue::UNDEFINED);
-        reject_unknown(&v, &format!("options.{end}"), pose)?;
+        let v = Reflect::get(options, &JsValue::from_str(intern(end))).unwrap_or(JsValue::UNDEFINED);
+        if !only_known(&v, pose) {
+            reject_unknown(&v, &format!("options.{end}"), pose)?;
+        }
     }
     Ok(())
+}
+
+/// Fast path of [`reject_unknown`]: true when every own key of `obj` is in `allowed` (counted
+/// with interned key strings, no string copies); otherwise the slow check names the culprit.
+fn only_known(obj: &JsValue, allowed: &[&str]) -> bool {
+    if !obj.is_object() {
+        return true; // the typed parse reports the wrong type
+    }
+    let obj: &Object = obj.unchecked_ref();
+    let n = Object::keys(obj).length() as usize;
+    let present = allowed.iter().filter(|k| Object::has_own(obj, &JsValue::from_str(intern(k)))).count();
+    present == n
 }
 
 fn segments_js(segs: &[Segment]) -> JsValue {
     let arr: Array = segs
         .iter()
-        .map(|s| Obj::new().str("kind", s.kind.as_str()).num("length", s.length).num("radius", s.radius).build())
+        .map(|s| Obj::new().str("kind", intern(s.kind.as_str())).num("length", s.length).num("radius", s.radius).build())
         .collect();
     arr.into()
 }
@@ -322,7 +339,7 @@ fn airplane_result(
     let mut out = Obj::new()
         .num("duration", p.duration)
         .num("groundLength", p.ground_length)
-        .str("regime", p.regime.as_str())
+        .str("regime", intern(p.regime.as_str()))
         .num("climb", p.climb)
         .bool("saturated", dz != 0.0 && p.climb.abs() >= w * (1.0 - 1e-9))
         .num("rateLimit", w)

@@ -86,7 +86,8 @@ impl Obj {
         Obj(Object::new())
     }
     fn set(self, key: &str, value: &JsValue) -> Self {
-        let _ = Reflect::set(&self.0, &JsValue::from_str(key), value);
+        // Keys are interned: a cached JS string instead of a UTF-8 decode on every call.
+        let _ = Reflect::set(&self.0, &JsValue::from_str(wasm_bindgen::intern(key)), value);
         self
     }
     pub(crate) fn num(self, key: &str, v: f64) -> Self {
