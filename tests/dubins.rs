@@ -883,3 +883,25 @@ fn warm_start_random_matches_cold_queries() {
     // the shape survives almost every small step
     assert!(kept as f64 >= 0.95 * medium as f64, "kept the family in {kept} of {medium}");
 }
+
+#[test]
+fn gap_prefers_the_loop_on_ties() {
+    // Goal 2ρ straight ahead, h = 3ρ (spec §4.2 case 13, dimensional, ρ = 80 m): the loop and
+    // the flat F1 family have the same length (2 + 2π)ρ; the path must be the whole loop, one
+    // arc, not a pre-turn plus the rest of the loop.
+    let mut q = AirplaneRequest::new(
+        Pose3::new(0.0, 0.0, 100.0, 0.0),
+        Pose3::new(160.0, 0.0, 124.0, 0.0),
+        80.0,
+        20.0,
+        2.0,
+    );
+    for helix in [HelixStyle::Single, HelixStyle::Owen] {
+        q.helix = helix;
+        let p = plan_airplane(&q).unwrap();
+        assert_eq!(p.regime, Regime::MediumGap);
+        assert_eq!(p.method, Method::GapLoop);
+        assert_close!(p.ground_length, (2.0 + TAU) * 80.0, 1e-9);
+        assert_close!(p.segments[0].length, TAU * 80.0, 1e-9);
+    }
+}

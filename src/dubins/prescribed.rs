@@ -575,8 +575,10 @@ pub(crate) fn gap_fallback(
         }
     }
     // 3. sampled family members.
+    // Only if clearly shorter: a family that is flat at Δ + 2πρ (e.g. F1 straight ahead, a
+    // pre-turn plus the rest of the loop) would otherwise win by rounding and split the loop.
     if let Some(p) = above {
-        if p.length >= ell && p.length < best.2 {
+        if p.length >= ell && p.length < best.2 - 1e-9 * best.2.max(rho) {
             best = (GapChoice::Family(p.family), p.segments, p.length);
         }
     }
