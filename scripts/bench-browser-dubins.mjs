@@ -25,7 +25,8 @@ const cases = [
 
 const { base, context, close } = await launch();
 try {
-  const { page, problems } = await openPage(context, `${base}/`);
+  const { page, problems } = await openPage(context, `${base}/demos/airplane/`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 15000 });
   const rows = await page.evaluate(async (cases) => {
     const m = await import('/pkg/kinolab.js');
     await m.default();
