@@ -17,7 +17,9 @@ use std::f64::consts::TAU;
 
 use serde::{Deserialize, Serialize};
 
-use super::prescribed::{gap_fallback, search, search_in, search_near, smoothest, Family, GapChoice};
+use super::prescribed::{
+    gap_fallback, illinois, search, search_in, search_near, smoothest, Family, GapChoice,
+};
 use super::segment::point_on_chain;
 use super::words::{normalise, shortest_normalised, word_segments};
 use super::{check_planar, Segment, Word, MAX_MAGNITUDE, MAX_RELATIVE_SIZE};
@@ -338,6 +340,11 @@ fn owen(
     if !(flo <= 0.0 && fhi >= 0.0) {
         return None;
     }
+    // Regula falsi (Illinois) first: a few evaluations where L(R) is smooth. If it does not
+    // reach a tight residual (a jump of L(R) in the bracket), plain bisection decides as before.
+    if let Some(r) = illinois(&f, lo, flo, hi, fhi, 1e-12 * h.max(rho)) {
+        return Some(owen_segments(start, goal, r, kf, climb));
+    }
     for _ in 0..200 {
         let m = 0.5 * (lo + hi);
         if m <= lo || m >= hi {
@@ -360,6 +367,12 @@ fn owen(
     if !(fr >= 0.0 && fr <= 1e-9 * h.max(rho)) {
         return None;
     }
+    Some(owen_segments(start, goal, r, kf, climb))
+}
+
+/// The shortest word at radius `r` plus `kf` full turns of radius `r`: at the start when
+/// climbing, at the end when descending.
+fn owen_segments(start: Pose, goal: Pose, r: f64, kf: f64, climb: bool) -> (Vec<Segment>, f64) {
     let (w, tpq, _) = shortest_normalised(&normalise(start, goal, r));
     let segs = word_segments(r, w, tpq);
     let kinds = w.kinds();
@@ -372,7 +385,7 @@ fn owen(
         v.extend_from_slice(&segs);
         v.push(helix);
     }
-    Some((v, r))
+    (v, r)
 }
 
 /// Plan the time-optimal Dubins-airplane path (spec §3.3).

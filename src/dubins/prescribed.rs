@@ -452,7 +452,7 @@ pub(crate) fn search_near(
 /// handful of evaluations instead of bisection's ~45. Like [`bisect`] it never leaves the
 /// bracket and returns the end with `λ ≥ ℓ` only if its residual is within `tol`; a bracket
 /// that straddles a jump of λ fails that test and the caller falls back to the full search.
-fn illinois(
+pub(crate) fn illinois(
     f: &dyn Fn(f64) -> f64,
     mut a: f64,
     mut ga: f64,
