@@ -17,7 +17,9 @@ use std::f64::consts::TAU;
 
 use serde::{Deserialize, Serialize};
 
-use super::prescribed::{gap_fallback, search, smoothest, Family, GapChoice};
+use super::prescribed::{
+    gap_fallback, illinois, search, search_in, search_near, smoothest, Family, GapChoice,
+};
 use super::segment::point_on_chain;
 use super::words::{normalise, shortest_normalised, word_segments};
 use super::{check_planar, Segment, Word, MAX_MAGNITUDE, MAX_RELATIVE_SIZE};
@@ -88,6 +90,17 @@ pub struct AirplaneRequest {
     pub helix: HelixStyle,
     #[serde(default)]
     pub medium: MediumMode,
+    /// Medium case only (with [`MediumMode::Smoothest`]): when this family has an exact
+    /// candidate, return it instead of the smoothest one. A page passes the previous result's
+    /// family while the user drags, so the path does not flip between equally fast shapes
+    /// (spec §6, "warm-start medium solutions").
+    #[serde(default)]
+    pub prefer: Option<Family>,
+    /// With `prefer`: the previous result's [`AirplanePath::family_parameter`]. The search then
+    /// starts next to it (a few dozen evaluations instead of thousands) and falls back to the
+    /// full search when that finds nothing.
+    #[serde(default)]
+    pub warm_start: Option<f64>,
 }
 
 impl AirplaneRequest {
@@ -102,6 +115,8 @@ impl AirplaneRequest {
             sink_rate: None,
             helix: HelixStyle::Single,
             medium: MediumMode::Smoothest,
+            prefer: None,
+            warm_start: None,
         }
     }
     /// The rate limit (m/s, positive) that applies to this query's altitude change.
@@ -203,6 +218,9 @@ pub struct AirplanePath {
     /// ∫κ² ds of the horizontal path (1/m).
     pub bending: f64,
     pub method: Method,
+    /// Medium case: the parameter of the family member ([`super::PrescribedPath::parameter`]);
+    /// pass it back as [`AirplaneRequest::warm_start`].
+    pub family_parameter: Option<f64>,
 }
 
 /// Samples of an airplane path, uniform in time.
@@ -322,6 +340,11 @@ fn owen(
     if !(flo <= 0.0 && fhi >= 0.0) {
         return None;
     }
+    // Regula falsi (Illinois) first: a few evaluations where L(R) is smooth. If it does not
+    // reach a tight residual (a jump of L(R) in the bracket), plain bisection decides as before.
+    if let Some(r) = illinois(&f, lo, flo, hi, fhi, 1e-12 * h.max(rho)) {
+        return Some(owen_segments(start, goal, r, kf, climb));
+    }
     for _ in 0..200 {
         let m = 0.5 * (lo + hi);
         if m <= lo || m >= hi {
@@ -344,6 +367,12 @@ fn owen(
     if !(fr >= 0.0 && fr <= 1e-9 * h.max(rho)) {
         return None;
     }
+    Some(owen_segments(start, goal, r, kf, climb))
+}
+
+/// The shortest word at radius `r` plus `kf` full turns of radius `r`: at the start when
+/// climbing, at the end when descending.
+fn owen_segments(start: Pose, goal: Pose, r: f64, kf: f64, climb: bool) -> (Vec<Segment>, f64) {
     let (w, tpq, _) = shortest_normalised(&normalise(start, goal, r));
     let segs = word_segments(r, w, tpq);
     let kinds = w.kinds();
@@ -356,7 +385,7 @@ fn owen(
         v.extend_from_slice(&segs);
         v.push(helix);
     }
-    Some((v, r))
+    (v, r)
 }
 
 /// Plan the time-optimal Dubins-airplane path (spec §3.3).
@@ -382,6 +411,7 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
     let mut helix_turns = 0;
     let mut helix_radius = None;
     let mut gap = None;
+    let mut family_parameter = None;
     let (regime, method, segments) = if h <= delta {
         (Regime::Low, Method::Shortest, shortest_segs)
     } else if h >= delta + TAU * rho - eps {
@@ -412,11 +442,29 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
             }
         }
     } else {
-        let found = search(s, g, rho, h, req.medium == MediumMode::First);
-        match smoothest(found.candidates) {
-            Some(p) => (Regime::Medium, Method::Prescribed(p.family), p.segments),
+        // A preferred family is tried first: near the previous parameter, then over its grid.
+        let warm = match (req.prefer, req.warm_start) {
+            (Some(f), Some(p0)) => search_near(s, g, rho, h, f, p0),
+            _ => None,
+        };
+        let warm = warm.or_else(|| {
+            let f = req.prefer?;
+            search_in(s, g, rho, h, &[f], true).candidates.pop()
+        });
+        let (pick, above) = match warm {
+            Some(p) => (Some(p), None),
             None => {
-                let fb = gap_fallback(s, g, rho, h, climbing, found.above);
+                let found = search(s, g, rho, h, req.medium == MediumMode::First);
+                (smoothest(found.candidates), found.above)
+            }
+        };
+        match pick {
+            Some(p) => {
+                family_parameter = Some(p.parameter);
+                (Regime::Medium, Method::Prescribed(p.family), p.segments)
+            }
+            None => {
+                let fb = gap_fallback(s, g, rho, h, climbing, above);
                 gap = Some(Gap { l_max: fb.l_max, l2: fb.l2 });
                 let m = match fb.choice {
                     GapChoice::Word(w) => Method::GapWord(w),
@@ -452,6 +500,7 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
         required_length: h,
         bending,
         method,
+        family_parameter,
     };
     super::verify::verify_airplane(req, &path)
         .map_err(|e| Error::numerical(format!("internal check failed: {}", e.message())))?;

@@ -73,6 +73,22 @@ impl Family {
     }
 }
 
+impl std::str::FromStr for Family {
+    type Err = Error;
+    /// Parse a [`Family::label`] ("F1-L", "F3", "F4-LRL+", "shortest", "loop").
+    fn from_str(s: &str) -> Result<Self> {
+        std::iter::once(Family::Shortest)
+            .chain(FAMILIES)
+            .chain(std::iter::once(Family::Loop))
+            .find(|f| f.label() == s)
+            .ok_or_else(|| {
+                Error::invalid(format!(
+                    "unknown family `{s}`, expected one of shortest, F1-L, F1-R, F2-L, F2-R, F3, F4-LRL+, F4-LRL-, F4-RLR+, F4-RLR-, loop"
+                ))
+            })
+    }
+}
+
 /// The scanned families, in tie-break order.
 const FAMILIES: [Family; 9] = [
     Family::F1L,
@@ -319,11 +335,23 @@ pub(crate) struct Search {
 /// Scan the families for paths of length `ell` (m), `ell` assumed in `(Δ, Δ + 2πρ)`.
 /// With `first_only`, stop at the first exact candidate.
 pub(crate) fn search(start: Pose, goal: Pose, rho: f64, ell: f64, first_only: bool) -> Search {
+    search_in(start, goal, rho, ell, &FAMILIES, first_only)
+}
+
+/// [`search`] over the given families only.
+pub(crate) fn search_in(
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    ell: f64,
+    families: &[Family],
+    first_only: bool,
+) -> Search {
     let q = Query { start, goal, rho };
     let tol = 1e-9 * ell.max(rho);
     let mut candidates = Vec::new();
     let mut above: Option<(Family, f64, f64)> = None;
-    for fam in FAMILIES {
+    for &fam in families {
         let s = scan(&q, fam, ell, tol);
         if let Some(p) = s.found {
             if let Some(segs) = q.segments(fam, p) {
@@ -345,6 +373,131 @@ pub(crate) fn search(start: Pose, goal: Pose, rho: f64, ell: f64, first_only: bo
     let above = above
         .and_then(|(f, p, _)| q.segments(f, p).map(|segs| PrescribedPath::new(f, p, segs)));
     Search { candidates, above }
+}
+
+/// Warm start (spec §6): a member of family `fam` of length `ell`, searched outwards from the
+/// parameter `p0` of a previous solution (steps of one grid cell doubling up to the whole
+/// domain, on both sides), then bisected. `None` when no sign change is met that way; the
+/// caller then runs the full [`search`]. Used while the user drags: the path keeps its shape and
+/// the query costs a few dozen length evaluations instead of thousands.
+pub(crate) fn search_near(
+    start: Pose,
+    goal: Pose,
+    rho: f64,
+    ell: f64,
+    fam: Family,
+    p0: f64,
+) -> Option<PrescribedPath> {
+    let q = Query { start, goal, rho };
+    let tol = 1e-9 * ell.max(rho);
+    let (lo, hi) = match fam {
+        Family::F1L | Family::F1R | Family::F2L | Family::F2R => (0.0, TAU),
+        Family::F3 => (1.0, F3_MAX),
+        Family::F4 { .. } => (1.0, F4_MAX),
+        Family::Shortest | Family::Loop => return None,
+    };
+    if !(p0 >= lo && p0 <= hi) {
+        return None;
+    }
+    let f = |p: f64| q.length(fam, p) - ell;
+    let build = |p: f64| {
+        let segs = q.segments(fam, p)?;
+        let c = PrescribedPath::new(fam, p, segs);
+        (c.length >= ell - tol).then_some(c)
+    };
+    let g0 = f(p0);
+    if !g0.is_finite() {
+        return None;
+    }
+    if g0 >= 0.0 && g0 <= tol {
+        return build(p0);
+    }
+    // One grid cell of the full scan at p0 (the F3/F4 grids are geometric).
+    let cell = match fam {
+        Family::F3 => p0 * (F3_MAX.powf(1.0 / GRID as f64) - 1.0),
+        Family::F4 { .. } => p0 * (F4_MAX.powf(1.0 / GRID as f64) - 1.0),
+        _ => TAU / GRID as f64,
+    };
+    let mut sides = [Some((p0, g0)), Some((p0, g0))];
+    for k in 0..14 {
+        let d = cell * f64::from(1u32 << k);
+        for (i, dir) in [1.0, -1.0].into_iter().enumerate() {
+            let Some((pp, pg)) = sides[i] else { continue };
+            let p = (p0 + dir * d).clamp(lo, hi);
+            if p == pp {
+                sides[i] = None; // reached the end of the domain
+                continue;
+            }
+            let g = f(p);
+            if !g.is_finite() {
+                sides[i] = None;
+                continue;
+            }
+            if pg * g <= 0.0 {
+                if let Some(c) = illinois(&f, pp, pg, p, g, tol).and_then(build) {
+                    return Some(c);
+                }
+            }
+            sides[i] = Some((p, g));
+        }
+        if sides.iter().all(Option::is_none) {
+            break;
+        }
+    }
+    None
+}
+
+/// Regula falsi with the Illinois modification on a bracket `(g(a), g(b))` of opposite signs:
+/// superlinear where λ is smooth (a warm start is a short bracket on one smooth branch), so a
+/// handful of evaluations instead of bisection's ~45. Like [`bisect`] it never leaves the
+/// bracket and returns the end with `λ ≥ ℓ` only if its residual is within `tol`; a bracket
+/// that straddles a jump of λ fails that test and the caller falls back to the full search.
+pub(crate) fn illinois(
+    f: &dyn Fn(f64) -> f64,
+    mut a: f64,
+    mut ga: f64,
+    mut b: f64,
+    mut gb: f64,
+    tol: f64,
+) -> Option<f64> {
+    // (wa, wb): the residuals used for the interpolation, halved by the Illinois rule; (ga, gb)
+    // stay the true residuals, which alone decide acceptance.
+    let (mut wa, mut wb) = (ga, gb);
+    let mut side = 0i8;
+    for _ in 0..100 {
+        for (p, g) in [(a, ga), (b, gb)] {
+            if g >= 0.0 && g <= tol {
+                return Some(p);
+            }
+        }
+        let m = (a * wb - b * wa) / (wb - wa);
+        if !(m > a.min(b) && m < a.max(b)) {
+            break;
+        }
+        let gm = f(m);
+        if !gm.is_finite() {
+            return None;
+        }
+        if (gm > 0.0) == (gb > 0.0) {
+            b = m;
+            gb = gm;
+            wb = gm;
+            if side == -1 {
+                wa *= 0.5;
+            }
+            side = -1;
+        } else {
+            a = m;
+            ga = gm;
+            wa = gm;
+            if side == 1 {
+                wb *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    // Not converged (a jump, or a flat spot): finish by bisection, which checks the residual.
+    bisect(f, a, ga, b, gb, tol)
 }
 
 /// The candidate with the smallest ∫κ² (ties: family order).
@@ -422,8 +575,10 @@ pub(crate) fn gap_fallback(
         }
     }
     // 3. sampled family members.
+    // Only if clearly shorter: a family that is flat at Δ + 2πρ (e.g. F1 straight ahead, a
+    // pre-turn plus the rest of the loop) would otherwise win by rounding and split the loop.
     if let Some(p) = above {
-        if p.length >= ell && p.length < best.2 {
+        if p.length >= ell && p.length < best.2 - 1e-9 * best.2.max(rho) {
             best = (GapChoice::Family(p.family), p.segments, p.length);
         }
     }

@@ -13,9 +13,11 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 mod agv;
+mod dubins;
 mod eta;
 
 pub use agv::agv_inversion;
+pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns
@@ -86,7 +88,8 @@ impl Obj {
         Obj(Object::new())
     }
     fn set(self, key: &str, value: &JsValue) -> Self {
-        let _ = Reflect::set(&self.0, &JsValue::from_str(key), value);
+        // Keys are interned: a cached JS string instead of a UTF-8 decode on every call.
+        let _ = Reflect::set(&self.0, &JsValue::from_str(wasm_bindgen::intern(key)), value);
         self
     }
     pub(crate) fn num(self, key: &str, v: f64) -> Self {
@@ -105,6 +108,10 @@ impl Obj {
     pub(crate) fn strs(self, key: &str, v: &[String]) -> Self {
         let arr: Array = v.iter().map(|s| JsValue::from_str(s)).collect();
         self.set(key, &arr.into())
+    }
+    /// Any JS value (an array, `null`, …).
+    pub(crate) fn val(self, key: &str, v: &JsValue) -> Self {
+        self.set(key, v)
     }
     pub(crate) fn obj(self, key: &str, v: Obj) -> Self {
         self.set(key, &v.0.into())
