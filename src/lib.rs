@@ -7,6 +7,7 @@
 //! |---|---|
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
@@ -19,6 +20,7 @@ pub mod geometry;
 pub mod numeric;
 pub mod path;
 pub mod profile;
+pub mod trailer;
 pub mod velocity;
 
 pub use error::{Error, ErrorKind, Result};

@@ -22,7 +22,7 @@ pub mod bernstein;
 pub mod endpoint;
 pub mod presets;
 pub mod spline;
-mod taylor;
+pub(crate) mod taylor;
 
 pub use endpoint::EndpointData;
 pub use spline::{curvature, EtaOrder, EtaSamples, EtaSpline, SplinePoint, MAX_SAMPLES};

@@ -1,0 +1,83 @@
+//! Truck and trailer: η⁴-spline trailer paths, flatness-based steering, optimised paths
+//! (spec `shared/spec/ch2_eta_splines_parking_trailer.md` §1.2, §6; thesis §2.2).
+//!
+//! The trailer-axle midpoint is a flat output of the on-axle-hitched truck and trailer: any G⁴
+//! path for it (an η⁴-spline between two configurations at rest) determines the headings, the
+//! truck speed and a C¹ steering angle ([`inversion`]). The thesis shapes the path to minimise
+//! the largest steering angle, optionally with the length ([`optimize`]); an open-loop
+//! simulation of the model checks the inversion ([`simulate`]).
+//!
+//! **Erratum followed** (spec §0 item 1): the thesis prints the initial configuration as
+//! (θ0, θ1) = (3π/4, π/2); the reading that matches its own κ_A = −0.25, κ̇_A = 0.1882 and all
+//! four reported optima is trailer θ1 = 3π/4, truck θ0 = π/2 ([`Configuration::THESIS_START`]).
+//!
+//! ```
+//! use kinolab::trailer::{ThesisProblem, REPORT_GRID};
+//! let problem = ThesisProblem::P286.problem();
+//! let e = problem.evaluate(&ThesisProblem::P286.reported(), REPORT_GRID).unwrap();
+//! assert!((e.delta_max - 0.7314).abs() < 5e-4);
+//! assert!((e.length - 24.200).abs() < 0.01);
+//! ```
+//!
+//! Files: `model.rs` (vehicle, configurations, (2.15), end data (2.18)–(2.19)), `inversion.rs`
+//! (flat-output inversion forward and backward), `problem.rs` (parameters, δ_max and s_f, the
+//! thesis problems), `optimize.rs` (Nelder–Mead on scaled variables), `simulate.rs` (RK4 check).
+
+pub mod inversion;
+pub mod model;
+pub mod optimize;
+pub mod problem;
+pub mod simulate;
+
+pub use inversion::{invert, invert_point, steering_tan, Inverse, TrailerSamples};
+pub use model::{path_curvature, Configuration, Direction, TrailerState, Truck};
+pub use optimize::{optimize, Report, Settings};
+pub use problem::{Evaluation, Objective, ParamSet, Params, ThesisProblem, TrailerProblem, OPT_GRID, REPORT_GRID};
+pub use simulate::{simulate, Simulation};
+
+use crate::error::{check, Result};
+use crate::eta::{EndpointData, MAX_SAMPLES};
+
+/// A planning request: the problem, and either parameters to evaluate or a request to optimise
+/// (from `params` if given, else from the naive start).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlanRequest {
+    pub problem: TrailerProblem,
+    pub optimize: bool,
+    pub params: Option<Params>,
+    /// Samples of the result, uniform in arc length.
+    pub samples: usize,
+    /// Optimiser budget (defaults per parameter set).
+    pub settings: Option<Settings>,
+}
+
+/// A planned trailer path with its inversion.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    pub params: Params,
+    pub evaluation: Evaluation,
+    /// The end data of the trailer path (κ, κ̇ computed from the configurations).
+    pub start: EndpointData,
+    pub end: EndpointData,
+    pub samples: TrailerSamples,
+    /// Present when the request optimised.
+    pub report: Option<Report>,
+}
+
+/// Evaluate or optimise, then invert the resulting trailer path.
+pub fn plan(req: &PlanRequest) -> Result<Plan> {
+    let problem = &req.problem;
+    problem.validate()?;
+    check::count("samples", req.samples, 2, MAX_SAMPLES)?;
+    let (params, report) = if req.optimize {
+        let settings = req.settings.unwrap_or_else(|| Settings::for_params(problem.params));
+        let (p, r) = optimize(problem, req.params, settings)?;
+        (p, Some(r))
+    } else {
+        (req.params.unwrap_or_else(|| problem.naive_params()), None)
+    };
+    let evaluation = problem.evaluate(&params, REPORT_GRID)?;
+    let spline = problem.spline(&params)?;
+    let samples = invert(&spline, &problem.truck, problem.direction, req.samples)?;
+    Ok(Plan { params, evaluation, start: *spline.start(), end: *spline.end(), samples, report })
+}

@@ -1,0 +1,225 @@
+//! The thesis' optimisation problems (2.84), (2.86), (2.87), (2.88): minimise
+//! J = λ₁ δ_max + λ₂ s_f over (κ̈_A, κ̈_B, η₁, η₂) or over all ten parameters.
+//!
+//! δ_max is a maximum over the path, so J is not smooth; the thesis "reduces the minimax to a
+//! standard minimisation by a sweeping discretisation over u" and uses local optimisation. We
+//! do the same with the Nelder–Mead simplex of the `argmin` crate (derivative-free, robust to
+//! the kinks of a max; deterministic: no random restarts), restarted from the best point with
+//! a fresh simplex while that still improves.
+//!
+//! Scaled variables (spec §6.3: "the 10-parameter problems are badly scaled, the optimal η₅
+//! and η₇ are in the thousands"). With d the chord between the trailer positions:
+//! * η₁ = d·e^{z₁}, η₂ = d·e^{z₂}: positive by construction, relative steps;
+//! * η₃ … η₈ = d^k·z, k = 2, 2, 3, 3, 4, 4 the derivative order whose tangential component the
+//!   η fixes (η₃ = ⟨p″(0), τ_A⟩ scales as length², …), so every z is O(0.1) at the optima;
+//! * κ̈ = z/d (a heuristic scale: the thesis optima have |κ̈| ≈ 1–3 / d).
+
+use super::problem::{ParamSet, Params, TrailerProblem};
+use crate::error::{Error, Result};
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use std::cell::Cell;
+
+/// Budget and stopping rule of [`optimize`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Settings {
+    /// Largest number of cost evaluations, all runs together.
+    pub max_evaluations: usize,
+    /// Largest number of Nelder–Mead runs after the first.
+    pub restarts: usize,
+    /// A run stops when the standard deviation of the simplex costs falls below this.
+    pub tolerance: f64,
+}
+
+impl Settings {
+    /// The default budget for a parameter set: 4 000 evaluations for the 4 simple parameters,
+    /// 30 000 for all ten (spec §6.3: 10³–10⁴ evaluations for the 4-parameter problems).
+    pub fn for_params(params: ParamSet) -> Self {
+        match params {
+            ParamSet::Simple => Settings { max_evaluations: 4_000, restarts: 6, tolerance: 1e-10 },
+            ParamSet::Full => Settings { max_evaluations: 30_000, restarts: 8, tolerance: 1e-10 },
+        }
+    }
+}
+
+/// How an optimisation went.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Report {
+    /// The cost (penalised J, on the optimiser's grid) at the starting point.
+    pub start_cost: f64,
+    /// The cost at the returned point.
+    pub cost: f64,
+    /// Cost evaluations used.
+    pub evaluations: usize,
+    /// Nelder–Mead runs (the first one and the restarts).
+    pub runs: usize,
+    /// True when the last run met the tolerance and a restart no longer improved the cost;
+    /// false when the evaluation budget ran out first.
+    pub converged: bool,
+}
+
+/// Maps scaled variables z to parameters around a fixed base (the entries not optimised).
+#[derive(Clone, Copy)]
+struct Scaling {
+    params: ParamSet,
+    d: f64,
+    base: Params,
+}
+
+const ORDER: [i32; 6] = [2, 2, 3, 3, 4, 4];
+
+impl Scaling {
+    fn to_params(&self, z: &[f64]) -> Params {
+        let mut p = self.base;
+        p.ddkappa_a = z[0] / self.d;
+        p.ddkappa_b = z[1] / self.d;
+        p.eta[0] = self.d * z[2].exp();
+        p.eta[1] = self.d * z[3].exp();
+        if self.params == ParamSet::Full {
+            for k in 0..6 {
+                p.eta[k + 2] = z[k + 4] * self.d.powi(ORDER[k]);
+            }
+        }
+        p
+    }
+    fn to_z(&self, p: &Params) -> Vec<f64> {
+        let mut z = vec![p.ddkappa_a * self.d, p.ddkappa_b * self.d, (p.eta[0] / self.d).ln(), (p.eta[1] / self.d).ln()];
+        if self.params == ParamSet::Full {
+            for k in 0..6 {
+                z.push(p.eta[k + 2] / self.d.powi(ORDER[k]));
+            }
+        }
+        z
+    }
+    /// Initial simplex edge per variable.
+    fn steps(&self) -> Vec<f64> {
+        let mut s = vec![1.0, 1.0, 0.25, 0.25];
+        if self.params == ParamSet::Full {
+            s.extend_from_slice(&[0.1, 0.1, 0.1, 0.1, 0.05, 0.05]);
+        }
+        s
+    }
+}
+
+struct Cost<'a> {
+    problem: &'a TrailerProblem,
+    scaling: Scaling,
+    evaluations: &'a Cell<usize>,
+}
+
+impl CostFunction for Cost<'_> {
+    type Param = Vec<f64>;
+    type Output = f64;
+    fn cost(&self, z: &Self::Param) -> std::result::Result<f64, argmin::core::Error> {
+        self.evaluations.set(self.evaluations.get() + 1);
+        if z.iter().any(|v| !v.is_finite() || v.abs() > 50.0) {
+            return Ok(1e6);
+        }
+        Ok(self.problem.penalised_cost(&self.scaling.to_params(z)))
+    }
+}
+
+/// Minimise the problem's objective over its parameter set, starting from `start` (or, if
+/// `None`, from the naive κ̈ = 0, η = (d, d, 0, …); for the full set the 4 simple parameters
+/// are optimised first and the result is the start of the full run). Entries outside the
+/// parameter set keep their values from `start` (zero for the naive start).
+pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Settings) -> Result<(Params, Report)> {
+    problem.validate()?;
+    if settings.max_evaluations == 0 {
+        return Err(Error::invalid("the optimiser needs at least one evaluation"));
+    }
+    let d = problem.chord().max(1e-3);
+    let evaluations = Cell::new(0);
+    let mut start_params = start.unwrap_or_else(|| problem.naive_params());
+    if problem.params == ParamSet::Simple {
+        start_params.eta[2..].iter_mut().for_each(|e| *e = 0.0);
+    }
+    // Reject unusable starts up front with the reason.
+    problem.evaluate(&start_params, super::problem::OPT_GRID)?;
+    let start_cost = problem.penalised_cost(&start_params);
+
+    let mut budget = settings.max_evaluations;
+    let mut params = start_params;
+    let mut runs = 0;
+    let mut converged = true;
+    if problem.params == ParamSet::Full && start.is_none() {
+        let simple = TrailerProblem { params: ParamSet::Simple, ..*problem };
+        let first = Settings { max_evaluations: budget / 4, ..Settings::for_params(ParamSet::Simple) };
+        let (p, r) = run_restarts(&simple, params, d, first, &evaluations)?;
+        params = p;
+        runs += r.0;
+        budget = budget.saturating_sub(evaluations.get());
+    }
+    let (p, (r, conv)) = {
+        let s = Settings { max_evaluations: budget, ..settings };
+        let out = run_restarts(problem, params, d, s, &evaluations)?;
+        (out.0, out.1)
+    };
+    params = p;
+    runs += r;
+    converged &= conv;
+    let cost = problem.penalised_cost(&params);
+    Ok((params, Report { start_cost, cost, evaluations: evaluations.get(), runs, converged }))
+}
+
+/// Nelder–Mead from `params`, restarted from the best point until a run no longer improves the
+/// cost by more than 1e-9 or the budget is spent. Returns the best parameters, the number of
+/// runs and whether it converged.
+fn run_restarts(
+    problem: &TrailerProblem,
+    params: Params,
+    d: f64,
+    settings: Settings,
+    evaluations: &Cell<usize>,
+) -> Result<(Params, (usize, bool))> {
+    let scaling = Scaling { params: problem.params, d, base: params };
+    let used_before = evaluations.get();
+    let mut z = scaling.to_z(&params);
+    let mut best = problem.penalised_cost(&params);
+    let steps = scaling.steps();
+    let mut runs = 0;
+    let mut converged = false;
+    for restart in 0..=settings.restarts {
+        let used = evaluations.get() - used_before;
+        if used + 2 * (z.len() + 1) >= settings.max_evaluations {
+            break;
+        }
+        // Fresh simplex around the best point; later restarts use smaller edges.
+        let shrink = [1.0, 0.5, 0.25][restart % 3];
+        let mut simplex = vec![z.clone()];
+        for (i, s) in steps.iter().enumerate() {
+            let mut v = z.clone();
+            v[i] += s * shrink;
+            simplex.push(v);
+        }
+        let solver = NelderMead::new(simplex)
+            .with_sd_tolerance(settings.tolerance)
+            .map_err(|e| Error::numerical(format!("optimiser set-up failed: {e}")))?;
+        // A Nelder–Mead iteration costs 1–2 evaluations (n + 2 when the simplex shrinks).
+        let iters = ((settings.max_evaluations - used) / 2).max(1) as u64;
+        let cost = Cost { problem, scaling, evaluations };
+        let res = Executor::new(cost, solver)
+            .configure(|state| state.max_iters(iters))
+            .timer(false)
+            .run()
+            .map_err(|e| Error::numerical(format!("the optimiser failed: {e}")))?;
+        runs += 1;
+        let state = res.state();
+        let cand = state.get_best_param().cloned();
+        let cand_cost = state.get_best_cost();
+        let met_tolerance = state.get_termination_status().terminated()
+            && state.get_iter() < iters;
+        let improved = cand_cost < best - 1e-9;
+        if let Some(c) = cand {
+            if cand_cost < best {
+                best = cand_cost;
+                z = c;
+            }
+        }
+        if !improved && met_tolerance && restart > 0 {
+            converged = true;
+            break;
+        }
+    }
+    Ok((scaling.to_params(&z), (runs, converged)))
+}
