@@ -209,21 +209,29 @@ impl TrailerProblem {
 
     /// δ_max, s_f and the cost of a parameter set, with δ sampled on `grid` points uniform in u
     /// and each local maximum refined by a parabola. Fails when the path is not regular (a cusp
-    /// or loop: the hitch angle would reach ±90°, a jack-knife).
+    /// (the tangent reverses between samples) or turns so sharply that the hitch angle reaches
+    /// 90°: a jack-knife).
     pub fn evaluate(&self, p: &Params, grid: usize) -> Result<Evaluation> {
         let sp = self.spline(p)?;
-        if !sp.is_regular() || sp.min_speed() <= 1e-9 * sp.length() {
-            return Err(Error::infeasible(
-                "the trailer path has a cusp or a loop (its parametric speed vanishes): the hitch angle would reach ±90° there (jack-knife); change η or κ̈",
-            ));
+        let scan = scan_steering(&sp, &self.truck, self.direction, grid.max(3));
+        if !sp.is_regular() || sp.min_speed() <= 1e-9 * sp.length() || scan.reversal.is_some() {
+            let at = scan.reversal.map_or(String::new(), |u| format!(" near s = {:.2} m", sp.s_at(u)));
+            return Err(Error::infeasible(format!(
+                "the trailer path has a cusp{at} (it reverses its direction): the hitch angle would reach ±90° there (jack-knife); change η or κ̈"
+            )));
         }
-        let (g, u) = max_steering_tan(&sp, &self.truck, self.direction, grid.max(3));
-        let delta_max = g.atan();
+        if scan.max_d1_kappa > JACKKNIFE_D1_KAPPA {
+            return Err(Error::infeasible(format!(
+                "the trailer path turns too sharply near s = {:.2} m: the hitch angle reaches 90° (jack-knife); change η or κ̈",
+                sp.s_at(scan.u_at_max_kappa)
+            )));
+        }
+        let delta_max = scan.max_tan.atan();
         let length = sp.length();
         let within_limit = self.max_steer.map_or(true, |m| delta_max <= m);
         Ok(Evaluation {
             delta_max,
-            u_at_max: u,
+            u_at_max: scan.u_at_max,
             length,
             cost: self.objective.steer * delta_max + self.objective.length * length,
             min_speed: sp.min_speed(),
@@ -255,8 +263,12 @@ impl TrailerProblem {
         let mut length = 0.0;
         let mut min_speed = f64::INFINITY;
         let (truck, dir) = (self.truck, self.direction);
+        let mut prev = da[1];
+        let mut reversed = false;
         let g_max = max_refined(n, h, |i| {
             let d = curve.eval(i as f64 * h, 3);
+            reversed |= prev.dot(d[1]) < 0.0;
+            prev = d[1];
             let speed = d[1].length();
             min_speed = min_speed.min(speed);
             length += speed * if i == 0 || i == n - 1 { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
@@ -265,7 +277,7 @@ impl TrailerProblem {
         })
         .0;
         let length = length * h / 3.0;
-        if !(g_max.is_finite() && length.is_finite()) || min_speed <= 1e-9 * length {
+        if reversed || !(g_max.is_finite() && length.is_finite()) || min_speed <= 1e-9 * length {
             return bad;
         }
         let delta_max = g_max.atan();
@@ -275,14 +287,42 @@ impl TrailerProblem {
     }
 }
 
-/// max |tan δ| over `n` samples uniform in u with parabolic refinement, and its u.
-fn max_steering_tan(sp: &EtaSpline, truck: &Truck, dir: Direction, n: usize) -> (f64, f64) {
+/// |d1 κ| above which the hitch angle arctan(d1 κ) is within 1e-6 rad of 90°: a jack-knife.
+const JACKKNIFE_D1_KAPPA: f64 = 1e6;
+
+struct Scan {
+    max_tan: f64,
+    u_at_max: f64,
+    max_d1_kappa: f64,
+    u_at_max_kappa: f64,
+    /// Where consecutive samples' tangents point more than 90° apart (a cusp).
+    reversal: Option<f64>,
+}
+
+/// max |tan δ| over `n` samples uniform in u (parabolic refinement), the largest |d1 κ|, and
+/// the first tangent reversal between neighbouring samples.
+fn scan_steering(sp: &EtaSpline, truck: &Truck, dir: Direction, n: usize) -> Scan {
     let h = 1.0 / (n - 1) as f64;
-    max_refined(n, h, |i| {
-        let d = sp.derivatives(i as f64 * h);
+    let mut prev_tangent: Option<crate::geometry::DVec2> = None;
+    let mut reversal = None;
+    let (mut max_d1_kappa, mut u_at_max_kappa) = (0.0_f64, 0.0);
+    let (max_tan, u_at_max) = max_refined(n, h, |i| {
+        let u = i as f64 * h;
+        let d = sp.derivatives(u);
+        if let Some(t) = prev_tangent {
+            if reversal.is_none() && t.dot(d[1]) < 0.0 {
+                reversal = Some(u);
+            }
+        }
+        prev_tangent = Some(d[1]);
         let (k, dk, _) = curvature(&d, false);
+        if (truck.d1 * k).abs() > max_d1_kappa {
+            max_d1_kappa = (truck.d1 * k).abs();
+            u_at_max_kappa = u;
+        }
         steering_tan(truck, dir, k, dk).abs()
-    })
+    });
+    Scan { max_tan, u_at_max, max_d1_kappa, u_at_max_kappa, reversal }
 }
 
 /// The largest of f(0), …, f(n − 1) (each called once, in order), with every interior local
