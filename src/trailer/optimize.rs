@@ -15,7 +15,7 @@
 //! * κ̈ = z/d (a heuristic scale: the thesis optima have |κ̈| ≈ 1–3 / d).
 
 use super::problem::{ParamSet, Params, TrailerProblem};
-use crate::error::{Error, Result};
+use crate::error::{check, Error, Result};
 use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::cell::Cell;
@@ -125,9 +125,7 @@ impl CostFunction for Cost<'_> {
 /// parameter set keep their values from `start` (zero for the naive start).
 pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Settings) -> Result<(Params, Report)> {
     problem.validate()?;
-    if settings.max_evaluations == 0 {
-        return Err(Error::invalid("the optimiser needs at least one evaluation"));
-    }
+    check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, 1_000_000)?;
     let d = problem.chord().max(1e-3);
     let evaluations = Cell::new(0);
     let mut start_params = start.unwrap_or_else(|| problem.naive_params());

@@ -1,0 +1,280 @@
+//! `planTrailer`.
+
+use super::{js_error, parse, reject_unknown, Obj};
+use crate::trailer::{
+    plan, simulate, Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem, Truck,
+};
+use js_sys::Reflect;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS: &'static str = r#"
+/** The vehicle of {@link planTrailer}: truck wheelbase `d0` and hitch-to-trailer-axle distance
+ *  `d1` (m; the hitch is at the truck's rear-axle midpoint), optional steering limit (rad). */
+export interface TrailerTruck { d0: number; d1: number; maxSteer?: number; }
+/** A configuration at rest: trailer-axle midpoint (x, y), truck heading `theta0`, trailer
+ *  heading `theta1`, steering angle `delta` (rad, default 0). |theta0 − theta1| and |delta|
+ *  must stay below π/2. */
+export interface TrailerConfig { x: number; y: number; theta0: number; theta1: number; delta?: number; }
+/** The free shaping parameters: κ̈ (1/m³) at the start and goal, and η1 … η8 (or η1, η2). */
+export interface TrailerParams { ddkappaA: number; ddkappaB: number; eta: number[] | Float64Array; }
+/** Options of {@link planTrailer}. */
+export interface TrailerOptions {
+  truck: TrailerTruck;
+  start: TrailerConfig;
+  goal: TrailerConfig;
+  /** Weights λ1 of δ_max (rad) and λ2 of the length (m) in J = λ1 δ_max + λ2 s_f; default { steer: 1, length: 0 }. */
+  objective?: { steer: number; length: number };
+  /** "simple": optimise κ̈A, κ̈B, η1, η2 (η3…η8 = 0; thesis (2.86)/(2.88)); "full": all ten ((2.84)/(2.87)). Default "simple". */
+  parameters?: "simple" | "full";
+  /** "forward": the truck pulls the trailer (default); "backward": it pushes it. */
+  direction?: "forward" | "backward";
+  /** true: minimise J (from `params` if given, else from κ̈ = 0, η = (d, d, 0…)); false: evaluate `params`. Default false. */
+  optimize?: boolean;
+  params?: TrailerParams;
+  /** Samples of the result, uniform in arc length, 2 … 1e6 (default 300). */
+  samples?: number;
+  /** Optimiser budget in cost evaluations (default 4000 simple, 30000 full). */
+  maxEvaluations?: number;
+  /** Also integrate the model open-loop with the computed inputs and report the drift (default false). */
+  simulate?: boolean;
+}
+/** A planned trailer path and its flat-output inversion, sampled uniformly in arc length. */
+export interface TrailerResult {
+  /** max |δ(s)| (rad), on a fine grid with refined maxima. */
+  deltaMax: number;
+  /** Trailer path length s_f (m). */
+  length: number;
+  /** J = λ1 δ_max + λ2 s_f. */
+  cost: number;
+  /** Where |δ| is largest: arc length (m). */
+  sAtMax: number;
+  /** δ_max ≤ maxSteer (true without a limit). */
+  withinLimit: boolean;
+  /** The parameters used (optimised or given); eta has 8 entries. */
+  params: { ddkappaA: number; ddkappaB: number; eta: Float64Array };
+  /** Arc length along the trailer path (m). */
+  s: Float64Array;
+  /** Trailer-axle midpoint and trailer heading θ1 (rad, continuous). */
+  x: Float64Array; y: Float64Array; theta1: Float64Array;
+  /** Truck rear-axle midpoint (the hitch) and truck heading θ0. */
+  x0: Float64Array; y0: Float64Array; theta0: Float64Array;
+  /** Steering angle δ (rad), hitch angle φ = θ0 − θ1, dδ/ds (rad/m), truck speed per unit trailer speed (signed). */
+  delta: Float64Array; phi: Float64Array; ddelta: Float64Array; speedRatio: Float64Array;
+  /** Trailer-path curvature κ, dκ/ds, d²κ/ds² in the direction of travel. */
+  kappa: Float64Array; dkappa: Float64Array; ddkappa: Float64Array;
+  /** The path's end data computed from the configurations (κ, κ̇ from φ and δ; κ̈ = the parameter). */
+  ends: { start: TrailerEnd; goal: TrailerEnd };
+  /** Present when `optimize` was true. */
+  optimizer?: { evaluations: number; runs: number; converged: boolean; startCost: number; cost: number };
+  /** Present when `simulate` was true: drift of the open-loop simulation from the plan (m), and the simulated trailer path. */
+  simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
+  warnings: string[];
+}
+/** Path data at one end. */
+export interface TrailerEnd { theta: number; kappa: number; dkappa: number; ddkappa: number; }
+"#;
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct TruckOptions {
+    d0: f64,
+    d1: f64,
+    #[serde(default)]
+    max_steer: Option<f64>,
+}
+
+#[derive(Deserialize)]
+struct ConfigOptions {
+    x: f64,
+    y: f64,
+    theta0: f64,
+    theta1: f64,
+    #[serde(default)]
+    delta: f64,
+}
+
+impl From<ConfigOptions> for Configuration {
+    fn from(c: ConfigOptions) -> Self {
+        Configuration { x: c.x, y: c.y, theta0: c.theta0, theta1: c.theta1, delta: c.delta }
+    }
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct ParamsOptions {
+    ddkappa_a: f64,
+    ddkappa_b: f64,
+    eta: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct TrailerOptions {
+    truck: TruckOptions,
+    start: ConfigOptions,
+    goal: ConfigOptions,
+    #[serde(default)]
+    objective: Option<Objective>,
+    #[serde(default)]
+    parameters: ParamSet,
+    #[serde(default)]
+    direction: Direction,
+    #[serde(default)]
+    optimize: bool,
+    #[serde(default)]
+    params: Option<ParamsOptions>,
+    #[serde(default = "default_samples")]
+    samples: usize,
+    #[serde(default)]
+    max_evaluations: Option<usize>,
+    #[serde(default)]
+    simulate: bool,
+}
+
+fn default_samples() -> usize {
+    300
+}
+
+fn to_params(p: ParamsOptions) -> Result<Params, JsValue> {
+    let mut eta = [0.0; 8];
+    match p.eta.len() {
+        2 | 8 => eta[..p.eta.len()].copy_from_slice(&p.eta),
+        n => {
+            return Err(js_error(&crate::Error::invalid(format!(
+                "params.eta must hold 8 values η1 … η8 (or just η1, η2), got {n}"
+            ))))
+        }
+    }
+    Ok(Params { ddkappa_a: p.ddkappa_a, ddkappa_b: p.ddkappa_b, eta })
+}
+
+fn get(obj: &JsValue, key: &str) -> JsValue {
+    Reflect::get(obj, &key.into()).unwrap_or(JsValue::UNDEFINED)
+}
+
+/// Plan a trailer path between two truck-and-trailer configurations at rest: an η⁴-spline for
+/// the trailer axle, inverted into headings, hitch angle and steering (Lini 2012, §2.2), and
+/// optionally optimised for the least maximum steering angle (and length).
+///
+/// ```js
+/// // Thesis problem (2.86): minimise max |δ| over κ̈A, κ̈B, η1, η2.
+/// const r = planTrailer({
+///   truck: { d0: 3, d1: 4 },
+///   start: { x: 18, y: 3, theta0: Math.PI / 2, theta1: 3 * Math.PI / 4, delta: Math.PI / 12 },
+///   goal: { x: 0, y: 0, theta0: Math.PI, theta1: Math.PI, delta: 0 },
+///   objective: { steer: 1, length: 0 }, parameters: "simple", optimize: true,
+/// });
+/// r.deltaMax; // ≈ 0.7294 (the thesis reports 0.7309)
+/// ```
+/// Throws an `Error` with a readable message on bad input (non-positive d0, a jack-knifed
+/// configuration, |δ| ≥ π/2, a path with a cusp, …); `err.kind` tells invalid input from an
+/// infeasible request.
+#[wasm_bindgen(js_name = planTrailer, unchecked_return_type = "TrailerResult")]
+pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] options: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown(
+        &options,
+        "options",
+        &["truck", "start", "goal", "objective", "parameters", "direction", "optimize", "params", "samples", "maxEvaluations", "simulate"],
+    )?;
+    reject_unknown(&get(&options, "truck"), "options.truck", &["d0", "d1", "maxSteer"])?;
+    for c in ["start", "goal"] {
+        reject_unknown(&get(&options, c), &format!("options.{c}"), &["x", "y", "theta0", "theta1", "delta"])?;
+    }
+    reject_unknown(&get(&options, "objective"), "options.objective", &["steer", "length"])?;
+    reject_unknown(&get(&options, "params"), "options.params", &["ddkappaA", "ddkappaB", "eta"])?;
+    let o: TrailerOptions = parse(options)?;
+    let problem = TrailerProblem {
+        truck: Truck { d0: o.truck.d0, d1: o.truck.d1 },
+        start: o.start.into(),
+        goal: o.goal.into(),
+        direction: o.direction,
+        objective: o.objective.unwrap_or(Objective::STEER),
+        params: o.parameters,
+        max_steer: o.truck.max_steer,
+    };
+    let params = o.params.map(to_params).transpose()?;
+    let settings = o.max_evaluations.map(|n| Settings { max_evaluations: n, ..Settings::for_params(o.parameters) });
+    let req = PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings };
+    let plan = plan(&req).map_err(|e| js_error(&e))?;
+    let e = &plan.evaluation;
+    let sm = &plan.samples;
+    let mut warnings = Vec::new();
+    if !e.within_limit {
+        if let Some(m) = problem.max_steer {
+            warnings.push(format!(
+                "the largest steering angle {:.4} rad ({:.1}°) exceeds the limit {:.4} rad ({:.1}°)",
+                e.delta_max,
+                e.delta_max.to_degrees(),
+                m,
+                m.to_degrees()
+            ));
+        }
+    }
+    if problem.direction == Direction::Backward {
+        warnings.push(
+            "pushing a trailer is open-loop unstable: the computed inputs track the path exactly only without disturbances".to_string(),
+        );
+    }
+    let end = |d: &crate::eta::EndpointData| {
+        Obj::new().num("theta", d.theta).num("kappa", d.kappa).num("dkappa", d.dkappa).num("ddkappa", d.ddkappa)
+    };
+    let s_at_max = problem.spline(&plan.params).map(|sp| sp.s_at(e.u_at_max)).unwrap_or(f64::NAN);
+    let mut out = Obj::new()
+        .num("deltaMax", e.delta_max)
+        .num("length", e.length)
+        .num("cost", e.cost)
+        .num("sAtMax", s_at_max)
+        .bool("withinLimit", e.within_limit)
+        .obj(
+            "params",
+            Obj::new().num("ddkappaA", plan.params.ddkappa_a).num("ddkappaB", plan.params.ddkappa_b).f64s("eta", &plan.params.eta),
+        )
+        .f64s("s", &sm.s)
+        .f64s("x", &sm.x)
+        .f64s("y", &sm.y)
+        .f64s("theta1", &sm.theta1)
+        .f64s("x0", &sm.x0)
+        .f64s("y0", &sm.y0)
+        .f64s("theta0", &sm.theta0)
+        .f64s("delta", &sm.delta)
+        .f64s("phi", &sm.phi)
+        .f64s("ddelta", &sm.ddelta_ds)
+        .f64s("speedRatio", &sm.speed_ratio)
+        .f64s("kappa", &sm.kappa)
+        .f64s("dkappa", &sm.dkappa)
+        .f64s("ddkappa", &sm.ddkappa)
+        .obj("ends", Obj::new().obj("start", end(&plan.start)).obj("goal", end(&plan.end)));
+    if let Some(r) = plan.report {
+        if !r.converged {
+            warnings.push(format!("the optimiser stopped at its budget of {} evaluations; running it again continues from here", r.evaluations));
+        }
+        out = out.obj(
+            "optimizer",
+            Obj::new()
+                .num("evaluations", r.evaluations as f64)
+                .num("runs", r.runs as f64)
+                .bool("converged", r.converged)
+                .num("startCost", r.start_cost)
+                .num("cost", r.cost),
+        );
+    }
+    if o.simulate {
+        let sp = problem.spline(&plan.params).map_err(|e| js_error(&e))?;
+        // About 1 m/s on average, RK4 steps of at most 0.01 s.
+        let duration = (1.5 * e.length).max(1.0);
+        let sim = simulate(&sp, &problem.truck, problem.direction, duration, 0.01).map_err(|e| js_error(&e))?;
+        out = out.obj(
+            "simulation",
+            Obj::new()
+                .num("maxDrift", sim.max_drift)
+                .num("finalDrift", sim.final_drift)
+                .num("maxHeadingDrift", sim.max_heading_drift)
+                .num("duration", sim.duration)
+                .f64s("x", &sim.x)
+                .f64s("y", &sim.y),
+        );
+    }
+    Ok(out.strs("warnings", &warnings).build())
+}
