@@ -80,5 +80,16 @@ test('trailer page: drag the goal, optimise, errors', async () => {
   await phi.fill('-45');
   await page.waitForFunction(() => document.getElementById('error').hidden);
 
+  // Backward: push the trailer from the thesis goal back to its start along the same path.
+  await page.getByRole('button', { name: 'push it back (backward)' }).click();
+  const d = await page.evaluate(() => {
+    const r = window.kinolab.result;
+    return { deltaMax: r.deltaMax, pushing: Array.from(r.speedRatio).every((v) => v < 0), path: window.kinolab.animationPath(2), warnings: document.getElementById('warnings').textContent };
+  });
+  assert.ok(Math.abs(d.deltaMax - 0.7314) < 1e-4, `backward δ_max ${d.deltaMax}`);
+  assert.ok(d.pushing, 'the truck speed is negative along the whole path');
+  assert.ok(Math.abs(d.path[0][0] + 4) < 1e-6 && Math.abs(d.path[1][0] - (18 - 2 * Math.SQRT2)) < 1e-6, JSON.stringify(d.path));
+  assert.match(d.warnings, /open-loop unstable/);
+
   assert.deepEqual(problems, []);
 });

@@ -50,6 +50,7 @@ const state = {
   params: { ddkappaA: -0.0353, ddkappaB: -0.0825, eta: [30.33, 17.31, 0, 0, 0, 0, 0, 0] },
   direction: 'forward',
   fromCurrent: false,
+  lambda2: 0.05,
   simulate: true,
   speed: 2,
   samples: 300,
@@ -104,6 +105,7 @@ h('Presets');
 buttons(panel, {
   'Thesis §2.2.3': () => loadThesis(PROBLEMS['(2.86)'].reported),
   'base case (κ̈ = 0, η = 10)': () => loadThesis({ ddkappaA: 0, ddkappaB: 0, eta: [10, 10, 0, 0, 0, 0, 0, 0] }),
+  'push it back (backward)': () => pushBack(),
 });
 const famRow = buttons(panel, Object.fromEntries(Object.keys(FAMILIES).map((k) => [k.split(':')[0], () => showFamily(k)])));
 famRow.title = 'shape families of the thesis (spec §6.2), drawn faint behind the current path';
@@ -113,17 +115,18 @@ h('Optimise (thesis problems)');
 const optRow = buttons(panel, Object.fromEntries(Object.keys(PROBLEMS).map((k) => [`Solve ${k}`, () => optimise(k)])), 'presets optimise');
 const optNote = document.createElement('p');
 optNote.className = 'hint';
-optNote.textContent = '(2.84), (2.87): all ten parameters; (2.86), (2.88): κ̈A, κ̈B, η1, η2. (2.87), (2.88) weigh δ_max and length 0.95 : 0.05.';
+optNote.textContent = '(2.84), (2.87): all ten parameters; (2.86), (2.88): κ̈A, κ̈B, η1, η2. (2.84), (2.86) minimise δ_max; (2.87), (2.88) minimise J = λ1 δ_max + λ2 s_f (thesis: λ2 = 0.05).';
 panel.append(optNote);
+slider(panel, { label: 'λ2', min: 0, max: 0.5, step: 0.01, value: 0.05, title: 'weight of the length in J = λ1 δ_max + λ2 s_f for (2.87), (2.88); λ1 = 1 − λ2', onInput: (v) => { state.lambda2 = v; } });
 const optToggles = document.createElement('div');
 optToggles.className = 'toggles';
 optToggles.append(toggle('start from the current parameters (else κ̈ = 0, η = (d, d, 0…))', state.fromCurrent, (v) => { state.fromCurrent = v; }));
 panel.append(optToggles);
 
 h('Vehicle');
-slider(panel, { label: 'd0', min: 1, max: 8, step: 0.1, value: state.truck.d0, unit: 'm', title: 'truck wheelbase', onInput: (v) => { state.truck.d0 = v; version++; solve(); } });
-slider(panel, { label: 'd1', min: 1, max: 12, step: 0.1, value: state.truck.d1, unit: 'm', title: 'trailer axle to hitch', onInput: (v) => { state.truck.d1 = v; version++; solve(); } });
-const limitSlider = slider(panel, { label: 'δM', min: 0.1, max: 1.5, step: 0.01, value: state.limit.value, unit: 'rad', title: 'steering limit (an assumption: the thesis gives none)', onInput: (v) => { state.limit.value = v; version++; solve(); } });
+const d0Slider = slider(panel, { label: 'd0', min: 1, max: 8, step: 0.1, value: state.truck.d0, unit: 'm', title: 'truck wheelbase', onInput: (v) => { state.truck.d0 = v; version++; solve(); } });
+const d1Slider = slider(panel, { label: 'd1', min: 1, max: 12, step: 0.1, value: state.truck.d1, unit: 'm', title: 'trailer axle to hitch', onInput: (v) => { state.truck.d1 = v; version++; solve(); } });
+slider(panel, { label: 'δM', min: 0.1, max: 1.5, step: 0.01, value: state.limit.value, unit: 'rad', title: 'steering limit (an assumption: the thesis gives none)', onInput: (v) => { state.limit.value = v; version++; solve(); } });
 const limToggles = document.createElement('div');
 limToggles.className = 'toggles';
 limToggles.append(toggle('enforce the steering limit δM in the optimisation', state.limit.on, (v) => { state.limit.on = v; version++; solve(); }));
@@ -238,7 +241,7 @@ function show(value) {
   readout.set({
     'δ_max': `${result.deltaMax.toFixed(4)} rad (${(result.deltaMax / DEG).toFixed(2)}°)`,
     's_f': `${result.length.toFixed(3)} m`,
-    'J (0.95, 0.05)': (0.95 * result.deltaMax + 0.05 * result.length).toFixed(4),
+    'J = λ1 δ_max + λ2 s_f': ((1 - state.lambda2) * result.deltaMax + state.lambda2 * result.length).toFixed(4),
     'κA, κ̇A': `${format(e.start.kappa)}, ${format(e.start.dkappa)}`,
     'κB, κ̇B': `${format(e.goal.kappa)}, ${format(e.goal.dkappa)}`,
     'open-loop drift': result.simulation ? `${result.simulation.maxDrift.toExponential(2)} m` : '—',
@@ -278,7 +281,9 @@ let busy = false;
 async function optimise(name) {
   if (busy) return null;
   const p = PROBLEMS[name];
-  const opts = options({ optimize: true, objective: p.objective, parameters: p.parameters, simulate: false });
+  const weighted = p.objective.length > 0;
+  const objective = weighted ? { steer: 1 - state.lambda2, length: state.lambda2 } : p.objective;
+  const opts = options({ optimize: true, objective, parameters: p.parameters, simulate: false });
   if (!state.fromCurrent) delete opts.params;
   busy = true;
   const asked = version;
@@ -319,10 +324,14 @@ function setParams(p) {
   syncParamSliders();
 }
 
-function loadThesis(params, keepFamily = false) {
-  state.start = { ...THESIS.start };
-  state.goal = { ...THESIS.goal };
+function loadThesis(params, keepFamily = false, reversed = false) {
+  state.start = { ...(reversed ? THESIS.goal : THESIS.start) };
+  state.goal = { ...(reversed ? THESIS.start : THESIS.goal) };
+  state.direction = reversed ? 'backward' : 'forward';
+  dirRow.querySelector(`input[value=${state.direction}]`).checked = true;
   state.truck = { d0: 3, d1: 4 };
+  d0Slider.set(3);
+  d1Slider.set(4);
   if (!keepFamily) { state.family = null; familyPaths = []; }
   handles.start.set({ x: state.start.x, y: state.start.y, theta: state.start.theta1 }, { silent: true });
   handles.goal.set({ x: state.goal.x, y: state.goal.y, theta: state.goal.theta1 }, { silent: true });
@@ -335,6 +344,14 @@ function loadThesis(params, keepFamily = false) {
   version++;
   view.fit([-6, -6, 21, 12], 0.03);
   solve();
+}
+
+/** The thesis manoeuvre reversed: the truck pushes the trailer from the goal back to the start
+ *  along the same path (reversal identity, spec §3.3: κ̈ and the odd-order η change sign). */
+function pushBack() {
+  const p = PROBLEMS['(2.86)'].reported;
+  const e = p.eta;
+  loadThesis({ ddkappaA: -p.ddkappaB, ddkappaB: -p.ddkappaA, eta: [e[1], e[0], -e[3], -e[2], e[5], e[4], -e[7], -e[6]] }, false, true);
 }
 
 function showFamily(name) {
