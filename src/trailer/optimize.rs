@@ -69,7 +69,7 @@ struct Scaling {
 const ORDER: [i32; 6] = [2, 2, 3, 3, 4, 4];
 
 impl Scaling {
-    fn to_params(&self, z: &[f64]) -> Params {
+    fn params_of(&self, z: &[f64]) -> Params {
         let mut p = self.base;
         p.ddkappa_a = z[0] / self.d;
         p.ddkappa_b = z[1] / self.d;
@@ -82,12 +82,10 @@ impl Scaling {
         }
         p
     }
-    fn to_z(&self, p: &Params) -> Vec<f64> {
+    fn z_of(&self, p: &Params) -> Vec<f64> {
         let mut z = vec![p.ddkappa_a * self.d, p.ddkappa_b * self.d, (p.eta[0] / self.d).ln(), (p.eta[1] / self.d).ln()];
         if self.params == ParamSet::Full {
-            for k in 0..6 {
-                z.push(p.eta[k + 2] / self.d.powi(ORDER[k]));
-            }
+            z.extend(ORDER.iter().zip(&p.eta[2..]).map(|(&k, e)| e / self.d.powi(k)));
         }
         z
     }
@@ -115,7 +113,7 @@ impl CostFunction for Cost<'_> {
         if z.iter().any(|v| !v.is_finite() || v.abs() > 50.0) {
             return Ok(1e6);
         }
-        Ok(self.problem.penalised_cost(&self.scaling.to_params(z)))
+        Ok(self.problem.penalised_cost(&self.scaling.params_of(z)))
     }
 }
 
@@ -172,7 +170,7 @@ fn run_restarts(
 ) -> Result<(Params, (usize, bool))> {
     let scaling = Scaling { params: problem.params, d, base: params };
     let used_before = evaluations.get();
-    let mut z = scaling.to_z(&params);
+    let mut z = scaling.z_of(&params);
     let mut best = problem.penalised_cost(&params);
     let steps = scaling.steps();
     let mut runs = 0;
@@ -219,5 +217,5 @@ fn run_restarts(
             break;
         }
     }
-    Ok((scaling.to_params(&z), (runs, converged)))
+    Ok((scaling.params_of(&z), (runs, converged)))
 }
