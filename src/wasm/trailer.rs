@@ -68,7 +68,8 @@ export interface TrailerResult {
   ends: { start: TrailerEnd; goal: TrailerEnd };
   /** Present when `optimize` was true. */
   optimizer?: { evaluations: number; runs: number; converged: boolean; startCost: number; cost: number };
-  /** Present when `simulate` was true: drift of the open-loop simulation from the plan (m), and the simulated trailer path. */
+  /** Present when `simulate` was true: drift of the open-loop simulation from the plan (m), and the simulated trailer path
+   *  (RK4, steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f). */
   simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
   warnings: string[];
 }
@@ -262,9 +263,11 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     }
     if o.simulate {
         let sp = problem.spline(&plan.params).map_err(|e| js_error(&e))?;
-        // About 1 m/s on average, RK4 steps of at most 0.01 s.
+        // About 1 m/s on average; RK4 steps of 0.01 s (spec §7 item 20), longer only for paths
+        // over 130 m so that the check stays below 20 000 steps (a few ms in the browser).
         let duration = (1.5 * e.length).max(1.0);
-        let sim = simulate(&sp, &problem.truck, problem.direction, duration, 0.01).map_err(|e| js_error(&e))?;
+        let dt = (duration / 20_000.0).max(0.01);
+        let sim = simulate(&sp, &problem.truck, problem.direction, duration, dt).map_err(|e| js_error(&e))?;
         out = out.obj(
             "simulation",
             Obj::new()
