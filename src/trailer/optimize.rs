@@ -137,23 +137,19 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
     let mut budget = settings.max_evaluations;
     let mut params = start_params;
     let mut runs = 0;
-    let mut converged = true;
     if problem.params == ParamSet::Full && start.is_none() {
+        // A quarter of the budget on the 4 simple parameters first.
         let simple = TrailerProblem { params: ParamSet::Simple, ..*problem };
         let first = Settings { max_evaluations: budget / 4, ..Settings::for_params(ParamSet::Simple) };
-        let (p, r) = run_restarts(&simple, params, d, first, &evaluations)?;
+        let (p, (r, _)) = run_restarts(&simple, params, d, first, &evaluations)?;
         params = p;
-        runs += r.0;
+        runs += r;
         budget = budget.saturating_sub(evaluations.get());
     }
-    let (p, (r, conv)) = {
-        let s = Settings { max_evaluations: budget, ..settings };
-        let out = run_restarts(problem, params, d, s, &evaluations)?;
-        (out.0, out.1)
-    };
+    let rest = Settings { max_evaluations: budget, ..settings };
+    let (p, (r, converged)) = run_restarts(problem, params, d, rest, &evaluations)?;
     params = p;
     runs += r;
-    converged &= conv;
     let cost = problem.penalised_cost(&params);
     Ok((params, Report { start_cost, cost, evaluations: evaluations.get(), runs, converged }))
 }
