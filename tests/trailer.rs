@@ -348,6 +348,18 @@ fn bad_input_gives_clear_errors() {
     assert!(err.to_string().starts_with("the trailer path has a cusp near s = "), "{err}");
     assert!(err.to_string().contains("jack-knife"), "{err}");
     assert!(line.evaluate(&Params::simple(0.0, 0.0, 10.0, 10.0), 1000).is_ok());
+    // A regular path whose curvature needs a hitch angle arctan(d1 κ) within 1e-6 rad of 90°.
+    let sharp = TrailerProblem {
+        truck: Truck { d0: 3.0, d1: 1e6 },
+        start: Configuration { x: 0.0, y: 0.0, theta0: 0.0, theta1: 0.0, delta: 0.0 },
+        goal: Configuration { x: 1.0, y: 1.0, theta0: 0.0, theta1: 0.0, delta: 0.0 },
+        ..ok
+    };
+    let err = sharp.evaluate(&Params::simple(0.0, 0.0, 1.5, 1.5), 1000).expect_err("jack-knife");
+    assert_eq!(err.kind(), ErrorKind::Infeasible);
+    assert!(err.to_string().starts_with("the trailer path turns too sharply near s = "), "{err}");
+    let fine = TrailerProblem { truck: Truck { d0: 3.0, d1: 4.0 }, ..sharp };
+    assert!(fine.evaluate(&Params::simple(0.0, 0.0, 1.5, 1.5), 1000).is_ok());
     assert_eq!(msg(plan(&PlanRequest { problem: ok, optimize: false, params: Some(p), samples: 1, settings: None })), "samples must be between 2 and 1000000 (got 1)");
     // Simulation settings.
     let sp: EtaSpline = ok.spline(&p).unwrap();
