@@ -298,7 +298,7 @@ async function optimise(name) {
     return r;
   }
   const o = r.value.optimizer;
-  readout.set({ optimiser: `${name}: ${o.evaluations} evaluations, ${o.runs} runs, ${o.converged ? 'converged' : 'budget spent'}, ${r.ms.toFixed(0)} ms; J ${o.startCost.toFixed(4)} → ${o.cost.toFixed(4)}` });
+  readout.set({ optimiser: `${name}: ${o.evaluations} evaluations, ${o.runs} runs, ${o.converged ? 'converged' : 'budget spent'}, ${r.ms.toFixed(0)} ms; penalised J ${o.startCost.toFixed(4)} → ${o.cost.toFixed(4)}` });
   if (asked !== version) {
     lastOptimisation = `The configuration changed while ${name} was running; its result was discarded — run it again.`;
     solve();
