@@ -15,10 +15,12 @@ use wasm_bindgen::JsCast;
 mod agv;
 mod dubins;
 mod eta;
+mod trailer;
 
 pub use agv::agv_inversion;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
+pub use trailer::plan_trailer;
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns
 /// errors) is reported on the console with its message instead of an opaque trap.

@@ -118,3 +118,4 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
     assert_rel(num(&r, "length"), 8.337140595373, 1e-12);
 }
 mod dubins;
+mod trailer;
