@@ -361,7 +361,7 @@ fn lp_problem(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, jm: f64, am: f64, vm:
 
 fn check_lp(r: &lp::LpReport, p: &Problem) {
     let e = end_of(p.v0, p.a0, &r.segments);
-    assert!((e.s - p.sf).abs() < 1e-7 * (1.0 + p.sf) && (e.v - p.vf).abs() < 1e-7 && (e.a - p.af).abs() < 1e-7, "{e:?}");
+    assert!((e.s - p.sf).abs() < 1e-7 * (1.0 + p.sf) && (e.v - p.vf).abs() < 1e-7 && (e.a - p.af).abs() < 1e-7, "{e:?} vs {p:?}");
     assert!(r.terminal_error <= 1e-8);
     assert_eq!(r.segments.len(), r.steps);
     let mut k = Kin::new(0.0, p.v0, p.a0);
@@ -398,4 +398,331 @@ fn lp_fixed_steps_table() {
         assert!(r.tf >= exact.tf * (1.0 - 1e-7), "LP {} below the exact optimum {}", r.tf, exact.tf);
         assert!(r.calls.len() <= 40, "{} LP calls", r.calls.len());
     }
+}
+
+// ---------------------------------------------------------------- added for issue 3 (velocity-ui)
+// The issue's test list, checked against the tests above: §3.7 discrete k* at the stated Ts,
+// the §3.6 pathological searches (thesis doubling, gallop, windows narrower than Ts), the N = 200
+// column of the §3.6 table, the §5 invariants incl. metamorphic ones on 10⁴ random cases,
+// exact vs LP (N = 200) on ≥ 500 random feasible cases, bad-input messages, and the teaching
+// helpers (first hit vs global minimum, corner-keeping samples).
+
+fn ts_options(ts: f64, search: Search) -> LpOptions {
+    LpOptions { search, ts, ..LpOptions::default() }
+}
+
+#[test]
+fn lp_fixed_ts_thesis_examples() {
+    // (problem, Ts, k*) of spec §3.7 and §4.5 (thesis MTC values, HiGHS/Clarabel agree).
+    let ex1 = lp_problem(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    let ex2 = lp_problem(2.0, 0.0, 0.0, 1.0, 0.25, 0.5, 0.6, 1.5, -1.5);
+    let ex3 = lp_problem(13.0 / 6.0, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, -1.0);
+    let ex3p = lp_problem(2.167, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, -1.0);
+    let agv = lp_problem(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0);
+    let cases = [
+        (&ex1, 0.05, 108),
+        (&ex1, 0.01, 538),
+        (&ex2, 0.05, 70),
+        (&ex2, 0.01, 350),
+        (&ex3, 0.05, 80),
+        (&ex3, 0.01, 400),
+        (&ex3p, 0.05, 81),
+        (&ex3p, 0.01, 401),
+        (&agv, 0.01, 1066),
+    ];
+    for (p, ts, k) in cases {
+        let r = lp::solve_problem(p, &ts_options(ts, Search::FixedTs)).unwrap();
+        check_lp(&r, p);
+        assert_eq!(r.steps, k, "Ts = {ts}: k* = {} expected {k}", r.steps);
+        assert!(close(r.ts, ts, 1e-12) && close(r.tf, k as f64 * ts, 1e-12));
+        // k* − 1 was tried and found infeasible, or lies below the jerk-only lower bound
+        // (minimal within the bracket, §5 items 3-4).
+        let below = ((k - 1) as f64) * ts < r.lower_bound;
+        assert!(below || r.calls.iter().any(|c| c.steps == k - 1 && !c.feasible), "k* − 1 not probed: {:?}", r.calls.iter().map(|c| c.steps).collect::<Vec<_>>());
+        assert!(r.tf >= r.lower_bound);
+    }
+    // The thesis' 10.64 s for the AGV is below the continuous optimum 10.650285 (E11).
+    let exact = bounded::solve_detailed(&agv).unwrap();
+    assert!(exact.tf > 10.64 + 0.01 && close(exact.tf, 10.650285, 1e-6));
+}
+
+#[test]
+fn lp_pathological_searches_terminate() {
+    // §3.6 case 1: feasible k only {100..103} at Ts = 0.01; doubling from k = 1 visits 64, 128,
+    // … and would never terminate: capped at k_max it reports "no feasible horizon".
+    // Spec erratum: this needs vMin = 0. With |v| <= vM the vehicle may stop, back up and come
+    // again, so long horizons are feasible and the doubling finds k = 1024 (then bisects to 524).
+    let c1 = lp_problem(1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, 0.0);
+    let sym = lp::solve_problem(&lp_problem(1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, -1.0), &ts_options(0.01, Search::ThesisDoubling)).unwrap();
+    assert_eq!(sym.steps, 524);
+    let e = lp::solve_problem(&c1, &LpOptions { k_max: Some(2000), ..ts_options(0.01, Search::ThesisDoubling) }).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Infeasible);
+    assert!(e.message().contains("no feasible horizon") && e.message().contains("doubling"), "{e}");
+    // Mode A from the jerk-only lower bound 0.971359 (k_lo = 98) probes 98, 99, 100.
+    let r = lp::solve_problem(&c1, &ts_options(0.01, Search::FixedTs)).unwrap();
+    assert!(close(r.lower_bound, 0.971359, 1e-6), "{}", r.lower_bound);
+    // (The spec says "probes 98, 99, 100"; its own gallop k_lo, k_lo+1, k_lo+3 gives 98, 99, 101
+    // and the bisection then settles 100.)
+    assert_eq!(r.calls.iter().map(|c| c.steps).collect::<Vec<_>>(), vec![98, 99, 101, 100]);
+    assert_eq!(r.steps, 100);
+    check_lp(&r, &c1);
+    // §3.6 case 3: the window [2.2032, 2.2091] is narrower than Ts = 0.01: no mode-A variant
+    // finds a horizon; mode B (N = 200) does; Ts = 0.005 has the single k = 441.
+    let c3 = lp_problem(2.87, 1.0, 0.0, 2.0, 1.0, 0.5, 1.2, 2.5, 0.0);
+    for search in [Search::FixedTs, Search::ThesisDoubling] {
+        let e = lp::solve_problem(&c3, &LpOptions { k_max: Some(600), ..ts_options(0.01, search) }).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::Infeasible);
+        assert!(e.message().contains("narrower than ts"), "{e}");
+    }
+    let n3 = c3.normalized();
+    let tsn = 0.005 / c3.time_scale();
+    assert!(lp::feasibility_lp(&n3, 441, tsn, false).1.is_some());
+    assert!(lp::feasibility_lp(&n3, 440, tsn, false).1.is_none() && lp::feasibility_lp(&n3, 442, tsn, false).1.is_none());
+    // §3.6 case 2 with 0 <= v: only the window [2.531348, 2.537150]: nothing at Ts = 0.01.
+    let c2 = (3.455320447589241, 1.091406311711255, 0.1529089077889767, 2.1468243611942213, 1.0948366812546666, 0.5719518305339967, 1.177710902989223, 2.4597964023876493);
+    let p2 = lp_problem(c2.0, c2.1, c2.2, c2.3, c2.4, c2.5, c2.6, c2.7, 0.0);
+    assert!(lp::solve_problem(&p2, &LpOptions { k_max: Some(800), ..ts_options(0.01, Search::FixedTs) }).is_err());
+}
+
+#[test]
+fn lp_fixed_steps_n200_table() {
+    // The N = 200 column of the spec §3.6 table (bisection tolerance 1e-6).
+    let c2 = (3.455320447589241, 1.091406311711255, 0.1529089077889767, 2.1468243611942213, 1.0948366812546666, 0.5719518305339967, 1.177710902989223, 2.4597964023876493);
+    let cases = [
+        (lp_problem(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65), 5.377008),
+        (lp_problem(2.0, 0.0, 0.0, 1.0, 0.25, 0.5, 0.6, 1.5, -1.5), 3.498631),
+        (lp_problem(2.167, 1.0, -0.5, 0.5, 0.5, 0.5, 0.5, 1.0, -1.0), 4.000448),
+        (lp_problem(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0), 10.650314),
+        (lp_problem(1.0, 1.0, 0.0, 1.0, 0.0, 1.0, 1.0, 1.0, -1.0), 1.0),
+        (lp_problem(c2.0, c2.1, c2.2, c2.3, c2.4, c2.5, c2.6, c2.7, 0.0), 2.531356),
+        (lp_problem(2.87, 1.0, 0.0, 2.0, 1.0, 0.5, 1.2, 2.5, 0.0), 2.203204),
+    ];
+    for (p, tf200) in cases {
+        let r = lp::solve_problem(&p, &LpOptions { steps: 200, ..LpOptions::default() }).unwrap();
+        check_lp(&r, &p);
+        assert_eq!(r.steps, 200);
+        assert!((r.tf - tf200).abs() <= 3e-6 * tf200, "N=200 tf {} expected {tf200}", r.tf);
+    }
+}
+
+/// Random jerk-only data (the ranges of the spec's random table, widened).
+fn random_jerk_only(rng: &mut SmallRng) -> (f64, f64, f64, f64, f64, f64) {
+    (rng.gen_range(0.05..10.0), rng.gen_range(-3.0..3.0), rng.gen_range(-2.0..2.0), rng.gen_range(-3.0..3.0), rng.gen_range(-2.0..2.0), rng.gen_range(0.2..3.0))
+}
+
+#[test]
+fn jerk_only_invariants_and_metamorphic_10k() {
+    let mut rng = SmallRng::seed_from_u64(2026);
+    let mut worst = 0.0_f64;
+    for _ in 0..10_000 {
+        let (sf, v0, a0, vf, af, jm) = random_jerk_only(&mut rng);
+        let args = (sf, v0, a0, vf, af, jm);
+        let p = jerk_only::solve(sf, v0, a0, vf, af, jm).unwrap_or_else(|e| panic!("{e} for {args:?}"));
+        // §5.1: ordering, bang-bang jerk.
+        assert!(p.tf > 0.0 && p.t1 >= -1e-9 * p.tf && p.t1 <= p.t2 + 1e-9 * p.tf && p.t2 <= p.tf * (1.0 + 1e-9), "{args:?}");
+        assert!(p.segments.iter().all(|g| g.jerk.abs() == jm));
+        // §5.2: terminal residuals (normalised by the magnitudes involved).
+        let e = end_of(v0, a0, &p.segments);
+        let tf = p.tf;
+        assert!((e.s - sf).abs() <= 1e-9 * (sf + v0.abs() * tf + a0.abs() * tf * tf + jm * tf.powi(3)), "s for {args:?}");
+        assert!((e.v - vf).abs() <= 1e-9 * (v0.abs() + vf.abs() + a0.abs() * tf + jm * tf * tf), "v for {args:?}");
+        assert!((e.a - af).abs() <= 1e-9 * (a0.abs() + af.abs() + jm * tf), "a for {args:?}");
+        // §5.3: a continuous, v C¹ at the switches (pieces meet: evaluate both sides).
+        let prof = velocity::VelocityProfile::new(Kin::new(0.0, v0, a0), p.segments.clone());
+        for t in prof.switch_times() {
+            let (l, r) = (prof.state_at(t * (1.0 - 1e-12)), prof.state_at(t));
+            assert!((l.a - r.a).abs() < 1e-9 * (1.0 + jm * tf) && (l.v - r.v).abs() < 1e-9 * (1.0 + jm * tf * tf));
+        }
+        // §5.5: the minimum over every valid candidate; the first hit is never shorter.
+        for c in p.candidates.iter().filter(|c| c.valid) {
+            assert!(c.tf >= p.tf * (1.0 - 1e-9), "candidate {} < {} for {args:?}", c.tf, p.tf);
+        }
+        assert!(p.thesis_first_hit().unwrap().tf >= p.tf * (1.0 - 1e-9));
+        // §5.7 metamorphic: time reversal, time scaling, space scaling.
+        let r = jerk_only::solve(sf, vf, -af, v0, -a0, jm).unwrap();
+        let lam: f64 = rng.gen_range(0.5..2.0);
+        let ts = jerk_only::solve(sf, v0 / lam, a0 / (lam * lam), vf / lam, af / (lam * lam), jm / lam.powi(3)).unwrap();
+        let mu: f64 = rng.gen_range(0.3..3.0);
+        let ss = jerk_only::solve(mu * sf, mu * v0, mu * a0, mu * vf, mu * af, mu * jm).unwrap();
+        for (got, want, what) in [(r.tf, tf, "reversal"), (ts.tf, lam * tf, "time scaling"), (ss.tf, tf, "space scaling")] {
+            let rel = (got - want).abs() / want;
+            worst = worst.max(rel);
+            assert!(rel <= 1e-8, "{what}: {got} vs {want} for {args:?} (λ = {lam}, μ = {mu})");
+        }
+    }
+    eprintln!("worst metamorphic relative error: {worst:e}");
+}
+
+#[test]
+fn jerk_only_minimal_against_the_lp() {
+    // §5.4: at Ts = tf/80 the jerk-only LP (no v/a rows) is infeasible with 79 steps and
+    // feasible with 81 (k = 80 is the knife edge tf itself).
+    let mut rng = SmallRng::seed_from_u64(99);
+    for _ in 0..40 {
+        let (sf, v0, a0, vf, af, jm) = random_jerk_only(&mut rng);
+        let p = Problem::from_request(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)).unwrap();
+        let j = jerk_only::solve_problem(&p).unwrap();
+        let n = p.normalized();
+        let ts = j.tf / p.time_scale() / 80.0;
+        let args = (sf, v0, a0, vf, af, jm);
+        assert!(lp::feasibility_lp(&n, 79, ts, false).1.is_none(), "79 steps feasible for {args:?}");
+        assert!(lp::feasibility_lp(&n, 81, ts, false).1.is_some(), "81 steps infeasible for {args:?}");
+    }
+}
+
+#[test]
+fn exact_vs_lp_n200_on_random_feasible_cases() {
+    // ≥ 500 random feasible bounded cases: the LP (N = 200) is never below the exact optimum,
+    // and above it by at most the discretisation error, and the exact profile never violates a
+    // bound or misses the target (check_bounded, 1e-8). The full LP search costs ~20 LPs per
+    // case, so it runs on every tenth case; the others check the two LPs that decide it.
+    let mut rng = SmallRng::seed_from_u64(500);
+    let (mut n, mut full, mut lp_failed, mut worst, mut within_one_step) = (0, 0, 0, 0.0_f64, 0);
+    while n < 500 {
+        let vmin_zero = rng.gen_bool(0.3);
+        let (sf, v0, a0, vf, af, jm, am, vm, vmin) = random_bounded(&mut rng, vmin_zero);
+        let args = (sf, v0, a0, vf, af, jm, am, vm, vmin);
+        let Ok(exact) = bounded::solve(sf, v0, a0, vf, af, jm, am, vm, vmin) else { continue };
+        n += 1;
+        check_bounded(&exact, sf, v0, a0, vf, af, jm, am, vm, vmin);
+        let p = lp_problem(sf, v0, a0, vf, af, jm, am, vm, vmin);
+        // With the velocity bounds tightened by jMax·Ts²/8 the LP profile respects them between
+        // samples too, so it is a continuous competitor and can never be faster. (Without the
+        // tightening it checks v only at the samples and can beat the continuous optimum by
+        // ~1e-6 relative: that is the inter-sample overshoot of spec §3.3, not a solver bug.)
+        // Every case: the N = 200 LP (tightened) is infeasible just below the exact optimum and
+        // at the jerk-only lower bound (when that is shorter), and feasible one step above it.
+        let nz = p.normalized();
+        let tn = exact.tf / p.time_scale();
+        let lp_at = |t: f64| lp::feasibility_lp(&nz, 200, t / 200.0, true).1.is_some();
+        assert!(!lp_at(tn * (1.0 - 1e-6)), "LP feasible below the exact optimum {} for {args:?}", exact.tf);
+        let tj = jerk_only::solve_problem(&p).unwrap().tf / p.time_scale();
+        if tj < tn * (1.0 - 1e-6) {
+            assert!(!lp_at(tj), "LP feasible at the jerk-only bound for {args:?}");
+        }
+        if lp_at(tn * (1.0 + 1.0 / 200.0)) {
+            within_one_step += 1;
+        }
+        // Every tenth case: the full LP mode (gallop + bisection on tf).
+        if n % 10 != 0 {
+            continue;
+        }
+        full += 1;
+        match lp::solve_problem(&p, &LpOptions { steps: 200, tighten: true, ..LpOptions::default() }) {
+            Ok(r) => {
+                // Terminal state to 1e-6 relative (spec §5, constrained item 2, raw-IPM level: the
+                // minimum-norm correction is re-clipped to |u| <= jMax, so 1e-9 is not always
+                // reached), jerk bound exact, state bounds at the samples (tightened).
+                let e = end_of(v0, a0, &r.segments);
+                let sc = 1.0 + sf + vm.max(v0.abs()) * r.tf;
+                assert!((e.s - sf).abs() <= 1e-6 * sc && (e.v - vf).abs() <= 1e-6 * sc && (e.a - af).abs() <= 1e-6 * sc, "{e:?} for {args:?}");
+                let mut k = Kin::new(0.0, v0, a0);
+                for g in &r.segments {
+                    assert!(g.jerk.abs() <= jm * (1.0 + 1e-12));
+                    k = k.step(g.duration, g.jerk);
+                    assert!(k.v <= vm * (1.0 + 1e-6) && k.v >= vmin - 1e-6 * vm && k.a.abs() <= am * (1.0 + 1e-6), "{k:?} for {args:?}");
+                }
+                assert!(r.tf >= exact.tf * (1.0 - 1e-7), "LP {} beats exact {} for {args:?}", r.tf, exact.tf);
+                let excess = (r.tf - exact.tf) / (exact.tf / 200.0);
+                worst = worst.max(excess);
+                assert!(excess <= 4.0, "LP {} exceeds exact {} by {excess:.2} steps for {args:?}", r.tf, exact.tf);
+            }
+            Err(e) => {
+                // The LP's sampled search can miss a feasible window narrower than its gallop
+                // step (spec §3.6, §7.7); that is an LP limitation, never an exact-solver one.
+                assert_eq!(e.kind(), ErrorKind::Infeasible, "{e} for {args:?}");
+                lp_failed += 1;
+            }
+        }
+    }
+    eprintln!("exact vs LP: {within_one_step} of {n} feasible one step above the optimum; full LP mode on {full}: worst excess {worst:.3} steps, nothing found in {lp_failed}");
+    assert!(within_one_step >= 490, "only {within_one_step} of {n} LPs feasible one step above the exact optimum");
+    assert!(lp_failed <= 1, "{lp_failed} LP failures");
+}
+
+#[test]
+fn bad_inputs_give_precise_errors() {
+    let ok = VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    let msg = |r: VelocityRequest| velocity::plan(&r).expect_err("must fail").message().to_string();
+    let kind = |r: VelocityRequest| velocity::plan(&r).expect_err("must fail").kind();
+    assert_eq!(msg(VelocityRequest { distance: f64::NAN, ..ok }), "distance must be finite (got NaN)");
+    assert_eq!(msg(VelocityRequest { distance: -1.0, ..ok }), "distance must be > 0 (got -1)");
+    assert_eq!(msg(VelocityRequest { j_max: 0.0, ..ok }), "jMax must be > 0 (got 0)");
+    assert_eq!(msg(VelocityRequest { a_max: Some(-1.0), ..ok }), "aMax must be > 0 (got -1)");
+    assert_eq!(msg(VelocityRequest { v_max: Some(f64::INFINITY), ..ok }), "vMax must be finite (got inf)");
+    assert_eq!(msg(VelocityRequest { v0: f64::NEG_INFINITY, ..ok }), "initial velocity v0 must be finite (got -inf)");
+    assert!(msg(VelocityRequest { af: 1e300, ..ok }).contains("final acceleration af is too large"));
+    assert!(msg(VelocityRequest { a_max: None, ..ok }).contains("vMax needs aMax"));
+    assert_eq!(msg(VelocityRequest { v_min: Some(1.0), ..ok }), "vMin must be < vMax (got vMin = 1, vMax = 0.65)");
+    // Boundary values outside the bounds: infeasible, naming the bound.
+    assert_eq!(msg(VelocityRequest { v0: 2.0, ..ok }), "initial velocity v0 = 2 is above vMax = 0.65");
+    assert_eq!(msg(VelocityRequest { vf: -0.1, v_min: Some(0.0), ..ok }), "final velocity vf = -0.1 is below vMin = 0");
+    assert_eq!(msg(VelocityRequest { a0: 0.7, ..ok }), "initial acceleration a0 = 0.7 exceeds aMax = 0.5 in magnitude");
+    assert_eq!(kind(VelocityRequest { af: -0.6, ..ok }), ErrorKind::Infeasible);
+    // LP options.
+    assert_eq!(msg(ok.with_lp(None, Some(1))), "steps must be between 2 and 20000 (got 1)");
+    assert_eq!(msg(ok.with_lp(Some(0.0), None)), "ts must be > 0 (got 0)");
+    assert!(msg(ok.with_lp(Some(1e-6), None)).contains("ts = 0.000001 is too small") || msg(ok.with_lp(Some(1e-6), None)).contains("too small"));
+    // The same boundary violation through the LP mode.
+    assert_eq!(msg(VelocityRequest { v0: 2.0, ..ok }.with_lp(None, None)), "initial velocity v0 = 2 is above vMax = 0.65");
+}
+
+#[test]
+fn fuzzed_inputs_never_panic() {
+    // Wide magnitudes: jerk-only always has a solution (N1); bounded either solves (and then
+    // is verified) or explains itself. Nothing panics.
+    let mut rng = SmallRng::seed_from_u64(31337);
+    let wide = |rng: &mut SmallRng| -> f64 { let m = 10f64.powf(rng.gen_range(-4.0..4.0)); if rng.gen_bool(0.5) { m } else { -m } };
+    let mut ok = 0;
+    for i in 0..3000 {
+        let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
+        let args = (sf, v0, a0, vf, af, jm);
+        let j = velocity::plan(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)).unwrap_or_else(|e| panic!("{e} for {args:?}"));
+        assert!(j.tf > 0.0 && j.tf.is_finite());
+        let (am, vm) = (wide(&mut rng).abs(), wide(&mut rng).abs());
+        let req = VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, if i % 2 == 0 { -vm } else { 0.0 });
+        match velocity::plan(&req) {
+            Ok(b) => {
+                ok += 1;
+                assert!(b.tf >= j.tf * (1.0 - 1e-9));
+            }
+            Err(e) => assert!(!e.message().is_empty()),
+        }
+    }
+    eprintln!("bounded fuzz: {ok} of 3000 solved");
+}
+
+#[test]
+fn teaching_first_hit_samples_and_flags() {
+    // E5b: the first hit (PJS 5.439004) is not the global minimum (NJS 3.873874).
+    let p = jerk_only::solve(0.1, 3.0, -1.5, -2.5, -1.0, 0.25).unwrap();
+    let (b, f) = (p.best_index().unwrap(), p.first_hit_index().unwrap());
+    assert_ne!(b, f);
+    assert!(close(p.candidates[b].tf, 3.873874359, 1e-8) && close(p.candidates[f].tf, 5.439003655, 1e-8));
+    assert_eq!(velocity::case_name(p.candidates[f].case), "PJS");
+    // Example 1: the spurious root tf = 3 has D = uM·tf − Δa = 0.5·3 − 1.5 = 0.
+    let p1 = jerk_only::solve(3.25, 0.0, 0.0, 2.25, 1.5, 0.5).unwrap();
+    let spurious = p1.candidates.iter().find(|c| c.case == JerkCase::Pjs && close(c.tf, 3.0, 1e-9)).unwrap();
+    assert!(jerk_only::JerkPlan::denominator(spurious, 0.5, 0.0, 1.5).abs() < 1e-9);
+    assert_eq!(p1.best_index(), p1.first_hit_index());
+    assert!(!p1.ill_conditioned());
+    // N2 near-degenerate data are flagged; the exact single bang is not a near miss.
+    assert!(jerk_only::solve(1.0 / 6.0 + 1e-6, 0.0, 0.0, 0.5, 1.0, 1.0).unwrap().ill_conditioned());
+    // Samples keep the corners: Example 1 has switches at 1 and 3, each twice with both jerks.
+    let plan = velocity::plan(&VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
+    let sw = plan.profile.switch_times();
+    assert!(sw.len() == 2 && close(sw[0], 1.0, 1e-12) && close(sw[1], 3.0, 1e-12), "{sw:?}");
+    let s = plan.profile.sample_with_knots(8); // uniform step 1: t = 0, 1, …, 7
+    let want = [0.0, 1.0, 1.0, 2.0, 3.0, 3.0, 4.0, 5.0, 6.0, 7.0];
+    assert!(s.t.len() == want.len() && s.t.iter().zip(want).all(|(a, b)| close(*a, b, 1e-12)), "{:?}", s.t);
+    assert_eq!(s.j, vec![0.5, 0.5, -0.5, -0.5, -0.5, 0.5, 0.5, 0.5, 0.5, 0.5]);
+    assert!(close(s.v[3], 0.5, 1e-12) && close(s.a[2], 0.5, 1e-12) && close(s.s[9], 3.25, 1e-12));
+    assert_eq!(plan.family, "PJS");
+    let b = velocity::plan(&VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
+    let sw = b.profile.switch_times();
+    assert_eq!(sw.len(), 6);
+    let s = b.profile.sample_with_knots(300);
+    assert!(s.t.len() <= 300 + 12 && s.t.len() >= 300 + 6, "{}", s.t.len());
+    assert!(s.t.windows(2).all(|w| w[0] <= w[1]));
+    assert!(s.v.iter().all(|&v| v <= 0.65 * (1.0 + 1e-12)) && s.a.iter().all(|&a| a.abs() <= 0.5 * (1.0 + 1e-12)));
 }

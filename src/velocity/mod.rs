@@ -13,6 +13,7 @@
 //! | `bounded_ramps` | profiles without a cruise: three jerk ramps with optional acceleration plateaus |
 //! | `bounded_cruise` | profiles with a cruise at `vMax`/`vMin`: two velocity-level halves |
 //! | [`lp`] | the thesis' discretised LP (teaching mode) on Clarabel, with robust searches |
+//! | `teaching` | what the playground shows: corner-keeping samples, first hit vs global minimum |
 //!
 //! Entry point: [`plan`] with a [`VelocityRequest`]. All internal solving is done in normalised
 //! units (length `sf`, time `(sf/jMax)^(1/3)`, so that `sf = 1` and `jMax = 1`), which is exact by
@@ -24,6 +25,9 @@ mod bounded_ramps;
 pub mod jerk_only;
 pub mod lp;
 pub mod poly;
+mod teaching;
+
+pub use teaching::{case_name, case_sign};
 
 use crate::error::{check, Error, Result};
 use crate::profile::{MotionState, ProfileSamples, SpeedProfile};
@@ -331,6 +335,9 @@ pub struct VelocityPlan {
     pub profile: VelocityProfile,
     /// The method used.
     pub method: Method,
+    /// Which profile won: the jerk-only case ("PJS", "NJDS", ...), the bounded profile family
+    /// ("three ramps", "cruise at vMax", ...), or "LP" for the teaching mode.
+    pub family: String,
     /// Jerk-only details (candidate table for teaching) when the problem is jerk-only and exact.
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
@@ -361,18 +368,20 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
             if p.is_jerk_only() {
                 let jp = jerk_only::solve_problem(&p)?;
                 let profile = VelocityProfile::new(p.start(), jp.segments.clone());
-                Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, jerk_only: Some(jp), lp: None })
+                let family = case_name(jp.case).to_string();
+                Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
             } else {
-                let segs = bounded::solve_problem(&p)?;
-                let profile = VelocityProfile::new(p.start(), segs.clone());
-                Ok(VelocityPlan { tf: profile.duration(), segments: segs, profile, method: Method::Exact, jerk_only: None, lp: None })
+                let b = bounded::solve_detailed(&p)?;
+                let profile = VelocityProfile::new(p.start(), b.segments.clone());
+                let family = b.family.to_string();
+                Ok(VelocityPlan { tf: profile.duration(), segments: b.segments, profile, method: Method::Exact, family, jerk_only: None, lp: None })
             }
         }
         Method::Lp => {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
-            Ok(VelocityPlan { tf: rep.tf, segments: rep.segments.clone(), profile, method: Method::Lp, jerk_only: None, lp: Some(rep) })
+            Ok(VelocityPlan { tf: rep.tf, segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
         }
     }
 }
