@@ -7,6 +7,8 @@ use kinolab::wasm;
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
+mod velocity;
+
 fn js(json: &str) -> JsValue {
     JSON::parse(json).expect("test JSON is valid")
 }

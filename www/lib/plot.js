@@ -18,6 +18,9 @@ export class SignalPlot {
     this.bounds = [];
     this.targets = [];
     this.cursorX = null;
+    this.marks = [];
+    this.extraDraw = [];
+    this.frozenY = null;
     this.data = [[0, 1], ...series.map(() => [0, 0])];
     const self = this;
     this.u = new uPlot(
@@ -30,6 +33,7 @@ export class SignalPlot {
           // Keep bound lines and target markers in view, with a little headroom.
           y: {
             range: (u, lo, hi) => {
+              if (self.frozenY) return self.frozenY;
               const extra = [...self.bounds, ...self.targets.map((p) => p.y)];
               let a = Math.min(lo, ...extra), b = Math.max(hi, ...extra);
               if (!(b - a > 1e-12)) { a -= 1; b += 1; }
@@ -41,7 +45,9 @@ export class SignalPlot {
         legend: { show: true, live: false },
         cursor: { drag: { x: false, y: false } },
         axes: [{ label: xLabel, size: 40 }, { size: 56 }],
-        series: [{ label: xLabel }, ...series.map((s, i) => ({ label: s.label, stroke: s.color ?? COLORS[i % COLORS.length], width: 1.6 }))],
+        series: [{ label: xLabel }, ...series.map((s, i) => ({
+          label: s.label, stroke: s.color ?? COLORS[i % COLORS.length], width: s.width ?? 1.6,
+          ...(s.dash ? { dash: s.dash } : {}), ...(s.spanGaps ? { spanGaps: true } : {}) }))],
         hooks: { draw: [(u) => self._overlay(u)] },
       },
       this.data,
@@ -77,6 +83,23 @@ export class SignalPlot {
     this.u.redraw(false);
   }
 
+  /** Labelled vertical lines [{ x, label, color? }] (e.g. switch times t1, t2, tf). */
+  setMarks(marks) {
+    this.marks = marks;
+    this.u.redraw(false);
+  }
+
+  /** Keep the y range fixed (e.g. while a handle is dragged); `false` returns to auto range. */
+  freezeY(on) {
+    this.frozenY = on ? [this.u.scales.y.min, this.u.scales.y.max] : null;
+    if (!on) this.u.setData(this.data);
+  }
+
+  /** Extra drawing after the built-in overlay: fn(u, ctx) in canvas pixels (e.g. handles). */
+  addDraw(fn) {
+    this.extraDraw.push(fn);
+  }
+
   _overlay(u) {
     const { ctx } = u;
     const { left, top, width, height } = u.bbox;
@@ -97,6 +120,18 @@ export class SignalPlot {
       const x = u.valToPos(p.x, 'x', true), y = u.valToPos(p.y, 'y', true);
       ctx.beginPath(); ctx.arc(x, y, 5 * devicePixelRatio, 0, 2 * Math.PI); ctx.stroke();
     }
+    ctx.font = `${11 * devicePixelRatio}px system-ui, sans-serif`;
+    ctx.textBaseline = 'top';
+    for (const m of this.marks) {
+      if (!Number.isFinite(m.x)) continue;
+      const x = u.valToPos(m.x, 'x', true);
+      ctx.strokeStyle = m.color ?? '#6b7280';
+      ctx.fillStyle = m.color ?? '#6b7280';
+      ctx.setLineDash([2 * devicePixelRatio, 3 * devicePixelRatio]);
+      ctx.beginPath(); ctx.moveTo(x, top); ctx.lineTo(x, top + height); ctx.stroke();
+      ctx.setLineDash([]);
+      if (m.label) ctx.fillText(m.label, x + 3 * devicePixelRatio, top + 2 * devicePixelRatio);
+    }
     if (this.cursorX !== null) {
       const x = u.valToPos(this.cursorX, 'x', true);
       ctx.strokeStyle = '#f59e0b';
@@ -104,5 +139,6 @@ export class SignalPlot {
       ctx.beginPath(); ctx.moveTo(x, top); ctx.lineTo(x, top + height); ctx.stroke();
     }
     ctx.restore();
+    for (const fn of this.extraDraw) { ctx.save(); fn(u, ctx); ctx.restore(); }
   }
 }

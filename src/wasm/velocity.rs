@@ -1,0 +1,325 @@
+//! `planVelocity`: minimum-time velocity planning (jerk-only MTVP, exact bounded optimum, or the
+//! thesis' LP teaching mode).
+
+use super::{js_error, parse, reject_unknown, Obj};
+use crate::error::{check, Error};
+use crate::velocity::jerk_only::{self, JerkPlan};
+use crate::velocity::lp::LpReport;
+use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, VelocityRequest};
+use js_sys::Array;
+use serde::Deserialize;
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const TS: &'static str = r#"
+/** Options of {@link planVelocity}. Units: m, s, m/s, m/s², m/s³. The motion goes from
+ *  (s, v, a) = (0, v0, a0) to (distance, vf, af) with |jerk| ≤ jMax, and optionally |a| ≤ aMax and
+ *  vMin ≤ v ≤ vMax. Omitting aMax and vMax gives the jerk-only problem (v may go negative). */
+export interface PlanVelocityOptions {
+  /** Distance to travel, > 0. */
+  distance: number;
+  v0: number; a0: number; vf: number; af: number;
+  /** Jerk bound, > 0. */
+  jMax: number;
+  /** Acceleration bound, > 0 (optional). */
+  aMax?: number;
+  /** Velocity bound, > 0 (optional; needs aMax). */
+  vMax?: number;
+  /** Velocity floor (default −vMax; 0 forbids reversing; needs vMax). */
+  vMin?: number;
+  /** "exact" (default): the continuous-time optimum. "lp": the thesis' discretised LP. */
+  method?: "exact" | "lp";
+  /** LP only: fixed sampling time Ts (s); the number of steps is searched (thesis mode). */
+  ts?: number;
+  /** LP only: fixed number of steps N (2 … 20000, default 100); tf is bisected. Not with ts. */
+  steps?: number;
+  /** About this many samples uniform in time (2 … 1e6, default 500); every switch time is added
+   *  twice (left and right limit) so that the jerk plots as a staircase. */
+  samples?: number;
+}
+/** One constant-jerk piece. */
+export interface VelocitySegment { duration: number; jerk: number; }
+/** One extremal examined by the jerk-only MTVP (spec §2.5), in thesis order. */
+export interface JerkCandidateRow {
+  /** "PJDS" | "NJDS" (single bang) | "PJS" | "NJS" (root of the + / − quartic). */
+  case: string;
+  /** Sign of the first jerk: +1 or −1. */
+  sign: number;
+  /** The root (or single-bang duration), s. */
+  tf: number;
+  /** Switch times (s); NaN when undefined (spurious root). */
+  t1: number; t2: number;
+  /** Denominator D = uM·tf − (af − a0) of the t2 formula (0 at the spurious root, E6). */
+  d: number;
+  /** Reaches the target with ordered switch times. */
+  valid: boolean;
+  /** Normalised end-state residual after exact propagation (Infinity when not simulated). */
+  residual: number;
+  /** Why it was rejected ("" when valid). */
+  note: string;
+  /** Its pieces (empty when not constructible). */
+  segments: VelocitySegment[];
+}
+/** The jerk-only MTVP with its teaching table: the problem without aMax / vMax. For a
+ *  jerk-only request this is the solution; otherwise it is a lower bound on tf. */
+export interface JerkOnlyReport {
+  tf: number;
+  /** Signed jerk of the first piece (±jMax). */
+  uM: number;
+  t1: number; t2: number;
+  case: string;
+  candidates: JerkCandidateRow[];
+  /** Index of the global minimum in `candidates`. */
+  best: number;
+  /** Index of the thesis' first hit (first valid in thesis order); differs from `best` in the
+   *  E5 counter-examples. */
+  firstHit: number;
+  /** Near single-bang data: tf is very sensitive to the inputs (spec N2). */
+  illConditioned: boolean;
+}
+/** One LP of the teaching mode's search. */
+export interface LpCallRow {
+  /** Horizon N·Ts tried (s). */
+  tf: number; steps: number; ts: number;
+  /** Clarabel's status ("Solved", "PrimalInfeasible", …). */
+  status: string;
+  iterations: number;
+  /** Optimal terminal slack ε (normalised; NaN when not solved). Feasible iff ≈ 0. */
+  epsilon: number;
+  feasible: boolean;
+}
+/** The LP teaching mode's report. */
+export interface LpReportResult {
+  ts: number; steps: number;
+  /** The jerk-only optimum: no discrete solution is shorter. */
+  lowerBound: number;
+  calls: LpCallRow[];
+  /** Prop. 2 (sufficient conditions for existence). */
+  prop2: { holds: boolean; failed: string[]; sref: number };
+  terminalError: number;
+  /** Largest velocity excursion beyond the bounds between samples (m/s). */
+  interSampleOvershoot: number;
+}
+/** Result of {@link planVelocity}. */
+export interface VelocityPlanResult {
+  /** Minimum time (s). */
+  tf: number;
+  method: "exact" | "lp";
+  /** The winning profile: jerk-only case ("PJS", …), bounded family ("cruise at vMax", …) or "LP". */
+  family: string;
+  /** Constant-jerk pieces; for "lp" the N sampling steps. */
+  segments: VelocitySegment[];
+  /** Samples (see `samples`); `t` is non-decreasing. */
+  t: Float64Array; s: Float64Array; v: Float64Array; a: Float64Array; j: Float64Array;
+  /** Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp"). */
+  switches: Float64Array;
+  /** MTVP switch times (jerk-only exact requests; NaN otherwise). */
+  t1: number; t2: number;
+  /** The jerk-only MTVP and its candidate table (always present). */
+  jerkOnly: JerkOnlyReport;
+  /** The LP report ("lp" only, else null). */
+  lp: LpReportResult | null;
+  /** Remarks: the vehicle reverses, ill-conditioned data, Prop. 2 not satisfied, … */
+  warnings: string[];
+}
+"#;
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase")]
+struct Options {
+    distance: f64,
+    v0: f64,
+    a0: f64,
+    vf: f64,
+    af: f64,
+    j_max: f64,
+    #[serde(default)]
+    a_max: Option<f64>,
+    #[serde(default)]
+    v_max: Option<f64>,
+    #[serde(default)]
+    v_min: Option<f64>,
+    #[serde(default)]
+    method: Option<String>,
+    #[serde(default)]
+    ts: Option<f64>,
+    #[serde(default)]
+    steps: Option<usize>,
+    #[serde(default)]
+    samples: Option<usize>,
+}
+
+const FIELDS: &[&str] = &["distance", "v0", "a0", "vf", "af", "jMax", "aMax", "vMax", "vMin", "method", "ts", "steps", "samples"];
+
+fn segments(key: &str, segs: &[Segment]) -> (String, JsValue) {
+    let arr: Array = segs.iter().map(|g| Obj::new().num("duration", g.duration).num("jerk", g.jerk).build()).collect();
+    (key.to_string(), arr.into())
+}
+
+fn jerk_report(jp: &JerkPlan, p: &Problem) -> Obj {
+    let rows: Array = jp
+        .candidates
+        .iter()
+        .map(|c| {
+            let (k, segs) = segments("segments", &c.segments);
+            Obj::new()
+                .str("case", case_name(c.case))
+                .num("sign", case_sign(c.case))
+                .num("tf", c.tf)
+                .num("t1", c.t1)
+                .num("t2", c.t2)
+                .num("d", JerkPlan::denominator(c, p.j_max, p.a0, p.af))
+                .bool("valid", c.valid)
+                .num("residual", c.residual)
+                .str("note", &c.note)
+                .set(&k, &segs)
+                .build()
+        })
+        .collect();
+    let idx = |i: Option<usize>| i.map_or(-1.0, |i| i as f64);
+    Obj::new()
+        .num("tf", jp.tf)
+        .num("uM", jp.u_m)
+        .num("t1", jp.t1)
+        .num("t2", jp.t2)
+        .str("case", case_name(jp.case))
+        .set("candidates", &rows.into())
+        .num("best", idx(jp.best_index()))
+        .num("firstHit", idx(jp.first_hit_index()))
+        .bool("illConditioned", jp.ill_conditioned())
+}
+
+fn lp_report(r: &LpReport) -> Obj {
+    let calls: Array = r
+        .calls
+        .iter()
+        .map(|c| {
+            Obj::new()
+                .num("tf", c.tf)
+                .num("steps", c.steps as f64)
+                .num("ts", c.ts)
+                .str("status", &c.status)
+                .num("iterations", c.iterations as f64)
+                .num("epsilon", c.epsilon)
+                .bool("feasible", c.feasible)
+                .build()
+        })
+        .collect();
+    Obj::new()
+        .num("ts", r.ts)
+        .num("steps", r.steps as f64)
+        .num("lowerBound", r.lower_bound)
+        .set("calls", &calls.into())
+        .obj("prop2", Obj::new().bool("holds", r.prop2.holds).strs("failed", &r.prop2.failed).num("sref", r.prop2.sref))
+        .num("terminalError", r.terminal_error)
+        .num("interSampleOvershoot", r.inter_sample_overshoot)
+}
+
+fn request(o: &Options) -> Result<VelocityRequest, Error> {
+    let method = match o.method.as_deref() {
+        None | Some("exact") => Method::Exact,
+        Some("lp") => Method::Lp,
+        Some(m) => return Err(Error::invalid(format!("method must be \"exact\" or \"lp\" (got \"{m}\")"))),
+    };
+    if method == Method::Exact && (o.ts.is_some() || o.steps.is_some()) {
+        return Err(Error::invalid("ts and steps apply only to method \"lp\""));
+    }
+    if o.ts.is_some() && o.steps.is_some() {
+        return Err(Error::invalid("give either ts (fixed sampling time) or steps (fixed number of steps), not both"));
+    }
+    Ok(VelocityRequest {
+        distance: o.distance,
+        v0: o.v0,
+        a0: o.a0,
+        vf: o.vf,
+        af: o.af,
+        j_max: o.j_max,
+        a_max: o.a_max,
+        v_max: o.v_max,
+        v_min: o.v_min,
+        method,
+        ts: o.ts,
+        steps: o.steps,
+    })
+}
+
+fn run(o: Options) -> Result<JsValue, Error> {
+    let req = request(&o)?;
+    let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
+    let p = Problem::from_request(&req)?;
+    let plan = velocity::plan(&req)?;
+    let jp = match &plan.jerk_only {
+        Some(jp) => jp.clone(),
+        None => jerk_only::solve_problem(&p)?,
+    };
+    let smp = plan.profile.sample_with_knots(samples);
+    let mut warnings = Vec::new();
+    let vmin = smp.v.iter().cloned().fold(f64::INFINITY, f64::min);
+    if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
+        warnings.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
+    }
+    if p.is_jerk_only() && jp.ill_conditioned() {
+        warnings.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
+    }
+    let (is_lp, switches) = match plan.method {
+        Method::Lp => (true, Vec::new()),
+        Method::Exact => (false, plan.profile.switch_times()),
+    };
+    let (t1, t2) = match (&plan.jerk_only, plan.method) {
+        (Some(j), Method::Exact) => (j.t1, j.t2),
+        _ => (f64::NAN, f64::NAN),
+    };
+    if let Some(r) = &plan.lp {
+        warnings.extend(r.warnings.iter().cloned());
+    }
+    let (k, segs) = segments("segments", &plan.segments);
+    let out = Obj::new()
+        .num("tf", plan.tf)
+        .str("method", if is_lp { "lp" } else { "exact" })
+        .str("family", &plan.family)
+        .set(&k, &segs)
+        .f64s("t", &smp.t)
+        .f64s("s", &smp.s)
+        .f64s("v", &smp.v)
+        .f64s("a", &smp.a)
+        .f64s("j", &smp.j)
+        .f64s("switches", &switches)
+        .num("t1", t1)
+        .num("t2", t2)
+        .obj("jerkOnly", jerk_report(&jp, &p));
+    let out = match &plan.lp {
+        Some(r) => out.obj("lp", lp_report(r)),
+        None => out.set("lp", &JsValue::NULL),
+    };
+    Ok(out.strs("warnings", &warnings).build())
+}
+
+/// Plan a minimum-time velocity profile along a path: distance `distance`, from velocity `v0`
+/// and acceleration `a0` to `vf`, `af`, with |jerk| ≤ `jMax` and optionally |a| ≤ `aMax`,
+/// `vMin` ≤ v ≤ `vMax`.
+///
+/// `method: "exact"` (default) returns the true continuous-time optimum: the corrected MTVP
+/// (every extremal of both jerk signs, the minimum taken) when only the jerk is bounded, and
+/// the exact generalised bang-bang optimum otherwise. `method: "lp"` runs the thesis'
+/// discretised LP (teaching mode) with `steps` (default 100) or a fixed `ts`; its segments are
+/// the sampling steps and `lp.calls` logs every LP solved.
+///
+/// ```js
+/// // Thesis Ch. 1, Example 1 (jerk only): tf = 7, t1 = 1, t2 = 3.
+/// const r = planVelocity({ distance: 3.25, v0: 0, a0: 0, vf: 2.25, af: 1.5, jMax: 0.5 });
+/// r.tf; r.t1; r.t2;                 // 7, 1, 3
+/// r.segments;                       // [{ duration: 1, jerk: 0.5 }, { duration: 2, jerk: -0.5 }, { duration: 4, jerk: 0.5 }]
+/// r.jerkOnly.candidates[r.jerkOnly.firstHit];   // the thesis' answer (can be longer, E5)
+/// // With bounds, exact and LP (N = 200):
+/// const b = { distance: 2, v0: 0, a0: 0, vf: 0, af: 0, jMax: 0.5, aMax: 0.5, vMax: 0.65 };
+/// planVelocity(b).tf;                               // 5.376923 (a 7-piece S-curve)
+/// planVelocity({ ...b, method: "lp", steps: 200 }).tf; // ≈ 5.377008, never below the exact one
+/// ```
+/// Throws an `Error` (with `kind` "invalid-input" or "infeasible") whose message names the
+/// problem, e.g. "jMax must be > 0 (got 0)" or "initial velocity v0 = 2 is above vMax = 1".
+#[wasm_bindgen(js_name = planVelocity, unchecked_return_type = "VelocityPlanResult")]
+pub fn plan_velocity(#[wasm_bindgen(unchecked_param_type = "PlanVelocityOptions")] options: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown(&options, "options", FIELDS)?;
+    let o: Options = parse(options)?;
+    run(o).map_err(|e| js_error(&e))
+}
