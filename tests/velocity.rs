@@ -1,8 +1,9 @@
 //! Tests of the velocity planners against the spec's worked examples (§2.6, §3.7), brute force,
 //! random boundary conditions and bad inputs.
+#![allow(clippy::too_many_arguments, clippy::type_complexity)]
 
 use kinolab::velocity::jerk_only::{self, JerkCase};
-use kinolab::velocity::{self, propagate, Kin, Method, Segment, VelocityRequest};
+use kinolab::velocity::{self, propagate, Kin, Segment, VelocityRequest};
 use kinolab::{ErrorKind, SpeedProfile};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};

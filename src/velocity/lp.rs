@@ -349,6 +349,7 @@ pub fn prop2(p: &Problem) -> Prop2 {
 
 /// One ε-LP at `steps` steps of `ts` (normalised units). Returns the call record (normalised
 /// times) and, when feasible and verified, the jerk sequence.
+#[allow(clippy::needless_range_loop)] // row-by-row assembly reads best with explicit indices
 pub fn feasibility_lp(n: &Problem, steps: usize, ts: f64, tighten: bool) -> (LpCall, Option<Vec<f64>>) {
     let mut call = LpCall { tf: ts * steps as f64, steps, ts, status: String::new(), iterations: 0, epsilon: f64::NAN, feasible: false };
     if steps == 0 || !(ts > 0.0) || !ts.is_finite() {

@@ -19,6 +19,9 @@
 //! units (length `sf`, time `(sf/jMax)^(1/3)`, so that `sf = 1` and `jMax = 1`), which is exact by
 //! scaling invariance and keeps the polynomials well conditioned.
 
+// `!(x > 0.0)` is used on purpose throughout: unlike `x <= 0.0` it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod bounded;
 mod bounded_cruise;
 mod bounded_ramps;
