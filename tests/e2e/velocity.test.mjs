@@ -186,3 +186,37 @@ test('bad input shows the core message in the banner, and the page recovers', as
   assert.deepEqual(problems, []);
   await page.close();
 });
+
+test('every preset solves; the thesis-mode LP explains a window narrower than Ts', async () => {
+  const { page, problems } = await openDemo();
+  // Spec values (§2.6, §3.7, §4.5, §3.6) for the presets.
+  const want = {
+    'Ex 1': 7, 'Ex 2 (8.42)': 4.001212071, 'Ex 2 (101/12)': 4, 'E5 counter-example': 3.873874359, PJDS: 1, NJDS: 1,
+    'near-degenerate': 1.031748, 'bounded Ex 1': 5.376923, 'bounded Ex 2': 3.498603, 'bounded Ex 3': 4,
+    'AGV (ch. 3)': 10.650285, 'window < Ts (§3.6)': 2.203202,
+  };
+  const names = await page.evaluate(() => Object.keys(window.kinolab.presets));
+  assert.deepEqual(names.sort(), Object.keys(want).sort());
+  for (const name of names) {
+    await page.getByRole('button', { name, exact: true }).click();
+    assert.equal(await page.locator('#error').isHidden(), true, `${name}: no error`);
+    const tf = await page.evaluate(() => window.kinolab.exact.tf);
+    assert.ok(Math.abs(tf - want[name]) < 2e-6 * want[name], `${name}: tf = ${tf}, want ${want[name]}`);
+  }
+  // §3.6 case 3 at Ts = 0.05: no grid point falls in the feasible window [2.2032, 2.2091].
+  await page.getByLabel('fixed Ts, search k (thesis)').check();
+  const n0 = await page.evaluate(() => window.kinolab.lpDone);
+  await page.getByLabel('Ts', { exact: true }).fill('0.05');
+  await waitLp(page, n0);
+  await page.waitForFunction(() => window.kinolab.lpError !== null, null, { timeout: 20000 });
+  assert.match(await page.locator('.card2.lp').textContent(), /narrower than ts/);
+  assert.equal(await page.locator('#error').isHidden(), true, 'the exact optimum is unaffected');
+  // Fixed N finds it.
+  const n1 = await page.evaluate(() => window.kinolab.lpDone);
+  await page.getByLabel('fixed N, bisect tf (recommended)').check();
+  await waitLp(page, n1);
+  const lp = await page.evaluate(() => window.kinolab.lp?.tf);
+  assert.ok(Math.abs(lp - 2.203206) < 1e-5, `LP tf ${lp}`);
+  assert.deepEqual(problems, []);
+  await page.close();
+});
