@@ -313,7 +313,8 @@ fn run(o: Options) -> Result<JsValue, Error> {
 /// // With bounds, exact and LP (N = 200):
 /// const b = { distance: 2, v0: 0, a0: 0, vf: 0, af: 0, jMax: 0.5, aMax: 0.5, vMax: 0.65 };
 /// planVelocity(b).tf;                               // 5.376923 (a 7-piece S-curve)
-/// planVelocity({ ...b, method: "lp", steps: 200 }).tf; // ≈ 5.377008, never below the exact one
+/// planVelocity({ ...b, method: "lp", steps: 200 }).tf; // ≈ 5.377008, not below the exact optimum
+/// // (the LP bounds v only at its samples; the excursion between them is lp.interSampleOvershoot)
 /// ```
 /// Throws an `Error` (with `kind` "invalid-input" or "infeasible") whose message names the
 /// problem, e.g. "jMax must be > 0 (got 0)" or "initial velocity v0 = 2 is above vMax = 1".

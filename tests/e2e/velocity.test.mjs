@@ -123,7 +123,8 @@ test('with bounds on, the plotted profiles respect them; dragging aMax tightens 
   assert.ok(s.lpTf >= s.tf, `LP ${s.lpTf} vs exact ${s.tf}`);
   assert.ok(Math.max(...defined(s.v)) > 0.65 * (1 - 1e-9), 'the cruise touches vMax');
   // Drag the aMax bar down: a smaller bound, a longer time, still respected.
-  const { mid } = await drag(page, 'a', 'aMax', 25);
+  const { mid, under, to } = await drag(page, 'a', 'aMax', 25);
+  assert.ok(Math.hypot(under[0] - to[0], under[1] - to[1]) < 1.5, `bar at ${under}, pointer at ${to}`);
   const after = await snapshot(page);
   assert.ok(after.state.aMax < 0.5 && after.state.aMax > 0.05, `aMax = ${after.state.aMax}`);
   assert.ok(mid.state.aMax < 0.5);

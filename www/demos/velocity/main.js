@@ -106,10 +106,17 @@ panel.append(lpRow);
 lpRow.addEventListener('change', (e) => {
   if (e.target.name === 'lpmode') state.lp.mode = e.target.value;
   if (e.target.id === 'lp-auto') state.lp.auto = e.target.checked;
+  lpRes = null; lpErr = null;
+  refreshPlots(); renderLp(); renderCompare();
   scheduleLp();
 });
-sliders.steps = slider(panel, { label: 'N', min: 10, max: 400, step: 1, value: state.lp.steps, title: 'number of steps (fixed-N mode)', onInput: (v) => { state.lp.steps = v; scheduleLp(); } });
-sliders.ts = slider(panel, { label: 'T<sub>s</sub>', min: 0.002, max: 0.5, log: true, value: state.lp.ts, unit: 's', title: 'sampling time (fixed-Ts mode)', onInput: (v) => { state.lp.ts = v; scheduleLp(); } });
+const lpChanged = () => { lpRes = null; lpErr = null; refreshPlots(); renderLp(); renderCompare(); scheduleLp(); };
+sliders.steps = slider(panel, { label: 'N', min: 10, max: 400, step: 1, value: state.lp.steps, title: 'number of steps (fixed-N mode)', onInput: (v) => { state.lp.steps = v; lpChanged(); } });
+sliders.ts = slider(panel, { label: 'T<sub>s</sub>', min: 0.002, max: 0.5, log: true, value: state.lp.ts, unit: 's', title: 'sampling time (fixed-Ts mode)', onInput: (v) => { state.lp.ts = v; lpChanged(); } });
+const lpNote = document.createElement('p');
+lpNote.className = 'hint';
+lpNote.textContent = 'The LP runs on the page thread: a search at N = 200 takes about a second (≈ 30 LPs).';
+panel.append(lpNote);
 buttons(panel, { 'run LP now': () => runLp() });
 
 function syncControls() {
@@ -241,6 +248,10 @@ function refreshPlots() {
 
 // ---- solving --------------------------------------------------------------------------------
 function onChange({ dragging = false } = {}) {
+  // The LP answer belongs to the previous inputs: drop it until the LP has been run again.
+  lpRes = null;
+  lpErr = null;
+  renderLp();
   solve();
   if (!dragging) scheduleLp();
   else { clearTimeout(lpTimer); lpTimer = null; }
@@ -296,7 +307,7 @@ function renderCompare() {
     : lpRes ? `<b id="lp-tf">${f6(lpRes.tf)} s</b> <span class="sub">${lpRes.lp.steps} steps of ${format(lpRes.lp.ts)} s,
         ${lpRes.lp.calls.length} LPs, ${us(lpMs)}</span>
         <div class="sub">+${((lpRes.tf / exact.tf - 1) * 100).toFixed(4)} % over the exact optimum</div>`
-    : '<span class="sub">not run yet</span>';
+    : `<span class="sub">${state.lp.auto ? 'computing after the last change…' : 'inputs changed: press “run LP now”'}</span>`;
   compareEl.innerHTML = `
     <div class="card2 exact"><div>exact optimum</div><b id="exact-tf">${exact ? f6(exact.tf) + ' s' : '—'}</b>
       <span class="sub">${exact ? exact.family : ''}, ${us(exactMs)}</span></div>
