@@ -76,6 +76,9 @@ export interface JerkOnlyReport {
   firstHit: number;
   /** Near single-bang data: tf is very sensitive to the inputs (spec N2). */
   illConditioned: boolean;
+  /** The two quartics whose positive roots are the PJS / NJS candidates (spec §2.3), in
+   *  normalised time τ = tf / timeScale: ascending coefficients of 96·Q₊(τ) and 96·Q₋(τ). */
+  quartic: { timeScale: number; plus: Float64Array; minus: Float64Array };
 }
 /** One LP of the teaching mode's search. */
 export interface LpCallRow {
@@ -187,6 +190,13 @@ fn jerk_report(jp: &JerkPlan, p: &Problem) -> Obj {
         .num("best", idx(jp.best_index()))
         .num("firstHit", idx(jp.first_hit_index()))
         .bool("illConditioned", jp.ill_conditioned())
+        .obj("quartic", {
+            let n = p.normalized();
+            Obj::new()
+                .num("timeScale", p.time_scale())
+                .f64s("plus", &jerk_only::quartic(&n, 1.0))
+                .f64s("minus", &jerk_only::quartic(&n, -1.0))
+        })
 }
 
 fn lp_report(r: &LpReport) -> Obj {

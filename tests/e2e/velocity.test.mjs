@@ -158,6 +158,11 @@ test('the candidate table shows the thesis first hit against the global minimum 
   });
   assert.ok(Math.abs(cand - 5.439003655) < 1e-6, `candidate ends at ${cand}`);
   assert.match(await page.locator('#warnings').textContent(), /reverses/);
+  // The quartic plot: Q₋ changes sign at the optimum 3.873874 and Q₊ at the first hit 5.439004.
+  const q = await page.evaluate(() => { const d = window.kinolab.qplot.data; return { x: d[0], p: d[1], m: d[2], marks: window.kinolab.qplot.marks.map((m) => m.x) }; });
+  const signChangeNear = (y, t) => q.x.some((x, i) => i > 0 && Math.abs(x - t) < 0.1 && Math.sign(y[i]) !== Math.sign(y[i - 1]));
+  assert.ok(signChangeNear(q.m, 3.873874) && signChangeNear(q.p, 5.439004), 'sign changes at the roots');
+  assert.ok(q.marks.some((x) => Math.abs(x - 3.873874359) < 1e-8) && q.marks.some((x) => Math.abs(x - 5.439003655) < 1e-8));
   assert.deepEqual(problems, []);
   await page.close();
 });

@@ -59,6 +59,19 @@ fn jerk_only_example1_with_samples_and_marks() {
     let spurious = rows.iter().find(|c| get(c, "case").as_string().as_deref() == Some("PJS") && (num(c, "tf") - 3.0).abs() < 1e-9).expect("spurious root listed");
     assert!(!get(spurious, "valid").as_bool().unwrap() && num(spurious, "d").abs() < 1e-9);
     assert!(get(spurious, "note").as_string().unwrap().contains("E6"));
+    // The quartics (normalised time): Q₊ vanishes at the roots 7 and 3 (the spurious one), Q₋
+    // has no positive root near them (spec §2.3 numeric checks).
+    let q = get(&jo, "quartic");
+    let ts = num(&q, "timeScale");
+    close(ts, (3.25f64 / 0.5).cbrt(), 1e-12);
+    let horner = |c: &[f64], x: f64| c.iter().rev().fold(0.0, |a, ci| a * x + ci);
+    let (plus, minus) = (arr(&q, "plus"), arr(&q, "minus"));
+    assert_eq!(plus.len(), 5);
+    let scale = plus.iter().map(|c| c.abs()).fold(0.0, f64::max) * (7.0 / ts).powi(4);
+    for root in [7.0, 3.0] {
+        assert!(horner(&plus, root / ts).abs() < 1e-12 * scale, "Q+({root}) = {}", horner(&plus, root / ts));
+    }
+    assert!(horner(&minus, 7.0 / ts).abs() > 1e-3 * scale);
     // The vehicle touches v = 0 at t = 4 but never reverses: no warning.
     assert_eq!(list(&r, "warnings").len(), 0);
 }

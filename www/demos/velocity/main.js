@@ -154,6 +154,32 @@ const plots = {
   s: new SignalPlot(plotsEl, { title: 'distance s(t)', xLabel: 't [s]', series: SERIES('s', 'm'), height: 185 }),
 };
 
+// The two quartics of spec §2.3 (their positive roots are the PJS / NJS candidates), on an
+// asinh scale so that their sign changes stay visible over many orders of magnitude.
+const qplot = new SignalPlot(document.getElementById('qplot'), {
+  title: 'quartics 96·Q₊(tf), 96·Q₋(tf) (asinh scale): the PJS / NJS candidates are their positive roots',
+  xLabel: 'tf [s]', series: [{ label: 'Q₊ (jerk +jMax first)', color: '#2563eb' }, { label: 'Q₋ (jerk −jMax first)', color: '#dc2626' }], height: 210,
+});
+
+function renderQuartics() {
+  const jo = exact.jerkOnly, q = jo.quartic;
+  const roots = jo.candidates.filter((c) => c.case === 'PJS' || c.case === 'NJS');
+  const tmax = 1.25 * Math.max(exact.tf, ...jo.candidates.map((c) => c.tf).filter(Number.isFinite));
+  const horner = (c, x) => c.reduce((acc, _, i) => acc * x + c[c.length - 1 - i], 0);
+  const scale = 1e-3 * Math.max(...Array.from(q.plus, Math.abs), 1e-300);
+  const n = 400, x = [], yp = [], ym = [];
+  for (let i = 0; i <= n; i++) {
+    const t = (tmax * i) / n, tau = t / q.timeScale;
+    x.push(t);
+    yp.push(Math.asinh(horner(q.plus, tau) / scale));
+    ym.push(Math.asinh(horner(q.minus, tau) / scale));
+  }
+  qplot.setData(x, yp, ym);
+  qplot.setBounds([0]);
+  qplot.setMarks(roots.map((c) => ({ x: c.tf, label: `#${jo.candidates.indexOf(c) + 1}${c.valid ? '' : ' ✗'}`,
+    color: c.case === 'PJS' ? '#1d4ed8' : '#b91c1c' })));
+}
+
 const tfOf = () => exact?.tf ?? 1;
 const dragTo = (key, transform = (y) => y) => (y) => { state[key] = transform(y); if (sliders[key]) sliders[key].set(state[key]); onChange({ dragging: true }); };
 const positive = (y) => Math.max(Math.abs(y), 1e-3);
@@ -340,6 +366,7 @@ function renderCandidates() {
   });
   document.getElementById('candidates').innerHTML = `<thead><tr><th>#</th><th>case</th><th>u<sub>M</sub></th><th>t<sub>f</sub></th><th>t<sub>1</sub></th>
     <th>t<sub>2</sub></th><th>D</th><th>residual</th><th>accepted</th><th>reason</th></tr></thead><tbody>${rows.join('')}</tbody>`;
+  renderQuartics();
 }
 
 document.getElementById('candidates').addEventListener('click', (e) => {
@@ -397,6 +424,7 @@ window.kinolab = {
   get lpError() { return lpErr; },
   lpDone: lpSeq,
   plots,
+  qplot,
   handles,
   /** Client coordinates of a plot handle: plot = 'j' | 'a' | 'v' | 's', id = 'v0', 'vMax', … */
   handleClient(plot, id) { return handles[plot].client(id); },
