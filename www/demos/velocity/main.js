@@ -106,18 +106,18 @@ panel.append(lpRow);
 lpRow.addEventListener('change', (e) => {
   if (e.target.name === 'lpmode') state.lp.mode = e.target.value;
   if (e.target.id === 'lp-auto') state.lp.auto = e.target.checked;
-  lpRes = null; lpErr = null;
+  lpSeq++; cancelLp(); lpRes = null; lpErr = null;
   refreshPlots(); renderLp(); renderCompare();
   scheduleLp();
 });
-const lpChanged = () => { lpRes = null; lpErr = null; refreshPlots(); renderLp(); renderCompare(); scheduleLp(); };
+const lpChanged = () => { lpSeq++; cancelLp(); lpRes = null; lpErr = null; refreshPlots(); renderLp(); renderCompare(); scheduleLp(); };
 sliders.steps = slider(panel, { label: 'N', min: 10, max: 400, step: 1, value: state.lp.steps, title: 'number of steps (fixed-N mode)', onInput: (v) => { state.lp.steps = v; lpChanged(); } });
 sliders.ts = slider(panel, { label: 'T<sub>s</sub>', min: 0.002, max: 0.5, log: true, value: state.lp.ts, unit: 's', title: 'sampling time (fixed-Ts mode)', onInput: (v) => { state.lp.ts = v; lpChanged(); } });
 const lpNote = document.createElement('p');
 lpNote.className = 'hint';
-lpNote.textContent = 'The LP runs on the page thread: a search at N = 200 takes about a second (≈ 30 LPs).';
+lpNote.textContent = 'The LP search runs in a Web Worker (≈ 30 LPs; about a second at N = 200); a change cancels it.';
 panel.append(lpNote);
-buttons(panel, { 'run LP now': () => runLp() });
+buttons(panel, { 'run LP now': () => runLp(), 'cancel LP': () => { lpSeq++; cancelLp(); renderCompare(); } });
 
 function syncControls() {
   for (const k of ['distance', 'v0', 'a0', 'vf', 'af', 'jMax', 'aMax', 'vMax']) sliders[k].set(state[k]);
@@ -274,7 +274,10 @@ function refreshPlots() {
 
 // ---- solving --------------------------------------------------------------------------------
 function onChange({ dragging = false } = {}) {
-  // The LP answer belongs to the previous inputs: drop it until the LP has been run again.
+  // The LP answer belongs to the previous inputs: drop it (and stop a running search) until the
+  // LP has been run again.
+  lpSeq++;
+  cancelLp();
   lpRes = null;
   lpErr = null;
   renderLp();
@@ -308,19 +311,47 @@ function scheduleLp() {
   lpTimer = setTimeout(runLp, LP_DELAY);
 }
 
+// The LP runs in a Web Worker (lp-worker.js); a newer request cancels the running one.
+let worker = null, lpBusy = false;
+
+function lpWorker() {
+  if (!worker) {
+    worker = new Worker(new URL('./lp-worker.js', import.meta.url), { type: 'module' });
+    worker.onmessage = (e) => onLpResult(e.data);
+  }
+  return worker;
+}
+
+function cancelLp() {
+  if (lpBusy && worker) { worker.terminate(); worker = null; }
+  lpBusy = false;
+}
+
 function runLp() {
   clearTimeout(lpTimer);
   lpTimer = null;
   lpSeq++;
-  if (banner.el.hidden === false) { lpRes = null; lpErr = null; renderLp(); return; }
-  const r = call('planVelocity', lpOptions());
-  lpMs = r.ms;
-  if (r.ok) { lpRes = r.value; lpErr = null; } else { lpRes = null; lpErr = r.error.message; }
+  cancelLp();
+  if (banner.el.hidden === false) {
+    lpRes = null; lpErr = null; renderLp();
+    if (window.kinolab) window.kinolab.lpDone = lpSeq;
+    return;
+  }
+  lpBusy = true;
+  lpWorker().postMessage({ seq: lpSeq, options: lpOptions() });
+  renderCompare();
+}
+
+function onLpResult(m) {
+  if (m.seq !== lpSeq) return; // an answer to inputs that have changed since
+  lpBusy = false;
+  lpMs = m.ms;
+  if (m.ok) { lpRes = m.value; lpErr = null; } else { lpRes = null; lpErr = m.message; }
   refreshPlots();
   renderLp();
   renderCompare();
   renderWarnings();
-  if (window.kinolab) window.kinolab.lpDone = lpSeq;
+  if (window.kinolab) window.kinolab.lpDone = m.seq;
 }
 
 // ---- output ---------------------------------------------------------------------------------
@@ -333,7 +364,7 @@ function renderCompare() {
     : lpRes ? `<b id="lp-tf">${f6(lpRes.tf)} s</b> <span class="sub">${lpRes.lp.steps} steps of ${format(lpRes.lp.ts)} s,
         ${lpRes.lp.calls.length} LPs, ${us(lpMs)}</span>
         <div class="sub">+${((lpRes.tf / exact.tf - 1) * 100).toFixed(4)} % over the exact optimum</div>`
-    : `<span class="sub">${state.lp.auto ? 'computing after the last change…' : 'inputs changed: press “run LP now”'}</span>`;
+    : `<span class="sub">${lpBusy ? 'solving LPs…' : state.lp.auto ? 'runs after the last change…' : 'inputs changed: press “run LP now”'}</span>`;
   compareEl.innerHTML = `
     <div class="card2 exact"><div>exact optimum</div><b id="exact-tf">${exact ? f6(exact.tf) + ' s' : '—'}</b>
       <span class="sub">${exact ? exact.family : ''}, ${us(exactMs)}</span></div>
@@ -422,7 +453,7 @@ window.kinolab = {
   get exact() { return exact; },
   get lp() { return lpRes; },
   get lpError() { return lpErr; },
-  lpDone: lpSeq,
+  lpDone: 0,
   plots,
   qplot,
   handles,
