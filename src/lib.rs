@@ -7,6 +7,7 @@
 //! |---|---|
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//! | [`parking`] | autonomous parking: multi-optimised η³ maneuvers of 1–3 paths with cusps among convex obstacles |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
@@ -17,6 +18,7 @@ pub mod error;
 pub mod eta;
 pub mod geometry;
 pub mod numeric;
+pub mod parking;
 pub mod path;
 pub mod profile;
 pub mod velocity;

@@ -25,8 +25,9 @@ export class Animator {
     this.scrub.min = 0; this.scrub.max = 1000; this.scrub.step = 1; this.scrub.value = 0;
     this.scrub.setAttribute('aria-label', 'time');
     this.scrub.addEventListener('input', () => {
+      const t = (Number(this.scrub.value) / 1000) * this.duration; // read before pause() re-renders
       this.pause();
-      this.seek((Number(this.scrub.value) / 1000) * this.duration);
+      this.seek(t);
     });
     this.speedSel = document.createElement('select');
     this.speedSel.setAttribute('aria-label', 'playback speed');

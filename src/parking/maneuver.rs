@@ -1,0 +1,142 @@
+//! Direction patterns, the z layout of Table 2.1 and the interpolation data of each path
+//! (spec §4.2–§4.3).
+//!
+//! With h paths and σᵢ = ±1 the direction of path i (alternating), z ∈ R^{8h−4} is
+//!
+//! | block | entries | contents |
+//! |---|---|---|
+//! | κ̇ | 2h | (start, end) κ̇ of spline 1, of spline 2, … |
+//! | η | 2h | (η_a, η_b) of spline 1, of spline 2, … |
+//! | cusp positions | 2(h−1) | (X₁, Y₁), (X₂, Y₂), … |
+//! | cusp tangents | h−1 | Θ₁, … (the tangent of spline i at its end, not the car heading) |
+//! | cusp curvatures | h−1 | K₁, … (the curvature of spline i at its end) |
+//!
+//! Each spline is parameterised in its own direction of travel: its tangent is the car heading
+//! on a forward path and the heading + π on a backward one, and κ = σ tan δ / l. At cusp i the
+//! end of spline i is (Xᵢ, Yᵢ, Θᵢ, Kᵢ) and the start of spline i+1 is (Xᵢ, Yᵢ, Θᵢ + π, −Kᵢ):
+//! the steering angle is held during the stop, so the curvature flips sign.
+
+use super::car::Car;
+use crate::eta::EndpointData;
+use std::f64::consts::PI;
+
+/// A car configuration q = (x, y, θ, δ): rear-axle midpoint, heading, steering angle.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Config {
+    pub x: f64,
+    pub y: f64,
+    pub theta: f64,
+    pub delta: f64,
+}
+
+impl Config {
+    pub const fn new(x: f64, y: f64, theta: f64, delta: f64) -> Self {
+        Self { x, y, theta, delta }
+    }
+}
+
+/// Which direction the last path must have (the goal modality of §4.2).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum GoalMode {
+    /// The last move is forward ("front parking").
+    Forward,
+    /// The last move is backward.
+    Backward,
+    /// Either.
+    #[default]
+    Any,
+}
+
+impl GoalMode {
+    pub fn allows(self, last: f64) -> bool {
+        match self {
+            GoalMode::Forward => last > 0.0,
+            GoalMode::Backward => last < 0.0,
+            GoalMode::Any => true,
+        }
+    }
+}
+
+/// h paths with alternating directions, the first one `first` (+1 forward, −1 backward).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Pattern {
+    pub h: usize,
+    pub first: i8,
+}
+
+impl Pattern {
+    pub fn new(h: usize, first: i8) -> Self {
+        Self { h, first: if first < 0 { -1 } else { 1 } }
+    }
+    /// σᵢ for path i (0-based).
+    pub fn direction(&self, i: usize) -> f64 {
+        let s = if i % 2 == 0 { self.first } else { -self.first };
+        s as f64
+    }
+    pub fn directions(&self) -> Vec<f64> {
+        (0..self.h).map(|i| self.direction(i)).collect()
+    }
+    pub fn last(&self) -> f64 {
+        self.direction(self.h - 1)
+    }
+    /// dim Z = 8h − 4.
+    pub fn dim(&self) -> usize {
+        8 * self.h - 4
+    }
+    /// "+ − +" style label.
+    pub fn label(&self) -> String {
+        self.directions().iter().map(|d| if *d > 0.0 { "+" } else { "−" }).collect::<Vec<_>>().join(" ")
+    }
+    // Offsets of the z blocks.
+    pub(crate) fn dk(&self, i: usize, end: bool) -> usize {
+        2 * i + end as usize
+    }
+    pub(crate) fn eta(&self, i: usize, end: bool) -> usize {
+        2 * self.h + 2 * i + end as usize
+    }
+    pub(crate) fn cusp_pos(&self, c: usize) -> usize {
+        4 * self.h + 2 * c
+    }
+    pub(crate) fn cusp_theta(&self, c: usize) -> usize {
+        6 * self.h - 2 + c
+    }
+    pub(crate) fn cusp_kappa(&self, c: usize) -> usize {
+        7 * self.h - 3 + c
+    }
+}
+
+/// The interpolation data of one path: start and end of its spline, and (η_a, η_b).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathData {
+    pub direction: f64,
+    pub start: EndpointData,
+    pub end: EndpointData,
+    pub eta: [f64; 2],
+}
+
+/// The data of every path for the vector z (§4.3).
+pub fn path_data(car: &Car, start: &Config, goal: &Config, pattern: &Pattern, z: &[f64]) -> Vec<PathData> {
+    let h = pattern.h;
+    let l = car.wheelbase;
+    (0..h)
+        .map(|i| {
+            let sigma = pattern.direction(i);
+            let back = if sigma < 0.0 { PI } else { 0.0 };
+            let mut a = if i == 0 {
+                EndpointData::new(start.x, start.y, start.theta + back, sigma * start.delta.tan() / l, 0.0, 0.0)
+            } else {
+                let p = pattern.cusp_pos(i - 1);
+                EndpointData::new(z[p], z[p + 1], z[pattern.cusp_theta(i - 1)] + PI, -z[pattern.cusp_kappa(i - 1)], 0.0, 0.0)
+            };
+            let mut b = if i + 1 == h {
+                EndpointData::new(goal.x, goal.y, goal.theta + back, sigma * goal.delta.tan() / l, 0.0, 0.0)
+            } else {
+                let p = pattern.cusp_pos(i);
+                EndpointData::new(z[p], z[p + 1], z[pattern.cusp_theta(i)], z[pattern.cusp_kappa(i)], 0.0, 0.0)
+            };
+            a.dkappa = z[pattern.dk(i, false)];
+            b.dkappa = z[pattern.dk(i, true)];
+            PathData { direction: sigma, start: a, end: b, eta: [z[pattern.eta(i, false)], z[pattern.eta(i, true)]] }
+        })
+        .collect()
+}

@@ -1,0 +1,350 @@
+//! Autonomous parking: multi-optimised maneuvers of 1–3 η³-spline paths with cusps among
+//! convex obstacles (thesis §2.1; spec `ch2_eta_splines_parking_trailer.md` §1.1, §4, §5).
+//!
+//! | file | piece |
+//! |---|---|
+//! | [`car`] | the car: wheelbase, δM → κM, κ̇M, body rectangle |
+//! | [`scene`] | obstacles (convex pieces), bounds, separating-axis gap |
+//! | [`maneuver`] | direction patterns, the z layout of Table 2.1, the interpolation data (§4.3) |
+//! | [`evaluate`] | the optimiser's kernel and the final dense verification |
+//! | [`nelder_mead`] | the deterministic simplex minimiser |
+//! | [`search`] | guesses, scaled penalised optimisation, the h = 1, 2, 3 sequence search |
+//! | [`timing`] | velocity profiles per path (stopping at cusps) and δ(t) |
+//! | [`presets`] | the thesis' examples on placeholder geometry and three more scenes |
+//!
+//! Entry point: [`plan`] with a [`Request`]. Only maneuvers that pass the dense verification
+//! are returned; otherwise the error says what blocked the search.
+//!
+//! **Backward paths (spec §9.4).** The thesis' occupancy span uses the tangent angle arg p′ as
+//! the car heading on every path; on a backward path the heading is arg p′ + π, which is what
+//! is used here (the body is not symmetric about the rear axle).
+
+pub mod car;
+pub mod evaluate;
+pub mod maneuver;
+pub mod nelder_mead;
+pub mod presets;
+pub mod scene;
+pub mod search;
+pub mod timing;
+
+pub use car::Car;
+pub use maneuver::{Config, GoalMode, PathData, Pattern};
+pub use scene::Scene;
+pub use search::Effort;
+pub use timing::{SpeedLimits, Timing};
+
+use crate::error::{check, Error, Result};
+use crate::eta::EtaSpline;
+use crate::geometry::DVec2;
+use evaluate::{Sampling, Verification};
+use search::{Candidate, Context};
+
+/// Largest number of paths a request may ask for.
+pub const MAX_PATHS: usize = 3;
+
+/// A previous result to start from: its direction pattern and z (Table 2.1 layout).
+#[derive(Debug, Clone, PartialEq)]
+pub struct WarmStart {
+    pub directions: Vec<f64>,
+    pub z: Vec<f64>,
+}
+
+/// A parking request.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Request {
+    pub car: Car,
+    /// Obstacle polygons (convex or simple; non-convex ones are split).
+    pub obstacles: Vec<Vec<[f64; 2]>>,
+    /// Optional parking-area bounds (min corner, max corner) the body must stay inside.
+    pub bounds: Option<([f64; 2], [f64; 2])>,
+    pub start: Config,
+    pub goal: Config,
+    pub goal_mode: GoalMode,
+    /// λ1, λ2, λ3 ≥ 0 (not all zero) of J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
+    pub weights: [f64; 3],
+    /// 1 … 3.
+    pub max_paths: usize,
+    pub warm_start: Option<WarmStart>,
+    pub speed: SpeedLimits,
+    /// Body-point step of the optimiser's sampling (m).
+    pub eps: f64,
+    /// Body-point step of the verification (m); the verification also uses ≥ 10× the
+    /// optimiser's samples.
+    pub verify_eps: f64,
+    pub effort: Effort,
+}
+
+impl Default for Request {
+    fn default() -> Self {
+        Self {
+            car: Car::default(),
+            obstacles: Vec::new(),
+            bounds: None,
+            start: Config::default(),
+            goal: Config::default(),
+            goal_mode: GoalMode::Any,
+            weights: [0.5, 0.2, 0.3],
+            max_paths: MAX_PATHS,
+            warm_start: None,
+            speed: SpeedLimits::default(),
+            eps: 0.2,
+            verify_eps: 0.02,
+            effort: Effort::default(),
+        }
+    }
+}
+
+/// Verification grid density relative to the optimiser's.
+pub const VERIFY_FACTOR: usize = 10;
+
+/// One pattern tried by the search.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attempt {
+    pub sequence: String,
+    pub feasible: bool,
+    pub cost: f64,
+    /// Why it was rejected (empty when feasible).
+    pub reason: String,
+}
+
+/// A verified maneuver.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Maneuver {
+    pub pattern: Pattern,
+    /// The optimal z (Table 2.1 layout).
+    pub z: Vec<f64>,
+    pub paths: Vec<PathData>,
+    pub splines: Vec<EtaSpline>,
+    /// Indices on the verification grid.
+    pub kappa_max: f64,
+    pub dkappa_max: f64,
+    pub total_length: f64,
+    /// J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
+    pub cost: f64,
+    /// Smallest separating-axis gap between the body and the scene on the verification grid (m).
+    pub clearance: f64,
+    pub verify_samples: Vec<usize>,
+    /// Largest body-point step of the verification grid (m).
+    pub verify_eps: f64,
+    pub evaluations: usize,
+    pub warm_started: bool,
+    pub attempts: Vec<Attempt>,
+    pub timing: Timing,
+}
+
+impl Maneuver {
+    /// A warm start from this result.
+    pub fn warm_start(&self) -> WarmStart {
+        WarmStart { directions: self.pattern.directions(), z: self.z.clone() }
+    }
+    /// The cusp configurations (x, y, car heading, steering held).
+    pub fn cusps(&self, car: &Car) -> Vec<Config> {
+        self.paths
+            .windows(2)
+            .map(|w| {
+                let e = w[0].end;
+                let heading = e.theta + if w[0].direction < 0.0 { std::f64::consts::PI } else { 0.0 };
+                Config::new(e.x, e.y, crate::geometry::wrap_angle(heading), car.steer_of(e.kappa, w[0].direction))
+            })
+            .collect()
+    }
+}
+
+fn check_config(name: &str, c: &Config, car: &Car) -> Result<()> {
+    check::bounded(&format!("{name}.x"), c.x, scene::COORD_LIMIT)?;
+    check::bounded(&format!("{name}.y"), c.y, scene::COORD_LIMIT)?;
+    check::bounded(&format!("{name}.theta"), c.theta, 1e3)?;
+    check::finite(&format!("{name}.delta"), c.delta)?;
+    if c.delta.abs() > car.max_steer {
+        return Err(Error::invalid(format!(
+            "{name}.delta must be within ±maxSteer = ±{} rad (got {})",
+            car.max_steer, c.delta
+        )));
+    }
+    Ok(())
+}
+
+fn validate(r: &Request) -> Result<Scene> {
+    r.car.validate()?;
+    check_config("start", &r.start, &r.car)?;
+    check_config("goal", &r.goal, &r.car)?;
+    for (i, w) in r.weights.iter().enumerate() {
+        check::bounded(&format!("weights[{i}]"), check::non_negative(&format!("weights[{i}]"), *w)?, 1e6)?;
+    }
+    if r.weights.iter().sum::<f64>() <= 0.0 {
+        return Err(Error::invalid("weights: at least one of λ1, λ2, λ3 must be > 0"));
+    }
+    check::count("maxPaths", r.max_paths, 1, MAX_PATHS)?;
+    let eps = check::positive("eps", r.eps)?;
+    let veps = check::positive("verifyEps", r.verify_eps)?;
+    if eps < 1e-3 || eps > 1.0 || veps < 1e-4 || veps > eps {
+        return Err(Error::invalid(format!(
+            "eps must be in [0.001, 1] m and verifyEps in [0.0001, eps] (got eps = {eps}, verifyEps = {veps})"
+        )));
+    }
+    for (n, v) in [("speed.vMax", r.speed.v_max), ("speed.aMax", r.speed.a_max), ("speed.jMax", r.speed.j_max)] {
+        check::bounded(n, check::positive(n, v)?, 1e3)?;
+    }
+    let a = DVec2::new(r.start.x, r.start.y);
+    let b = DVec2::new(r.goal.x, r.goal.y);
+    if a.distance(b) < 1e-6 && crate::geometry::wrap_angle(r.start.theta - r.goal.theta).abs() < 1e-9 {
+        return Err(Error::invalid("the start and goal configurations coincide: there is nothing to plan"));
+    }
+    Scene::new(&r.obstacles, r.bounds)
+}
+
+fn pose_gap(car: &Car, scene: &Scene, c: &Config) -> (f64, Option<usize>) {
+    let body = car.body(DVec2::new(c.x, c.y), crate::geometry::unit(c.theta));
+    scene.gap(&body, (0.5 * car.length()).hypot(0.5 * car.width), f64::INFINITY)
+}
+
+fn blocked(which: &str, who: Option<usize>, max_paths: usize) -> Error {
+    let what = match who {
+        Some(k) => format!("overlaps obstacle {}", k + 1),
+        None => "leaves the parking-area bounds".to_string(),
+    };
+    let paths = if max_paths == 1 { "1 path".to_string() } else { format!("{max_paths} paths or fewer") };
+    Error::infeasible(format!("no collision-free maneuver with {paths}: the {which} pose {what}"))
+}
+
+fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool, attempts: Vec<Attempt>) -> Result<Maneuver> {
+    let paths = ctx.paths(&c.pattern, &c.z);
+    let directions = c.pattern.directions();
+    let timing = timing::time_paths(&r.car, &v.splines, &directions, &r.speed, 0.04)?;
+    Ok(Maneuver {
+        pattern: c.pattern,
+        z: c.z.clone(),
+        paths,
+        cost: ctx.cost(v.kappa_max, v.dkappa_max, v.length),
+        kappa_max: v.kappa_max,
+        dkappa_max: v.dkappa_max,
+        total_length: v.length,
+        clearance: v.clearance,
+        verify_samples: v.samples,
+        verify_eps: v.eps,
+        splines: v.splines,
+        evaluations: ctx.evaluations,
+        warm_started: warm,
+        attempts,
+        timing,
+    })
+}
+
+/// Plan a parking maneuver: warm start (if given and still compatible), else the sequence
+/// search h = 1 … maxPaths over both first directions allowed by the goal mode; the first h
+/// with a verified candidate wins, and among its patterns the lowest J.
+pub fn plan(r: &Request) -> Result<Maneuver> {
+    let scene = validate(r)?;
+    let car = &r.car;
+    let (g, who) = pose_gap(car, &scene, &r.start);
+    if g <= 0.0 {
+        return Err(blocked("start", who, r.max_paths));
+    }
+    let (g, who) = pose_gap(car, &scene, &r.goal);
+    if g <= 0.0 {
+        return Err(blocked("goal", who, r.max_paths));
+    }
+    let sampling = Sampling { eps: r.eps, min_n: 16, max_n: 400, buffer: 0.5 * r.verify_eps };
+    let mut ctx = Context::new(car, &scene, r.start, r.goal, r.weights, sampling);
+    let mut attempts = Vec::new();
+
+    if let Some(w) = &r.warm_start {
+        if let Some(p) = warm_pattern(w, r)? {
+            let z0 = w.z.clone();
+            let c = ctx.optimise(&p, &z0, 0.2, r.effort.warm_evals);
+            let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+            match &v.failure {
+                None => {
+                    attempts.push(Attempt { sequence: p.label(), feasible: true, cost: c.f, reason: String::new() });
+                    return finish(&ctx, r, &c, v, true, attempts);
+                }
+                Some(why) => attempts.push(Attempt {
+                    sequence: format!("{} (warm start)", p.label()),
+                    feasible: false,
+                    cost: c.f,
+                    reason: why.clone(),
+                }),
+            }
+        }
+    }
+
+    let mut last_reason = String::new();
+    for h in 1..=r.max_paths {
+        let mut best: Option<(Candidate, Verification)> = None;
+        for first in [1i8, -1] {
+            let p = Pattern::new(h, first);
+            if !r.goal_mode.allows(p.last()) {
+                continue;
+            }
+            let cands = ctx.search_pattern(&p, &r.effort);
+            let mut reason = String::from("no candidate");
+            let mut found = None;
+            for c in cands {
+                let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+                match &v.failure {
+                    None => {
+                        found = Some((c, v));
+                        break;
+                    }
+                    Some(why) => reason = why.clone(),
+                }
+            }
+            match found {
+                Some((c, v)) => {
+                    let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
+                    attempts.push(Attempt { sequence: p.label(), feasible: true, cost, reason: String::new() });
+                    if best.as_ref().map_or(true, |(_, bv)| cost < ctx.cost(bv.kappa_max, bv.dkappa_max, bv.length)) {
+                        best = Some((c, v));
+                    }
+                }
+                None => {
+                    last_reason = format!("best candidate {} {}", p.label(), reason);
+                    attempts.push(Attempt { sequence: p.label(), feasible: false, cost: f64::NAN, reason });
+                }
+            }
+        }
+        if let Some((c, v)) = best {
+            return finish(&ctx, r, &c, v, false, attempts);
+        }
+    }
+    let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };
+    Err(Error::infeasible(format!(
+        "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
+    )))
+}
+
+/// The pattern of a warm start, or `None` when it no longer fits the request.
+fn warm_pattern(w: &WarmStart, r: &Request) -> Result<Option<Pattern>> {
+    let h = w.directions.len();
+    if h == 0 || h > MAX_PATHS {
+        return Err(Error::invalid(format!("warmStart.directions must have 1 to {MAX_PATHS} entries (got {h})")));
+    }
+    for (i, d) in w.directions.iter().enumerate() {
+        if *d != 1.0 && *d != -1.0 {
+            return Err(Error::invalid(format!("warmStart.directions[{i}] must be +1 or -1 (got {d})")));
+        }
+        if i > 0 && w.directions[i - 1] == *d {
+            return Err(Error::invalid("warmStart.directions must alternate (+1, -1, …)"));
+        }
+    }
+    let p = Pattern::new(h, if w.directions[0] > 0.0 { 1 } else { -1 });
+    if w.z.len() != p.dim() {
+        return Err(Error::invalid(format!("warmStart.z must have 8h − 4 = {} entries (got {})", p.dim(), w.z.len())));
+    }
+    for (i, v) in w.z.iter().enumerate() {
+        check::bounded(&format!("warmStart.z[{i}]"), *v, 1e6)?;
+    }
+    for i in 0..h {
+        for end in [false, true] {
+            let k = p.eta(i, end);
+            if !(w.z[k] > 0.0) {
+                return Err(Error::invalid(format!("warmStart.z[{k}] is an η and must be > 0 (got {})", w.z[k])));
+            }
+        }
+    }
+    if h > r.max_paths || !r.goal_mode.allows(p.last()) {
+        return Ok(None);
+    }
+    Ok(Some(p))
+}
