@@ -124,6 +124,9 @@ impl Scene {
             if v.len() > 1 && v[0].distance(v[v.len() - 1]) < 1e-9 {
                 v.pop();
             }
+            if v.len() > 3 && self_intersects(&v) {
+                return Err(Error::invalid(format!("{name} intersects itself: give a simple polygon")));
+            }
             let area = signed_area(&v);
             let size = bbox_size(&v);
             if v.len() < 3 || area.abs() <= 1e-9 * size * size.max(1e-9) {
@@ -135,9 +138,6 @@ impl Scene {
             if is_convex(&v) {
                 pieces.push(Convex::new(v, i));
             } else {
-                if self_intersects(&v) {
-                    return Err(Error::invalid(format!("{name} intersects itself: give a simple polygon")));
-                }
                 for tri in ear_clip(&v) {
                     pieces.push(Convex::new(tri.to_vec(), i));
                 }

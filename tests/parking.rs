@@ -1,0 +1,410 @@
+//! Parking maneuvers (spec ch. 2 §4, §5, §7 items 11–17): every preset is solved and checked
+//! independently of the planner's own verification.
+
+use kinolab::eta::EtaSpline;
+use kinolab::geometry::{wrap_angle, DVec2};
+use kinolab::parking::{self, maneuver, presets, Car, Config, GoalMode, Maneuver, Pattern, Request, WarmStart};
+use kinolab::{ErrorKind, Path};
+use std::collections::HashMap;
+use std::f64::consts::PI;
+use std::sync::OnceLock;
+
+/// Each preset planned once (cold search), shared by the tests.
+fn solved() -> &'static HashMap<&'static str, (Request, Maneuver)> {
+    static CELL: OnceLock<HashMap<&'static str, (Request, Maneuver)>> = OnceLock::new();
+    CELL.get_or_init(|| {
+        presets::all()
+            .into_iter()
+            .map(|p| {
+                let m = parking::plan(&p.request).unwrap_or_else(|e| panic!("{}: {e}", p.id));
+                (p.id, (p.request, m))
+            })
+            .collect()
+    })
+}
+
+fn heading(sp: &EtaSpline, u: f64, direction: f64) -> f64 {
+    sp.at_u(u).theta + if direction < 0.0 { PI } else { 0.0 }
+}
+
+#[test]
+fn presets_connect_start_cusps_and_goal_exactly() {
+    for (id, (r, m)) in solved() {
+        let car = &r.car;
+        let l = car.wheelbase;
+        let h = m.splines.len();
+        assert_eq!(h, m.pattern.h);
+        assert_eq!(m.z.len(), 8 * h - 4, "{id}: dim Z = 8h − 4");
+        let dirs = m.pattern.directions();
+        // Start: car pose and steering.
+        let s0 = m.splines[0].at_u(0.0);
+        assert!((s0.x - r.start.x).abs() < 1e-9 && (s0.y - r.start.y).abs() < 1e-9, "{id}: start position");
+        assert!(wrap_angle(heading(&m.splines[0], 0.0, dirs[0]) - r.start.theta).abs() < 1e-9, "{id}: start heading");
+        assert!((car.steer_of(s0.kappa, dirs[0]) - r.start.delta).abs() < 1e-9, "{id}: start steering");
+        // Goal.
+        let g = m.splines[h - 1].at_u(1.0);
+        assert!((g.x - r.goal.x).abs() < 1e-9 && (g.y - r.goal.y).abs() < 1e-9, "{id}: goal position");
+        assert!(wrap_angle(heading(&m.splines[h - 1], 1.0, dirs[h - 1]) - r.goal.theta).abs() < 1e-9, "{id}: goal heading");
+        assert!((dirs[h - 1] * (l * g.kappa).atan() - r.goal.delta).abs() < 1e-9, "{id}: goal steering");
+        assert!(r.goal_mode.allows(dirs[h - 1]), "{id}: goal mode");
+        // Cusps: same position and car heading, tangent jump π, κ flips, same steering, and the
+        // directions alternate.
+        for i in 0..h - 1 {
+            assert_eq!(dirs[i], -dirs[i + 1]);
+            let a = m.splines[i].at_u(1.0);
+            let b = m.splines[i + 1].at_u(0.0);
+            assert!((a.x - b.x).abs() < 1e-9 && (a.y - b.y).abs() < 1e-9, "{id}: cusp {i} position");
+            assert!((wrap_angle(b.theta - a.theta).abs() - PI).abs() < 1e-9, "{id}: cusp {i} tangent jump");
+            assert!((a.kappa + b.kappa).abs() < 1e-9, "{id}: cusp {i} curvature flip");
+            let (da, db) = (car.steer_of(a.kappa, dirs[i]), car.steer_of(b.kappa, dirs[i + 1]));
+            assert!((da - db).abs() < 1e-9, "{id}: cusp {i} steering held ({da} vs {db})");
+            assert!(wrap_angle(heading(&m.splines[i], 1.0, dirs[i]) - heading(&m.splines[i + 1], 0.0, dirs[i + 1])).abs() < 1e-9);
+            // And the cusps reported match.
+            let c = m.cusps(car)[i];
+            assert!((c.x - a.x).abs() < 1e-12 && (c.delta - da).abs() < 1e-12);
+        }
+        // The returned splines are the z of Table 2.1 rebuilt.
+        let data = maneuver::path_data(car, &r.start, &r.goal, &m.pattern, &m.z);
+        for (d, sp) in data.iter().zip(&m.splines) {
+            assert_eq!(sp.eta()[..2], d.eta);
+            assert_eq!(*sp.start(), d.start);
+        }
+    }
+}
+
+#[test]
+fn presets_respect_curvature_and_rate_bounds_on_a_dense_resampling() {
+    for (id, (r, m)) in solved() {
+        let (km, dkm) = (r.car.max_curvature(), r.car.max_curvature_rate);
+        let (mut kmax, mut dkmax, mut len) = (0.0_f64, 0.0_f64, 0.0);
+        for sp in &m.splines {
+            assert!(sp.is_regular(), "{id}: irregular spline");
+            let s = sp.sample(20_000).unwrap();
+            kmax = s.path.kappa.iter().fold(kmax, |a, k| a.max(k.abs()));
+            dkmax = s.path.dkappa.iter().fold(dkmax, |a, k| a.max(k.abs()));
+            len += sp.length();
+        }
+        assert!(kmax <= km * (1.0 + 1e-9), "{id}: max |κ| {kmax} > κM {km}");
+        assert!(dkmax <= dkm * (1.0 + 1e-9), "{id}: max |κ̇| {dkmax} > κ̇M {dkm}");
+        // The reported indices agree with the resampling.
+        assert!((m.kappa_max - kmax).abs() <= 1e-4 * kmax, "{id}: κ_max {} vs {kmax}", m.kappa_max);
+        assert!((m.dkappa_max - dkmax).abs() <= 1e-3 * dkmax, "{id}: κ̇_max {} vs {dkmax}", m.dkappa_max);
+        assert!((m.total_length - len).abs() < 1e-9 * len);
+        let j = r.weights[0] * m.kappa_max + r.weights[1] * m.dkappa_max + r.weights[2] * m.total_length;
+        assert!((m.cost - j).abs() < 1e-12 * j.max(1.0));
+    }
+}
+
+/// Does the convex quadrilateral `a` intersect the polygon `b`? Edge crossings or one inside
+/// the other: written independently of the planner's separating-axis test.
+fn overlaps(a: &[DVec2], b: &[DVec2]) -> bool {
+    let cross = |o: DVec2, p: DVec2, q: DVec2| (p - o).perp_dot(q - o);
+    let seg = |p1: DVec2, p2: DVec2, q1: DVec2, q2: DVec2| {
+        let d1 = cross(q1, q2, p1);
+        let d2 = cross(q1, q2, p2);
+        let d3 = cross(p1, p2, q1);
+        let d4 = cross(p1, p2, q2);
+        (d1 > 0.0) != (d2 > 0.0) && (d3 > 0.0) != (d4 > 0.0)
+    };
+    let inside = |p: DVec2, poly: &[DVec2]| {
+        // Even–odd ray casting.
+        let mut c = false;
+        for i in 0..poly.len() {
+            let (u, v) = (poly[i], poly[(i + 1) % poly.len()]);
+            if (u.y > p.y) != (v.y > p.y) && p.x < u.x + (p.y - u.y) / (v.y - u.y) * (v.x - u.x) {
+                c = !c;
+            }
+        }
+        c
+    };
+    for i in 0..a.len() {
+        for j in 0..b.len() {
+            if seg(a[i], a[(i + 1) % a.len()], b[j], b[(j + 1) % b.len()]) {
+                return true;
+            }
+        }
+    }
+    inside(a[0], b) || inside(b[0], a)
+}
+
+fn body(car: &Car, x: f64, y: f64, heading: f64) -> Vec<DVec2> {
+    let (s, c) = heading.sin_cos();
+    let f = DVec2::new(c, s);
+    let n = DVec2::new(-s, c);
+    let p = DVec2::new(x, y);
+    let (r, fr, w) = (car.rear_overhang, car.wheelbase + car.front_overhang, car.width / 2.0);
+    vec![p - f * r - n * w, p + f * fr - n * w, p + f * fr + n * w, p - f * r + n * w]
+}
+
+#[test]
+fn presets_are_collision_free_on_an_independent_dense_check() {
+    for (id, (r, m)) in solved() {
+        let obstacles: Vec<Vec<DVec2>> = r.obstacles.iter().map(|o| o.iter().map(|p| DVec2::new(p[0], p[1])).collect()).collect();
+        for (i, sp) in m.splines.iter().enumerate() {
+            // ≥ 10× the optimiser's sampling (its cap is 400 per path), uniform in arc length
+            // (the planner samples uniformly in u), headings from the sampled tangent.
+            let n = 4000.max(2 * m.verify_samples[i]);
+            let dir = m.pattern.direction(i);
+            let s = sp.sample(n).unwrap();
+            for k in 0..n {
+                let hd = s.path.theta[k] + if dir < 0.0 { PI } else { 0.0 };
+                let b = body(&r.car, s.path.x[k], s.path.y[k], hd);
+                for (j, o) in obstacles.iter().enumerate() {
+                    assert!(!overlaps(&b, o), "{id}: path {i} sample {k} hits obstacle {}", j + 1);
+                }
+            }
+        }
+        assert!(m.clearance > 0.0, "{id}: clearance {}", m.clearance);
+        assert!(m.verify_eps <= r.verify_eps + 1e-12, "{id}: verification step {}", m.verify_eps);
+    }
+}
+
+#[test]
+fn backward_paths_use_the_car_heading_not_the_tangent() {
+    // On the thesis garage the first path is backward: the car at the start must face 3π/4,
+    // i.e. its tangent is 3π/4 + π, and the body drawn with the tangent heading would be the
+    // mirror image about the rear axle (spec §9.4).
+    let (r, m) = &solved()["thesis-garage"];
+    assert_eq!(m.pattern, Pattern::new(2, -1), "thesis example 1 finds {{p⁻₁, p⁺₂}}");
+    let t0 = m.splines[0].at_u(0.0).theta;
+    assert!(wrap_angle(t0 - (r.start.theta + PI)).abs() < 1e-9);
+    assert!(m.timing.v.iter().filter(|&&v| v != 0.0).take(5).all(|&v| v < 0.0), "backward first");
+}
+
+#[test]
+fn thesis_examples_sequences_and_indices() {
+    let (_, m1) = &solved()["thesis-garage"];
+    let (_, m2) = &solved()["thesis-parallel"];
+    // The thesis reports (placeholder geometry here, so only the sequences must agree):
+    // Ex. 1 {p⁻₁, p⁺₂}: κ_max 0.143, κ̇_max 0.260, s 22.8, J 6.9635;
+    // Ex. 2 {p⁺₁, p⁻₂, p⁺₃}: κ_max 0.165, κ̇_max 0.551, s 17.9, J 9.1097.
+    for (name, m, thesis) in [("example 1", m1, [0.143, 0.260, 22.8, 6.9635]), ("example 2", m2, [0.165, 0.551, 17.9, 9.1097])] {
+        println!(
+            "{name}: {} κ_max {:.4} (thesis {}), κ̇_max {:.4} ({}), s_tot {:.3} ({}), J {:.4} ({})",
+            m.pattern.label(),
+            m.kappa_max,
+            thesis[0],
+            m.dkappa_max,
+            thesis[1],
+            m.total_length,
+            thesis[2],
+            m.cost,
+            thesis[3]
+        );
+    }
+    assert_eq!(m1.pattern.label(), "− +");
+    assert_eq!(m2.pattern.label(), "+ − +");
+    // Ex. 1: the placeholder garage is less cramped than the thesis' scene; the optimum is
+    // cheaper than the spec's §5.3 prototype (J = 6.3447).
+    assert!(m1.cost < 6.3447, "J = {}", m1.cost);
+}
+
+#[test]
+fn spec_fixture_p1_reproduces_its_metrics() {
+    // Spec §5.3 / §7 item 16: that garage, that z.
+    let p = presets::thesis_garage();
+    let r = &p.request;
+    let z = [
+        0.63781, 0.71746, -0.035234, 0.013356, 6.9598, 6.3670, 7.7701, 18.931, 11.292, -8.7287, -0.79209, 0.00062665,
+    ];
+    let pat = Pattern::new(2, -1);
+    let data = maneuver::path_data(&r.car, &r.start, &r.goal, &pat, &z);
+    let (mut km, mut dkm, mut len) = (0.0_f64, 0.0_f64, 0.0);
+    for d in &data {
+        let sp = EtaSpline::eta3(d.start, d.end, &d.eta).unwrap();
+        for k in 0..=5000 {
+            let q = sp.at_u(k as f64 / 5000.0);
+            km = km.max(q.kappa.abs());
+            dkm = dkm.max(q.dkappa.abs());
+        }
+        len += sp.length();
+    }
+    let j = 0.5 * km + 0.2 * dkm + 0.3 * len;
+    assert!((km - 0.21652).abs() < 1e-3, "κ_max {km}");
+    assert!((dkm - 0.71746).abs() < 1e-3, "κ̇_max {dkm}");
+    assert!((len - 20.3099).abs() < 1e-3, "s_tot {len}");
+    assert!((j - 6.3447).abs() < 1e-3, "J {j}");
+    // The planner's own dense verification accepts it as collision-free.
+    let scene = parking::Scene::new(&r.obstacles, None).unwrap();
+    let s = parking::evaluate::Sampling { eps: 0.2, min_n: 16, max_n: 400, buffer: 0.0 };
+    let v = parking::evaluate::verify(&r.car, &scene, &data, &s, 10, 0.02);
+    assert!(v.clearance > 0.0, "clearance {}", v.clearance);
+}
+
+#[test]
+fn timing_stops_at_every_cusp_and_steers_continuously() {
+    for (id, (r, m)) in solved() {
+        let t = &m.timing;
+        assert_eq!(t.durations.len(), m.splines.len());
+        assert!(t.t.windows(2).all(|w| w[1] > w[0]), "{id}: time increases");
+        let total: f64 = t.durations.iter().sum();
+        assert!((t.t[t.t.len() - 1] - total).abs() < 1e-9);
+        assert!((t.s[t.s.len() - 1] - m.total_length).abs() < 1e-6, "{id}: distance travelled");
+        // v = 0 at the start, at each cusp and at the end; the sign of v is the direction.
+        let mut tc = 0.0;
+        for (i, d) in t.durations.iter().enumerate() {
+            tc += d;
+            let k = t.t.iter().position(|&x| (x - tc).abs() < 1e-9).expect("a sample at each cusp");
+            assert!(t.v[k].abs() < 1e-9, "{id}: stops at the end of path {i}");
+        }
+        assert!(t.v[0].abs() < 1e-12);
+        for k in 0..t.t.len() {
+            let dir = m.pattern.direction(t.path[k]);
+            assert!(t.v[k] * dir >= -1e-9, "{id}: speed sign follows the direction");
+            assert!(t.v[k].abs() <= r.speed.v_max * (1.0 + 1e-9));
+            assert!(t.delta[k].abs() <= r.car.max_steer + 1e-9, "{id}: |δ| ≤ δM");
+        }
+        // δ(t) has no jumps (it is held through each cusp): |dδ/ds| = l|κ̇|/(1 + l²κ²) ≤ l κ̇M.
+        let rate = r.car.wheelbase * r.car.max_curvature_rate;
+        for k in 1..t.t.len() {
+            let ds = t.s[k] - t.s[k - 1];
+            assert!((t.delta[k] - t.delta[k - 1]).abs() <= rate * ds * 1.01 + 1e-9, "{id}: δ jumps at sample {k}");
+        }
+        let last = t.x.len() - 1;
+        assert!((t.x[last] - r.goal.x).abs() < 1e-6 && (t.y[last] - r.goal.y).abs() < 1e-6);
+        assert!(wrap_angle(t.theta[last] - r.goal.theta).abs() < 1e-6);
+    }
+}
+
+#[test]
+fn warm_start_after_a_small_drag_stays_verified() {
+    let (r, m) = &solved()["thesis-garage"];
+    let mut r2 = r.clone();
+    r2.start.x += 0.3;
+    r2.start.theta += 0.05;
+    r2.warm_start = Some(m.warm_start());
+    let w = parking::plan(&r2).unwrap();
+    assert!(w.warm_started, "{:?}", w.attempts);
+    assert_eq!(w.pattern, m.pattern);
+    assert!((w.splines[0].at_u(0.0).x - r2.start.x).abs() < 1e-9);
+    assert!(w.clearance > 0.0 && w.kappa_max <= r2.car.max_curvature() * (1.0 + 1e-9));
+    assert!(w.evaluations < m.evaluations / 5, "warm {} vs cold {}", w.evaluations, m.evaluations);
+    // Deterministic.
+    let w2 = parking::plan(&r2).unwrap();
+    assert_eq!(w.z, w2.z);
+}
+
+#[test]
+fn goal_inside_an_obstacle_is_reported() {
+    let mut r = presets::thesis_garage().request;
+    r.obstacles.push(presets::rect(-1.0, 0.0, -0.5, 0.5));
+    let e = parking::plan(&r).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Infeasible);
+    assert_eq!(e.message(), "no collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 4");
+    // The start too.
+    let mut r = presets::thesis_garage().request;
+    r.obstacles.insert(0, presets::rect(6.0, 8.0, -7.0, -5.0));
+    r.max_paths = 2;
+    let e = parking::plan(&r).unwrap_err();
+    assert_eq!(e.message(), "no collision-free maneuver with 2 paths or fewer: the start pose overlaps obstacle 1");
+}
+
+#[test]
+fn slot_narrower_than_the_car_is_reported() {
+    // A bay 1.5 m wide for a 1.6 m car.
+    let mut r = presets::perpendicular_bay().request;
+    r.obstacles[0] = presets::rect(-3.55, -0.75, -0.3, 4.2);
+    r.obstacles[1] = presets::rect(0.75, 3.55, -0.3, 4.2);
+    let e = parking::plan(&r).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Infeasible);
+    assert!(e.message().starts_with("no collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle"), "{e}");
+}
+
+#[test]
+fn a_blocked_scene_says_what_blocked_it() {
+    // A wall across the garage mouth (not touching the goal body): nothing gets in.
+    let mut r = presets::thesis_garage().request;
+    r.obstacles.push(presets::rect(2.2, 2.6, -1.7, 1.7));
+    r.max_paths = 2;
+    r.effort.short_runs = 2;
+    r.effort.polish_evals = 1500;
+    let e = parking::plan(&r).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::Infeasible);
+    assert!(e.message().starts_with("no collision-free maneuver with 2 paths or fewer was found (best candidate"), "{e}");
+}
+
+#[test]
+fn bad_input_gets_clear_errors() {
+    let base = presets::thesis_garage().request;
+    let cases: Vec<(Box<dyn Fn(&mut Request)>, &str)> = vec![
+        (Box::new(|r| r.start.x = f64::NAN), "start.x must be finite (got NaN)"),
+        (Box::new(|r| r.car.width = -1.0), "car.width must be > 0 (got -1)"),
+        (Box::new(|r| r.car.max_steer = 1.6), "car.maxSteer must be < 1.5 rad (got 1.6)"),
+        (Box::new(|r| r.weights = [0.0; 3]), "weights: at least one of λ1, λ2, λ3 must be > 0"),
+        (Box::new(|r| r.weights[1] = -0.2), "weights[1] must be >= 0 (got -0.2)"),
+        (Box::new(|r| r.max_paths = 4), "maxPaths must be between 1 and 3 (got 4)"),
+        (Box::new(|r| r.max_paths = 0), "maxPaths must be between 1 and 3 (got 0)"),
+        (Box::new(|r| r.goal.delta = 0.6), "goal.delta must be within ±maxSteer = ±0.464 rad (got 0.6)"),
+        (Box::new(|r| r.obstacles.push(vec![[0.0, 5.0], [1.0, 5.0]])), "obstacle 4 must have between 3 and 200 vertices (got 2)"),
+        (Box::new(|r| r.obstacles.push(vec![[0.0, 5.0], [1.0, 5.0], [2.0, 5.0]])), "obstacle 4 has no area (its vertices are collinear or repeated)"),
+        (
+            Box::new(|r| r.obstacles.push(vec![[0.0, 5.0], [1.0, 6.0], [1.0, 5.0], [0.0, 6.0]])),
+            "obstacle 4 intersects itself: give a simple polygon",
+        ),
+        (Box::new(|r| r.obstacles[0][1][0] = f64::INFINITY), "obstacle 1, vertex 2 x must be finite (got inf)"),
+        (Box::new(|r| r.goal = r.start), "the start and goal configurations coincide: there is nothing to plan"),
+        (
+            Box::new(|r| r.warm_start = Some(WarmStart { directions: vec![1.0, -1.0], z: vec![0.0; 5] })),
+            "warmStart.z must have 8h − 4 = 12 entries (got 5)",
+        ),
+        (
+            Box::new(|r| r.warm_start = Some(WarmStart { directions: vec![1.0, 1.0], z: vec![0.0; 12] })),
+            "warmStart.directions must alternate (+1, -1, …)",
+        ),
+    ];
+    for (edit, msg) in cases {
+        let mut r = base.clone();
+        edit(&mut r);
+        let e = parking::plan(&r).unwrap_err();
+        assert_eq!(e.kind(), ErrorKind::InvalidInput, "{msg}");
+        assert_eq!(e.message(), msg);
+    }
+}
+
+#[test]
+fn non_convex_obstacles_are_split_and_avoided() {
+    // The garage as one U-shaped (non-convex) polygon instead of three walls.
+    let mut r = presets::thesis_garage().request;
+    r.obstacles = vec![vec![
+        [-3.2, -1.7],
+        [1.9, -1.7],
+        [1.9, -1.3],
+        [-2.8, -1.3],
+        [-2.8, 1.3],
+        [1.9, 1.3],
+        [1.9, 1.7],
+        [-3.2, 1.7],
+    ]];
+    let m = parking::plan(&r).unwrap();
+    let o: Vec<DVec2> = r.obstacles[0].iter().map(|p| DVec2::new(p[0], p[1])).collect();
+    for (i, sp) in m.splines.iter().enumerate() {
+        let s = sp.sample(4000).unwrap();
+        let dir = m.pattern.direction(i);
+        for k in 0..s.path.len() {
+            let b = body(&r.car, s.path.x[k], s.path.y[k], s.path.theta[k] + if dir < 0.0 { PI } else { 0.0 });
+            assert!(!overlaps(&b, &o));
+        }
+    }
+}
+
+#[test]
+fn goal_mode_restricts_the_last_direction() {
+    let mut r = presets::thesis_parallel().request;
+    r.goal_mode = GoalMode::Backward;
+    r.max_paths = 2;
+    match parking::plan(&r) {
+        Ok(m) => assert!(m.pattern.last() < 0.0),
+        Err(e) => assert_eq!(e.kind(), ErrorKind::Infeasible),
+    }
+    // A single path honours the mode too: start right in front of a free goal.
+    let r = Request {
+        start: Config::new(-8.0, 0.0, 0.0, 0.0),
+        goal: Config::new(0.0, 1.0, 0.0, 0.0),
+        goal_mode: GoalMode::Forward,
+        max_paths: 1,
+        ..Request::default()
+    };
+    let m = parking::plan(&r).unwrap();
+    assert_eq!(m.pattern, Pattern::new(1, 1));
+    assert!(m.timing.v.iter().all(|&v| v >= 0.0));
+}
