@@ -130,7 +130,7 @@ pub fn evaluate(car: &Car, scene: &Scene, paths: &[PathData], s: &Sampling) -> M
             let p = dv[0];
             let c = corners.map(|b| p + f * b.x + left * b.y);
             let body = super::car::Body { corners: c, axes: [f, left], center: 0.5 * (c[0] + c[2]) };
-            let (g, who) = scene.gap(&body, radius, margin + 1.0);
+            let (g, who) = scene.gap(&body, radius, margin + 0.1);
             if g < m.min_gap {
                 m.min_gap = g;
                 m.gap_obstacle = who;

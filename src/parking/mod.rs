@@ -251,21 +251,24 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
 
     if let Some(w) = &r.warm_start {
         if let Some(p) = warm_pattern(w, r)? {
-            let z0 = w.z.clone();
-            let c = ctx.optimise(&p, &z0, 0.2, r.effort.warm_evals);
-            let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
-            match &v.failure {
-                None => {
-                    attempts.push(Attempt { sequence: p.label(), feasible: true, cost: c.f, reason: String::new() });
-                    return finish(&ctx, r, &c, v, true, attempts);
+            // A short polish from the previous optimum first (the usual case while dragging);
+            // if that does not verify, a longer run with a wider simplex before the full search.
+            let mut z = w.z.clone();
+            let mut why = String::new();
+            for (factor, budget) in [(0.2, r.effort.warm_evals), (0.5, 3 * r.effort.warm_evals)] {
+                let c = ctx.optimise(&p, &z, factor, budget);
+                let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+                match v.failure {
+                    None => {
+                        let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
+                        attempts.push(Attempt { sequence: p.label(), feasible: true, cost, reason: String::new() });
+                        return finish(&ctx, r, &c, v, true, attempts);
+                    }
+                    Some(w) => why = w,
                 }
-                Some(why) => attempts.push(Attempt {
-                    sequence: format!("{} (warm start)", p.label()),
-                    feasible: false,
-                    cost: c.f,
-                    reason: why.clone(),
-                }),
+                z = c.z;
             }
+            attempts.push(Attempt { sequence: format!("{} (warm start)", p.label()), feasible: false, cost: f64::NAN, reason: why });
         }
     }
 

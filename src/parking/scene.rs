@@ -47,10 +47,19 @@ impl Convex {
     /// > 0 is a lower bound on their distance, < 0 minus the penetration depth (the smallest
     /// translation that separates them).
     pub fn gap(&self, body: &Body) -> f64 {
+        self.gap_upto(body, f64::INFINITY)
+    }
+
+    /// As [`Convex::gap`], but may stop early (returning a value ≥ `enough`) as soon as an
+    /// axis separates them by at least `enough`.
+    pub fn gap_upto(&self, body: &Body, enough: f64) -> f64 {
         let mut best = f64::NEG_INFINITY;
         for (n, off) in self.normals.iter().zip(&self.offsets) {
             let lo = body.corners.iter().map(|c| n.dot(*c)).fold(f64::INFINITY, f64::min);
             best = best.max(lo - off);
+            if best >= enough {
+                return best;
+            }
         }
         for axis in body.axes {
             // The body's extent along ±axis.
@@ -171,7 +180,7 @@ impl Scene {
             if lower >= cutoff || lower >= best.0 {
                 continue;
             }
-            let g = p.gap(body);
+            let g = p.gap_upto(body, cutoff.min(best.0));
             if g < best.0 {
                 best = (g, Some(p.source));
             }

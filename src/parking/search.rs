@@ -47,7 +47,7 @@ pub struct Effort {
 
 impl Default for Effort {
     fn default() -> Self {
-        Self { short_runs: 6, short_evals: 600, polish_runs: 2, polish_evals: 5000, warm_evals: 700 }
+        Self { short_runs: 6, short_evals: 600, polish_runs: 2, polish_evals: 5000, warm_evals: 400 }
     }
 }
 
@@ -66,7 +66,7 @@ impl<'a> Context<'a> {
         let b = DVec2::new(goal.x, goal.y);
         let scale = a.distance(b) + car.length();
         let j_ref = weights[0] * car.max_curvature() + weights[1] * car.max_curvature_rate + weights[2] * scale;
-        Self { car, scene, start, goal, weights, sampling, center: 0.5 * (a + b), scale, mu: 10.0 * (1.0 + j_ref), evaluations: 0 }
+        Self { car, scene, start, goal, weights, sampling, center: 0.5 * (a + b), scale, mu: 100.0 * (1.0 + j_ref), evaluations: 0 }
     }
 
     pub fn paths(&self, p: &Pattern, z: &[f64]) -> Vec<PathData> {
@@ -256,6 +256,15 @@ impl<'a> Context<'a> {
             .map(|(_, z)| self.optimise(p, z, 1.0, effort.short_evals))
             .collect();
         short.sort_by(|a, b| a.f.total_cmp(&b.f));
+        // A pattern whose best short run is still far from feasible (κ 30 % over the bound or
+        // 0.3 m of penetration) is not worth polishing: report it as it is.
+        let km = self.car.max_curvature();
+        if let Some(b) = short.first() {
+            if b.metrics.kappa_max > 1.3 * km || b.metrics.min_gap < -0.3 {
+                short.truncate(1);
+                return short;
+            }
+        }
         let mut polished: Vec<Candidate> = short
             .iter()
             .take(effort.polish_runs)

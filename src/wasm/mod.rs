@@ -13,8 +13,10 @@ use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
 mod eta;
+mod parking;
 
 pub use eta::{eta3_spline, eta4_spline};
+pub use parking::{parking_presets, plan_parking};
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns
 /// errors) is reported on the console with its message instead of an opaque trap.

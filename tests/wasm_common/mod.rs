@@ -115,3 +115,4 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
     let r = wasm::eta3_spline(js(G1)).expect("valid options after errors");
     assert_rel(num(&r, "length"), 8.337140595373, 1e-12);
 }
+mod parking;

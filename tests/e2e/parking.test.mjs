@@ -1,0 +1,100 @@
+// End-to-end: the parking page plans the default scene; dragging an obstacle into the path
+// re-plans (warm-started, in the worker) into a different maneuver that stays collision-free.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openPage } from './harness.mjs';
+
+/** Does the car body at (x, y, heading) overlap the polygon? Independent of the core's SAT:
+ *  edge crossings or containment. */
+function bodyHits(car, x, y, th, poly) {
+  const c = Math.cos(th), s = Math.sin(th);
+  const pt = (a, b) => [x + a * c - b * s, y + a * s + b * c];
+  const w = car.width / 2, r = car.rearOverhang, f = car.wheelbase + car.frontOverhang;
+  const body = [pt(-r, -w), pt(f, -w), pt(f, w), pt(-r, w)];
+  const cross = (o, a, b) => (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
+  const seg = (p1, p2, q1, q2) => (cross(q1, q2, p1) > 0) !== (cross(q1, q2, p2) > 0) && (cross(p1, p2, q1) > 0) !== (cross(p1, p2, q2) > 0);
+  const inside = ([px, py], P) => {
+    let inn = false;
+    for (let i = 0, j = P.length - 1; i < P.length; j = i++) {
+      if ((P[i][1] > py) !== (P[j][1] > py) && px < P[i][0] + ((py - P[i][1]) / (P[j][1] - P[i][1])) * (P[j][0] - P[i][0])) inn = !inn;
+    }
+    return inn;
+  };
+  for (let i = 0; i < 4; i++) for (let j = 0; j < poly.length; j++) if (seg(body[i], body[(i + 1) % 4], poly[j], poly[(j + 1) % poly.length])) return true;
+  return inside(body[0], poly) || inside(poly[0], body);
+}
+
+async function settle(page) {
+  await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60_000 });
+}
+
+test('parking page: dragging an obstacle into the path re-plans collision-free', async () => {
+  const { base, context, close } = await launch();
+  try {
+    const { page, problems } = await openPage(context, `${base}/demos/parking/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await settle(page);
+    const before = await page.evaluate(() => {
+      const r = window.kinolab.result;
+      const p = r.paths[0];
+      return { sequence: r.sequence, x: Array.from(p.x), y: Array.from(p.y), theta: Array.from(p.theta), clearance: r.clearance };
+    });
+    assert.equal(before.sequence, '− +', 'thesis example 1 is solved with {p⁻₁, p⁺₂}');
+    assert.ok(before.clearance > 0);
+    assert.equal(await page.locator('#error').isHidden(), true);
+
+    // A small obstacle beside the first (reverse) path, then dragged onto it.
+    const k = Math.floor(before.x.length * 0.45);
+    const [px, py] = [before.x[k], before.y[k]];
+    const [nx, ny] = [-(before.y[k + 1] - before.y[k - 1]), before.x[k + 1] - before.x[k - 1]];
+    const nl = Math.hypot(nx, ny);
+    const far = [px + (4 * nx) / nl, py + (4 * ny) / nl];
+    const near = [px + (1.0 * nx) / nl, py + (1.0 * ny) / nl];
+    await page.evaluate(([x, y]) => window.kinolab.addObstacle(x, y, 0.8, 0.8), far);
+    await settle(page);
+    const from = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), far);
+    const to = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), near);
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    for (let i = 1; i <= 12; i++) {
+      await page.mouse.move(from[0] + ((to[0] - from[0]) * i) / 12, from[1] + ((to[1] - from[1]) * i) / 12);
+      await page.waitForTimeout(30);
+    }
+    await page.mouse.up();
+    await settle(page);
+
+    const after = await page.evaluate(() => {
+      const k = window.kinolab;
+      const r = k.result;
+      return {
+        ok: r !== null,
+        error: document.getElementById('error').textContent,
+        paths: r && r.paths.map((p) => ({ x: Array.from(p.x), y: Array.from(p.y), theta: Array.from(p.theta) })),
+        polygons: k.polygons(),
+        car: k.state.car,
+        clearance: r && r.clearance,
+        plans: k.planner.plans,
+        warm: k.planner.warmMs.length,
+      };
+    });
+    assert.ok(after.ok, `a maneuver after the drag (banner: ${after.error})`);
+    const moved = after.polygons[after.polygons.length - 1];
+    const cx = moved.reduce((a, p) => a + p[0], 0) / 4, cy = moved.reduce((a, p) => a + p[1], 0) / 4;
+    assert.ok(Math.hypot(cx - near[0], cy - near[1]) < 0.3, 'the obstacle was dragged where intended');
+    // The old path would now hit the obstacle; the new one does not.
+    assert.ok(before.x.some((x, i) => bodyHits(after.car, x, before.y[i], before.theta[i], moved)), 'the old maneuver hits the moved obstacle');
+    for (const p of after.paths) {
+      for (let i = 0; i < p.x.length; i++) {
+        for (const poly of after.polygons) assert.ok(!bodyHits(after.car, p.x[i], p.y[i], p.theta[i], poly), 'collision-free');
+      }
+    }
+    const p0 = after.paths[0];
+    const changed = p0.x.length !== before.x.length || p0.x.some((x, i) => Math.abs(x - before.x[i]) > 1e-3 || Math.abs(p0.y[i] - before.y[i]) > 1e-3);
+    assert.ok(changed, 'the maneuver changed');
+    assert.ok(after.clearance > 0);
+    assert.ok(after.plans >= 3 && after.warm >= 1, `re-planned while dragging (plans ${after.plans}, warm ${after.warm})`);
+    assert.deepEqual(problems, []);
+  } finally {
+    await close();
+  }
+});

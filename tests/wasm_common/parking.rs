@@ -1,0 +1,112 @@
+//! `planParking` / `parkingPresets` through the JS API.
+
+use super::{arr, get, js, message, num};
+use js_sys::{Array, Reflect};
+use kinolab::wasm;
+use wasm_bindgen::{JsCast, JsValue};
+use wasm_bindgen_test::wasm_bindgen_test;
+
+const GARAGE: &str = r#"{
+  "obstacles": [[[-3.2,-1.7],[-2.8,-1.7],[-2.8,1.7],[-3.2,1.7]],
+                [[-3.2,1.3],[1.9,1.3],[1.9,1.7],[-3.2,1.7]],
+                [[-3.2,-1.7],[1.9,-1.7],[1.9,-1.3],[-3.2,-1.3]]],
+  "start": {"x": 7, "y": -6, "theta": 2.356194490192345},
+  "goal": {"x": 0.7, "y": 0, "theta": 3.141592653589793},
+  "goalMode": "forward", "weights": [0.5, 0.2, 0.3], "samples": 300 }"#;
+
+fn with(base: &str, key: &str, value: &str) -> JsValue {
+    let o = js(base);
+    Reflect::set(&o, &key.into(), &js(value)).unwrap();
+    o
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_garage_connects_and_respects_bounds() {
+    let r = wasm::plan_parking(js(GARAGE)).expect("feasible");
+    assert_eq!(get(&r, "sequence").as_string().unwrap(), "− +");
+    let paths: Array = get(&r, "paths").dyn_into().unwrap();
+    assert_eq!(paths.length(), 2);
+    let (km, dkm) = (num(&r, "kappaBound"), num(&r, "dkappaBound"));
+    assert!((km - 0.464_f64.tan() / 2.3).abs() < 1e-15);
+    assert!(num(&r, "kappaMax") <= km * (1.0 + 1e-9) && num(&r, "dkappaMax") <= dkm * (1.0 + 1e-9));
+    assert!(num(&r, "clearance") > 0.0);
+    assert!(num(&r, "cost") < 6.3447, "cheaper than the spec's §5.3 prototype");
+    let p0 = paths.get(0);
+    let p1 = paths.get(1);
+    assert_eq!(num(&p0, "direction"), -1.0);
+    assert_eq!(num(&p1, "direction"), 1.0);
+    let (x0, th0) = (arr(&p0, "x"), arr(&p0, "theta"));
+    assert_eq!(x0.len(), 300);
+    // theta is the car heading: the start heading 3π/4 on the backward path.
+    assert!((x0[0] - 7.0).abs() < 1e-9 && (th0[0] - 2.356194490192345).abs() < 1e-9);
+    let (x1, y1, th1) = (arr(&p1, "x"), arr(&p1, "y"), arr(&p1, "theta"));
+    assert!((x1[299] - 0.7).abs() < 1e-9 && y1[299].abs() < 1e-9);
+    assert!((th1[299] - std::f64::consts::PI).abs() < 1e-9);
+    // The cusp: both paths meet there, the car heading and the steering are continuous.
+    let cusps: Array = get(&r, "cusps").dyn_into().unwrap();
+    let c = cusps.get(0);
+    assert!((num(&c, "x") - x0[299]).abs() < 1e-9 && (x1[0] - x0[299]).abs() < 1e-9);
+    let (d0, d1) = (arr(&p0, "delta"), arr(&p1, "delta"));
+    assert!((d0[299] - d1[0]).abs() < 1e-9 && (num(&c, "delta") - d0[299]).abs() < 1e-9);
+    // Timing stops at the cusp.
+    let t = get(&r, "timing");
+    let (tt, v) = (arr(&t, "t"), arr(&t, "v"));
+    let d = arr(&t, "durations");
+    let k = tt.iter().position(|&x| (x - d[0]).abs() < 1e-9).unwrap();
+    assert!(v[k].abs() < 1e-9 && v[1] < 0.0 && v[v.len() - 2] > 0.0);
+    assert!((num(&r, "duration") - (d[0] + d[1])).abs() < 1e-9);
+    assert_eq!(arr(&r, "z").len(), 12);
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_warm_start_round_trip() {
+    let r = wasm::plan_parking(js(GARAGE)).unwrap();
+    let o = with(GARAGE, "start", r#"{"x": 7.2, "y": -6, "theta": 2.3}"#);
+    Reflect::set(&o, &"warmStart".into(), &get(&r, "warmStart")).unwrap();
+    let w = wasm::plan_parking(o).expect("warm re-plan");
+    assert_eq!(get(&w, "warmStarted").as_bool(), Some(true));
+    assert!(num(&w, "evaluations") < num(&r, "evaluations") / 5.0);
+    let paths: Array = get(&w, "paths").dyn_into().unwrap();
+    assert!((arr(&paths.get(0), "x")[0] - 7.2).abs() < 1e-9);
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_errors_are_readable() {
+    let cases = [
+        (with(GARAGE, "goal", r#"{"x": -3.0, "y": 0, "theta": 3.14}"#), "no collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 1"),
+        (with(GARAGE, "maxPaths", "7"), "maxPaths must be between 1 and 3 (got 7)"),
+        (with(GARAGE, "goalMode", r#""sideways""#), "options.goalMode: unknown variant `sideways`, expected one of `forward`, `backward`, `any`"),
+        (with(GARAGE, "car", r#"{"width": -1}"#), "car.width must be > 0 (got -1)"),
+        (with(GARAGE, "car", r#"{"wheelbse": 2}"#), "options.car: unknown field `wheelbse`, expected one of `wheelbase`, `maxSteer`, `maxCurvatureRate`, `rearOverhang`, `frontOverhang`, `width`"),
+        (with(GARAGE, "weights", "[0, 0, 0]"), "weights: at least one of λ1, λ2, λ3 must be > 0"),
+        (with(GARAGE, "obstacles", "[[[0, 5], [1, 5]]]"), "obstacle 1 must have between 3 and 200 vertices (got 2)"),
+        (with(GARAGE, "samples", "1"), "samples must be between 2 and 10000 (got 1)"),
+        (with(GARAGE, "colour", "1"), "options: unknown field `colour`, expected one of `car`, `obstacles`, `bounds`, `start`, `goal`, `goalMode`, `weights`, `maxPaths`, `warmStart`, `speed`, `samples`, `eps`, `verifyEps`"),
+    ];
+    for (o, want) in cases {
+        let e = wasm::plan_parking(o).expect_err(want);
+        assert_eq!(message(e), want);
+    }
+    let e = wasm::plan_parking(JsValue::UNDEFINED).unwrap_err();
+    assert_eq!(message(e), "an options object is required");
+    // The module keeps working after errors.
+    assert!(wasm::plan_parking(with(GARAGE, "maxPaths", "2")).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn parking_presets_are_plannable_options() {
+    let p: Array = wasm::parking_presets().dyn_into().unwrap();
+    assert_eq!(p.length(), 5);
+    let first = p.get(0);
+    assert_eq!(get(&first, "id").as_string().unwrap(), "thesis-garage");
+    let opts = get(&first, "options");
+    let start = get(&opts, "start");
+    assert_eq!((num(&start, "x"), num(&start, "y")), (7.0, -6.0));
+    assert_eq!(get(&opts, "goalMode").as_string().unwrap(), "forward");
+    let obstacles: Array = get(&opts, "obstacles").dyn_into().unwrap();
+    assert_eq!(obstacles.length(), 3);
+    // The preset's options are accepted as they are (the tight garage needs 3 paths).
+    let tight = p.get(4);
+    let r = wasm::plan_parking(get(&tight, "options")).expect("tight garage plans");
+    assert!(num(&r, "clearance") > 0.0);
+}
