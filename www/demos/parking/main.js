@@ -190,6 +190,11 @@ worker.onmessage = (e) => {
   }
   status.textContent = planner.queued ? 're-planning…' : '';
   view.requestDraw();
+  if (planner.plans === 1) {
+    // Ready once the first maneuver (or its error) is shown; park the car part-way along it.
+    if (result) animator.seek(0.45 * result.duration);
+    document.body.dataset.ready = 'true';
+  }
   pump();
 };
 worker.onerror = (e) => banner.show(`planner worker failed: ${e.message}`);
@@ -323,7 +328,12 @@ function showResult(ms) {
   attemptsEl.textContent = 'Tried: ' + result.attempts.map((a) => `${a.sequence} ${a.feasible ? `✓ J = ${format(a.cost)}` : `✗ (${a.reason})`}`).join('; ');
   updatePlots();
   animator.setDuration(result.duration);
+  if (fitOnResult) {
+    fitOnResult = false;
+    fitView(result.paths.flatMap((p) => Array.from(p.x, (x, i) => [x, p.y[i]])));
+  }
 }
+let fitOnResult = false;
 
 // ---- presets --------------------------------------------------------------------------------
 function loadPreset(id) {
@@ -347,13 +357,14 @@ function loadPreset(id) {
   rateSlider.set(state.car.maxCurvatureRate);
   noteEl.textContent = `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`;
   fitView();
+  fitOnResult = true;
   warm = null;
   result = null;
   requestPlan({ cold: true });
 }
 
-function fitView() {
-  const pts = [[state.start.x, state.start.y], [state.goal.x, state.goal.y], ...state.obstacles.flatMap(worldPolygon)];
+function fitView(extra = []) {
+  const pts = [[state.start.x, state.start.y], [state.goal.x, state.goal.y], ...state.obstacles.flatMap(worldPolygon), ...extra];
   const xs = pts.map((p) => p[0]), ys = pts.map((p) => p[1]);
   view.fit([Math.min(...xs) - 3, Math.min(...ys) - 3, Math.max(...xs) + 3, Math.max(...ys) + 3], 0.03);
 }
@@ -365,9 +376,26 @@ function drawScene(ctx, v) {
   draw.car(ctx, v, state.goal, { ...carOpts, color: '#059669' });
   if (!result) return;
   if (state.show.swept) {
+    // The occupancy span: the body outline at every second sample, lightly filled.
+    const { rearOverhang: r, wheelbase: l, frontOverhang: f, width: w } = state.car;
+    ctx.save();
+    ctx.fillStyle = '#60a5fa14';
+    ctx.strokeStyle = '#60a5fa55';
+    ctx.lineWidth = 0.7;
     for (const p of result.paths) {
-      for (let i = 0; i < p.x.length; i += 4) draw.car(ctx, v, { x: p.x[i], y: p.y[i], theta: p.theta[i] }, { ...carOpts, color: '#94a3b8' });
+      for (let i = 0; i < p.x.length; i += 2) {
+        const c = Math.cos(p.theta[i]), sn = Math.sin(p.theta[i]);
+        ctx.beginPath();
+        [[-r, -w / 2], [l + f, -w / 2], [l + f, w / 2], [-r, w / 2]].forEach(([a, b], k) => {
+          const [sx, sy] = v.toScreen(p.x[i] + a * c - b * sn, p.y[i] + a * sn + b * c);
+          if (k) ctx.lineTo(sx, sy); else ctx.moveTo(sx, sy);
+        });
+        ctx.closePath();
+        ctx.fill();
+        ctx.stroke();
+      }
     }
+    ctx.restore();
   }
   if (state.show.path) {
     result.paths.forEach((p) => draw.polyline(ctx, v, p.x, p.y, { color: p.direction > 0 ? '#111827' : '#dc2626', width: 2.2, dash: p.direction > 0 ? null : [7, 4] }));
@@ -386,8 +414,9 @@ for (const p of presets) {
   o.value = p.id; o.textContent = p.name;
   presetSel.append(o);
 }
+if (location.hash === '#swept') state.show.swept = true;
+document.querySelector('[data-show="swept"]').checked = state.show.swept;
 loadPreset(state.presetId);
-document.body.dataset.ready = 'true';
 
 // Hooks for the end-to-end tests and the curious (window.kinolab in the console).
 window.kinolab = {
