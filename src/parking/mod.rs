@@ -211,7 +211,7 @@ fn blocked(which: &str, who: Option<usize>, max_paths: usize) -> Error {
 fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool, attempts: Vec<Attempt>) -> Result<Maneuver> {
     let paths = ctx.paths(&c.pattern, &c.z);
     let directions = c.pattern.directions();
-    let timing = timing::time_paths(&r.car, &v.splines, &directions, &r.speed, 0.04)?;
+    let timing = timing::time_paths(&r.car, &v.splines, &directions, &r.speed, 0.04, r.start.theta)?;
     Ok(Maneuver {
         pattern: c.pattern,
         z: c.z.clone(),

@@ -47,11 +47,12 @@ pub struct Timing {
     pub path: Vec<usize>,
 }
 
-/// Time the paths, sampling every `dt` seconds (and at each path's end).
-pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: &SpeedLimits, dt: f64) -> Result<Timing> {
+/// Time the paths, sampling every `dt` seconds (and at each path's end). The heading is
+/// continuous and starts within π of `start_theta` (the start heading as given).
+pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: &SpeedLimits, dt: f64, start_theta: f64) -> Result<Timing> {
     let mut out = Timing::default();
     let (mut t0, mut s0) = (0.0, 0.0);
-    let mut prev_theta: Option<f64> = None;
+    let mut prev_theta: Option<f64> = Some(start_theta);
     for (i, (sp, &sigma)) in splines.iter().zip(directions).enumerate() {
         let len = sp.length();
         let req = VelocityRequest::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);

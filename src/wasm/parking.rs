@@ -212,11 +212,16 @@ fn nums(v: &[f64]) -> JsValue {
 
 fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue> {
     let paths = Array::new();
+    // Car headings continuous over the whole maneuver, starting at the start heading as given.
+    let mut heading = r.start.theta;
     for (sp, d) in m.splines.iter().zip(&m.paths) {
         let s = sp.sample(samples).map_err(|e| js_error(&e))?;
         let p = s.path;
         let back = if d.direction < 0.0 { PI } else { 0.0 };
-        let theta: Vec<f64> = p.theta.iter().map(|t| t + back).collect();
+        let first = p.theta[0] + back;
+        let shift = back + std::f64::consts::TAU * ((heading - first) / std::f64::consts::TAU).round();
+        let theta: Vec<f64> = p.theta.iter().map(|t| t + shift).collect();
+        heading = theta[theta.len() - 1];
         let delta: Vec<f64> = p.kappa.iter().map(|k| r.car.steer_of(*k, d.direction)).collect();
         paths.push(
             &Obj::new()
@@ -304,6 +309,19 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
 #[wasm_bindgen(js_name = planParking, unchecked_return_type = "ParkingResult")]
 pub fn plan_parking(#[wasm_bindgen(unchecked_param_type = "ParkingOptions")] options: JsValue) -> Result<JsValue, JsValue> {
     reject_unknown(&options, "options", FIELDS)?;
+    // serde-wasm-bindgen reads only the fields it knows, so typos in nested objects are
+    // caught here.
+    for (key, allowed) in [
+        ("car", &["wheelbase", "maxSteer", "maxCurvatureRate", "rearOverhang", "frontOverhang", "width"][..]),
+        ("start", &["x", "y", "theta", "delta"][..]),
+        ("goal", &["x", "y", "theta", "delta"][..]),
+        ("bounds", &["min", "max"][..]),
+        ("warmStart", &["directions", "z"][..]),
+        ("speed", &["vMax", "aMax", "jMax"][..]),
+    ] {
+        let v = js_sys::Reflect::get(&options, &key.into()).unwrap_or(JsValue::UNDEFINED);
+        reject_unknown(&v, &format!("options.{key}"), allowed)?;
+    }
     let o: ParkingOptions = parse(options)?;
     let samples = o.samples.unwrap_or(200);
     crate::error::check::count("samples", samples, 2, 10_000).map_err(|e| js_error(&e))?;

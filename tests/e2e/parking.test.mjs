@@ -98,3 +98,36 @@ test('parking page: dragging an obstacle into the path re-plans collision-free',
     await close();
   }
 });
+
+test('parking page: an infeasible goal shows the core message in the banner and the page recovers', async () => {
+  const { base, context, close } = await launch();
+  try {
+    const { page, problems } = await openPage(context, `${base}/demos/parking/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await settle(page);
+    const drag = async (from, to) => {
+      const a = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), from);
+      const b = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), to);
+      await page.mouse.move(a[0], a[1]);
+      await page.mouse.down();
+      for (let i = 1; i <= 6; i++) await page.mouse.move(a[0] + ((b[0] - a[0]) * i) / 6, a[1] + ((b[1] - a[1]) * i) / 6);
+      await page.mouse.up();
+      await settle(page);
+    };
+    // The goal slot dragged 1.5 m up into the garage's side wall.
+    await drag([0.7, 0], [0.7, 1.5]);
+    const banner = page.locator('#error');
+    assert.equal(await banner.isVisible(), true);
+    assert.equal(await banner.textContent(), 'no collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 2');
+    assert.equal(await page.evaluate(() => window.kinolab.result), null);
+    // Back into the garage: planned again, banner gone.
+    await drag([0.7, 1.5], [0.7, 0]);
+    assert.equal(await banner.isHidden(), true);
+    const r = await page.evaluate(() => ({ seq: window.kinolab.result.sequence, clearance: window.kinolab.result.clearance }));
+    assert.equal(r.seq, '− +');
+    assert.ok(r.clearance > 0);
+    assert.deepEqual(problems, []);
+  } finally {
+    await close();
+  }
+});
