@@ -20,7 +20,7 @@ fn bench_evaluation(c: &mut Criterion) {
 
 fn bench_warm(c: &mut Criterion) {
     let mut g = c.benchmark_group("parking/warm re-plan after a 0.2 m drag");
-    g.sample_size(20).measurement_time(Duration::from_secs(6));
+    g.sample_size(20).measurement_time(Duration::from_secs(4));
     for p in presets::all() {
         let m = parking::plan(&p.request).unwrap();
         let mut r = p.request.clone();
@@ -33,7 +33,7 @@ fn bench_warm(c: &mut Criterion) {
 
 fn bench_cold(c: &mut Criterion) {
     let mut g = c.benchmark_group("parking/cold search");
-    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
     for p in presets::all() {
         g.bench_function(p.id, |b| b.iter(|| parking::plan(black_box(&p.request)).map(|m| m.cost)));
     }

@@ -5,7 +5,7 @@ use std::time::Instant;
 fn main() {
     let only = std::env::args().nth(1);
     for p in presets::all() {
-        if only.as_deref().map_or(false, |o| o != p.id) {
+        if only.as_deref().is_some_and(|o| o != p.id) {
             continue;
         }
         let t = Instant::now();

@@ -326,7 +326,8 @@ fn a_blocked_scene_says_what_blocked_it() {
 #[test]
 fn bad_input_gets_clear_errors() {
     let base = presets::thesis_garage().request;
-    let cases: Vec<(Box<dyn Fn(&mut Request)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Request)>;
+    let cases: Vec<(Edit, &str)> = vec![
         (Box::new(|r| r.start.x = f64::NAN), "start.x must be finite (got NaN)"),
         (Box::new(|r| r.car.width = -1.0), "car.width must be > 0 (got -1)"),
         (Box::new(|r| r.car.max_steer = 1.6), "car.maxSteer must be < 1.5 rad (got 1.6)"),

@@ -178,7 +178,7 @@ fn validate(r: &Request) -> Result<Scene> {
     check::count("maxPaths", r.max_paths, 1, MAX_PATHS)?;
     let eps = check::positive("eps", r.eps)?;
     let veps = check::positive("verifyEps", r.verify_eps)?;
-    if eps < 1e-3 || eps > 1.0 || veps < 1e-4 || veps > eps {
+    if !(1e-3..=1.0).contains(&eps) || !(1e-4..=eps).contains(&veps) {
         return Err(Error::invalid(format!(
             "eps must be in [0.001, 1] m and verifyEps in [0.0001, eps] (got eps = {eps}, verifyEps = {veps})"
         )));
@@ -341,7 +341,7 @@ fn warm_pattern(w: &WarmStart, r: &Request) -> Result<Option<Pattern>> {
     for i in 0..h {
         for end in [false, true] {
             let k = p.eta(i, end);
-            if !(w.z[k] > 0.0) {
+            if w.z[k] <= 0.0 {
                 return Err(Error::invalid(format!("warmStart.z[{k}] is an η and must be > 0 (got {})", w.z[k])));
             }
         }

@@ -44,8 +44,8 @@ impl Convex {
     }
 
     /// Signed separation between this polygon and the body along the best separating axis:
-    /// > 0 is a lower bound on their distance, < 0 minus the penetration depth (the smallest
-    /// translation that separates them).
+    /// positive, a lower bound on their distance; negative, minus the penetration depth (the
+    /// smallest translation that separates them).
     pub fn gap(&self, body: &Body) -> f64 {
         self.gap_upto(body, f64::INFINITY)
     }
