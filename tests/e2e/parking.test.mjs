@@ -131,3 +131,39 @@ test('parking page: an infeasible goal shows the core message in the banner and 
     await close();
   }
 });
+
+test('parking page: an obstacle can be selected, rotated with its knob and deleted', async () => {
+  const { base, context, close } = await launch();
+  try {
+    const { page, problems } = await openPage(context, `${base}/demos/parking/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await settle(page);
+    const n0 = await page.evaluate(() => window.kinolab.polygons().length);
+    await page.evaluate(() => window.kinolab.addObstacle(12, 2, 0.8, 0.8));
+    await settle(page);
+    assert.equal(await page.evaluate(() => window.kinolab.polygons().length), n0 + 1);
+    // Its knob sits 0.5 m beyond its circumradius along its x axis; turn it by 90°.
+    const r = 0.4 * Math.SQRT2 + 0.5;
+    const from = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), [12 + r, 2]);
+    const to = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), [12, 2 + r]);
+    await page.mouse.move(from[0], from[1]);
+    await page.mouse.down();
+    for (let i = 1; i <= 8; i++) {
+      const a = (i / 8) * (Math.PI / 2);
+      const p = await page.evaluate(([x, y]) => window.kinolab.toClient(x, y), [12 + r * Math.cos(a), 2 + r * Math.sin(a)]);
+      await page.mouse.move(p[0], p[1]);
+    }
+    await page.mouse.move(to[0], to[1]);
+    await page.mouse.up();
+    await settle(page);
+    const angle = await page.evaluate(() => window.kinolab.state.obstacles.at(-1).angle);
+    assert.ok(Math.abs(angle - Math.PI / 2) < 0.05, `rotated to ${angle}`);
+    await page.keyboard.press('Delete');
+    await settle(page);
+    assert.equal(await page.evaluate(() => window.kinolab.polygons().length), n0);
+    assert.ok(await page.evaluate(() => window.kinolab.result.clearance > 0));
+    assert.deepEqual(problems, []);
+  } finally {
+    await close();
+  }
+});

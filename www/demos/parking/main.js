@@ -54,8 +54,9 @@ class ObstacleItem {
   radius() { return Math.max(...this.o.local.map((p) => Math.hypot(p[0], p[1]))); }
   knob() { const [x, y] = rot([this.radius() + 0.5, 0], this.o.angle); return [this.o.center[0] + x, this.o.center[1] + y]; }
   which(sx, sy, v) {
+    // The rotation knob exists only on the selected obstacle.
     const [kx, ky] = v.toScreen(...this.knob());
-    if (Math.hypot(sx - kx, sy - ky) <= 10) return 'rot';
+    if (selected === this && Math.hypot(sx - kx, sy - ky) <= 10) return 'rot';
     return insidePolygon(v.toWorld(sx, sy), worldPolygon(this.o)) ? 'move' : null;
   }
   hit(sx, sy, v) { return this.which(sx, sy, v ?? view) !== null; }
