@@ -12,7 +12,12 @@ if ! rustup target list --installed | grep -qx wasm32-unknown-unknown; then
   rustup target add wasm32-unknown-unknown
 fi
 
-wb_version=$(sed -n 's/^wasm-bindgen = "=\([0-9.]*\)"/\1/p' Cargo.toml)
+# the exact pin, written either `wasm-bindgen = "=0.2.x"` or `wasm-bindgen = { version = "=0.2.x", … }`
+wb_version=$(sed -n 's/^wasm-bindgen = .*"=\([0-9][0-9.]*\)".*/\1/p' Cargo.toml | head -n1)
+if [ -z "$wb_version" ]; then
+  echo "[setup] cannot find the exact wasm-bindgen pin (=0.2.x) in Cargo.toml" >&2
+  exit 1
+fi
 if ! wasm-bindgen --version 2>/dev/null | grep -qw "$wb_version"; then
   say "installing wasm-bindgen-cli $wb_version (takes a few minutes, once)"
   cargo install wasm-bindgen-cli --version "$wb_version"

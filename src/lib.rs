@@ -8,6 +8,7 @@
 //! | [`agv`] | time-optimal dynamic path inversion of an AGV: rear η³ path, forward path, speed plan, steering δ(t) |
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
+//! | [`parking`] | autonomous parking: multi-optimised η³ maneuvers of 1–3 paths with cusps among convex obstacles |
 //! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
@@ -20,6 +21,7 @@ pub mod error;
 pub mod eta;
 pub mod geometry;
 pub mod numeric;
+pub mod parking;
 pub mod path;
 pub mod profile;
 pub mod trailer;

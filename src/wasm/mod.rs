@@ -15,12 +15,14 @@ use wasm_bindgen::JsCast;
 mod agv;
 mod dubins;
 mod eta;
+mod parking;
 mod trailer;
 mod velocity;
 
 pub use agv::agv_inversion;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
+pub use parking::{parking_presets, plan_parking};
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 
