@@ -42,18 +42,19 @@ fn assert_rel(got: f64, want: f64, tol: f64) {
 #[wasm_bindgen_test]
 fn eta3_spline_matches_native_numbers() {
     let r = wasm::eta3_spline(js(G1)).expect("valid options");
-    // The spec's regression length (§2.6 G1) and the native run's samples (default 200).
+    // The spec's regression length (§2.6 G1) and the native run's samples (default 200;
+    // `cargo run --release --example eta3_print`, row 100).
     assert_rel(num(&r, "length"), 8.337140595373, 1e-12);
     let (s, x, y, th, k, dk) = (arr(&r, "s"), arr(&r, "x"), arr(&r, "y"), arr(&r, "theta"), arr(&r, "kappa"), arr(&r, "dkappa"));
     for v in [&s, &x, &y, &th, &k, &dk] {
         assert_eq!(v.len(), 200);
     }
-    assert_rel(s[100], 4.18951788712209794e0, 1e-13);
-    assert_rel(x[100], 5.12210863134684491e0, 1e-13);
-    assert_rel(y[100], 2.61788182257139423e0, 1e-13);
-    assert_rel(th[100], 8.58125619854927524e-2, 1e-12);
-    assert_rel(k[100], 7.50968680181735987e-2, 1e-12);
-    assert_rel(dk[100], 9.34866936909533736e-2, 1e-12);
+    assert_rel(s[100], 4.18951788712209527e0, 1e-13);
+    assert_rel(x[100], 5.12210863095681912e0, 1e-13);
+    assert_rel(y[100], 2.61788182253784285e0, 1e-13);
+    assert_rel(th[100], 8.58125619560946573e-2, 1e-12);
+    assert_rel(k[100], 7.50968679815770257e-2, 1e-12);
+    assert_rel(dk[100], 9.34866936672879567e-2, 1e-12);
     // From the start pose to the end pose.
     assert_eq!((x[0], y[0]), (1.0, 2.0));
     assert_rel(x[199], 8.0, 1e-14);
