@@ -119,3 +119,25 @@ window.addEventListener('keydown', (e) => {
     h.view.requestDraw();
   }
 });
+
+/**
+ * Test hooks shared by the demos (exposed on `window.kinolab`): page coordinates of a pose
+ * handle and the world point under a page coordinate, for driving the page with a real mouse.
+ * @param {import('./view.js').WorldView} view
+ * @param {Record<string, PoseHandle>} handles
+ */
+export function handleHooks(view, handles) {
+  return {
+    /** Client (page) coordinates of a pose handle: which = a key of `handles`, part = 'pos' | 'head'. */
+    handleClient(which, part = 'pos') {
+      const r = view.canvas.getBoundingClientRect();
+      const p = handles[which].screen()[part];
+      return [r.left + p[0], r.top + p[1]];
+    },
+    /** The world point under client (page) coordinates. */
+    toWorld(clientX, clientY) {
+      const r = view.canvas.getBoundingClientRect();
+      return view.toWorld(clientX - r.left, clientY - r.top);
+    },
+  };
+}

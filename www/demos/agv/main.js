@@ -3,7 +3,7 @@
 // minimum-time speed plan along Γf and the steering δ(t), and the AGV drives it in real time.
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
-import { PoseHandle } from '../../lib/handles.js';
+import { PoseHandle, handleHooks } from '../../lib/handles.js';
 import { slider, ErrorBanner, Readout, buttons, format } from '../../lib/controls.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt, bracket } from '../../lib/anim.js';
@@ -256,16 +256,7 @@ window.kinolab = {
   handles,
   plots,
   animator,
-  /** Client (page) coordinates of a pose handle: which = 'start' | 'end', part = 'pos' | 'head'. */
-  handleClient(which, part = 'pos') {
-    const r = view.canvas.getBoundingClientRect();
-    const p = handles[which].screen()[part];
-    return [r.left + p[0], r.top + p[1]];
-  },
-  toWorld(clientX, clientY) {
-    const r = view.canvas.getBoundingClientRect();
-    return view.toWorld(clientX - r.left, clientY - r.top);
-  },
+  ...handleHooks(view, handles), // handleClient(which, part), toWorld(x, y)
   /** The data currently shown in a plot: [x[], y1[], …]. */
   plotData(name) { return plots[name].data; },
   bracket,

@@ -2,7 +2,7 @@
 // parameters; the spline is rebuilt by the core on every change and a car drives along it.
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
-import { PoseHandle } from '../../lib/handles.js';
+import { PoseHandle, handleHooks } from '../../lib/handles.js';
 import { slider, ErrorBanner, Readout, buttons, format } from '../../lib/controls.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt, bracket } from '../../lib/anim.js';
@@ -303,15 +303,6 @@ window.kinolab = {
   view,
   handles,
   plots,
-  /** Client (page) coordinates of a pose handle: which = 'start' | 'end', part = 'pos' | 'head'. */
-  handleClient(which, part = 'pos') {
-    const r = view.canvas.getBoundingClientRect();
-    const p = handles[which].screen()[part];
-    return [r.left + p[0], r.top + p[1]];
-  },
-  toWorld(clientX, clientY) {
-    const r = view.canvas.getBoundingClientRect();
-    return view.toWorld(clientX - r.left, clientY - r.top);
-  },
+  ...handleHooks(view, handles), // handleClient(which, part), toWorld(x, y)
   bracket,
 };
