@@ -209,6 +209,35 @@ fn g3_interpolation_on_random_data_including_extreme_eta_and_large_kappa() {
 }
 
 #[test]
+fn two_sided_taylor_evaluation_equals_the_bernstein_form() {
+    // The spline is evaluated from its endpoint Taylor expansions (exact endpoint data at any η
+    // scale); in the interior that must be the same curve as de Casteljau on the Bernstein
+    // control points, for all derivatives used (p … p⁗), on η³ and η⁴ splines.
+    let mut rng = SmallRng::seed_from_u64(11);
+    for case in 0..1000 {
+        let order = if case % 2 == 0 { EtaOrder::Eta3 } else { EtaOrder::Eta4 };
+        let a = random_end(&mut rng, false);
+        let b = random_end(&mut rng, false);
+        let chord = a.position().distance(b.position());
+        let eta: Vec<f64> = (0..order.eta_len())
+            .map(|i| if i < 2 { chord * rng.gen_range(0.3..3.0) } else { rng.gen_range(-1.0..1.0) * chord.powi(1 + i as i32 / 2) })
+            .collect();
+        let sp = EtaSpline::new(order, a, b, &eta).unwrap();
+        let scale = sp.bezier().polygon_length();
+        for &u in &[0.0, 0.07, 0.31, 0.5, 0.5000001, 0.74, 0.93, 1.0] {
+            let t = sp.derivatives(u);
+            let d = sp.bezier().eval(u, 4);
+            for k in 0..=4 {
+                let err = (t[k] - d[k]).length();
+                // the k-th derivative of a degree-n curve is up to n!/(n−k)! times the polygon scale
+                let tol = 1e-11 * scale * (1..=k).map(|j| (order.degree() + 1 - j) as f64).product::<f64>();
+                assert!(err <= tol, "case {case} u {u} derivative {k}: |Δ| = {err:e} > {tol:e}");
+            }
+        }
+    }
+}
+
+#[test]
 fn g4_interpolation_on_random_data() {
     let mut rng = SmallRng::seed_from_u64(11);
     for case in 0..2000 {
