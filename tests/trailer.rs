@@ -369,3 +369,156 @@ fn bad_input_gives_clear_errors() {
     let line_full = TrailerProblem { params: ParamSet::Full, ..line };
     assert!(msg(optimize(&line_full, Some(cusp), Settings::for_params(ParamSet::Full))).contains("jack-knife"));
 }
+
+// ---- obstacles --------------------------------------------------------------------------------
+
+/// A square of half-side `h` centred on (cx, cy), counter-clockwise.
+fn square(cx: f64, cy: f64, h: f64) -> Vec<[f64; 2]> {
+    vec![[cx - h, cy - h], [cx + h, cy - h], [cx + h, cy + h], [cx - h, cy + h]]
+}
+
+/// The body rectangles at one sample, built independently of the core (default dimensions:
+/// 2.2 m wide; trailer −1.4 … max(0.6, d1 − 1.2); truck −0.9 … d0 + 1.1).
+fn corners(t: &Truck, x: f64, y: f64, th1: f64, th0: f64) -> [[[f64; 2]; 4]; 2] {
+    let rect = |px: f64, py: f64, th: f64, back: f64, front: f64| {
+        let (c, s, w) = (th.cos(), th.sin(), 1.1);
+        [[back, -w], [front, -w], [front, w], [back, w]].map(|[a, b]| [px + a * c - b * s, py + a * s + b * c])
+    };
+    let (x0, y0) = (x + t.d1 * th1.cos(), y + t.d1 * th1.sin());
+    [rect(x, y, th1, -1.4, (t.d1 - 1.2).max(0.6)), rect(x0, y0, th0, -0.9, t.d0 + 1.1)]
+}
+
+fn inside(p: [f64; 2], poly: &[[f64; 2]]) -> bool {
+    // Crossing-number test.
+    let mut odd = false;
+    for k in 0..poly.len() {
+        let (a, b) = (poly[k], poly[(k + 1) % poly.len()]);
+        if (a[1] > p[1]) != (b[1] > p[1]) && p[0] < a[0] + (p[1] - a[1]) * (b[0] - a[0]) / (b[1] - a[1]) {
+            odd = !odd;
+        }
+    }
+    odd
+}
+
+fn cross(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
+    let o = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+    o(a, b, c) * o(a, b, d) <= 0.0 && o(c, d, a) * o(c, d, b) <= 0.0
+}
+
+/// Independent dense check: does any body rectangle overlap any obstacle at any of `n` samples?
+/// (A corner inside the other polygon, or two edges crossing.) Returns the first (s, obstacle).
+fn first_overlap(problem: &TrailerProblem, params: &Params, obstacles: &[Vec<[f64; 2]>], n: usize) -> Option<(f64, usize)> {
+    let sp = problem.spline(params).unwrap();
+    let sm = invert(&sp, &problem.truck, problem.direction, n).unwrap();
+    for i in 0..n {
+        for body in corners(&problem.truck, sm.x[i], sm.y[i], sm.theta1[i], sm.theta0[i]) {
+            for (k, ob) in obstacles.iter().enumerate() {
+                let hit = body.iter().any(|c| inside(*c, ob))
+                    || ob.iter().any(|v| inside(*v, &body))
+                    || (0..4).any(|e| (0..ob.len()).any(|f| cross(body[e], body[(e + 1) % 4], ob[f], ob[(f + 1) % ob.len()])));
+                if hit {
+                    return Some((sm.s[i], k));
+                }
+            }
+        }
+    }
+    None
+}
+
+/// A 2 m square on the thesis (2.86) optimum's trailer path, halfway along it.
+fn blocking_obstacle() -> Vec<[f64; 2]> {
+    let p = ThesisProblem::P286;
+    let sp = p.problem().spline(&p.reported()).unwrap();
+    let sm = invert(&sp, &Truck::THESIS, Direction::Forward, 201).unwrap();
+    square(sm.x[100], sm.y[100], 1.0)
+}
+
+#[test]
+fn obstacle_on_the_thesis_path_is_avoided() {
+    let problem = ThesisProblem::P286.problem();
+    let obstacles = vec![blocking_obstacle()];
+    let scene = TrailerScene::new(&obstacles, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
+    // The thesis optimum goes straight through it: the core and the independent check agree.
+    let reported = ThesisProblem::P286.reported();
+    let blocked = plan_in(&PlanRequest { problem, optimize: false, params: Some(reported), samples: 100, settings: None }, Some(&scene)).unwrap();
+    let c = blocked.clearance.as_ref().unwrap();
+    assert!(c.collides && c.clearance < -0.5, "clearance {}", c.clearance);
+    let message = c.message().unwrap();
+    assert!(message.contains("hits obstacle 1 at s = "), "{message}");
+    let (s_hit, k) = first_overlap(&problem, &reported, &obstacles, 5000).expect("the thesis optimum hits the obstacle");
+    assert_eq!(k, 0);
+    let (s_core, _, _) = c.first_hit.unwrap();
+    assert!((s_hit - s_core).abs() < 0.05, "first hit at s = {s_core} (core) vs {s_hit} (independent)");
+
+    // Optimised among the obstacle: clear on the core's check and on the independent one with
+    // 20 001 samples (50× the optimiser's 401-point grid), and still meeting the end data.
+    let opt = plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap();
+    let c = opt.clearance.as_ref().unwrap();
+    assert!(!c.collides && c.clearance > 0.05, "clearance {} ({:?})", c.clearance, c.message());
+    assert_eq!(first_overlap(&problem, &opt.params, &obstacles, 20_001), None);
+    let sp = problem.spline(&opt.params).unwrap();
+    let (a, b) = problem.ends(opt.params.ddkappa_a, opt.params.ddkappa_b);
+    for (u, want) in [(0.0, a), (1.0, b)] {
+        let d = sp.derivatives(u);
+        let (k, dk, _) = kinolab::eta::curvature(&d, false);
+        assert_near("end x", d[0].x, want.x, 1e-9);
+        assert_near("end y", d[0].y, want.y, 1e-9);
+        assert_near("end heading", kinolab::geometry::wrap_angle(d[1].y.atan2(d[1].x) - want.theta), 0.0, 1e-9);
+        assert_near("end kappa", k, want.kappa, 1e-7);
+        assert_near("end dkappa", dk, want.dkappa, 1e-6);
+    }
+    eprintln!("obstacle: δ_max {} s_f {} clearance {} params {:?} cost {:?}", opt.evaluation.delta_max, opt.evaluation.length, c.clearance, opt.params, opt.report);
+    // It pays in steering: no better than the obstacle-free optimum, still a usable path.
+    let free = ThesisProblem::P286.problem().evaluate(&ThesisProblem::P286.reported(), REPORT_GRID).unwrap();
+    assert!(opt.evaluation.delta_max >= free.delta_max - 2e-3 && opt.evaluation.delta_max < 1.5, "δ_max {}", opt.evaluation.delta_max);
+}
+
+#[test]
+fn an_obstacle_off_the_path_changes_nothing() {
+    let problem = ThesisProblem::P286.problem();
+    let far = vec![square(40.0, 40.0, 2.0)];
+    let scene = TrailerScene::new(&far, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
+    let req = PlanRequest { problem, optimize: true, params: None, samples: 200, settings: None };
+    let with = plan_in(&req, Some(&scene)).unwrap();
+    let without = plan(&req).unwrap();
+    assert_eq!(with.params, without.params);
+    assert_eq!(with.evaluation, without.evaluation);
+    let c = with.clearance.unwrap();
+    assert!(!c.collides && c.clearance > 20.0, "{}", c.clearance);
+    assert!(without.clearance.is_none());
+}
+
+#[test]
+fn a_pose_inside_an_obstacle_is_reported_by_name() {
+    let problem = ThesisProblem::P286.problem();
+    // Obstacle 2 covers the goal trailer: no path can avoid it; the result says so.
+    let obstacles = vec![square(40.0, 40.0, 1.0), square(0.0, 0.0, 0.8)];
+    let scene = TrailerScene::new(&obstacles, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
+    let settings = Some(Settings { max_evaluations: 400, ..Settings::for_params(ParamSet::Simple) });
+    let r = plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 50, settings }, Some(&scene)).unwrap();
+    let c = r.clearance.unwrap();
+    assert!(c.collides);
+    assert_eq!(c.first_hit.map(|h| (h.1, h.2)), Some((1, BodyPart::Truck)));
+    let m = c.message().unwrap();
+    // The truck reaches the goal area first.
+    assert!(m.starts_with("the truck hits obstacle 2 at s = "), "{m}");
+}
+
+#[test]
+fn bad_obstacles_give_clear_errors() {
+    let t = Truck::THESIS;
+    let dims = BodyDims::default_for(&t);
+    let scene = |o: Vec<Vec<[f64; 2]>>| TrailerScene::new(&o, dims, &t, 0.1).map(|_| ());
+    assert_eq!(msg(scene(vec![square(0.0, 0.0, 1.0), vec![[0.0, 0.0], [1.0, 0.0]]])), "obstacle 2 must have between 3 and 200 vertices (got 2)");
+    let e = msg(scene(vec![vec![[0.0, 0.0], [f64::NAN, 0.0], [1.0, 1.0]]]));
+    assert!(e.contains("obstacle 1, vertex 2 x"), "{e}");
+    assert_eq!(msg(scene(vec![vec![[0.0, 0.0], [1.0, 1.0], [2.0, 2.0]]])), "obstacle 1 has no area (its vertices are collinear or repeated)");
+    assert_eq!(msg(scene(vec![vec![[0.0, 0.0], [1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]])), "obstacle 1 intersects itself: give a simple polygon");
+    // Non-convex simple polygons are supported (split into convex pieces).
+    let l = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]];
+    assert!(scene(vec![l]).is_ok());
+    let bad = BodyDims { width: -1.0, ..dims };
+    assert_eq!(msg(TrailerScene::new(&[], bad, &t, 0.1).map(|_| ())), "body.width must be > 0 (got -1)");
+    let bad = BodyDims { truck_rear: f64::NAN, ..dims };
+    assert!(msg(TrailerScene::new(&[], bad, &t, 0.1).map(|_| ())).contains("body.truckRear"));
+}

@@ -25,13 +25,15 @@
 
 pub mod inversion;
 pub mod model;
+pub mod obstacles;
 pub mod optimize;
 pub mod problem;
 pub mod simulate;
 
 pub use inversion::{invert, invert_point, steering_tan, Inverse, TrailerSamples};
 pub use model::{path_curvature, Configuration, Direction, TrailerState, Truck};
-pub use optimize::{optimize, Report, Settings};
+pub use obstacles::{BodyDims, BodyPart, Clearance, TrailerScene};
+pub use optimize::{optimize, optimize_in, Report, Settings};
 pub use problem::{Evaluation, Objective, ParamSet, Params, ThesisProblem, TrailerProblem, OPT_GRID, REPORT_GRID};
 pub use simulate::{simulate, Simulation};
 
@@ -62,16 +64,27 @@ pub struct Plan {
     pub samples: TrailerSamples,
     /// Present when the request optimised.
     pub report: Option<Report>,
+    /// Present with a scene ([`plan_in`]): the dense collision check of the bodies along the
+    /// path ([`TrailerScene::verify`] on ≥ 4001 samples, ≤ 2 cm apart).
+    pub clearance: Option<Clearance>,
 }
 
 /// Evaluate or optimise, then invert the resulting trailer path.
 pub fn plan(req: &PlanRequest) -> Result<Plan> {
+    plan_in(req, None)
+}
+
+/// As [`plan`], among obstacles: the optimiser penalises collisions, and the result carries
+/// the dense collision check ([`Plan::clearance`]). A path that still collides is returned
+/// (so that it can be shown), with `clearance.collides` set and
+/// [`Clearance::message`] naming the obstacle and where along the path it is hit.
+pub fn plan_in(req: &PlanRequest, scene: Option<&TrailerScene>) -> Result<Plan> {
     let problem = &req.problem;
     problem.validate()?;
     check::count("samples", req.samples, 2, MAX_SAMPLES)?;
     let (params, report) = if req.optimize {
         let settings = req.settings.unwrap_or_else(|| Settings::for_params(problem.params));
-        let (p, r) = optimize(problem, req.params, settings)?;
+        let (p, r) = optimize_in(problem, scene, req.params, settings)?;
         (p, Some(r))
     } else {
         (req.params.unwrap_or_else(|| problem.naive_params()), None)
@@ -79,5 +92,12 @@ pub fn plan(req: &PlanRequest) -> Result<Plan> {
     let evaluation = problem.evaluate(&params, REPORT_GRID)?;
     let spline = problem.spline(&params)?;
     let samples = invert(&spline, &problem.truck, problem.direction, req.samples)?;
-    Ok(Plan { params, evaluation, start: *spline.start(), end: *spline.end(), samples, report })
+    let clearance = match scene {
+        Some(sc) => {
+            let dense = invert(&spline, &problem.truck, problem.direction, TrailerScene::verify_samples(evaluation.length))?;
+            Some(sc.verify(&dense))
+        }
+        None => None,
+    };
+    Ok(Plan { params, evaluation, start: *spline.start(), end: *spline.end(), samples, report, clearance })
 }

@@ -14,6 +14,7 @@
 //!   η fixes (η₃ = ⟨p″(0), τ_A⟩ scales as length², …), so every z is O(0.1) at the optima;
 //! * κ̈ = z/d (a heuristic scale: the thesis optima have |κ̈| ≈ 1–3 / d).
 
+use super::obstacles::TrailerScene;
 use super::problem::{ParamSet, Params, TrailerProblem};
 use crate::error::{check, Error, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -101,6 +102,7 @@ impl Scaling {
 
 struct Cost<'a> {
     problem: &'a TrailerProblem,
+    scene: Option<&'a TrailerScene>,
     scaling: Scaling,
     evaluations: &'a Cell<usize>,
 }
@@ -113,7 +115,7 @@ impl CostFunction for Cost<'_> {
         if z.iter().any(|v| !v.is_finite() || v.abs() > 50.0) {
             return Ok(1e6);
         }
-        Ok(self.problem.penalised_cost(&self.scaling.params_of(z)))
+        Ok(self.problem.penalised_cost_in(&self.scaling.params_of(z), self.scene))
     }
 }
 
@@ -122,6 +124,18 @@ impl CostFunction for Cost<'_> {
 /// are optimised first and the result is the start of the full run). Entries outside the
 /// parameter set keep their values from `start` (zero for the naive start).
 pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Settings) -> Result<(Params, Report)> {
+    optimize_in(problem, None, start, settings)
+}
+
+/// As [`optimize`], with obstacles: the cost adds the scene's collision penalty
+/// ([`TrailerProblem::penalised_cost_in`]). The result may still collide (a local optimum, or
+/// a pose overlapping an obstacle); check it with [`TrailerScene::verify`].
+pub fn optimize_in(
+    problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
+    start: Option<Params>,
+    settings: Settings,
+) -> Result<(Params, Report)> {
     problem.validate()?;
     check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, 1_000_000)?;
     let d = problem.chord().max(1e-3);
@@ -132,7 +146,7 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
     }
     // Reject unusable starts up front with the reason.
     problem.evaluate(&start_params, super::problem::OPT_GRID)?;
-    let start_cost = problem.penalised_cost(&start_params);
+    let start_cost = problem.penalised_cost_in(&start_params, scene);
 
     let mut budget = settings.max_evaluations;
     let mut params = start_params;
@@ -141,16 +155,16 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
         // A quarter of the budget on the 4 simple parameters first.
         let simple = TrailerProblem { params: ParamSet::Simple, ..*problem };
         let first = Settings { max_evaluations: budget / 4, ..Settings::for_params(ParamSet::Simple) };
-        let (p, (r, _)) = run_restarts(&simple, params, d, first, &evaluations)?;
+        let (p, (r, _)) = run_restarts(&simple, scene, params, d, first, &evaluations)?;
         params = p;
         runs += r;
         budget = budget.saturating_sub(evaluations.get());
     }
     let rest = Settings { max_evaluations: budget, ..settings };
-    let (p, (r, converged)) = run_restarts(problem, params, d, rest, &evaluations)?;
+    let (p, (r, converged)) = run_restarts(problem, scene, params, d, rest, &evaluations)?;
     params = p;
     runs += r;
-    let cost = problem.penalised_cost(&params);
+    let cost = problem.penalised_cost_in(&params, scene);
     Ok((params, Report { start_cost, cost, evaluations: evaluations.get(), runs, converged }))
 }
 
@@ -159,6 +173,7 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
 /// runs and whether it converged.
 fn run_restarts(
     problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
     params: Params,
     d: f64,
     settings: Settings,
@@ -167,7 +182,7 @@ fn run_restarts(
     let scaling = Scaling { params: problem.params, d, base: params };
     let used_before = evaluations.get();
     let mut z = scaling.z_of(&params);
-    let mut best = problem.penalised_cost(&params);
+    let mut best = problem.penalised_cost_in(&params, scene);
     let steps = scaling.steps();
     let mut runs = 0;
     let mut converged = false;
@@ -189,7 +204,7 @@ fn run_restarts(
             .map_err(|e| Error::numerical(format!("optimiser set-up failed: {e}")))?;
         // A Nelder–Mead iteration costs 1–2 evaluations (n + 2 when the simplex shrinks).
         let iters = ((settings.max_evaluations - used) / 2).max(1) as u64;
-        let cost = Cost { problem, scaling, evaluations };
+        let cost = Cost { problem, scene, scaling, evaluations };
         let res = Executor::new(cost, solver)
             .configure(|state| state.max_iters(iters))
             .timer(false)

@@ -4,6 +4,7 @@
 
 use super::inversion::steering_tan;
 use super::model::{Configuration, Direction, Truck};
+use super::obstacles::TrailerScene;
 use crate::error::{check, Error, Result};
 use crate::eta::taylor::TwoSidedTaylor;
 use crate::eta::{curvature, EndpointData, EtaSpline};
@@ -246,8 +247,19 @@ impl TrailerProblem {
     /// uniform in u with parabolic refinement of the maxima, and s_f by Simpson's rule on the
     /// same points (|p′| is smooth, so the rule is accurate to ~1e-10 relative). This is 5–10×
     /// cheaper than [`TrailerProblem::evaluate`] and agrees with it to the sampling accuracy.
-    pub(crate) fn penalised_cost(&self, p: &Params) -> f64 {
+    ///
+    /// With a scene, a penalty on the bodies'
+    /// penetration below the scene's margin: 100 (λ₁ + λ₂) × (the worst shortfall + the mean
+    /// shortfall over every second grid point), in metres. Zero once the path is clear by the
+    /// margin, so it leaves obstacle-free optima unchanged.
+    pub(crate) fn penalised_cost_in(&self, p: &Params, scene: Option<&TrailerScene>) -> f64 {
         let bad = 1e6;
+        let scene = scene.filter(|s| !s.is_empty());
+        let (sigma, offset) = match self.direction {
+            Direction::Forward => (1.0, 0.0),
+            Direction::Backward => (-1.0, std::f64::consts::PI),
+        };
+        let (mut worst, mut total, mut checked) = (0.0_f64, 0.0, 0usize);
         if !(p.ddkappa_a.is_finite() && p.ddkappa_b.is_finite() && p.eta.iter().all(|e| e.is_finite()))
             || p.eta[0] <= 0.0
             || p.eta[1] <= 0.0
@@ -273,6 +285,16 @@ impl TrailerProblem {
             min_speed = min_speed.min(speed);
             length += speed * if i == 0 || i == n - 1 { 1.0 } else if i % 2 == 1 { 4.0 } else { 2.0 };
             let (k, dk, _) = curvature(&d, false);
+            if let Some(sc) = scene {
+                if i % 2 == 0 {
+                    let theta1 = d[1].y.atan2(d[1].x) - offset;
+                    let theta0 = theta1 + sigma * (truck.d1 * k).atan();
+                    let short = (sc.margin - sc.gap(d[0], theta1, theta0, sc.margin).0).max(0.0);
+                    worst = worst.max(short);
+                    total += short;
+                    checked += 1;
+                }
+            }
             steering_tan(&truck, dir, k, dk).abs()
         })
         .0;
@@ -283,7 +305,8 @@ impl TrailerProblem {
         let delta_max = g_max.atan();
         let excess = self.max_steer.map_or(0.0, |m| (delta_max - m).max(0.0));
         let o = self.objective;
-        o.steer * delta_max + o.length * length + 100.0 * (o.steer + o.length) * excess
+        let collision = if checked > 0 { worst + total / checked as f64 } else { 0.0 };
+        o.steer * delta_max + o.length * length + 100.0 * (o.steer + o.length) * (excess + collision)
     }
 }
 
