@@ -128,8 +128,12 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
 }
 
 /// As [`optimize`], with obstacles: the cost adds the scene's collision penalty
-/// ([`TrailerProblem::penalised_cost_in`]). The result may still collide (a local optimum, or
-/// a pose overlapping an obstacle); check it with [`TrailerScene::verify`].
+/// ([`TrailerProblem::penalised_cost_in`]). A blocked path can go round an obstacle on either
+/// side and the penalty has a local minimum on each, so without a `start`, when the result
+/// from the naive start is not clear of the obstacles by the margin, the optimisation also runs
+/// from two more starts (three in all: η = (d, d), (1.5 d, 0.5 d), (0.5 d, 1.5 d) (κ̈ = 0)),
+/// each with the full budget, and keeps the best. The result may still collide (a local
+/// optimum, or a pose overlapping an obstacle); check it with [`TrailerScene::verify`].
 pub fn optimize_in(
     problem: &TrailerProblem,
     scene: Option<&TrailerScene>,
@@ -138,9 +142,49 @@ pub fn optimize_in(
 ) -> Result<(Params, Report)> {
     problem.validate()?;
     check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, 1_000_000)?;
-    let d = problem.chord().max(1e-3);
     let evaluations = Cell::new(0);
-    let mut start_params = start.unwrap_or_else(|| problem.naive_params());
+    let scene = scene.filter(|s| !s.is_empty());
+    let naive = problem.naive_params();
+    let (first, others) = match (start, scene) {
+        (Some(p), _) => (p, vec![]),
+        (None, None) => (naive, vec![]),
+        (None, Some(_)) => {
+            let d = problem.chord();
+            (naive, vec![Params::simple(0.0, 0.0, 1.5 * d, 0.5 * d), Params::simple(0.0, 0.0, 0.5 * d, 1.5 * d)])
+        }
+    };
+    let (mut params, mut report) = optimize_from(problem, scene, first, start.is_none(), settings, &evaluations)?;
+    // The other starts only when the obstacles matter to the first result (its penalty is on).
+    let clear = report.cost <= problem.penalised_cost_in(&params, None);
+    for st in others.into_iter().filter(|_| !clear) {
+        if problem.evaluate(&st, super::problem::OPT_GRID).is_err() {
+            continue;
+        }
+        let (p, r) = optimize_from(problem, scene, st, true, settings, &evaluations)?;
+        if r.cost < report.cost {
+            params = p;
+            report = Report { start_cost: report.start_cost, runs: report.runs + r.runs, ..r };
+        } else {
+            report.runs += r.runs;
+        }
+    }
+    report.evaluations = evaluations.get();
+    Ok((params, report))
+}
+
+/// One optimisation from `start` (`fresh`: not given by the caller, so the full set first
+/// optimises the 4 simple parameters).
+fn optimize_from(
+    problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
+    start: Params,
+    fresh: bool,
+    settings: Settings,
+    evaluations: &Cell<usize>,
+) -> Result<(Params, Report)> {
+    let d = problem.chord().max(1e-3);
+    let used_before = evaluations.get();
+    let mut start_params = start;
     if problem.params == ParamSet::Simple {
         start_params.eta[2..].iter_mut().for_each(|e| *e = 0.0);
     }
@@ -151,21 +195,21 @@ pub fn optimize_in(
     let mut budget = settings.max_evaluations;
     let mut params = start_params;
     let mut runs = 0;
-    if problem.params == ParamSet::Full && start.is_none() {
+    if problem.params == ParamSet::Full && fresh {
         // A quarter of the budget on the 4 simple parameters first.
         let simple = TrailerProblem { params: ParamSet::Simple, ..*problem };
         let first = Settings { max_evaluations: budget / 4, ..Settings::for_params(ParamSet::Simple) };
-        let (p, (r, _)) = run_restarts(&simple, scene, params, d, first, &evaluations)?;
+        let (p, (r, _)) = run_restarts(&simple, scene, params, d, first, evaluations)?;
         params = p;
         runs += r;
-        budget = budget.saturating_sub(evaluations.get());
+        budget = budget.saturating_sub(evaluations.get() - used_before);
     }
     let rest = Settings { max_evaluations: budget, ..settings };
-    let (p, (r, converged)) = run_restarts(problem, scene, params, d, rest, &evaluations)?;
+    let (p, (r, converged)) = run_restarts(problem, scene, params, d, rest, evaluations)?;
     params = p;
     runs += r;
     let cost = problem.penalised_cost_in(&params, scene);
-    Ok((params, Report { start_cost, cost, evaluations: evaluations.get(), runs, converged }))
+    Ok((params, Report { start_cost, cost, evaluations: evaluations.get() - used_before, runs, converged }))
 }
 
 /// Nelder–Mead from `params`, restarted from the best point until a run no longer improves the
