@@ -1,8 +1,10 @@
 //! `planTrailer`.
 
 use super::{js_error, parse, reject_unknown, Obj};
+use crate::trailer::obstacles::DEFAULT_MARGIN;
 use crate::trailer::{
-    plan, simulate, Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem, Truck,
+    plan_in, simulate, BodyDims, Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem,
+    TrailerScene, Truck,
 };
 use js_sys::Reflect;
 use serde::Deserialize;
@@ -39,7 +41,17 @@ export interface TrailerOptions {
   maxEvaluations?: number;
   /** Also integrate the model open-loop with the computed inputs and report the drift (default false). */
   simulate?: boolean;
+  /** Obstacles: simple polygons [[x, y], …] (≥ 3 vertices; non-convex ones are split into convex pieces), numbered
+   *  from 1 in messages. The optimiser keeps the truck and trailer bodies clear of them (by `margin`). */
+  obstacles?: [number, number][][];
+  /** The body rectangles (m), each field optional: default width 2.2; trailer from 1.4 behind its axle to
+   *  max(0.6, d1 − 1.2) ahead of it; truck from 0.9 behind the hitch to 1.1 ahead of its front axle. */
+  body?: TrailerBody;
+  /** Clearance (m) the optimiser aims for between the bodies and the obstacles (default 0.1). */
+  margin?: number;
 }
+/** Body dimensions of {@link TrailerOptions.body} (m). */
+export interface TrailerBody { width?: number; trailerRear?: number; trailerFront?: number; truckRear?: number; truckFront?: number; }
 /** A planned trailer path and its flat-output inversion, sampled uniformly in arc length. */
 export interface TrailerResult {
   /** max |δ(s)| (rad), on a fine grid with refined maxima. */
@@ -71,6 +83,15 @@ export interface TrailerResult {
   /** Present when `simulate` was true: drift of the open-loop simulation from the plan (m), and the simulated trailer path
    *  (RK4, steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f). */
   simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
+  /** Smallest signed gap (m) between the truck or trailer body and an obstacle along the path, checked on ≥ 4001
+   *  samples ≤ 2 cm apart; negative: the deepest overlap. Infinity without obstacles. */
+  clearance: number;
+  /** A body overlaps an obstacle somewhere along the path (then `collision` says where, and `warnings` too). */
+  collides: boolean;
+  /** The first overlap along the path: obstacle number (from 1), trailer arc length s (m) and which body. */
+  collision?: { obstacle: number; s: number; body: "truck" | "trailer" };
+  /** Present with obstacles: per result sample, 1 where the truck / trailer body overlaps an obstacle. */
+  hits?: { truck: Uint8Array; trailer: Uint8Array };
   warnings: string[];
 }
 /** Path data at one end. */
@@ -132,6 +153,22 @@ struct TrailerOptions {
     max_evaluations: Option<usize>,
     #[serde(default)]
     simulate: bool,
+    #[serde(default)]
+    obstacles: Vec<Vec<[f64; 2]>>,
+    #[serde(default)]
+    body: BodyOptions,
+    #[serde(default)]
+    margin: Option<f64>,
+}
+
+#[derive(Deserialize, Default)]
+#[serde(rename_all = "camelCase")]
+struct BodyOptions {
+    width: Option<f64>,
+    trailer_rear: Option<f64>,
+    trailer_front: Option<f64>,
+    truck_rear: Option<f64>,
+    truck_front: Option<f64>,
 }
 
 fn default_samples() -> usize {
@@ -177,14 +214,16 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     reject_unknown(
         &options,
         "options",
-        &["truck", "start", "goal", "objective", "parameters", "direction", "optimize", "params", "samples", "maxEvaluations", "simulate"],
+        &["truck", "start", "goal", "objective", "parameters", "direction", "optimize", "params", "samples", "maxEvaluations", "simulate", "obstacles", "body", "margin"],
     )?;
+    reject_unknown(&get(&options, "body"), "options.body", &["width", "trailerRear", "trailerFront", "truckRear", "truckFront"])?;
     reject_unknown(&get(&options, "truck"), "options.truck", &["d0", "d1", "maxSteer"])?;
     for c in ["start", "goal"] {
         reject_unknown(&get(&options, c), &format!("options.{c}"), &["x", "y", "theta0", "theta1", "delta"])?;
     }
     reject_unknown(&get(&options, "objective"), "options.objective", &["steer", "length"])?;
     reject_unknown(&get(&options, "params"), "options.params", &["ddkappaA", "ddkappaB", "eta"])?;
+    let options_body = get(&options, "body");
     let o: TrailerOptions = parse(options)?;
     let problem = TrailerProblem {
         truck: Truck { d0: o.truck.d0, d1: o.truck.d1 },
@@ -198,7 +237,21 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     let params = o.params.map(to_params).transpose()?;
     let settings = o.max_evaluations.map(|n| Settings { max_evaluations: n, ..Settings::for_params(o.parameters) });
     let req = PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings };
-    let plan = plan(&req).map_err(|e| js_error(&e))?;
+    let d = BodyDims::default_for(&problem.truck);
+    let b = &o.body;
+    let dims = BodyDims {
+        width: b.width.unwrap_or(d.width),
+        trailer_rear: b.trailer_rear.unwrap_or(d.trailer_rear),
+        trailer_front: b.trailer_front.unwrap_or(d.trailer_front),
+        truck_rear: b.truck_rear.unwrap_or(d.truck_rear),
+        truck_front: b.truck_front.unwrap_or(d.truck_front),
+    };
+    let scene = if o.obstacles.is_empty() && o.margin.is_none() && options_body.is_undefined() {
+        None
+    } else {
+        Some(TrailerScene::new(&o.obstacles, dims, &problem.truck, o.margin.unwrap_or(DEFAULT_MARGIN)).map_err(|e| js_error(&e))?)
+    };
+    let plan = plan_in(&req, scene.as_ref()).map_err(|e| js_error(&e))?;
     let e = &plan.evaluation;
     let sm = &plan.samples;
     let mut warnings = Vec::new();
@@ -278,6 +331,19 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
                 .f64s("x", &sim.x)
                 .f64s("y", &sim.y),
         );
+    }
+    match (&plan.clearance, &scene) {
+        (Some(c), Some(sc)) => {
+            out = out.num("clearance", c.clearance).bool("collides", c.collides);
+            if let (Some((s, k, body)), Some(m)) = (c.first_hit, c.message()) {
+                out = out.obj("collision", Obj::new().num("obstacle", (k + 1) as f64).num("s", s).str("body", body.name()));
+                warnings.push(m);
+            }
+            let (truck, trailer) = sc.flags(sm);
+            let bytes = |f: Vec<bool>| js_sys::Uint8Array::from(f.into_iter().map(u8::from).collect::<Vec<u8>>().as_slice());
+            out = out.obj("hits", Obj::new().val("truck", &bytes(truck).into()).val("trailer", &bytes(trailer).into()));
+        }
+        _ => out = out.num("clearance", f64::INFINITY).bool("collides", false),
     }
     Ok(out.strs("warnings", &warnings).build())
 }

@@ -137,3 +137,49 @@ fn bad_input_throws_and_the_module_keeps_working() {
     let r = wasm::plan_trailer(js(THESIS)).expect("still works");
     near("deltaMax", num(&r, "deltaMax"), 0.7314, 1e-4);
 }
+
+/// A 2 m square on the (2.86) optimum's path, halfway along it.
+const BLOCK: &str = "[[[7.97,5.87],[9.97,5.87],[9.97,7.87],[7.97,7.87]]]";
+
+#[wasm_bindgen_test]
+fn obstacles_are_reported_and_avoided() {
+    // The thesis optimum runs through the obstacle: reported, with a named warning and hit flags.
+    let r = wasm::plan_trailer(thesis_with(&[("obstacles", BLOCK)])).expect("valid options");
+    assert!(get(&r, "collides").as_bool().unwrap());
+    assert!(num(&r, "clearance") < -0.5, "clearance {}", num(&r, "clearance"));
+    let c = get(&r, "collision");
+    assert_eq!(num(&c, "obstacle"), 1.0);
+    let s = num(&c, "s");
+    assert!(s > 3.0 && s < 12.0, "first hit at s = {s}");
+    let w = js_sys::Array::from(&get(&r, "warnings")).iter().map(|v| v.as_string().unwrap()).collect::<Vec<_>>().join(" ");
+    assert!(w.contains(&format!("hits obstacle 1 at s = {s:.2} m")), "{w}");
+    let hits = get(&r, "hits");
+    let trailer = js_sys::Uint8Array::new(&get(&hits, "trailer")).to_vec();
+    assert_eq!(trailer.len(), 300);
+    assert!(trailer.iter().any(|&h| h == 1) && trailer[0] == 0 && trailer[299] == 0);
+
+    // Optimised among it: clear by about the margin, still at the goal.
+    let r = wasm::plan_trailer(thesis_with(&[("obstacles", BLOCK), ("optimize", "true")])).expect("optimises");
+    assert!(!get(&r, "collides").as_bool().unwrap());
+    assert!(num(&r, "clearance") > 0.05, "clearance {}", num(&r, "clearance"));
+    assert!(get(&r, "collision").is_undefined());
+    let x = arr(&r, "x");
+    near("x end", x[299], 0.0, 1e-9);
+
+    // Without obstacles: no scene, infinite clearance.
+    let r = wasm::plan_trailer(js(THESIS)).unwrap();
+    assert_eq!(num(&r, "clearance"), f64::INFINITY);
+    assert!(!get(&r, "collides").as_bool().unwrap() && get(&r, "hits").is_undefined());
+}
+
+#[wasm_bindgen_test]
+fn bad_obstacles_and_bodies_give_clear_errors() {
+    let e = message(wasm::plan_trailer(thesis_with(&[("obstacles", "[[[0,0],[1,0]]]")])).unwrap_err());
+    assert_eq!(e, "obstacle 1 must have between 3 and 200 vertices (got 2)");
+    let e = message(wasm::plan_trailer(thesis_with(&[("obstacles", BLOCK), ("body", r#"{"width":0}"#)])).unwrap_err());
+    assert_eq!(e, "body.width must be > 0 (got 0)");
+    let e = message(wasm::plan_trailer(thesis_with(&[("body", r#"{"length":3}"#)])).unwrap_err());
+    assert!(e.contains("options.body") && e.contains("length"), "{e}");
+    // The module still works.
+    assert!(wasm::plan_trailer(thesis_with(&[("obstacles", BLOCK), ("body", r#"{"width":1.8}"#)])).is_ok());
+}
