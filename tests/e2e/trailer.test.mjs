@@ -93,3 +93,39 @@ test('trailer page: drag the goal, optimise, errors', async () => {
 
   assert.deepEqual(problems, []);
 });
+
+test('trailer page: obstacle preset, drag an obstacle, optimise around it', async () => {
+  const { page, problems } = await openPage(env.context, `${env.base}/demos/trailer/`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
+
+  // The preset puts a box on the thesis optimum's path: the core reports the collision by name.
+  await page.getByRole('button', { name: 'obstacle in the way' }).click();
+  const a = await page.evaluate(() => {
+    const r = window.kinolab.result;
+    return { n: window.kinolab.state.obstacles.length, collides: r.collides, clearance: r.clearance, obstacle: r.collision?.obstacle, hits: Array.from(r.hits.trailer).filter((h) => h).length, warnings: document.getElementById('warnings').textContent };
+  });
+  assert.equal(a.n, 2);
+  assert.ok(a.collides && a.clearance < 0 && a.obstacle === 1, JSON.stringify(a));
+  assert.ok(a.hits > 0);
+  assert.match(a.warnings, /hits obstacle 1 at s = \d+\.\d\d m/);
+
+  // Drag obstacle 2 (the wall) 1 m down: it moves and the path is re-checked.
+  const before = await page.evaluate(() => window.kinolab.state.obstacles[1][0].slice());
+  const [ox, oy] = await page.evaluate(() => window.kinolab.obstacleClient(1));
+  const scale = await page.evaluate(() => window.kinolab.view.scale);
+  await page.mouse.move(ox, oy);
+  await page.mouse.down();
+  for (let i = 1; i <= 5; i++) await page.mouse.move(ox, oy + i * 0.2 * scale);
+  await page.mouse.up();
+  const after = await page.evaluate(() => window.kinolab.state.obstacles[1][0].slice());
+  assert.ok(Math.abs(after[0] - before[0]) < 1e-9 && Math.abs(after[1] - (before[1] - 1)) < 0.02, `${before} → ${after}`);
+
+  // Optimise (2.86) among the obstacles (in the worker): the path is clear.
+  await page.getByRole('button', { name: 'Solve (2.86)' }).click();
+  await page.waitForFunction(() => !window.kinolab.busy && window.kinolab.result.clearance > 0, null, { timeout: 60000 });
+  const b = await page.evaluate(() => ({ collides: window.kinolab.result.collides, clearance: window.kinolab.result.clearance, deltaMax: window.kinolab.result.deltaMax, warnings: document.getElementById('warnings').textContent }));
+  assert.ok(!b.collides && b.clearance > 0.05, JSON.stringify(b));
+  assert.doesNotMatch(b.warnings, /hits obstacle/);
+  assert.equal(await page.locator('#error').isHidden(), true);
+  assert.deepEqual(problems, []);
+});

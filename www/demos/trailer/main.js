@@ -55,7 +55,15 @@ const state = {
   speed: 2,
   samples: 300,
   family: null,
+  /** Obstacle polygons [[x, y], …] (drag one to move it). */
+  obstacles: [],
 };
+/** The obstacle preset: a 2 m box on the thesis (2.86) optimum's path, halfway along it, and a
+ *  wall segment south of the goal. */
+const OBSTACLE_SCENE = [
+  [[7.97, 5.87], [9.97, 5.87], [9.97, 7.87], [7.97, 7.87]],
+  [[-6, -3.2], [4, -3.2], [4, -2.4], [-6, -2.4]],
+];
 let result = null;
 let familyPaths = [];
 let version = 0; // bumps whenever the configurations or the truck change
@@ -92,6 +100,24 @@ const handles = {
   goal: new PoseHandle(view, { x: state.goal.x, y: state.goal.y, theta: state.goal.theta1, label: 'B', color: '#dc2626', onChange: onPose('goal') }),
 };
 
+// Obstacles move by dragging their inside (registered before the pose handles, so the handles win).
+let dragObstacle = null;
+view.items.unshift({
+  hit: (sx, sy, v) => state.obstacles.some((o) => inPolygon(v.toWorld(sx, sy), o)),
+  grab: (wx, wy) => {
+    const i = state.obstacles.findIndex((o) => inPolygon([wx, wy], o));
+    dragObstacle = i < 0 ? null : { i, last: [wx, wy] };
+  },
+  drag: (wx, wy) => {
+    if (!dragObstacle) return;
+    const [lx, ly] = dragObstacle.last;
+    state.obstacles[dragObstacle.i] = state.obstacles[dragObstacle.i].map(([x, y]) => [x + wx - lx, y + wy - ly]);
+    dragObstacle.last = [wx, wy];
+    solve();
+  },
+  end: () => { dragObstacle = null; },
+});
+
 // ---- controls ----------------------------------------------------------------------------------
 const h = (text) => { const e = document.createElement('h2'); e.textContent = text; panel.append(e); return e; };
 const toggle = (label, checked, onChange) => {
@@ -106,6 +132,8 @@ buttons(panel, {
   'Thesis §2.2.3': () => loadThesis(PROBLEMS['(2.86)'].reported),
   'base case (κ̈ = 0, η = 10)': () => loadThesis({ ddkappaA: 0, ddkappaB: 0, eta: [10, 10, 0, 0, 0, 0, 0, 0] }),
   'push it back (backward)': () => pushBack(),
+  'obstacle in the way': () => loadObstacles(),
+  'clear obstacles': () => { state.obstacles = []; solve(); },
 });
 const famRow = buttons(panel, Object.fromEntries(Object.keys(FAMILIES).map((k) => [k.split(':')[0], () => showFamily(k)])));
 famRow.title = 'shape families of the thesis (spec §6.2), drawn faint behind the current path';
@@ -198,7 +226,7 @@ const animator = new Animator(document.getElementById('anim'), {
   onFrame: (t) => {
     if (!result) return;
     const s = Math.min(t * state.speed, result.length);
-    pose = poseAt(s);
+    pose = { ...poseAt(s), s };
     for (const p of Object.values(plots)) p.setCursor(s);
     view.requestDraw();
   },
@@ -215,6 +243,7 @@ function options(extra = {}) {
     params: { ddkappaA: state.params.ddkappaA, ddkappaB: state.params.ddkappaB, eta: state.params.eta.slice() },
     samples: state.samples,
     simulate: state.simulate,
+    ...(state.obstacles.length ? { obstacles: state.obstacles.map((o) => o.map((v) => v.slice())) } : {}),
     ...extra,
   };
 }
@@ -245,6 +274,9 @@ function show(value) {
     'κA, κ̇A': `${format(e.start.kappa)}, ${format(e.start.dkappa)}`,
     'κB, κ̇B': `${format(e.goal.kappa)}, ${format(e.goal.dkappa)}`,
     'open-loop drift': result.simulation ? `${result.simulation.maxDrift.toExponential(2)} m` : '—',
+    'clearance to obstacles': state.obstacles.length
+      ? (result.collides ? `${result.clearance.toFixed(3)} m — collides (obstacle ${result.collision.obstacle}, s = ${result.collision.s.toFixed(2)} m)` : `${result.clearance.toFixed(3)} m`)
+      : '—',
   });
   refreshPlots();
   updateAnimation();
@@ -333,6 +365,7 @@ function loadThesis(params, keepFamily = false, reversed = false) {
   d0Slider.set(3);
   d1Slider.set(4);
   if (!keepFamily) { state.family = null; familyPaths = []; }
+  state.obstacles = [];
   handles.start.set({ x: state.start.x, y: state.start.y, theta: state.start.theta1 }, { silent: true });
   handles.goal.set({ x: state.goal.x, y: state.goal.y, theta: state.goal.theta1 }, { silent: true });
   for (const w of ['start', 'goal']) {
@@ -348,6 +381,12 @@ function loadThesis(params, keepFamily = false, reversed = false) {
 
 /** The thesis manoeuvre reversed: the truck pushes the trailer from the goal back to the start
  *  along the same path (reversal identity, spec §3.3: κ̈ and the odd-order η change sign). */
+function loadObstacles() {
+  loadThesis(PROBLEMS['(2.86)'].reported);
+  state.obstacles = OBSTACLE_SCENE.map((o) => o.map((v) => v.slice()));
+  solve();
+}
+
 function pushBack() {
   const p = PROBLEMS['(2.86)'].reported;
   const e = p.eta;
@@ -366,14 +405,51 @@ function showFamily(name) {
 }
 
 // ---- drawing -----------------------------------------------------------------------------------
-function trailerBody(ctx, v, p) {
+const centroid = (o) => o.reduce(([a, b], [x, y]) => [a + x / o.length, b + y / o.length], [0, 0]);
+
+function inPolygon([px, py], o) {
+  let odd = false;
+  for (let k = 0, j = o.length - 1; k < o.length; j = k++) {
+    const [ax, ay] = o[k], [bx, by] = o[j];
+    if ((ay > py) !== (by > py) && px < ax + ((py - ay) * (bx - ax)) / (by - ay)) odd = !odd;
+  }
+  return odd;
+}
+
+function drawObstacles(ctx, v) {
+  const hit = result?.collides ? result.collision.obstacle - 1 : -1;
+  state.obstacles.forEach((o, i) => {
+    ctx.beginPath();
+    o.forEach(([x, y], k) => { const [sx, sy] = v.toScreen(x, y); if (k) ctx.lineTo(sx, sy); else ctx.moveTo(sx, sy); });
+    ctx.closePath();
+    ctx.fillStyle = i === hit ? '#fca5a5' : '#9ca3afaa';
+    ctx.strokeStyle = i === hit ? '#dc2626' : '#4b5563';
+    ctx.lineWidth = 1.5;
+    ctx.fill();
+    ctx.stroke();
+    const [cx, cy] = v.toScreen(...centroid(o));
+    ctx.fillStyle = '#1f2937';
+    ctx.font = '12px system-ui, sans-serif';
+    ctx.fillText(String(i + 1), cx - 3, cy + 4);
+  });
+}
+
+/** Does the truck / trailer overlap an obstacle at arc length s (the core's per-sample flags)? */
+function hitAt(s) {
+  if (!result?.hits) return { truck: false, trailer: false };
+  const n = result.s.length;
+  const i = Math.max(0, Math.min(n - 1, Math.round((s / result.length) * (n - 1))));
+  return { truck: result.hits.truck[i] === 1, trailer: result.hits.trailer[i] === 1 };
+}
+
+function trailerBody(ctx, v, p, red = false) {
   const { d1 } = state.truck;
   const c = Math.cos(p.theta1), s = Math.sin(p.theta1);
   const w2 = 1.1, back = 1.4, front = Math.max(0.6, d1 - 1.2);
   const pt = (a, b) => v.toScreen(p.x + a * c - b * s, p.y + a * s + b * c);
   ctx.save();
-  ctx.fillStyle = '#6b728055';
-  ctx.strokeStyle = '#374151';
+  ctx.fillStyle = red ? '#ef444488' : '#6b728055';
+  ctx.strokeStyle = red ? '#b91c1c' : '#374151';
   ctx.lineWidth = 2;
   ctx.beginPath();
   [[-back, -w2], [front, -w2], [front, w2], [-back, w2]].forEach(([a, b], i) => { const [x, y] = pt(a, b); if (i) ctx.lineTo(x, y); else ctx.moveTo(x, y); });
@@ -394,14 +470,24 @@ function trailerBody(ctx, v, p) {
 
 function drawScene(ctx, v) {
   for (const f of familyPaths) draw.polyline(ctx, v, f.x, f.y, { color: '#c4b5fd', width: 1.5 });
+  drawObstacles(ctx, v);
   if (!result) return;
   draw.polyline(ctx, v, result.x0, result.y0, { color: '#93c5fd', width: 1.5, dash: [6, 4] });
   draw.polyline(ctx, v, result.x, result.y, { color: '#111827', width: 2.5 });
   if (result.simulation) draw.polyline(ctx, v, result.simulation.x, result.simulation.y, { color: '#f43f5e', width: 1, dash: [2, 3] });
+  if (result.hits) {
+    // Path samples where a body overlaps an obstacle, in red.
+    const { x, y } = result;
+    ctx.fillStyle = '#dc2626';
+    for (let i = 0; i < x.length; i++) {
+      if (result.hits.truck[i] || result.hits.trailer[i]) { const [sx, sy] = v.toScreen(x[i], y[i]); ctx.fillRect(sx - 2, sy - 2, 4, 4); }
+    }
+  }
   if (pose) {
-    trailerBody(ctx, v, pose);
+    const hit = hitAt(pose.s);
+    trailerBody(ctx, v, pose, hit.trailer);
     draw.car(ctx, v, { x: pose.x0, y: pose.y0, theta: pose.theta0 },
-      { wheelbase: state.truck.d0, rearOverhang: 0.9, frontOverhang: 1.1, width: 2.2, steer: pose.delta, color: '#2563eb' });
+      { wheelbase: state.truck.d0, rearOverhang: 0.9, frontOverhang: 1.1, width: 2.2, steer: pose.delta, color: hit.truck ? '#dc2626' : '#2563eb' });
   }
 }
 
@@ -433,6 +519,13 @@ window.kinolab = {
     return out;
   },
   /** Client (page) coordinates of a pose handle: which = 'start' | 'goal', part = 'pos' | 'head'. */
+  /** Client coordinates of obstacle i's centroid (to drag it). */
+  obstacleClient(i) {
+    const r = view.canvas.getBoundingClientRect();
+    const p = view.toScreen(...centroid(state.obstacles[i]));
+    return [r.left + p[0], r.top + p[1]];
+  },
+  loadObstacles,
   handleClient(which, part = 'pos') {
     const r = view.canvas.getBoundingClientRect();
     const p = handles[which].screen()[part];
