@@ -1,8 +1,12 @@
 //! Truck and trailer: η⁴ build + 1000 samples, inversion, evaluation, open-loop check, and
-//! each thesis optimisation from the naive start (`cargo bench --bench trailer`).
+//! each thesis optimisation from the naive start, and the (2.86) problem among an obstacle
+//! (`cargo bench --bench trailer`).
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinolab::trailer::{invert, optimize, simulate, Direction, Settings, ThesisProblem, OPT_GRID, REPORT_GRID};
+use kinolab::trailer::{
+    invert, optimize, plan_in, simulate, BodyDims, Direction, PlanRequest, Settings, ThesisProblem, TrailerScene, OPT_GRID,
+    REPORT_GRID,
+};
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -37,5 +41,22 @@ fn optimisations(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, eta4, optimisations);
+/// The thesis (2.86) problem with a 2 m box on its optimum's path halfway along it.
+fn obstacles(c: &mut Criterion) {
+    let problem = ThesisProblem::P286.problem();
+    let block = vec![vec![[7.97, 5.87], [9.97, 5.87], [9.97, 7.87], [7.97, 7.87]]];
+    let scene = TrailerScene::new(&block, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
+    let params = Some(ThesisProblem::P286.reported());
+    c.bench_function("trailer evaluate + dense collision check (1 obstacle)", |b| {
+        b.iter(|| black_box(plan_in(&PlanRequest { problem, optimize: false, params, samples: 300, settings: None }, Some(&scene)).unwrap()))
+    });
+    let mut g = c.benchmark_group("trailer optimisation among obstacles");
+    g.sample_size(10).measurement_time(Duration::from_secs(8));
+    g.bench_function("(2.86) with a box on the thesis path (3 starts)", |b| {
+        b.iter(|| black_box(plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap()))
+    });
+    g.finish();
+}
+
+criterion_group!(benches, eta4, optimisations, obstacles);
 criterion_main!(benches);

@@ -1,7 +1,7 @@
 // Time the truck-and-trailer calls in headless Chromium (after scripts/build.sh):
 //   node scripts/bench-browser-trailer.mjs
 // Reports µs (or ms) per call: eta4Spline with 1000 samples, planTrailer evaluations, and each
-// thesis optimisation from the naive start.
+// thesis optimisation from the naive start, and the obstacle scene.
 import { launch, openPage } from '../tests/e2e/harness.mjs';
 
 const { base, context, close } = await launch();
@@ -48,6 +48,12 @@ try {
       row.extra = `δ_max ${r.deltaMax.toFixed(5)}, J ${r.cost.toFixed(5)}, ${r.optimizer.evaluations} evaluations`;
       out.push(row);
     }
+    const obstacles = [[[7.97, 5.87], [9.97, 5.87], [9.97, 7.87], [7.97, 7.87]]];
+    out.push(time('planTrailer evaluate + collision check', 200, () => wasm.planTrailer({ ...base, params, obstacles })));
+    let r;
+    const row = time('planTrailer optimise (2.86) among a box', 3, () => { r = wasm.planTrailer({ ...base, ...problems['(2.86)'], obstacles, optimize: true }); });
+    row.extra = `δ_max ${r.deltaMax.toFixed(5)}, clearance ${r.clearance.toFixed(3)} m, ${r.optimizer.evaluations} evaluations`;
+    out.push(row);
     return out;
   });
   for (const r of rows) {

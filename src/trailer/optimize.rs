@@ -129,8 +129,8 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
 
 /// As [`optimize`], with obstacles: the cost adds the scene's collision penalty
 /// ([`TrailerProblem::penalised_cost_in`]). A blocked path can go round an obstacle on either
-/// side and the penalty has a local minimum on each, so without a `start`, when the result
-/// from the naive start is not clear of the obstacles by the margin, the optimisation also runs
+/// side and the penalty has a local minimum on each, so without a `start`, when the naive start
+/// or its result is not clear of the obstacles by the margin, the optimisation also runs
 /// from two more starts (three in all: η = (d, d), (1.5 d, 0.5 d), (0.5 d, 1.5 d) (κ̈ = 0)),
 /// each with the full budget, and keeps the best. The result may still collide (a local
 /// optimum, or a pose overlapping an obstacle); check it with [`TrailerScene::verify`].
@@ -154,8 +154,10 @@ pub fn optimize_in(
         }
     };
     let (mut params, mut report) = optimize_from(problem, scene, first, start.is_none(), settings, &evaluations)?;
-    // The other starts only when the obstacles matter to the first result (its penalty is on).
-    let clear = report.cost <= problem.penalised_cost_in(&params, None);
+    // The other starts only when the obstacles matter: their penalty is on at the first start
+    // or at its result.
+    let penalised = |p: &Params, cost: f64| cost > problem.penalised_cost_in(p, None);
+    let clear = !penalised(&first, report.start_cost) && !penalised(&params, report.cost);
     for st in others.into_iter().filter(|_| !clear) {
         if problem.evaluate(&st, super::problem::OPT_GRID).is_err() {
             continue;
