@@ -206,6 +206,10 @@ fn get(obj: &JsValue, key: &str) -> JsValue {
 /// });
 /// r.deltaMax; // ≈ 0.7294 (the thesis reports 0.7309)
 /// ```
+/// With `obstacles` the optimiser keeps the truck and trailer bodies clear of them; the result
+/// reports `clearance` and `collides` from a dense check, and a path that still overlaps an
+/// obstacle carries a warning naming it ("the trailer hits obstacle 1 at s = 9.87 m …").
+///
 /// Throws an `Error` with a readable message on bad input (non-positive d0, a jack-knifed
 /// configuration, |δ| ≥ π/2, a path with a cusp, …); `err.kind` tells invalid input from an
 /// infeasible request.
