@@ -14,6 +14,7 @@
 //!   η fixes (η₃ = ⟨p″(0), τ_A⟩ scales as length², …), so every z is O(0.1) at the optima;
 //! * κ̈ = z/d (a heuristic scale: the thesis optima have |κ̈| ≈ 1–3 / d).
 
+use super::obstacles::TrailerScene;
 use super::problem::{ParamSet, Params, TrailerProblem};
 use crate::error::{check, Error, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -101,6 +102,7 @@ impl Scaling {
 
 struct Cost<'a> {
     problem: &'a TrailerProblem,
+    scene: Option<&'a TrailerScene>,
     scaling: Scaling,
     evaluations: &'a Cell<usize>,
 }
@@ -113,7 +115,7 @@ impl CostFunction for Cost<'_> {
         if z.iter().any(|v| !v.is_finite() || v.abs() > 50.0) {
             return Ok(1e6);
         }
-        Ok(self.problem.penalised_cost(&self.scaling.params_of(z)))
+        Ok(self.problem.penalised_cost_in(&self.scaling.params_of(z), self.scene))
     }
 }
 
@@ -122,36 +124,94 @@ impl CostFunction for Cost<'_> {
 /// are optimised first and the result is the start of the full run). Entries outside the
 /// parameter set keep their values from `start` (zero for the naive start).
 pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Settings) -> Result<(Params, Report)> {
+    optimize_in(problem, None, start, settings)
+}
+
+/// As [`optimize`], with obstacles: the cost adds the scene's collision penalty
+/// ([`TrailerProblem::penalised_cost_in`]). A blocked path can go round an obstacle on either
+/// side and the penalty has a local minimum on each, so without a `start`, when the naive start
+/// or its result is not clear of the obstacles by the margin, the optimisation also runs
+/// from two more starts (three in all: η = (d, d), (1.5 d, 0.5 d), (0.5 d, 1.5 d) (κ̈ = 0)),
+/// each with the full budget, and keeps the best. The result may still collide (a local
+/// optimum, or a pose overlapping an obstacle); check it with [`TrailerScene::verify`].
+pub fn optimize_in(
+    problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
+    start: Option<Params>,
+    settings: Settings,
+) -> Result<(Params, Report)> {
     problem.validate()?;
     check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, 1_000_000)?;
-    let d = problem.chord().max(1e-3);
     let evaluations = Cell::new(0);
-    let mut start_params = start.unwrap_or_else(|| problem.naive_params());
+    let scene = scene.filter(|s| !s.is_empty());
+    let naive = problem.naive_params();
+    let (first, others) = match (start, scene) {
+        (Some(p), _) => (p, vec![]),
+        (None, None) => (naive, vec![]),
+        (None, Some(_)) => {
+            let d = problem.chord();
+            (naive, vec![Params::simple(0.0, 0.0, 1.5 * d, 0.5 * d), Params::simple(0.0, 0.0, 0.5 * d, 1.5 * d)])
+        }
+    };
+    let (mut params, mut report) = optimize_from(problem, scene, first, start.is_none(), settings, &evaluations)?;
+    // The other starts only when the obstacles matter: their penalty is on at the first start
+    // or at its result.
+    let penalised = |p: &Params, cost: f64| cost > problem.penalised_cost_in(p, None);
+    let clear = !penalised(&first, report.start_cost) && !penalised(&params, report.cost);
+    for st in others.into_iter().filter(|_| !clear) {
+        if problem.evaluate(&st, super::problem::OPT_GRID).is_err() {
+            continue;
+        }
+        let (p, r) = optimize_from(problem, scene, st, true, settings, &evaluations)?;
+        if r.cost < report.cost {
+            params = p;
+            report = Report { start_cost: report.start_cost, runs: report.runs + r.runs, ..r };
+        } else {
+            report.runs += r.runs;
+        }
+    }
+    report.evaluations = evaluations.get();
+    Ok((params, report))
+}
+
+/// One optimisation from `start` (`fresh`: not given by the caller, so the full set first
+/// optimises the 4 simple parameters).
+fn optimize_from(
+    problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
+    start: Params,
+    fresh: bool,
+    settings: Settings,
+    evaluations: &Cell<usize>,
+) -> Result<(Params, Report)> {
+    let d = problem.chord().max(1e-3);
+    let used_before = evaluations.get();
+    let mut start_params = start;
     if problem.params == ParamSet::Simple {
         start_params.eta[2..].iter_mut().for_each(|e| *e = 0.0);
     }
     // Reject unusable starts up front with the reason.
     problem.evaluate(&start_params, super::problem::OPT_GRID)?;
-    let start_cost = problem.penalised_cost(&start_params);
+    let start_cost = problem.penalised_cost_in(&start_params, scene);
 
     let mut budget = settings.max_evaluations;
     let mut params = start_params;
     let mut runs = 0;
-    if problem.params == ParamSet::Full && start.is_none() {
+    if problem.params == ParamSet::Full && fresh {
         // A quarter of the budget on the 4 simple parameters first.
         let simple = TrailerProblem { params: ParamSet::Simple, ..*problem };
         let first = Settings { max_evaluations: budget / 4, ..Settings::for_params(ParamSet::Simple) };
-        let (p, (r, _)) = run_restarts(&simple, params, d, first, &evaluations)?;
+        let (p, (r, _)) = run_restarts(&simple, scene, params, d, first, evaluations)?;
         params = p;
         runs += r;
-        budget = budget.saturating_sub(evaluations.get());
+        budget = budget.saturating_sub(evaluations.get() - used_before);
     }
     let rest = Settings { max_evaluations: budget, ..settings };
-    let (p, (r, converged)) = run_restarts(problem, params, d, rest, &evaluations)?;
+    let (p, (r, converged)) = run_restarts(problem, scene, params, d, rest, evaluations)?;
     params = p;
     runs += r;
-    let cost = problem.penalised_cost(&params);
-    Ok((params, Report { start_cost, cost, evaluations: evaluations.get(), runs, converged }))
+    let cost = problem.penalised_cost_in(&params, scene);
+    Ok((params, Report { start_cost, cost, evaluations: evaluations.get() - used_before, runs, converged }))
 }
 
 /// Nelder–Mead from `params`, restarted from the best point until a run no longer improves the
@@ -159,6 +219,7 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
 /// runs and whether it converged.
 fn run_restarts(
     problem: &TrailerProblem,
+    scene: Option<&TrailerScene>,
     params: Params,
     d: f64,
     settings: Settings,
@@ -167,7 +228,7 @@ fn run_restarts(
     let scaling = Scaling { params: problem.params, d, base: params };
     let used_before = evaluations.get();
     let mut z = scaling.z_of(&params);
-    let mut best = problem.penalised_cost(&params);
+    let mut best = problem.penalised_cost_in(&params, scene);
     let steps = scaling.steps();
     let mut runs = 0;
     let mut converged = false;
@@ -189,7 +250,7 @@ fn run_restarts(
             .map_err(|e| Error::numerical(format!("optimiser set-up failed: {e}")))?;
         // A Nelder–Mead iteration costs 1–2 evaluations (n + 2 when the simplex shrinks).
         let iters = ((settings.max_evaluations - used) / 2).max(1) as u64;
-        let cost = Cost { problem, scaling, evaluations };
+        let cost = Cost { problem, scene, scaling, evaluations };
         let res = Executor::new(cost, solver)
             .configure(|state| state.max_iters(iters))
             .timer(false)
