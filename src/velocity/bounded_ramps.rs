@@ -17,7 +17,13 @@
 //! * plateau at `a2` only: 1-D in `a1` on the exact sub-intervals where `t6 >= 0`,
 //! * both plateaus: the distance is quadratic in `t2`, solved in closed form.
 //!
-//! 1-D equations are solved by a dense sign-change scan plus bisection ([`super::poly::scan_roots`]).
+//! With one plateau the distance miss is a polynomial of degree <= 4 in the unknown (durations
+//! are linear in it except the plateau, which is quadratic; the distance is cubic in the
+//! durations with the plateau entering as `v·t + a·t²/2`), so it is interpolated exactly at five
+//! Chebyshev–Lobatto points of each sub-interval and its real roots are isolated by
+//! [`super::poly::real_roots4`] (touching roots included). The interpolant is checked at two
+//! more points; if it does not reproduce the miss (rounding trouble), the safeguarded dense
+//! sign-change scan plus bisection ([`super::poly::scan_roots`]) is used instead.
 
 use super::{jerk_only, poly, propagate, Problem, Segment};
 
@@ -25,7 +31,7 @@ use super::{jerk_only, poly, propagate, Problem, Segment};
 const SCAN: usize = 160;
 
 /// The five pieces of the family, or `None` if a ramp would have negative duration.
-fn build(p: &Problem, sigma: f64, a1: f64, t2: f64, a2: f64, t6: f64) -> Option<Vec<Segment>> {
+fn build(p: &Problem, sigma: f64, a1: f64, t2: f64, a2: f64, t6: f64) -> Option<[Segment; 5]> {
     let d1 = sigma * (a1 - p.a0);
     let d3 = sigma * (a1 - a2);
     let d5 = sigma * (p.af - a2);
@@ -33,7 +39,7 @@ fn build(p: &Problem, sigma: f64, a1: f64, t2: f64, a2: f64, t6: f64) -> Option<
     if !(d1 >= eps && d3 >= eps && d5 >= eps && t2 >= eps && t6 >= eps) {
         return None;
     }
-    Some(vec![
+    Some([
         Segment { duration: d1.max(0.0), jerk: sigma },
         Segment { duration: t2.max(0.0), jerk: 0.0 },
         Segment { duration: d3.max(0.0), jerk: -sigma },
@@ -42,7 +48,7 @@ fn build(p: &Problem, sigma: f64, a1: f64, t2: f64, a2: f64, t6: f64) -> Option<
     ])
 }
 
-fn miss(p: &Problem, segs: Option<Vec<Segment>>) -> f64 {
+fn miss(p: &Problem, segs: Option<[Segment; 5]>) -> f64 {
     match segs {
         Some(s) => propagate(p.start(), &s).s - p.sf,
         None => f64::NAN,
@@ -63,6 +69,75 @@ fn outside(lo: f64, hi: f64, r2: f64) -> Vec<(f64, f64)> {
         v.push((lo.max(r), hi));
     }
     v
+}
+
+/// Maximum number of roots returned by [`roots_1d`].
+const MAX_ROOTS: usize = 16;
+
+/// Real roots in `[l, h]` of the miss `f`, a polynomial of degree <= 4 there (see the module
+/// doc): exact interpolation at the Chebyshev–Lobatto points `x = cos(kπ/4)` of the interval
+/// mapped to `[-1, 1]`, checked at `x = ±1/2`, roots by [`poly::real_roots4`]. Falls back to the
+/// dense scan when a sample is not finite or the check fails.
+fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize) {
+    let mut out = [0.0; MAX_ROOTS];
+    if !(l.is_finite() && h.is_finite() && l <= h) {
+        return (out, 0);
+    }
+    if l == h {
+        // A single point (e.g. where a sub-interval shrinks to the root of t2 = 0).
+        if f(l) == 0.0 {
+            out[0] = l;
+            return (out, 1);
+        }
+        return (out, 0);
+    }
+    let mid = 0.5 * (l + h);
+    let half = 0.5 * (h - l);
+    let r = std::f64::consts::FRAC_1_SQRT_2;
+    let xs = [1.0, r, 0.0, -r, -1.0];
+    let mut fs = [0.0; 5];
+    let mut ok = half > 0.0;
+    for k in 0..5 {
+        fs[k] = f(mid + half * xs[k]);
+        ok &= fs[k].is_finite();
+    }
+    if ok {
+        // Chebyshev coefficients by the discrete cosine transform on the Lobatto points
+        // (end samples and the last coefficient halved), then the monomial form in x.
+        let mut ch = [0.0; 5];
+        for (k, chk) in ch.iter_mut().enumerate() {
+            let mut acc = 0.0;
+            for j in 0..5 {
+                let w = if j == 0 || j == 4 { 0.5 } else { 1.0 };
+                acc += w * fs[j] * (std::f64::consts::PI * (j * k) as f64 / 4.0).cos();
+            }
+            *chk = acc / 2.0 * if k == 0 || k == 4 { 0.5 } else { 1.0 };
+        }
+        // T0 = 1, T1 = x, T2 = 2x² − 1, T3 = 4x³ − 3x, T4 = 8x⁴ − 8x² + 1.
+        let c = [ch[0] - ch[2] + ch[4], ch[1] - 3.0 * ch[3], 2.0 * ch[2] - 8.0 * ch[4], 4.0 * ch[3], 8.0 * ch[4]];
+        let scale = fs.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+        if scale == 0.0 && [0.5, -0.5].iter().all(|&x| f(mid + half * x) == 0.0) {
+            // The miss vanishes identically: every point solves; offer the ends and the middle.
+            out[..3].copy_from_slice(&[l, mid, h]);
+            return (out, 3);
+        }
+        let fit_ok = [0.5, -0.5].iter().all(|&x| {
+            let fx = f(mid + half * x);
+            fx.is_finite() && (poly::eval(&c, x).0 - fx).abs() <= 1e-9 * (scale + 1e-12)
+        });
+        if fit_ok {
+            let (xr, n) = poly::real_roots4(&c, -1.0, 1.0);
+            let n = n.min(MAX_ROOTS);
+            for i in 0..n {
+                out[i] = (mid + half * xr[i]).clamp(l, h);
+            }
+            return (out, n);
+        }
+    }
+    let v = poly::scan_roots(f, l, h, SCAN);
+    let n = v.len().min(MAX_ROOTS);
+    out[..n].copy_from_slice(&v[..n]);
+    (out, n)
 }
 
 /// Every candidate of the family (unverified: the caller checks bounds and residuals).
@@ -87,9 +162,10 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
         let (lo, hi) = if sigma > 0.0 { (-am, af.min(am)) } else { (af.max(-am), am) };
         for (l, h) in outside(lo, hi, m) {
             let f = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
-            for a2 in poly::scan_roots(&f, l, h, SCAN) {
+            let (roots, nr) = roots_1d(&f, l, h);
+            for &a2 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, t2_of(a2), a2, 0.0) {
-                    out.push(("plateau at the first acceleration peak", s));
+                    out.push(("plateau at the first acceleration peak", s.to_vec()));
                 }
             }
         }
@@ -100,9 +176,10 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
         let (lo, hi) = if sigma > 0.0 { (a0.max(-am), am) } else { (-am, a0.min(am)) };
         for (l, h) in outside(lo, hi, m2) {
             let f = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
-            for a1 in poly::scan_roots(&f, l, h, SCAN) {
+            let (roots, nr) = roots_1d(&f, l, h);
+            for &a1 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, 0.0, a2, t6_of(a1)) {
-                    out.push(("plateau at the second acceleration peak", s));
+                    out.push(("plateau at the second acceleration peak", s.to_vec()));
                 }
             }
         }
@@ -119,7 +196,7 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
             for x in poly::real_roots(&coeffs, 0.0, bound) {
                 if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
-                    out.push(("plateaus at both acceleration peaks", s));
+                    out.push(("plateaus at both acceleration peaks", s.to_vec()));
                 }
             }
         }

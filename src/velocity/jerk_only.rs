@@ -183,8 +183,11 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
     for (sigma, case) in [(1.0, JerkCase::Pjs), (-1.0, JerkCase::Njs)] {
         let u = sigma * p.j_max;
         let q = quartic(p, u);
-        let bound = poly::cauchy_bound(&q);
-        for tau in poly::real_roots(&q, 0.0, bound) {
+        // Both are valid root bounds (same root set); Fujiwara's is much tighter here and keeps
+        // the outer isolating interval short.
+        let bound = poly::cauchy_bound(&q).min(poly::fujiwara_bound(&q));
+        let (roots, nr) = poly::real_roots4(&q, 0.0, bound);
+        for &tau in &roots[..nr] {
             if !(tau > 0.0) {
                 continue;
             }

@@ -49,6 +49,245 @@ fn trim(c: &[f64]) -> &[f64] {
 /// All real roots of the polynomial with ascending coefficients `c` in `[lo, hi]`, sorted
 /// ascending, each once. Non-finite coefficients give no roots. The zero polynomial gives none.
 pub fn real_roots(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let (r, n) = real_roots4(c, lo, hi);
+    match n {
+        usize::MAX => real_roots_reference(c, lo, hi),
+        n => r[..n].to_vec(),
+    }
+}
+
+/// Allocation-free [`real_roots`] for degree <= 4 (after trimming zero leading coefficients):
+/// the roots are `r[..n]` (`n` can exceed the degree only for touching roots counted next to
+/// nearby simple ones, as in the reference). For a higher degree it returns `n = usize::MAX` (use [`real_roots`]).
+///
+/// Same isolation as the reference (roots of the derivative, recursively; one evaluation per
+/// isolating point; touching roots at critical points), but the root on each monotone piece is
+/// found by Newton from the regula-falsi point of the bracket, safeguarded by bisection whenever
+/// a step leaves the bracket or fails to halve the previous step, to the same final precision.
+pub fn real_roots4(c: &[f64], lo: f64, hi: f64) -> ([f64; 8], usize) {
+    let c = trim(c);
+    let mut out = [0.0; 8];
+    if c.len() > 5 {
+        return (out, usize::MAX);
+    }
+    if c.iter().any(|x| !x.is_finite()) || !(lo <= hi) || c.len() < 2 {
+        return (out, 0);
+    }
+    let n = iso(c, lo, hi, &mut out);
+    (out, n)
+}
+
+/// Roots of `c` (trimmed, finite, degree 1..=4) in `[lo, hi]` into `out`, sorted, deduplicated.
+fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
+    let n = c.len();
+    if n == 2 {
+        let x = -c[0] / c[1];
+        if x >= lo && x <= hi {
+            out[0] = x;
+            return 1;
+        }
+        return 0;
+    }
+    let mut d = [0.0; 4];
+    for i in 1..n {
+        d[i - 1] = c[i] * i as f64;
+    }
+    let mut crit = [0.0; 8];
+    // The derivative's leading coefficient is (n-1)·c[n-1] != 0 (finite unless overflow; a
+    // non-finite derivative gives no critical points, as in the reference).
+    let nc = if d[..n - 1].iter().all(|x| x.is_finite()) { iso(&d[..n - 1], lo, hi, &mut crit) } else { 0 };
+    // Isolating points and their values, each evaluated once.
+    let mut pts = [0.0; 10];
+    let mut vals = [0.0; 10];
+    let mut np = 0;
+    pts[np] = lo;
+    np += 1;
+    for &x in &crit[..nc] {
+        if x > lo && x < hi {
+            pts[np] = x;
+            np += 1;
+        }
+    }
+    pts[np] = hi;
+    np += 1;
+    for i in 0..np {
+        vals[i] = eval(c, pts[i]).0;
+    }
+    let mut roots = [0.0; 32];
+    let mut nr = 0;
+    for i in 0..np - 1 {
+        let (a, b, fa, fb) = (pts[i], pts[i + 1], vals[i], vals[i + 1]);
+        if fa == 0.0 {
+            roots[nr] = a;
+            nr += 1;
+        }
+        if fa * fb < 0.0 {
+            roots[nr] = bracketed(c, a, b, fa, fb);
+            nr += 1;
+        }
+    }
+    if vals[np - 1] == 0.0 {
+        roots[nr] = hi;
+        nr += 1;
+    }
+    // Touching roots at critical points (tolerance as in the reference).
+    let tol = 1e-13;
+    for &x in &crit[..nc] {
+        let p = if x > lo && x < hi {
+            // Already evaluated as an isolating point.
+            match pts[1..np - 1].iter().position(|&q| q == x) {
+                Some(k) => vals[k + 1],
+                None => eval(c, x).0,
+            }
+        } else {
+            eval(c, x).0
+        };
+        if p.abs() <= tol * magnitude(c, x) {
+            roots[nr] = x;
+            nr += 1;
+        }
+    }
+    let roots = &mut roots[..nr];
+    // Insertion sort (a few entries).
+    for i in 1..roots.len() {
+        let mut j = i;
+        while j > 0 && roots[j - 1].total_cmp(&roots[j]).is_gt() {
+            roots.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    let mut m = 0;
+    for &r in roots.iter() {
+        if m > 0 && (r - out[m - 1]).abs() <= 1e-12 * (1.0 + out[m - 1].abs()) {
+            continue;
+        }
+        if m == out.len() {
+            break; // unreachable: at most 2 entries per isolating interval plus touching roots
+        }
+        out[m] = r;
+        m += 1;
+    }
+    m
+}
+
+/// The single root in `(a, b)` where `p(a)`, `p(b)` have opposite signs and `p` is monotone.
+fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
+    let (a0, b0) = (a, b);
+    let sa = fa.signum();
+    // Regula-falsi start (inside the bracket, else the midpoint).
+    let mut x = a - fa * (b - a) / (fb - fa);
+    if !(x > a && x < b) {
+        x = 0.5 * (a + b);
+    }
+    let mut prev_step = b - a;
+    for _ in 0..200 {
+        let (p, dp) = eval(c, x);
+        if p == 0.0 {
+            return x;
+        }
+        if p.signum() == sa {
+            a = x;
+        } else {
+            b = x;
+        }
+        let newton = x - p / dp;
+        let step = (newton - x).abs();
+        let next = if dp != 0.0 && newton > a && newton < b && step <= 0.5 * prev_step {
+            prev_step = step;
+            newton
+        } else {
+            let m = 0.5 * (a + b);
+            prev_step = (m - x).abs();
+            m
+        };
+        if (next - x).abs() <= 1e-16 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + a.abs().max(b.abs())) {
+            return refine(c, next, dp).clamp(a0, b0);
+        }
+        x = next;
+    }
+    x
+}
+
+/// Error-free product `a·b = p + e` (Dekker/Veltkamp split, no FMA needed).
+fn two_prod(a: f64, b: f64) -> (f64, f64) {
+    const SPLIT: f64 = 134_217_729.0; // 2^27 + 1
+    let p = a * b;
+    let split = |x: f64| {
+        let t = SPLIT * x;
+        let hi = t - (t - x);
+        (hi, x - hi)
+    };
+    let (ah, al) = split(a);
+    let (bh, bl) = split(b);
+    (p, ((ah * bh - p) + ah * bl + al * bh) + al * bl)
+}
+
+/// Compensated Horner: `p(x)` as accurately as if computed in twice the working precision.
+fn eval_compensated(c: &[f64], x: f64) -> f64 {
+    let mut s = 0.0;
+    let mut err = 0.0;
+    for &ci in c.iter().rev() {
+        let (p, pe) = two_prod(s, x);
+        let t = p + ci;
+        let bb = t - p;
+        let se = (p - (t - bb)) + (ci - bb);
+        s = t;
+        err = err * x + (pe + se);
+    }
+    s + err
+}
+
+/// Final Newton corrections of a converged root with the residual evaluated by compensated
+/// Horner, so that the result is (nearly always) the correctly rounded root, independent of
+/// the path the bracketed iteration took. `dp` is the derivative near the root.
+fn refine(c: &[f64], mut x: f64, dp: f64) -> f64 {
+    if !(dp != 0.0 && dp.is_finite()) {
+        return x;
+    }
+    for _ in 0..2 {
+        let dx = eval_compensated(c, x) / dp;
+        // Only ever a rounding-level correction; anything larger means the root is ill-posed
+        // (near-multiple), where the bracketed value is kept.
+        if !(dx.abs() <= 8.0 * f64::EPSILON * (1.0 + x.abs())) || dx == 0.0 {
+            break;
+        }
+        x -= dx;
+    }
+    x
+}
+
+/// Fujiwara's bound: every complex root satisfies
+/// `|x| <= 2 max(|c_{n-1}/c_n|, |c_{n-2}/c_n|^{1/2}, ..., |c_0/(2 c_n)|^{1/n})`;
+/// much tighter than [`cauchy_bound`] when the coefficients are large.
+pub fn fujiwara_bound(c: &[f64]) -> f64 {
+    let c = trim(c);
+    let n = c.len();
+    if n < 2 {
+        return 0.0;
+    }
+    let deg = n - 1;
+    let lead = c[deg];
+    let mut m = 0.0_f64;
+    for k in 1..=deg {
+        let mut r = (c[deg - k] / lead).abs();
+        if k == deg {
+            r /= 2.0;
+        }
+        let root = match k {
+            1 => r,
+            2 => r.sqrt(),
+            3 => r.cbrt(),
+            _ => r.powf(1.0 / k as f64),
+        };
+        m = m.max(root);
+    }
+    2.0 * m
+}
+
+/// The original allocation-based version of [`real_roots`] (any degree), kept as the reference
+/// the fast fixed-array path is tested against (`tests/velocity_roots.rs`) and as the
+/// fallback for degree > 4. Non-finite coefficients give no roots. The zero polynomial gives none.
+pub fn real_roots_reference(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
     let c = trim(c);
     if c.iter().any(|x| !x.is_finite()) || !(lo <= hi) || c.len() < 2 {
         return Vec::new();
@@ -58,7 +297,7 @@ pub fn real_roots(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
         return if x >= lo && x <= hi { vec![x] } else { Vec::new() };
     }
     let d: Vec<f64> = c.iter().enumerate().skip(1).map(|(i, &ci)| ci * i as f64).collect();
-    let crit = real_roots(&d, lo, hi);
+    let crit = real_roots_reference(&d, lo, hi);
     let mut pts = Vec::with_capacity(crit.len() + 2);
     pts.push(lo);
     pts.extend(crit.iter().copied().filter(|&x| x > lo && x < hi));
@@ -73,7 +312,7 @@ pub fn real_roots(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
             roots.push(a);
         }
         if fa * fb < 0.0 {
-            roots.push(bracketed(c, a, b, fa));
+            roots.push(bracketed_reference(c, a, b, fa));
         }
     }
     let fl = eval(c, hi).0;
@@ -100,7 +339,7 @@ pub fn real_roots(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
 
 /// The single root in `(a, b)` where `p(a)` and `p(b)` have opposite signs and `p` is monotone:
 /// Newton steps, replaced by bisection whenever they leave the bracket or do not shrink it.
-fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
+fn bracketed_reference(c: &[f64], mut a: f64, mut b: f64, fa: f64) -> f64 {
     let sa = fa.signum();
     let mut x = 0.5 * (a + b);
     for _ in 0..200 {

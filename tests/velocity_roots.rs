@@ -1,0 +1,173 @@
+//! The fast allocation-free root isolation (`poly::real_roots4`) against the reference
+//! implementation (`poly::real_roots_reference`) and against quartics built from known roots,
+//! on 2·10⁵ random quartics including (near-)double and quadruple roots.
+
+use kinolab::velocity::poly;
+use rand::rngs::SmallRng;
+use rand::{Rng, SeedableRng};
+
+/// Ascending coefficients of `lead · Π (x − r_i) · (x² − 2 re x + re² + im²)^k`.
+fn from_roots(lead: f64, real: &[f64], complex: &[(f64, f64)]) -> Vec<f64> {
+    let mut c = vec![lead];
+    let mul = |c: &[f64], f: &[f64]| {
+        let mut o = vec![0.0; c.len() + f.len() - 1];
+        for (i, a) in c.iter().enumerate() {
+            for (j, b) in f.iter().enumerate() {
+                o[i + j] += a * b;
+            }
+        }
+        o
+    };
+    for &r in real {
+        c = mul(&c, &[-r, 1.0]);
+    }
+    for &(re, im) in complex {
+        c = mul(&c, &[re * re + im * im, -2.0 * re, 1.0]);
+    }
+    c
+}
+
+fn fast(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
+    let (r, n) = poly::real_roots4(c, lo, hi);
+    assert!(n <= 8, "{c:?}");
+    r[..n].to_vec()
+}
+
+/// Attainable accuracy of a computed root with `k` other roots within 1e-2 (a near-multiple
+/// root of multiplicity m = k + 1 is determined only to about (rounding level)^(1/m)).
+fn cluster_tol(k: usize) -> f64 {
+    [1e-9, 1e-6, 1e-4, 1e-3][k.min(3)]
+}
+
+/// `|p(x)| <= 1e-10 Σ|c_i||x|^i`: `x` is a root up to rounding (backward error).
+fn backward_ok(c: &[f64], x: f64) -> bool {
+    let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
+    poly::eval(c, x).0.abs() <= 1e-10 * mag
+}
+
+/// Every root of `a` has a root of `b` within the attainable accuracy (relative to 1 + |x|):
+/// 1e-9 for well-separated roots, looser in clusters, and for ill-conditioned roots (both
+/// values with a rounding-level backward error) within 1e-4.
+fn covered(c: &[f64], a: &[f64], b: &[f64]) -> bool {
+    a.iter().all(|&x| {
+        let k = a.iter().filter(|&&y| y != x && (x - y).abs() < 1e-2).count();
+        b.iter().any(|&y| {
+            let d = (x - y).abs() / (1.0 + x.abs());
+            d <= cluster_tol(k) || (d <= 1e-4 && backward_ok(c, x) && backward_ok(c, y))
+        })
+    })
+}
+
+#[test]
+fn fast_isolation_matches_the_reference_on_random_quartics() {
+    let mut rng = SmallRng::seed_from_u64(0x5eed_4);
+    let mut count_diff = 0;
+    for i in 0..100_000 {
+        let scale = 10f64.powi(rng.gen_range(-3..=3));
+        let mut c: Vec<f64> = (0..5).map(|_| rng.gen_range(-1.0..1.0) * scale).collect();
+        if i % 7 == 0 {
+            c[rng.gen_range(0..4)] = 0.0;
+        }
+        let (lo, hi) = if i % 2 == 0 { (0.0, poly::cauchy_bound(&c)) } else { (-poly::cauchy_bound(&c), poly::cauchy_bound(&c)) };
+        let r = poly::real_roots_reference(&c, lo, hi);
+        let f = fast(&c, lo, hi);
+        // Same roots (both directions); sorted ascending, inside [lo, hi].
+        assert!(covered(&c, &r, &f) && covered(&c, &f, &r), "coeffs {c:?}: reference {r:?}, fast {f:?}");
+        assert!(f.windows(2).all(|w| w[0] < w[1]) && f.iter().all(|&x| x >= lo && x <= hi), "{c:?}: {f:?}");
+        if r.len() != f.len() {
+            count_diff += 1;
+        }
+        // Every simple root with a clear sign change is accurate to rounding.
+        for &x in &f {
+            let (p, dp) = poly::eval(&c, x);
+            let mag: f64 = c.iter().enumerate().map(|(k, ck)| ck.abs() * x.abs().powi(k as i32)).sum();
+            assert!(p.abs() <= 1e-12 * mag || (p / dp).abs() <= 1e-9 * (1.0 + x.abs()), "{c:?}: root {x} has p = {p}");
+        }
+    }
+    // Counts can differ only where a touching root sits at the dedup threshold.
+    assert!(count_diff <= 10, "{count_diff} root-count differences");
+}
+
+#[test]
+fn fast_isolation_finds_known_roots_including_near_double_ones() {
+    let mut rng = SmallRng::seed_from_u64(0xd0b1e);
+    for i in 0..100_000 {
+        let lead = rng.gen_range(0.1..10.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+        let r = |rng: &mut SmallRng| rng.gen_range(-5.0..5.0);
+        let (real, complex): (Vec<f64>, Vec<(f64, f64)>) = match i % 6 {
+            0 => ((0..4).map(|_| r(&mut rng)).collect(), vec![]),
+            1 => ((0..2).map(|_| r(&mut rng)).collect(), vec![(r(&mut rng), rng.gen_range(0.01..3.0))]),
+            2 => (vec![], vec![(r(&mut rng), rng.gen_range(0.01..3.0)), (r(&mut rng), rng.gen_range(0.01..3.0))]),
+            3 => {
+                // Near-double root: x0 and x0 + δ, δ down to 1e-6.
+                let x0 = r(&mut rng);
+                let d = 10f64.powf(rng.gen_range(-6.0..-1.0));
+                (vec![x0, x0 + d, r(&mut rng), r(&mut rng)], vec![])
+            }
+            4 => {
+                // Exact double root plus two simple ones.
+                let x0 = r(&mut rng);
+                (vec![x0, x0, r(&mut rng), r(&mut rng)], vec![])
+            }
+            _ => {
+                // Near-double complex pair (tiny imaginary part) next to simple roots.
+                let im = 10f64.powf(rng.gen_range(-7.0..-2.0));
+                (vec![r(&mut rng), r(&mut rng)], vec![(r(&mut rng), im)])
+            }
+        };
+        let c = from_roots(lead, &real, &complex);
+        let (lo, hi) = (-6.0, 6.0);
+        let f = fast(&c, lo, hi);
+        let reference = poly::real_roots_reference(&c, lo, hi);
+        assert!(covered(&c, &reference, &f) && covered(&c, &f, &reference), "{c:?}: reference {reference:?}, fast {f:?}");
+        // Every true real root is found: simple well-separated ones to 1e-9, clustered ones
+        // (near-multiple roots) to their attainable accuracy.
+        for (k, &x) in real.iter().enumerate() {
+            let near = real.iter().enumerate().filter(|&(m, &y)| m != k && (x - y).abs() < 1e-2).count()
+                + 2 * complex.iter().filter(|&&(re, im)| (x - re).abs() < 1e-2 && im < 1e-2).count();
+            // Forward error bound of a computed simple root: rounding level · Σ|c_i||x|^i / |p'(x)|,
+            // with p'(x) from the factored form (exact).
+            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
+            let dp = lead.abs()
+                * real.iter().enumerate().filter(|&(m, _)| m != k).map(|(_, &y)| (x - y).abs()).product::<f64>()
+                * complex.iter().map(|&(re, im)| (x - re).powi(2) + im * im).product::<f64>();
+            let tol = cluster_tol(near).max(1e3 * f64::EPSILON * mag / dp / (1.0 + x.abs()));
+            assert!(f.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {f:?}");
+        }
+        // No invented roots: each found root is near a true real root (or a near-real pair).
+        for &y in &f {
+            let cnt = real.iter().filter(|&&x| (x - y).abs() < 1e-2).count()
+                + 2 * complex.iter().filter(|&&(re, im)| (y - re).abs() < 1e-2 && im < 1e-2).count();
+            let t = cluster_tol(cnt.saturating_sub(1)).max(1e-4);
+            let near_real = real.iter().any(|&x| (x - y).abs() <= t * (1.0 + x.abs()));
+            let near_pair = complex.iter().any(|&(re, im)| im < 1e-3 && (re - y).abs() <= 1e-3);
+            // Or a tiny backward error: |p(y)| (factored form, accurate) at rounding level of
+            // Σ|c_i||y|^i, as inside a tight cluster of roots.
+            let py = lead.abs()
+                * real.iter().map(|&x| (y - x).abs()).product::<f64>()
+                * complex.iter().map(|&(re, im)| (y - re).powi(2) + im * im).product::<f64>();
+            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * y.abs().powi(m as i32)).sum();
+            let backward = py <= 1e-12 * mag;
+            assert!(near_real || near_pair || backward, "case {i}: spurious root {y} of {real:?}+{complex:?}");
+        }
+    }
+}
+
+#[test]
+fn fast_isolation_edge_cases() {
+    // Quadruple root (x-1)^4, degenerate inputs, linear/quadratic, out-of-range roots.
+    let f = fast(&[1.0, -4.0, 6.0, -4.0, 1.0], -10.0, 10.0);
+    assert!(!f.is_empty() && f.iter().all(|x| (x - 1.0).abs() < 1e-3), "{f:?}");
+    assert_eq!(fast(&[0.0, 0.0, 0.0], -1.0, 1.0), Vec::<f64>::new());
+    assert_eq!(fast(&[1.0, f64::NAN, 1.0], -1.0, 1.0), Vec::<f64>::new());
+    assert_eq!(fast(&[-2.0, 1.0], -1.0, 1.0), Vec::<f64>::new());
+    assert_eq!(fast(&[-0.5, 1.0], -1.0, 1.0), vec![0.5]);
+    let q = fast(&[-2.0, 0.0, 1.0, 0.0, 0.0], -10.0, 10.0);
+    assert_eq!(q.len(), 2);
+    assert!((q[0] + 2f64.sqrt()).abs() < 1e-15 && (q[1] - 2f64.sqrt()).abs() < 1e-15, "{q:?}");
+    assert_eq!(poly::real_roots4(&[1.0; 6], -1.0, 1.0).1, usize::MAX);
+    // Fujiwara's bound really bounds the roots and is below Cauchy's for large coefficients.
+    let c = from_roots(1.0, &[100.0, -3.0, 0.5, 7.0], &[]);
+    assert!(poly::fujiwara_bound(&c) >= 100.0 && poly::fujiwara_bound(&c) < poly::cauchy_bound(&c), "{}", poly::fujiwara_bound(&c));
+    assert_eq!(fast(&c, 0.0, poly::fujiwara_bound(&c)).len(), 3);
+}
