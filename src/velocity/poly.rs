@@ -23,6 +23,18 @@ pub fn eval(c: &[f64], x: f64) -> (f64, f64) {
     (p, dp)
 }
 
+/// `p(x)`, `p'(x)` and the rounding scale `Σ |c_i| |x|^i` in one Horner pass.
+fn eval_mag(c: &[f64], x: f64) -> (f64, f64, f64) {
+    let ax = x.abs();
+    let (mut p, mut dp, mut m) = (0.0, 0.0, 0.0);
+    for &ci in c.iter().rev() {
+        dp = dp * x + p;
+        p = p * x + ci;
+        m = m * ax + ci.abs();
+    }
+    (p, dp, m)
+}
+
 /// `Σ |c_i| |x|^i`: the rounding scale of `p(x)`.
 fn magnitude(c: &[f64], x: f64) -> f64 {
     let ax = x.abs();
@@ -88,6 +100,9 @@ fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
         }
         return 0;
     }
+    if n == 3 {
+        return quadratic(c, lo, hi, out);
+    }
     let mut d = [0.0; 4];
     for i in 1..n {
         d[i - 1] = c[i] * i as f64;
@@ -147,8 +162,54 @@ fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
             nr += 1;
         }
     }
-    let roots = &mut roots[..nr];
-    // Insertion sort (a few entries).
+    sort_dedup(&mut roots[..nr], out)
+}
+
+/// Roots of a quadratic in `[lo, hi]` in closed form (the cancellation-free formula), plus the
+/// touching root at the vertex and exact zeros at the ends, as the isolation would report them.
+/// Closed form matters here: at a double root Newton converges only linearly.
+fn quadratic(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
+    let (c0, c1, c2) = (c[0], c[1], c[2]);
+    let mut roots = [0.0; 6];
+    let mut nr = 0;
+    let mut push = |x: f64, roots: &mut [f64; 6]| {
+        let x = if x < lo && lo - x <= 1e-14 * (1.0 + lo.abs()) {
+            lo
+        } else if x > hi && x - hi <= 1e-14 * (1.0 + hi.abs()) {
+            hi
+        } else {
+            x
+        };
+        if x >= lo && x <= hi && x.is_finite() {
+            roots[nr] = x;
+            nr += 1;
+        }
+    };
+    let disc = c1 * c1 - 4.0 * c2 * c0;
+    if disc >= 0.0 {
+        let q = -0.5 * (c1 + disc.sqrt().copysign(c1));
+        if q != 0.0 {
+            push(q / c2, &mut roots);
+            push(c0 / q, &mut roots);
+        } else {
+            push(0.0, &mut roots); // c1 = c0 = 0: double root at 0
+        }
+    }
+    let vertex = -c1 / (2.0 * c2);
+    if vertex >= lo && vertex <= hi && eval(c, vertex).0.abs() <= 1e-13 * magnitude(c, vertex) {
+        push(vertex, &mut roots);
+    }
+    if eval(c, lo).0 == 0.0 {
+        push(lo, &mut roots);
+    }
+    if eval(c, hi).0 == 0.0 {
+        push(hi, &mut roots);
+    }
+    sort_dedup(&mut roots[..nr], out)
+}
+
+/// Sorts `roots` and writes them to `out` without near-duplicates (the reference's rule).
+fn sort_dedup(roots: &mut [f64], out: &mut [f64; 8]) -> usize {
     for i in 1..roots.len() {
         let mut j = i;
         while j > 0 && roots[j - 1].total_cmp(&roots[j]).is_gt() {
@@ -162,7 +223,7 @@ fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
             continue;
         }
         if m == out.len() {
-            break; // unreachable: at most 2 entries per isolating interval plus touching roots
+            break;
         }
         out[m] = r;
         m += 1;
@@ -181,9 +242,14 @@ fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
     }
     let mut prev_step = b - a;
     for _ in 0..200 {
-        let (p, dp) = eval(c, x);
+        let (p, dp, m) = eval_mag(c, x);
         if p == 0.0 {
             return x;
+        }
+        // |p(x)| at the rounding level of its evaluation: x is a root to working precision
+        // (further steps would only chase rounding noise); polish it and stop.
+        if p.abs() <= 4.0 * f64::EPSILON * m {
+            return refine(c, x, dp).clamp(a0, b0);
         }
         if p.signum() == sa {
             a = x;
