@@ -146,7 +146,7 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
     let dv = p.vf - p.v0;
     let (a0, af, am) = (p.a0, p.af, p.a_max);
     // No plateau: the jerk-only extremals.
-    for c in jerk_only::candidates(p) {
+    for c in jerk_only::candidates_with(p, false) {
         if c.valid {
             out.push(("three ramps", c.segments));
         }

@@ -94,17 +94,19 @@ pub fn solve_problem(p: &Problem) -> Result<JerkPlan> {
         ))
     })?;
     let t = p.time_scale();
-    let to_phys = |c: &JerkCandidate| JerkCandidate {
-        case: c.case,
-        tf: c.tf * t,
-        t1: c.t1 * t,
-        t2: c.t2 * t,
-        valid: c.valid,
-        residual: c.residual,
-        note: c.note.clone(),
-        segments: p.denormalize(&c.segments),
-    };
-    let phys: Vec<JerkCandidate> = cands.iter().map(to_phys).collect();
+    // To physical units in place (the same arithmetic as `Problem::denormalize`).
+    let phys: Vec<JerkCandidate> = cands
+        .into_iter()
+        .map(|mut c| {
+            c.tf *= t;
+            c.t1 *= t;
+            c.t2 *= t;
+            for g in &mut c.segments {
+                *g = Segment { duration: g.duration * t, jerk: g.jerk * p.j_max };
+            }
+            c
+        })
+        .collect();
     let b = &phys[best];
     let sigma = match b.case {
         JerkCase::Pjds | JerkCase::Pjs => 1.0,
@@ -162,7 +164,13 @@ pub fn quartic(p: &Problem, u: f64) -> [f64; 5] {
 /// Every candidate (valid or not) for the problem `p` in its own units, in thesis order.
 /// Used with normalised data by [`solve_problem`] and by the bounded solver.
 pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
-    let mut out = Vec::new();
+    candidates_with(p, true)
+}
+
+/// [`candidates`]; with `notes = false` the rejection notes are left empty (the bounded solver
+/// keeps only the valid candidates, so formatting them would be wasted work).
+pub(crate) fn candidates_with(p: &Problem, notes: bool) -> Vec<JerkCandidate> {
+    let mut out = Vec::with_capacity(6);
     let da = p.af - p.a0;
     let dv = p.vf - p.v0;
     let start = p.start();
@@ -175,7 +183,7 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
             let segs = vec![Segment { duration: tau, jerk: u }];
             let r = residual(p, propagate(start, &segs), tau);
             let valid = r <= TOL_RESIDUAL;
-            let note = if valid { String::new() } else { format!("single bang misses the target (residual {r:.2e})") };
+            let note = if valid || !notes { String::new() } else { format!("single bang misses the target (residual {r:.2e})") };
             out.push(JerkCandidate { case, tf: tau, t1: 0.0, t2: 0.0, valid, residual: r, note, segments: segs });
         }
     }
@@ -203,7 +211,9 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
                 segments: Vec::new(),
             };
             if d.abs() <= 1e-12 * (u.abs() * tau + da.abs() + 1.0) {
-                cand.note = "spurious root of the quartic (D = u·tf − Δa = 0, erratum E6)".into();
+                if notes {
+                    cand.note = "spurious root of the quartic (D = u·tf − Δa = 0, erratum E6)".into();
+                }
                 out.push(cand);
                 continue;
             }
@@ -213,7 +223,9 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
             cand.t2 = t2;
             let eps = 1e-9 * tau.max(1.0);
             if !(t1 >= -eps && t1 <= t2 + eps && t2 <= tau + eps) {
-                cand.note = format!("switch times out of order (t1 = {t1:.6}, t2 = {t2:.6})");
+                if notes {
+                    cand.note = format!("switch times out of order (t1 = {t1:.6}, t2 = {t2:.6})");
+                }
                 out.push(cand);
                 continue;
             }
@@ -239,7 +251,7 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
             cand.t2 = segs[0].duration + segs[1].duration;
             cand.residual = r;
             cand.valid = r <= TOL_RESIDUAL;
-            if !cand.valid {
+            if !cand.valid && notes {
                 cand.note = format!("misses the target after propagation (residual {r:.2e})");
             }
             cand.segments = segs;

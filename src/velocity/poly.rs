@@ -23,16 +23,17 @@ pub fn eval(c: &[f64], x: f64) -> (f64, f64) {
     (p, dp)
 }
 
-/// `p(x)`, `p'(x)` and the rounding scale `Σ |c_i| |x|^i` in one Horner pass.
-fn eval_mag(c: &[f64], x: f64) -> (f64, f64, f64) {
+/// `p(x)`, `p'(x)`, `p''(x)` and the rounding scale `Σ |c_i| |x|^i` in one Horner pass.
+fn eval_mag(c: &[f64], x: f64) -> (f64, f64, f64, f64) {
     let ax = x.abs();
-    let (mut p, mut dp, mut m) = (0.0, 0.0, 0.0);
+    let (mut p, mut dp, mut h, mut m) = (0.0, 0.0, 0.0, 0.0);
     for &ci in c.iter().rev() {
+        h = h * x + dp;
         dp = dp * x + p;
         p = p * x + ci;
         m = m * ax + ci.abs();
     }
-    (p, dp, m)
+    (p, dp, 2.0 * h, m)
 }
 
 /// `Σ |c_i| |x|^i`: the rounding scale of `p(x)`.
@@ -73,9 +74,11 @@ pub fn real_roots(c: &[f64], lo: f64, hi: f64) -> Vec<f64> {
 /// nearby simple ones, as in the reference). For a higher degree it returns `n = usize::MAX` (use [`real_roots`]).
 ///
 /// Same isolation as the reference (roots of the derivative, recursively; one evaluation per
-/// isolating point; touching roots at critical points), but the root on each monotone piece is
-/// found by Newton from the regula-falsi point of the bracket, safeguarded by bisection whenever
-/// a step leaves the bracket or fails to halve the previous step, to the same final precision.
+/// isolating point; touching roots at critical points; quadratics in closed form), but the root
+/// on each monotone piece is found by Halley steps from the regula-falsi point of the bracket,
+/// safeguarded by bisection whenever a step leaves the bracket or fails to halve the previous
+/// step; it stops when `|p|` reaches its rounding level and ends with a compensated-Horner
+/// Newton correction (see `refine`).
 pub fn real_roots4(c: &[f64], lo: f64, hi: f64) -> ([f64; 8], usize) {
     let c = trim(c);
     let mut out = [0.0; 8];
@@ -242,7 +245,7 @@ fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
     }
     let mut prev_step = b - a;
     for _ in 0..200 {
-        let (p, dp, m) = eval_mag(c, x);
+        let (p, dp, ddp, m) = eval_mag(c, x);
         if p == 0.0 {
             return x;
         }
@@ -256,7 +259,9 @@ fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
         } else {
             b = x;
         }
-        let newton = x - p / dp;
+        // Halley's step (cubic convergence; Newton's when the correction term is unusable).
+        let den = 2.0 * dp * dp - p * ddp;
+        let newton = if den != 0.0 && den.is_finite() && den.signum() == (dp * dp).signum() { x - 2.0 * p * dp / den } else { x - p / dp };
         let step = (newton - x).abs();
         let next = if dp != 0.0 && newton > a && newton < b && step <= 0.5 * prev_step {
             prev_step = step;
@@ -343,6 +348,7 @@ pub fn fujiwara_bound(c: &[f64]) -> f64 {
             1 => r,
             2 => r.sqrt(),
             3 => r.cbrt(),
+            4 => r.sqrt().sqrt(),
             _ => r.powf(1.0 / k as f64),
         };
         m = m.max(root);
