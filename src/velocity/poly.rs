@@ -14,6 +14,15 @@
 
 /// Evaluates `p(x)` (coefficients in ascending order) and `p'(x)` by Horner's rule.
 pub fn eval(c: &[f64], x: f64) -> (f64, f64) {
+    match c.len() {
+        5 => eval_slice(&<[f64; 5]>::try_from(c).unwrap_or([0.0; 5]), x),
+        4 => eval_slice(&<[f64; 4]>::try_from(c).unwrap_or([0.0; 4]), x),
+        _ => eval_slice(c, x),
+    }
+}
+
+#[inline(always)]
+fn eval_slice(c: &[f64], x: f64) -> (f64, f64) {
     let mut p = 0.0;
     let mut dp = 0.0;
     for &ci in c.iter().rev() {
@@ -24,7 +33,23 @@ pub fn eval(c: &[f64], x: f64) -> (f64, f64) {
 }
 
 /// `p(x)`, `p'(x)`, `p''(x)` and the rounding scale `Σ |c_i| |x|^i` in one Horner pass.
+#[inline]
 fn eval_mag(c: &[f64], x: f64) -> (f64, f64, f64, f64) {
+    // Fixed-length copies let the compiler unroll the Horner loop for the common degrees.
+    match c.len() {
+        5 => eval_mag_n::<5>(c.try_into().unwrap_or([0.0; 5]), x),
+        4 => eval_mag_n::<4>(c.try_into().unwrap_or([0.0; 4]), x),
+        _ => eval_mag_slice(c, x),
+    }
+}
+
+#[inline(always)]
+fn eval_mag_n<const N: usize>(c: [f64; N], x: f64) -> (f64, f64, f64, f64) {
+    eval_mag_slice(&c, x)
+}
+
+#[inline(always)]
+fn eval_mag_slice(c: &[f64], x: f64) -> (f64, f64, f64, f64) {
     let ax = x.abs();
     let (mut p, mut dp, mut h, mut m) = (0.0, 0.0, 0.0, 0.0);
     for &ci in c.iter().rev() {
@@ -88,12 +113,14 @@ pub fn real_roots4(c: &[f64], lo: f64, hi: f64) -> ([f64; 8], usize) {
     if c.iter().any(|x| !x.is_finite()) || !(lo <= hi) || c.len() < 2 {
         return (out, 0);
     }
-    let n = iso(c, lo, hi, &mut out);
+    let n = iso(c, lo, hi, &mut out, true);
     (out, n)
 }
 
 /// Roots of `c` (trimmed, finite, degree 1..=4) in `[lo, hi]` into `out`, sorted, deduplicated.
-fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
+/// `top`: the caller's polynomial (its roots get the compensated final correction); the
+/// derivatives' roots only isolate and are accurate to working precision already.
+fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8], top: bool) -> usize {
     let n = c.len();
     if n == 2 {
         let x = -c[0] / c[1];
@@ -113,7 +140,7 @@ fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
     let mut crit = [0.0; 8];
     // The derivative's leading coefficient is (n-1)·c[n-1] != 0 (finite unless overflow; a
     // non-finite derivative gives no critical points, as in the reference).
-    let nc = if d[..n - 1].iter().all(|x| x.is_finite()) { iso(&d[..n - 1], lo, hi, &mut crit) } else { 0 };
+    let nc = if d[..n - 1].iter().all(|x| x.is_finite()) { iso(&d[..n - 1], lo, hi, &mut crit, false) } else { 0 };
     // Isolating points and their values, each evaluated once.
     let mut pts = [0.0; 10];
     let mut vals = [0.0; 10];
@@ -140,7 +167,7 @@ fn iso(c: &[f64], lo: f64, hi: f64, out: &mut [f64; 8]) -> usize {
             nr += 1;
         }
         if fa * fb < 0.0 {
-            roots[nr] = bracketed(c, a, b, fa, fb);
+            roots[nr] = bracketed(c, a, b, fa, fb, top);
             nr += 1;
         }
     }
@@ -235,7 +262,7 @@ fn sort_dedup(roots: &mut [f64], out: &mut [f64; 8]) -> usize {
 }
 
 /// The single root in `(a, b)` where `p(a)`, `p(b)` have opposite signs and `p` is monotone.
-fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
+fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64, top: bool) -> f64 {
     let (a0, b0) = (a, b);
     let sa = fa.signum();
     // Regula-falsi start (inside the bracket, else the midpoint).
@@ -252,7 +279,7 @@ fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
         // |p(x)| at the rounding level of its evaluation: x is a root to working precision
         // (further steps would only chase rounding noise); polish it and stop.
         if p.abs() <= 4.0 * f64::EPSILON * m {
-            return refine(c, x, dp).clamp(a0, b0);
+            return if top { refine(c, x, dp).clamp(a0, b0) } else { x };
         }
         if p.signum() == sa {
             a = x;
@@ -272,7 +299,7 @@ fn bracketed(c: &[f64], mut a: f64, mut b: f64, fa: f64, fb: f64) -> f64 {
             m
         };
         if (next - x).abs() <= 1e-16 * (1.0 + x.abs()) || (b - a) <= 1e-15 * (1.0 + a.abs().max(b.abs())) {
-            return refine(c, next, dp).clamp(a0, b0);
+            return if top { refine(c, next, dp).clamp(a0, b0) } else { next };
         }
         x = next;
     }
