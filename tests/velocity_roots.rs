@@ -60,7 +60,7 @@ fn covered(c: &[f64], a: &[f64], b: &[f64]) -> bool {
 
 #[test]
 fn fast_isolation_matches_the_reference_on_random_quartics() {
-    let mut rng = SmallRng::seed_from_u64(0x5eed_4);
+    let mut rng = SmallRng::seed_from_u64(0x5eed4);
     let mut count_diff = 0;
     for i in 0..100_000 {
         let scale = 10f64.powi(rng.gen_range(-3..=3));

@@ -104,12 +104,14 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
     if ok {
         // Chebyshev coefficients by the discrete cosine transform on the Lobatto points
         // (end samples and the last coefficient halved), then the monomial form in x.
+        // cos(π m / 4) for m = 0..8 (exact table instead of 25 cosine calls).
+        let cos8 = [1.0, r, 0.0, -r, -1.0, -r, 0.0, r];
         let mut ch = [0.0; 5];
         for (k, chk) in ch.iter_mut().enumerate() {
             let mut acc = 0.0;
-            for j in 0..5 {
+            for (j, fj) in fs.iter().enumerate() {
                 let w = if j == 0 || j == 4 { 0.5 } else { 1.0 };
-                acc += w * fs[j] * (std::f64::consts::PI * (j * k) as f64 / 4.0).cos();
+                acc += w * fj * cos8[(j * k) % 8];
             }
             *chk = acc / 2.0 * if k == 0 || k == 4 { 0.5 } else { 1.0 };
         }
