@@ -3,8 +3,8 @@
 //! The table splits [0, 1] adaptively into panels. On each panel the arc length s(u) is known
 //! at the ends to quadrature accuracy (8-point Gauss–Legendre, checked by halving), and in
 //! between it is represented by the quintic Hermite interpolant of s, s′ = |p′| and
-//! s″ = ⟨p′, p″⟩ / |p′| at the panel ends. A panel is split until both the quadrature and the
-//! quadrature agrees with a finer computation to `1e-12` of the curve's size (so the length is
+//! s″ = ⟨p′, p″⟩ / |p′| at the panel ends. A panel is split until the quadrature agrees with
+//! a finer computation to `1e-12` of the curve's size (so the length is
 //! that accurate) and the interpolant to `1e-10` (so samples placed by arc length are within
 //! 10⁻¹⁰ of the curve's size of their target; tightening this to 1e-12 doubles the panels and
 //! the build time for no visible gain). Inverting s(u)
