@@ -249,8 +249,9 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
         let stride = (OPEN_LOOP_STEPS / o.samples.max(1)).max(1);
         let pick = |f: fn(&crate::geometry::Pose) -> f64| -> Vec<f64> {
             let mut v: Vec<f64> = ol.poses.iter().step_by(stride).map(f).collect();
-            if (ol.poses.len() - 1) % stride != 0 {
-                v.push(f(ol.poses.last().expect("at least one pose")));
+            // always end on the last simulated pose (no panic path: an empty run gives [])
+            if let Some(last) = ol.poses.last().filter(|_| (ol.poses.len() - 1) % stride != 0) {
+                v.push(f(last));
             }
             v
         };

@@ -218,10 +218,10 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
         let s = sp.sample(samples).map_err(|e| js_error(&e))?;
         let p = s.path;
         let back = if d.direction < 0.0 { PI } else { 0.0 };
-        let first = p.theta[0] + back;
+        let first = p.theta.first().map_or(heading, |t| t + back);
         let shift = back + std::f64::consts::TAU * ((heading - first) / std::f64::consts::TAU).round();
         let theta: Vec<f64> = p.theta.iter().map(|t| t + shift).collect();
-        heading = theta[theta.len() - 1];
+        heading = theta.last().copied().unwrap_or(heading);
         let delta: Vec<f64> = p.kappa.iter().map(|k| r.car.steer_of(*k, d.direction)).collect();
         paths.push(
             &Obj::new()

@@ -1,6 +1,7 @@
 // A draggable pose: a position handle (disc) and a heading handle (small disc at the tip of an
 // arrow). Pointer events, so mouse, pen and touch all work. Click a handle to select it; then
 // the arrow keys nudge it (Shift: ×10, Alt: ×0.1) and [ / ] rotate the heading.
+import { clientPoint, localPoint } from './canvas.js';
 
 const R_POS = 9; // px
 const R_HEAD = 7;
@@ -130,14 +131,15 @@ export function handleHooks(view, handles) {
   return {
     /** Client (page) coordinates of a pose handle: which = a key of `handles`, part = 'pos' | 'head'. */
     handleClient(which, part = 'pos') {
-      const r = view.canvas.getBoundingClientRect();
-      const p = handles[which].screen()[part];
-      return [r.left + p[0], r.top + p[1]];
+      return clientPoint(view.canvas, handles[which].screen()[part]);
+    },
+    /** Client (page) coordinates of a world point. */
+    toClient(x, y) {
+      return clientPoint(view.canvas, view.toScreen(x, y));
     },
     /** The world point under client (page) coordinates. */
     toWorld(clientX, clientY) {
-      const r = view.canvas.getBoundingClientRect();
-      return view.toWorld(clientX - r.left, clientY - r.top);
+      return view.toWorld(...localPoint(view.canvas, { clientX, clientY }));
     },
   };
 }

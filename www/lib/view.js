@@ -1,6 +1,7 @@
 // A canvas showing a world in metres (y up): pan by dragging empty space, zoom with the wheel
 // or a pinch, crisp on HiDPI screens, resized with its container. Interactive items (pose
 // handles, …) register with the view and get pointer events in world coordinates first.
+import { trackSize, beginFrame, localPoint } from './canvas.js';
 
 export class WorldView {
   /**
@@ -22,8 +23,7 @@ export class WorldView {
     this._pointers = new Map();
     this._active = null;
     canvas.style.touchAction = 'none';
-    new ResizeObserver(() => this._resize()).observe(canvas);
-    this._resize();
+    trackSize(canvas, (w, h) => { this.width = w; this.height = h; this.draw(); });
     canvas.addEventListener('pointerdown', (e) => this._down(e));
     canvas.addEventListener('pointermove', (e) => this._move(e));
     canvas.addEventListener('pointerup', (e) => this._up(e));
@@ -80,9 +80,7 @@ export class WorldView {
 
   draw() {
     const { ctx } = this;
-    const dpr = window.devicePixelRatio || 1;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, this.width, this.height);
+    beginFrame(ctx, this.width, this.height);
     this._grid();
     this.onDraw?.(ctx, this);
     for (const item of this.items) item.draw?.(ctx, this);
@@ -110,19 +108,8 @@ export class WorldView {
     }
   }
 
-  _resize() {
-    const r = this.canvas.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    this.width = r.width;
-    this.height = r.height;
-    this.canvas.width = Math.round(r.width * dpr);
-    this.canvas.height = Math.round(r.height * dpr);
-    this.draw();
-  }
-
   _local(e) {
-    const r = this.canvas.getBoundingClientRect();
-    return [e.clientX - r.left, e.clientY - r.top];
+    return localPoint(this.canvas, e);
   }
 
   _down(e) {

@@ -3,6 +3,7 @@
 // zoom, arrow keys rotate when the canvas has focus, double-click resets), HiDPI, resized with
 // its container. Drawing helpers project world polylines, points and a ground grid. No WebGL:
 // a few thousand segments per frame is all a planner demo needs.
+import { trackSize, beginFrame, localPoint } from './canvas.js';
 
 const UP = [0, 0, 1];
 
@@ -37,8 +38,7 @@ export class View3D {
     this._mode = null;
     canvas.style.touchAction = 'none';
     if (!canvas.hasAttribute('tabindex')) canvas.tabIndex = 0;
-    new ResizeObserver(() => this._resize()).observe(canvas);
-    this._resize();
+    trackSize(canvas, (w, h) => { this.width = w; this.height = h; this.draw(); });
     canvas.addEventListener('pointerdown', (e) => this._down(e));
     canvas.addEventListener('pointermove', (e) => this._move(e));
     canvas.addEventListener('pointerup', (e) => this._up(e));
@@ -125,9 +125,7 @@ export class View3D {
 
   draw() {
     const { ctx } = this;
-    const dpr = window.devicePixelRatio || 1;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, this.width, this.height);
+    beginFrame(ctx, this.width, this.height);
     this._cam = this.camera();
     try {
       this.onDraw?.(ctx, this);
@@ -209,19 +207,8 @@ export class View3D {
     }
   }
 
-  _resize() {
-    const r = this.canvas.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    this.width = r.width;
-    this.height = r.height;
-    this.canvas.width = Math.round(r.width * dpr);
-    this.canvas.height = Math.round(r.height * dpr);
-    this.draw();
-  }
-
   _local(e) {
-    const r = this.canvas.getBoundingClientRect();
-    return [e.clientX - r.left, e.clientY - r.top];
+    return localPoint(this.canvas, e);
   }
 
   _down(e) {

@@ -4,6 +4,7 @@
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView, niceStep } from '../../lib/view.js';
 import { View3D } from '../../lib/view3d.js';
+import { trackSize, beginFrame, localPoint, clientPoint } from '../../lib/canvas.js';
 import { PoseHandle } from '../../lib/handles.js';
 import { slider, ErrorBanner, Readout, buttons, format } from '../../lib/controls.js';
 import { Animator, sampleAt } from '../../lib/anim.js';
@@ -54,8 +55,7 @@ class SideView {
     this.dragging = false;
     canvas.style.touchAction = 'none';
     canvas.tabIndex = 0;
-    new ResizeObserver(() => this.resize()).observe(canvas);
-    this.resize();
+    trackSize(canvas, (w, h) => { this.width = w; this.height = h; this.draw(); });
     canvas.addEventListener('pointerdown', (e) => {
       this.dragging = true;
       canvas.setPointerCapture(e.pointerId);
@@ -77,15 +77,6 @@ class SideView {
         setGoalZ(state.goal.z + (e.key === 'ArrowUp' ? step : -step));
       }
     });
-  }
-  resize() {
-    const r = this.canvas.getBoundingClientRect();
-    const dpr = window.devicePixelRatio || 1;
-    this.width = r.width;
-    this.height = r.height;
-    this.canvas.width = Math.round(r.width * dpr);
-    this.canvas.height = Math.round(r.height * dpr);
-    this.draw();
   }
   /** Choose the altitude range from the thresholds and the goal (not while dragging). */
   autoRange() {
@@ -109,9 +100,8 @@ class SideView {
   }
   _drag(e) {
     if (!this.range) return;
-    const r = this.canvas.getBoundingClientRect();
     const [lo, hi] = this.range;
-    setGoalZ(Math.min(hi, Math.max(lo, this.yToZ(e.clientY - r.top))));
+    setGoalZ(Math.min(hi, Math.max(lo, this.yToZ(localPoint(this.canvas, e)[1]))));
   }
   /** Screen position (CSS px, canvas-relative) of the goal-altitude handle. */
   handle() {
@@ -124,9 +114,7 @@ class SideView {
   }
   draw() {
     const { ctx, width: W, height: H, pad } = this;
-    const dpr = window.devicePixelRatio || 1;
-    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
-    ctx.clearRect(0, 0, W, H);
+    beginFrame(ctx, W, H);
     if (!result || !this.range) return;
     const z0 = P.start.z, th = result.thresholds;
     const x0 = pad.l, x1 = W - pad.r;
@@ -579,21 +567,17 @@ animator.seek(Math.min(1, Math.max(0, Number(params.get('t')) || 0)) * animator.
 document.body.dataset.ready = 'true';
 
 // Hooks for the end-to-end tests and for the curious (window.kinolab in the console).
-const clientOf = (canvas, [sx, sy]) => {
-  const r = canvas.getBoundingClientRect();
-  return [r.left + sx, r.top + sy];
-};
 window.kinolab = {
   state,
   get result() { return result; },
   get shortest() { return shortest; },
   top, side, view3d, handles, animator,
   /** Client coordinates of a pose handle in the top view: which = 'start' | 'goal', part = 'pos' | 'head'. */
-  handleClient(which, part = 'pos') { return clientOf(top.canvas, handles[which].screen()[part]); },
+  handleClient(which, part = 'pos') { return clientPoint(top.canvas, handles[which].screen()[part]); },
   /** Client coordinates of the goal-altitude handle in the altitude view. */
-  altitudeHandleClient() { return clientOf(side.canvas, side.handle()); },
+  altitudeHandleClient() { return clientPoint(side.canvas, side.handle()); },
   /** Client y of altitude z in the altitude view (at the handle's x). */
-  altitudeClient(z) { return clientOf(side.canvas, [side.handle()[0], side.zToY(z)]); },
+  altitudeClient(z) { return clientPoint(side.canvas, [side.handle()[0], side.zToY(z)]); },
   setGoalZ,
   solve,
 };

@@ -3,7 +3,7 @@
 // Worker (worker.js); every re-plan during a drag is warm-started from the last maneuver.
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
-import { PoseHandle } from '../../lib/handles.js';
+import { PoseHandle, handleHooks } from '../../lib/handles.js';
 import { slider, ErrorBanner, Readout, buttons, format } from '../../lib/controls.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt } from '../../lib/anim.js';
@@ -432,10 +432,5 @@ window.kinolab = {
   polygons: () => state.obstacles.map(worldPolygon),
   addObstacle,
   loadPreset,
-  /** Client (page) coordinates of a world point. */
-  toClient(x, y) {
-    const r = view.canvas.getBoundingClientRect();
-    const [sx, sy] = view.toScreen(x, y);
-    return [r.left + sx, r.top + sy];
-  },
+  ...handleHooks(view, handles), // handleClient, toClient(x, y), toWorld
 };

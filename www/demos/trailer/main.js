@@ -4,7 +4,7 @@
 // trailer drive along it. The thesis' four optimisations run in a Web Worker.
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
-import { PoseHandle } from '../../lib/handles.js';
+import { PoseHandle, handleHooks } from '../../lib/handles.js';
 import { slider, ErrorBanner, Readout, buttons, format } from '../../lib/controls.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt, bracket } from '../../lib/anim.js';
@@ -499,6 +499,7 @@ animator.seek(0);
 document.body.dataset.ready = 'true';
 
 // Hooks for the end-to-end tests and for the curious (window.kinolab in the console).
+const hooks = handleHooks(view, handles);
 window.kinolab = {
   state,
   get result() { return result; },
@@ -518,18 +519,9 @@ window.kinolab = {
     }
     return out;
   },
-  /** Client (page) coordinates of a pose handle: which = 'start' | 'goal', part = 'pos' | 'head'. */
+  ...hooks, // handleClient(which = 'start' | 'goal', part = 'pos' | 'head'), toClient, toWorld
   /** Client coordinates of obstacle i's centroid (to drag it). */
-  obstacleClient(i) {
-    const r = view.canvas.getBoundingClientRect();
-    const p = view.toScreen(...centroid(state.obstacles[i]));
-    return [r.left + p[0], r.top + p[1]];
-  },
+  obstacleClient(i) { return hooks.toClient(...centroid(state.obstacles[i])); },
   loadObstacles,
-  handleClient(which, part = 'pos') {
-    const r = view.canvas.getBoundingClientRect();
-    const p = handles[which].screen()[part];
-    return [r.left + p[0], r.top + p[1]];
-  },
   bracket,
 };
