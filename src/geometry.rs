@@ -7,6 +7,7 @@ pub use glam::{DVec2, DVec3};
 
 /// A planar pose: position and heading (radians, counter-clockwise from +x).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Pose {
     pub x: f64,
     pub y: f64,

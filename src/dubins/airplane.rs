@@ -28,6 +28,7 @@ use crate::geometry::Pose;
 
 /// A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Pose3 {
     pub x: f64,
     pub y: f64,
@@ -73,7 +74,7 @@ pub enum MediumMode {
 
 /// A Dubins-airplane query. Lengths in m, speeds in m/s, angles in rad.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct AirplaneRequest {
     pub start: Pose3,
     pub goal: Pose3,

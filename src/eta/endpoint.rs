@@ -8,6 +8,7 @@ use serde::{Deserialize, Serialize};
 /// Position, tangent angle and curvature data at one end of an η-spline.
 /// `dkappa` = dκ/ds and `ddkappa` = d²κ/ds² (only η⁴-splines use `ddkappa`).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct EndpointData {
     pub x: f64,
     pub y: f64,

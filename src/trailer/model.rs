@@ -12,6 +12,7 @@ pub const MAX_MAGNITUDE: f64 = 1e6;
 /// The vehicle: truck wheelbase `d0` (rear to front axle) and `d1`, the distance from the
 /// trailer axle to the hitch, which sits at the midpoint of the truck's rear axle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Truck {
     pub d0: f64,
     pub d1: f64,
@@ -53,6 +54,7 @@ impl Direction {
 /// A configuration of the vehicle at rest: the trailer-axle midpoint (x, y), the truck and
 /// trailer headings θ0, θ1 and the steering angle δ (all radians).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Configuration {
     pub x: f64,
     pub y: f64,

@@ -15,6 +15,7 @@ use std::f64::consts::FRAC_PI_2;
 /// The free shaping parameters: κ̈ at both ends (free because the vehicle is at rest there) and
 /// η₁ … η₈ of the η⁴-spline.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Params {
     pub ddkappa_a: f64,
     pub ddkappa_b: f64,
@@ -41,6 +42,7 @@ pub enum ParamSet {
 
 /// The weights of J = λ₁ δ_max + λ₂ s_f (δ_max in rad, s_f in m).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Objective {
     pub steer: f64,
     pub length: f64,

@@ -1,8 +1,8 @@
 //! `agvInversion`: time-optimal dynamic path inversion of an AGV (core: [`crate::agv`]).
 
-use super::{js_error, parse, reject_unknown, Obj};
+use super::{js_error, parse, Obj};
 use crate::agv::{self, AgvRequest, AgvState, SteeringExtreme};
-use js_sys::{Array, Reflect};
+use js_sys::Array;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -79,7 +79,7 @@ export interface AgvInversionResult {
 "#;
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct EndOptions {
     x: f64,
     y: f64,
@@ -108,7 +108,7 @@ fn default_path_samples() -> usize {
 }
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct AgvOptions {
     start: EndOptions,
     end: EndOptions,
@@ -155,15 +155,6 @@ fn extreme(e: &SteeringExtreme) -> Obj {
 /// a steering rate at standstill, …) or when no speed profile exists (`kind: "infeasible"`).
 #[wasm_bindgen(js_name = agvInversion, unchecked_return_type = "AgvInversionResult")]
 pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown(
-        &options,
-        "options",
-        &["start", "end", "wheelbase", "vMax", "aMax", "jMax", "eta", "restDkappa", "samples", "pathSamples", "simulate"],
-    )?;
-    for end in ["start", "end"] {
-        let v = Reflect::get(&options, &end.into()).unwrap_or(JsValue::UNDEFINED);
-        reject_unknown(&v, &format!("options.{end}"), &["x", "y", "theta", "v", "a", "delta", "deltaRate"])?;
-    }
     let o: AgvOptions = parse(options)?;
     let (start, end): (AgvState, AgvState) = (o.start.into(), o.end.into());
     let eta = o.eta.unwrap_or_else(|| AgvRequest::chord_eta(&start, &end));

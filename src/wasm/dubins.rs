@@ -1,6 +1,6 @@
 //! `dubinsPath`, `dubinsAirplane`.
 
-use super::{js_error, parse, reject_unknown, Obj};
+use super::{js_error, parse, Obj};
 use crate::dubins::{
     self, plan_airplane, AirplanePath, AirplaneRequest, Family, HelixStyle, MediumMode, Method,
     Pose3, Segment,
@@ -8,11 +8,11 @@ use crate::dubins::{
 use crate::error::check;
 use crate::geometry::Pose;
 use crate::path::Path;
-use js_sys::{Array, Object, Reflect};
+use js_sys::Array;
 use serde::Deserialize;
 use std::f64::consts::TAU;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::{intern, JsCast};
+use wasm_bindgen::intern;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
@@ -132,6 +132,7 @@ export interface DubinsAirplaneResult {
 "#;
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct PathOptions {
     start: Pose,
     goal: Pose,
@@ -145,7 +146,7 @@ fn default_path_samples() -> usize {
 }
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct AirplaneOptions {
     start: Pose3,
     goal: Pose3,
@@ -174,31 +175,6 @@ fn default_airplane_samples() -> usize {
 
 const MAX_SAMPLES: usize = 1_000_000;
 
-fn check_fields(options: &JsValue, top: &[&str], pose: &[&str]) -> Result<(), JsValue> {
-    if !only_known(options, top) {
-        reject_unknown(options, "options", top)?;
-    }
-    for end in ["start", "goal"] {
-        let v = Reflect::get(options, &JsValue::from_str(intern(end))).unwrap_or(JsValue::UNDEFINED);
-        if !only_known(&v, pose) {
-            reject_unknown(&v, &format!("options.{end}"), pose)?;
-        }
-    }
-    Ok(())
-}
-
-/// Fast path of [`reject_unknown`]: true when every own key of `obj` is in `allowed` (counted
-/// with interned key strings, no string copies); otherwise the slow check names the culprit.
-fn only_known(obj: &JsValue, allowed: &[&str]) -> bool {
-    if !obj.is_object() {
-        return true; // the typed parse reports the wrong type
-    }
-    let obj: &Object = obj.unchecked_ref();
-    let n = Object::keys(obj).length() as usize;
-    let present = allowed.iter().filter(|k| Object::has_own(obj, &JsValue::from_str(intern(k)))).count();
-    present == n
-}
-
 fn segments_js(segs: &[Segment]) -> JsValue {
     let arr: Array = segs
         .iter()
@@ -223,7 +199,6 @@ fn segments_js(segs: &[Segment]) -> JsValue {
 pub fn dubins_path(
     #[wasm_bindgen(unchecked_param_type = "DubinsPathOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
-    check_fields(&options, &["start", "goal", "radius", "samples"], &["x", "y", "theta"])?;
     let o: PathOptions = parse(options)?;
     check::count("samples", o.samples, 2, MAX_SAMPLES).map_err(|e| js_error(&e))?;
     let p = dubins::shortest(o.start, o.goal, o.radius).map_err(|e| js_error(&e))?;
@@ -286,14 +261,6 @@ fn method_label(m: &Method) -> (String, Option<String>) {
 pub fn dubins_airplane(
     #[wasm_bindgen(unchecked_param_type = "DubinsAirplaneOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
-    check_fields(
-        &options,
-        &[
-            "start", "goal", "radius", "speed", "climbRate", "sinkRate", "helix", "medium", "prefer",
-            "warmStart", "airspeed", "samples",
-        ],
-        &["x", "y", "z", "theta"],
-    )?;
     let o: AirplaneOptions = parse(options)?;
     check::count("samples", o.samples, 2, MAX_SAMPLES).map_err(|e| js_error(&e))?;
     let prefer = match o.prefer.as_deref() {

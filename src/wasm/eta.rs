@@ -1,7 +1,6 @@
 //! `eta3Spline`, `eta4Spline`.
 
-use super::{js_error, parse, reject_unknown, Obj};
-use js_sys::Reflect;
+use super::{js_error, parse, Obj};
 use crate::eta::{EndpointData, EtaOrder, EtaSpline};
 use crate::path::Path;
 use serde::Deserialize;
@@ -64,6 +63,7 @@ export interface Eta4SplineResult extends EtaSplineResult {
 "#;
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct EndOptions {
     x: f64,
     y: f64,
@@ -87,6 +87,7 @@ fn default_samples() -> usize {
 }
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct EtaOptions {
     start: EndOptions,
     end: EndOptions,
@@ -96,11 +97,6 @@ struct EtaOptions {
 }
 
 fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown(&options, "options", &["start", "end", "eta", "samples"])?;
-    for end in ["start", "end"] {
-        let v = Reflect::get(&options, &end.into()).unwrap_or(JsValue::UNDEFINED);
-        reject_unknown(&v, &format!("options.{end}"), &["x", "y", "theta", "kappa", "dkappa", "ddkappa"])?;
-    }
     let o: EtaOptions = parse(options)?;
     let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta).map_err(|e| js_error(&e))?;
     let samples = sp.sample(o.samples).map_err(|e| js_error(&e))?;

@@ -1,21 +1,21 @@
 //! The WebAssembly bindings: the only code in the crate that knows wasm-bindgen.
 //!
-//! Conventions (see DEVELOPERS.md): camelCase functions taking one options object (read with
-//! serde-wasm-bindgen; unknown fields are rejected so typos surface), plain result objects with
+//! Conventions (see DEVELOPERS.md): camelCase functions taking one options object (read by the
+//! one strict parser, [`parse`]: copied as JSON through a catching call, parsed by serde_json
+//! into a struct declared once with `deny_unknown_fields`), plain result objects with
 //! `Float64Array` samples, and errors thrown as JS `Error`s carrying the core's message, with a
 //! `kind` property (`"invalid-input"`, `"infeasible"`, `"numerical"`). Each binding converts,
 //! calls the core and converts back; nothing here computes.
 
 use crate::error::{Error, ErrorKind};
 use js_sys::{Array, Float64Array, Object, Reflect};
-use serde::de::DeserializeOwned;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 mod agv;
 mod dubins;
 mod eta;
 mod parking;
+mod parse;
 mod trailer;
 mod velocity;
 
@@ -25,6 +25,8 @@ pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, plan_parking};
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
+
+pub(crate) use parse::parse;
 
 /// Runs when the module is instantiated: a panic (which would be a bug: the core returns
 /// errors) is reported on the console with its message instead of an opaque trap.
@@ -51,39 +53,11 @@ pub(crate) fn js_error(e: &Error) -> JsValue {
     err.into()
 }
 
-/// Read an options object, naming the offending field in the message
-/// ("options.start.kappa: invalid type: string \"a\", expected f64").
-pub(crate) fn parse<T: DeserializeOwned>(options: JsValue) -> Result<T, JsValue> {
-    if options.is_undefined() || options.is_null() {
-        return Err(js_error(&Error::invalid("an options object is required")));
+/// A core error thrown as a JS `Error`, so that bindings can use `?` on core results.
+impl From<Error> for JsValue {
+    fn from(e: Error) -> Self {
+        js_error(&e)
     }
-    let de = serde_wasm_bindgen::Deserializer::from(options);
-    serde_path_to_error::deserialize(de).map_err(|e| {
-        let path = e.path().to_string();
-        let inner = e.into_inner().to_string();
-        let inner = inner.strip_prefix("Error: ").unwrap_or(&inner);
-        let msg = if path == "." { format!("options: {inner}") } else { format!("options.{path}: {inner}") };
-        js_error(&Error::invalid(msg))
-    })
-}
-
-/// Reject keys of `obj` that are not in `allowed` (serde-wasm-bindgen only reads the fields
-/// it knows, so a typo such as `kapa` would otherwise be ignored silently).
-pub(crate) fn reject_unknown(obj: &JsValue, path: &str, allowed: &[&str]) -> Result<(), JsValue> {
-    if !obj.is_object() {
-        return Ok(()); // the typed parse reports the wrong type
-    }
-    let as_object: &Object = obj.unchecked_ref();
-    for key in Object::keys(as_object).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !allowed.contains(&key.as_str()) {
-            return Err(js_error(&Error::invalid(format!(
-                "{path}: unknown field `{key}`, expected one of {}",
-                allowed.iter().map(|a| format!("`{a}`")).collect::<Vec<_>>().join(", ")
-            ))));
-        }
-    }
-    Ok(())
 }
 
 /// Builds a plain JS result object.

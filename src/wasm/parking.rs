@@ -1,6 +1,6 @@
 //! `planParking`, `parkingPresets`.
 
-use super::{js_error, parse, reject_unknown, Obj};
+use super::{js_error, parse, Obj};
 use crate::parking::{self, presets, Car, Config, GoalMode, Maneuver, Request, SpeedLimits, WarmStart};
 use crate::path::Path;
 use js_sys::Array;
@@ -143,7 +143,7 @@ enum ModeOption {
 }
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct ParkingOptions {
     car: Option<CarOptions>,
     #[serde(default)]
@@ -160,10 +160,6 @@ struct ParkingOptions {
     eps: Option<f64>,
     verify_eps: Option<f64>,
 }
-
-const FIELDS: &[&str] = &[
-    "car", "obstacles", "bounds", "start", "goal", "goalMode", "weights", "maxPaths", "warmStart", "speed", "samples", "eps", "verifyEps",
-];
 
 fn request(o: ParkingOptions) -> Request {
     let d = Car::default();
@@ -308,20 +304,6 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
 /// collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 2").
 #[wasm_bindgen(js_name = planParking, unchecked_return_type = "ParkingResult")]
 pub fn plan_parking(#[wasm_bindgen(unchecked_param_type = "ParkingOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown(&options, "options", FIELDS)?;
-    // serde-wasm-bindgen reads only the fields it knows, so typos in nested objects are
-    // caught here.
-    for (key, allowed) in [
-        ("car", &["wheelbase", "maxSteer", "maxCurvatureRate", "rearOverhang", "frontOverhang", "width"][..]),
-        ("start", &["x", "y", "theta", "delta"][..]),
-        ("goal", &["x", "y", "theta", "delta"][..]),
-        ("bounds", &["min", "max"][..]),
-        ("warmStart", &["directions", "z"][..]),
-        ("speed", &["vMax", "aMax", "jMax"][..]),
-    ] {
-        let v = js_sys::Reflect::get(&options, &key.into()).unwrap_or(JsValue::UNDEFINED);
-        reject_unknown(&v, &format!("options.{key}"), allowed)?;
-    }
     let o: ParkingOptions = parse(options)?;
     let samples = o.samples.unwrap_or(200);
     crate::error::check::count("samples", samples, 2, 10_000).map_err(|e| js_error(&e))?;

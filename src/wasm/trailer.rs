@@ -1,12 +1,11 @@
 //! `planTrailer`.
 
-use super::{js_error, parse, reject_unknown, Obj};
+use super::{js_error, parse, Obj};
 use crate::trailer::obstacles::DEFAULT_MARGIN;
 use crate::trailer::{
     plan_in, simulate, BodyDims, Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem,
     TrailerScene, Truck,
 };
-use js_sys::Reflect;
 use serde::Deserialize;
 use wasm_bindgen::prelude::*;
 
@@ -99,7 +98,7 @@ export interface TrailerEnd { theta: number; kappa: number; dkappa: number; ddka
 "#;
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TruckOptions {
     d0: f64,
     d1: f64,
@@ -108,6 +107,7 @@ struct TruckOptions {
 }
 
 #[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
 struct ConfigOptions {
     x: f64,
     y: f64,
@@ -124,7 +124,7 @@ impl From<ConfigOptions> for Configuration {
 }
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct ParamsOptions {
     ddkappa_a: f64,
     ddkappa_b: f64,
@@ -132,7 +132,7 @@ struct ParamsOptions {
 }
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TrailerOptions {
     truck: TruckOptions,
     start: ConfigOptions,
@@ -156,13 +156,13 @@ struct TrailerOptions {
     #[serde(default)]
     obstacles: Vec<Vec<[f64; 2]>>,
     #[serde(default)]
-    body: BodyOptions,
+    body: Option<BodyOptions>,
     #[serde(default)]
     margin: Option<f64>,
 }
 
 #[derive(Deserialize, Default)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct BodyOptions {
     width: Option<f64>,
     trailer_rear: Option<f64>,
@@ -188,10 +188,6 @@ fn to_params(p: ParamsOptions) -> Result<Params, JsValue> {
     Ok(Params { ddkappa_a: p.ddkappa_a, ddkappa_b: p.ddkappa_b, eta })
 }
 
-fn get(obj: &JsValue, key: &str) -> JsValue {
-    Reflect::get(obj, &key.into()).unwrap_or(JsValue::UNDEFINED)
-}
-
 /// Plan a trailer path between two truck-and-trailer configurations at rest: an η⁴-spline for
 /// the trailer axle, inverted into headings, hitch angle and steering (Lini 2012, §2.2), and
 /// optionally optimised for the least maximum steering angle (and length).
@@ -215,19 +211,6 @@ fn get(obj: &JsValue, key: &str) -> JsValue {
 /// infeasible request.
 #[wasm_bindgen(js_name = planTrailer, unchecked_return_type = "TrailerResult")]
 pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown(
-        &options,
-        "options",
-        &["truck", "start", "goal", "objective", "parameters", "direction", "optimize", "params", "samples", "maxEvaluations", "simulate", "obstacles", "body", "margin"],
-    )?;
-    reject_unknown(&get(&options, "body"), "options.body", &["width", "trailerRear", "trailerFront", "truckRear", "truckFront"])?;
-    reject_unknown(&get(&options, "truck"), "options.truck", &["d0", "d1", "maxSteer"])?;
-    for c in ["start", "goal"] {
-        reject_unknown(&get(&options, c), &format!("options.{c}"), &["x", "y", "theta0", "theta1", "delta"])?;
-    }
-    reject_unknown(&get(&options, "objective"), "options.objective", &["steer", "length"])?;
-    reject_unknown(&get(&options, "params"), "options.params", &["ddkappaA", "ddkappaB", "eta"])?;
-    let options_body = get(&options, "body");
     let o: TrailerOptions = parse(options)?;
     let problem = TrailerProblem {
         truck: Truck { d0: o.truck.d0, d1: o.truck.d1 },
@@ -242,7 +225,8 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     let settings = o.max_evaluations.map(|n| Settings { max_evaluations: n, ..Settings::for_params(o.parameters) });
     let req = PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings };
     let d = BodyDims::default_for(&problem.truck);
-    let b = &o.body;
+    let body_given = o.body.is_some();
+    let b = o.body.unwrap_or_default();
     let dims = BodyDims {
         width: b.width.unwrap_or(d.width),
         trailer_rear: b.trailer_rear.unwrap_or(d.trailer_rear),
@@ -250,7 +234,7 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
         truck_rear: b.truck_rear.unwrap_or(d.truck_rear),
         truck_front: b.truck_front.unwrap_or(d.truck_front),
     };
-    let scene = if o.obstacles.is_empty() && o.margin.is_none() && options_body.is_undefined() {
+    let scene = if o.obstacles.is_empty() && o.margin.is_none() && !body_given {
         None
     } else {
         Some(TrailerScene::new(&o.obstacles, dims, &problem.truck, o.margin.unwrap_or(DEFAULT_MARGIN)).map_err(|e| js_error(&e))?)

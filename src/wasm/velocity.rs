@@ -1,7 +1,7 @@
 //! `planVelocity`: minimum-time velocity planning (jerk-only MTVP, exact bounded optimum, or the
 //! thesis' LP teaching mode).
 
-use super::{js_error, parse, reject_unknown, Obj};
+use super::{js_error, parse, Obj};
 use crate::error::{check, Error};
 use crate::velocity::jerk_only::{self, JerkPlan};
 use crate::velocity::lp::LpReport;
@@ -128,7 +128,7 @@ export interface VelocityPlanResult {
 "#;
 
 #[derive(Deserialize)]
-#[serde(rename_all = "camelCase")]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct Options {
     distance: f64,
     v0: f64,
@@ -151,8 +151,6 @@ struct Options {
     #[serde(default)]
     samples: Option<usize>,
 }
-
-const FIELDS: &[&str] = &["distance", "v0", "a0", "vf", "af", "jMax", "aMax", "vMax", "vMin", "method", "ts", "steps", "samples"];
 
 fn segments(key: &str, segs: &[Segment]) -> (String, JsValue) {
     let arr: Array = segs.iter().map(|g| Obj::new().num("duration", g.duration).num("jerk", g.jerk).build()).collect();
@@ -330,7 +328,6 @@ fn run(o: Options) -> Result<JsValue, Error> {
 /// problem, e.g. "jMax must be > 0 (got 0)" or "initial velocity v0 = 2 is above vMax = 1".
 #[wasm_bindgen(js_name = planVelocity, unchecked_return_type = "VelocityPlanResult")]
 pub fn plan_velocity(#[wasm_bindgen(unchecked_param_type = "PlanVelocityOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    reject_unknown(&options, "options", FIELDS)?;
     let o: Options = parse(options)?;
     run(o).map_err(|e| js_error(&e))
 }

@@ -96,7 +96,7 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[0,1]}"#, "η1 must be > 0 (got 0)"),
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1,1]}"#, "an η³ spline takes 6 η parameters (or just η1, η2), got 3"),
         (r#"{"start":{"x":0,"y":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start: missing field `theta`"),
-        (r#"{"start":{"x":0,"y":0,"theta":"a"},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start.theta: invalid type"),
+        (r#"{"start":{"x":0,"y":0,"theta":"a"},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start.theta: expected a finite number, got a string"),
         (r#"{"start":{"x":0,"y":0,"theta":0,"kapa":1},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "unknown field `kapa`"),
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1],"samples":1}"#, "samples must be between 2 and 1000000 (got 1)"),
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1e300,1e300]}"#, "too large"),
@@ -109,7 +109,7 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
     // Non-finite numbers cannot be written in JSON: set them directly.
     let opts = js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#);
     Reflect::set(&get(&opts, "end"), &"x".into(), &JsValue::from_f64(f64::NAN)).expect("set");
-    assert_eq!(message(wasm::eta3_spline(opts).expect_err("NaN")), "end.x must be finite (got NaN)");
+    assert_eq!(message(wasm::eta3_spline(opts).expect_err("NaN")), "options.end.x: expected a finite number, got NaN");
     let err = wasm::eta3_spline(JsValue::UNDEFINED).expect_err("undefined");
     assert_eq!(message(err), "an options object is required");
     let err = wasm::eta3_spline(js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[-1,1]}"#))
@@ -122,3 +122,4 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
 mod dubins;
 mod trailer;
 mod parking;
+mod boundary;

@@ -142,7 +142,7 @@ fn bad_input_throws_and_the_module_keeps_working() {
         (format!(r#"{{{ok},"samples":1}}"#), "samples must be between 2 and 1000000 (got 1)"),
         (format!(r#"{{{ok},"jmax":1}}"#), "unknown field `jmax`"),
         (r#"{"distance":2,"v0":0,"a0":0,"vf":0,"af":0}"#.into(), "missing field `jMax`"),
-        (r#"{"distance":"far","v0":0,"a0":0,"vf":0,"af":0,"jMax":1}"#.into(), "options.distance: invalid type"),
+        (r#"{"distance":"far","v0":0,"a0":0,"vf":0,"af":0,"jMax":1}"#.into(), "options.distance: expected a finite number, got a string"),
     ];
     for (json, want) in cases {
         let err = wasm::plan_velocity(js(json)).expect_err(json);
@@ -153,7 +153,7 @@ fn bad_input_throws_and_the_module_keeps_working() {
     Reflect::set(&opts, &"vf".into(), &JsValue::from_f64(f64::NAN)).expect("set");
     let err = wasm::plan_velocity(opts).expect_err("NaN");
     assert_eq!(get(&err, "kind").as_string().as_deref(), Some("invalid-input"));
-    assert_eq!(message(err), "final velocity vf must be finite (got NaN)");
+    assert_eq!(message(err), "options.vf: expected a finite number, got NaN");
     let err = wasm::plan_velocity(js(&format!(r#"{{{ok},"aMax":1,"vMax":1,"v0":2}}"#).replace(r#""v0":0,"#, ""))).expect_err("v0 > vMax");
     assert_eq!(get(&err, "kind").as_string().as_deref(), Some("infeasible"));
     assert_eq!(message(wasm::plan_velocity(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");

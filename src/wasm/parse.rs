@@ -1,0 +1,443 @@
+//! The one strict options reader of every export.
+//!
+//! An options object is copied to plain data by `JSON.stringify`, called through a *catching*
+//! import, and parsed in Rust by `serde_json` into the export's options struct. This order is
+//! what keeps the module healthy whatever a page passes (`../shared/PITFALLS.md`):
+//! - no JavaScript runs while wasm frames are on the stack except inside catching imports, so
+//!   a throwing getter, a throwing or revoked Proxy, a cycle or a `BigInt` comes back as a
+//!   clear `Error` and can never leak the wasm shadow stack;
+//! - unknown keys are rejected by `#[serde(deny_unknown_fields)]` on the options structs (which
+//!   serde-wasm-bindgen ignored), so a typo such as `kapa` is reported, not ignored;
+//! - a message names the field, says the expected type in words and describes the received
+//!   value by its type, never by echoing it; it is at most [`MAX_MESSAGE`] characters.
+//!
+//! `JSON.stringify` turns `NaN` and `±Infinity` into `null` and typed arrays into objects. The
+//! fast path parses the plain JSON; only when that fails, or when the text holds a `null`
+//! (which may have been a `NaN`), is the value copied again with a replacer that marks
+//! non-finite numbers, functions, symbols and `BigInt`s and turns typed arrays into arrays, so
+//! that `radius: NaN` is reported as NaN and a `Float64Array` is accepted where an array of
+//! numbers is expected.
+
+use crate::error::Error;
+use js_sys::{Array, ArrayBuffer, Function, JsString, Reflect, JSON};
+use serde::de::DeserializeOwned;
+use std::fmt::Write as _;
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// The longest message an options error may have (characters).
+pub(crate) const MAX_MESSAGE: usize = 300;
+/// Options larger than this, as JSON text, are refused before parsing (bytes).
+const MAX_JSON: usize = 64 << 20;
+/// How deep and how many values the walk that locates a throwing field visits.
+const WALK_DEPTH: usize = 64;
+const WALK_NODES: usize = 20_000;
+/// Values nested deeper than this (as JSON) are not copied a second time with the replacer.
+const MAX_MARKED_DEPTH: usize = 100;
+/// Marks a value that JSON cannot carry (`\u{1}NaN`, `\u{1}a function`, …).
+const MARK: char = '\u{1}';
+
+thread_local! {
+    /// The `JSON.stringify` replacer of the slow path, made once per instance.
+    static REPLACER: Closure<dyn FnMut(JsValue, JsValue) -> JsValue> =
+        Closure::new(|_key: JsValue, value: JsValue| replace(value));
+    /// `Array.from`, called through the catching `Reflect.apply` (a typed array's iterator
+    /// may have been replaced by one that throws).
+    static ARRAY_FROM: JsValue = Reflect::get(&Array::new().constructor(), &JsValue::from_str("from"))
+        .unwrap_or(JsValue::UNDEFINED);
+}
+
+fn replace(value: JsValue) -> JsValue {
+    if let Some(x) = value.as_f64() {
+        return if x.is_finite() {
+            value
+        } else if x.is_nan() {
+            JsValue::from_str("\u{1}NaN")
+        } else if x > 0.0 {
+            JsValue::from_str("\u{1}Infinity")
+        } else {
+            JsValue::from_str("\u{1}-Infinity")
+        };
+    }
+    if value.is_function() {
+        return JsValue::from_str("\u{1}a function");
+    }
+    if value.is_symbol() {
+        return JsValue::from_str("\u{1}a symbol");
+    }
+    if value.is_bigint() {
+        return JsValue::from_str("\u{1}a BigInt");
+    }
+    // `ArrayBuffer.isView` only reads an internal slot: it never throws, not even on a Proxy.
+    // The replacer runs inside `JSON.stringify`, so nothing here may throw: every JS call
+    // below is a type test or a catching call.
+    if ArrayBuffer::is_view(&value) {
+        let args = Array::of1(&value);
+        let copied = ARRAY_FROM.with(|f| match f.dyn_ref::<Function>() {
+            Some(f) => Reflect::apply(f, &JsValue::UNDEFINED, &args).ok(),
+            None => None,
+        });
+        return copied.unwrap_or_else(|| JsValue::from_str("\u{1}a typed array that could not be read"));
+    }
+    value
+}
+
+/// Reads an export's options into `T`, strictly (see the module docs). Every failure is an
+/// `invalid-input` error that names the field.
+pub(crate) fn parse<T: DeserializeOwned>(options: JsValue) -> Result<T, JsValue> {
+    parse_named(options, "options")
+}
+
+/// As [`parse`], for a value that the messages call `name` (e.g. `"options.params"`).
+pub(crate) fn parse_named<T: DeserializeOwned>(value: JsValue, name: &str) -> Result<T, JsValue> {
+    parse_value(&value, name).map_err(|e| super::js_error(&e))
+}
+
+fn parse_value<T: DeserializeOwned>(value: &JsValue, name: &str) -> Result<T, Error> {
+    if value.is_undefined() || value.is_null() {
+        return Err(Error::invalid(if name == "options" { "an options object is required".to_string() } else { format!("{name} is required: an object") }));
+    }
+    if !value.is_object() || value.is_function() {
+        return Err(invalid(format!("{name}: expected an object, got {}", js_type(value))));
+    }
+    // Fast path: plain JSON, parsed once. A copy that throws (a getter, a Proxy trap, a cycle,
+    // a BigInt) is located by a walk that makes catching calls only.
+    let text = match JSON::stringify(value) {
+        Ok(text) => String::from(text),
+        Err(exception) => return Err(invalid(locate_exception(value, name, &exception))),
+    };
+    let fast = if text.contains("null") { None } else { Some(from_json::<T>(&text, name)) };
+    let fast_error = match fast {
+        Some(Ok(v)) => return Ok(v),
+        Some(Err(e)) => Some(e),
+        None => None,
+    };
+    // Slow path: the marking copy gives the precise reason (or succeeds, e.g. typed arrays).
+    // Deep values skip it: the replacer then runs at a depth where the JS stack may overflow
+    // while one of its (wasm) frames is live.
+    if json_depth(&text) > MAX_MARKED_DEPTH {
+        return Err(fast_error.unwrap_or_else(|| from_json::<T>(&text, name).err().unwrap_or_else(|| invalid(format!("{name}: could not be read")))));
+    }
+    let marked = REPLACER.with(|r| JSON::stringify_with_replacer(value, r.as_ref().unchecked_ref()));
+    match marked {
+        Ok(text) => from_json::<T>(&String::from(text), name),
+        Err(exception) => Err(fast_error.unwrap_or_else(|| invalid(locate_exception(value, name, &exception)))),
+    }
+}
+
+/// The deepest nesting of arrays and objects in a JSON text.
+fn json_depth(text: &str) -> usize {
+    let (mut depth, mut max, mut in_string, mut escaped) = (0usize, 0usize, false, false);
+    for b in text.bytes() {
+        if in_string {
+            match b {
+                _ if escaped => escaped = false,
+                b'\\' => escaped = true,
+                b'"' => in_string = false,
+                _ => {}
+            }
+            continue;
+        }
+        match b {
+            b'"' => in_string = true,
+            b'[' | b'{' => {
+                depth += 1;
+                max = max.max(depth);
+            }
+            b']' | b'}' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+    }
+    max
+}
+
+fn invalid(message: String) -> Error {
+    Error::invalid(clip(&message, MAX_MESSAGE))
+}
+
+fn from_json<T: DeserializeOwned>(text: &str, name: &str) -> Result<T, Error> {
+    if text.len() > MAX_JSON {
+        return Err(invalid(format!(
+            "{name} are too large ({} MB as JSON; the limit is {} MB)",
+            text.len() >> 20,
+            MAX_JSON >> 20
+        )));
+    }
+    let mut de = serde_json::Deserializer::from_str(text);
+    let out: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = if path == "." || path.is_empty() { name.to_string() } else { format!("{name}.{path}") };
+        invalid(describe(&field, e.inner()))
+    })?;
+    de.end().map_err(|e| invalid(format!("{name}: {}", strip_position(&e.to_string()))))?;
+    Ok(out)
+}
+
+/// The message of a serde_json error at `field`, in words.
+fn describe(field: &str, e: &serde_json::Error) -> String {
+    let raw = strip_position(&e.to_string());
+    if raw.starts_with("recursion limit exceeded") {
+        return format!("{field}: nested too deeply (more than 128 levels)");
+    }
+    if let Some(rest) = raw.strip_prefix("invalid type: ").or_else(|| raw.strip_prefix("invalid value: ")) {
+        let (got, expected) = match rest.rfind(", expected ") {
+            Some(i) => (&rest[..i], &rest[i + ", expected ".len()..]),
+            None => (rest, ""),
+        };
+        return format!("{field}: expected {}, got {}", expected_words(expected), unexpected_words(got));
+    }
+    if let Some(rest) = raw.strip_prefix("missing field ") {
+        return format!("{field}: missing field `{}`", clip(rest.trim_matches('`'), 40));
+    }
+    if let Some(rest) = raw.strip_prefix("unknown field ") {
+        let (key, expected) = split_expected(rest);
+        let key = key.trim_matches('`');
+        // The path already ends with the unknown key: name the object that holds it.
+        let holder = field.strip_suffix(key).and_then(|f| f.strip_suffix('.')).unwrap_or(field);
+        return format!("{holder}: unknown field `{}`, expected {}", clip(key, 40), expected);
+    }
+    if let Some(rest) = raw.strip_prefix("unknown variant ") {
+        let (key, expected) = split_expected(rest);
+        let key = key.trim_matches('`');
+        let got = if let Some(m) = key.strip_prefix(MARK) { m.to_string() } else { format!("`{}`", clip(key, 40)) };
+        return format!("{field}: unknown variant {got}, expected {expected}");
+    }
+    if let Some(rest) = raw.strip_prefix("invalid length ") {
+        let (n, expected) = split_expected(rest);
+        return format!("{field}: expected {}, got {n} elements", expected_words(expected));
+    }
+    // A message of our own (a custom `Deserialize` impl) or serde's; keep it short.
+    format!("{field}: {}", clip(&raw, 200))
+}
+
+fn split_expected(rest: &str) -> (&str, &str) {
+    match rest.find(", expected ") {
+        Some(i) => (&rest[..i], &rest[i + ", expected ".len()..]),
+        None => (rest, "something else"),
+    }
+}
+
+fn strip_position(msg: &str) -> String {
+    match msg.rfind(" at line ") {
+        Some(i) if msg[i..].contains(" column ") => msg[..i].to_string(),
+        _ => msg.to_string(),
+    }
+}
+
+/// serde's "expected …" in words.
+fn expected_words(exp: &str) -> String {
+    let exp = exp.trim();
+    let word = match exp {
+        "f64" | "f32" => "a finite number",
+        "usize" | "u64" | "u32" | "u16" | "u8" => "a whole number >= 0",
+        "isize" | "i64" | "i32" | "i16" | "i8" => "a whole number",
+        "a boolean" => "true or false",
+        "a string" | "a borrowed string" => "a string",
+        "a sequence" => "an array",
+        "unit" => "null",
+        _ => "",
+    };
+    if !word.is_empty() {
+        return word.to_string();
+    }
+    if let Some(name) = exp.strip_prefix("struct ") {
+        return struct_words(name);
+    }
+    if let Some(n) = exp.strip_prefix("a tuple of size ").or_else(|| exp.strip_prefix("tuple of size ")) {
+        return format!("an array of {n} values");
+    }
+    if let Some(n) = exp.strip_prefix("an array of length ") {
+        return format!("an array of {n} values");
+    }
+    if exp.starts_with("enum ") || exp == "variant identifier" {
+        return "one of the named values (a string)".to_string();
+    }
+    if exp.starts_with("internally tagged enum") {
+        return "an object with a `kind`".to_string();
+    }
+    clip(exp, 80)
+}
+
+/// "an object with x, y, theta" for the shapes users meet most; "an object" otherwise.
+fn struct_words(name: &str) -> String {
+    let fields = match name {
+        "Pose" | "PoseOptions" => "x, y, theta",
+        "Pose3" => "x, y, z, theta",
+        "EndOptions" => "x, y, theta (kappa, dkappa, ddkappa optional)",
+        _ => "",
+    };
+    if fields.is_empty() {
+        "an object".to_string()
+    } else {
+        format!("an object with {fields}")
+    }
+}
+
+/// serde's description of the received value, reduced to its type.
+fn unexpected_words(got: &str) -> String {
+    let got = got.trim();
+    if let Some(rest) = got.strip_prefix("string \"") {
+        if let Some(mark) = rest.strip_prefix("\\u{1}") {
+            return mark.trim_end_matches('"').to_string();
+        }
+        return "a string".to_string();
+    }
+    let words = [
+        ("floating point", "a number"),
+        ("integer", "a number"),
+        ("boolean", "a boolean"),
+        ("null", "null"),
+        ("unit", "null"),
+        ("sequence", "an array"),
+        ("map", "an object"),
+        ("char", "a string"),
+    ];
+    for (prefix, w) in words {
+        if got.starts_with(prefix) {
+            // Numbers of the wrong kind (a negative count, a fraction) say which.
+            if prefix == "integer" && got.contains('-') {
+                return "a negative number".to_string();
+            }
+            if prefix == "floating point" {
+                return "a number with a fraction or out of range".to_string();
+            }
+            return w.to_string();
+        }
+    }
+    "a value of another type".to_string()
+}
+
+/// The type of a JS value in words (never its contents).
+pub(crate) fn js_type(v: &JsValue) -> &'static str {
+    if v.is_undefined() {
+        "undefined"
+    } else if v.is_null() {
+        "null"
+    } else if let Some(x) = v.as_f64() {
+        if x.is_nan() {
+            "NaN"
+        } else if x.is_infinite() {
+            "an infinity"
+        } else {
+            "a number"
+        }
+    } else if v.is_string() {
+        "a string"
+    } else if v.as_bool().is_some() {
+        "a boolean"
+    } else if v.is_function() {
+        "a function"
+    } else if v.is_symbol() {
+        "a symbol"
+    } else if v.is_bigint() {
+        "a BigInt"
+    } else if ArrayBuffer::is_view(v) {
+        "a typed array"
+    } else {
+        "an object"
+    }
+}
+
+/// Where copying the options threw: walks the value with catching `Reflect` calls only and
+/// names the first field whose reading throws (or the cycle / depth that stopped the copy).
+fn locate_exception(value: &JsValue, name: &str, exception: &JsValue) -> String {
+    let mut path = name.to_string();
+    let mut budget = WALK_NODES;
+    let mut seen: Vec<JsValue> = Vec::new();
+    match walk(value, &mut path, 0, &mut budget, &mut seen) {
+        Some(reason) => {
+            if reason.starts_with("nested too deeply") {
+                // Name the field, not the 64 levels below it.
+                let cut = path.match_indices(['.', '[']).nth(name.matches('.').count() + 1).map_or(path.len(), |(i, _)| i);
+                path.truncate(cut);
+            }
+            format!("{path}: {reason}")
+        }
+        None => format!("{name}: could not be read ({})", exception_words(exception)),
+    }
+}
+
+fn walk(v: &JsValue, path: &mut String, depth: usize, budget: &mut usize, seen: &mut Vec<JsValue>) -> Option<String> {
+    if !v.is_object() {
+        return None;
+    }
+    if depth >= WALK_DEPTH {
+        return Some("nested too deeply".to_string());
+    }
+    if *budget == 0 {
+        return None;
+    }
+    *budget -= 1;
+    if seen.iter().any(|s| s == v) {
+        return Some("refers back to itself (a cycle)".to_string());
+    }
+    // A `toJSON` method runs during the copy.
+    match Reflect::get(v, &JsValue::from_str("toJSON")) {
+        Err(e) => return Some(format!("reading it threw ({})", exception_words(&e))),
+        Ok(f) => {
+            if let Some(f) = f.dyn_ref::<Function>() {
+                if let Err(e) = f.call0(v) {
+                    return Some(format!("its toJSON threw ({})", exception_words(&e)));
+                }
+            }
+        }
+    }
+    let keys = match Reflect::own_keys(v) {
+        Ok(k) => k,
+        Err(e) => return Some(format!("reading it threw ({})", exception_words(&e))),
+    };
+    seen.push(v.clone());
+    for key in keys.iter() {
+        let Some(k) = key.as_string() else { continue };
+        let child = match Reflect::get(v, &key) {
+            Ok(c) => c,
+            Err(e) => {
+                push_key(path, &k);
+                return Some(format!("reading it threw ({})", exception_words(&e)));
+            }
+        };
+        if child.is_bigint() {
+            push_key(path, &k);
+            return Some("expected a finite number, got a BigInt".to_string());
+        }
+        let len = path.len();
+        push_key(path, &k);
+        if let Some(r) = walk(&child, path, depth + 1, budget, seen) {
+            return Some(r);
+        }
+        path.truncate(len);
+    }
+    seen.pop();
+    None
+}
+
+fn push_key(path: &mut String, key: &str) {
+    if !key.is_empty() && key.bytes().all(|b| b.is_ascii_digit()) {
+        let _ = write!(path, "[{}]", clip(key, 12));
+    } else {
+        let _ = write!(path, ".{}", clip(key, 40));
+    }
+}
+
+/// A thrown JS value in a few words: an `Error`'s name and message (clipped), else its type.
+fn exception_words(e: &JsValue) -> String {
+    // Only catching reads: a thrown object may itself have throwing getters.
+    if e.dyn_ref::<js_sys::Error>().is_some() {
+        let read = |k: &str| Reflect::get(e, &JsValue::from_str(k)).ok().and_then(|v| v.as_string()).unwrap_or_default();
+        return clip(&format!("{}: {}", read("name"), read("message")), 100);
+    }
+    if let Some(s) = e.dyn_ref::<JsString>() {
+        return clip(&format!("\"{}\"", String::from(s)), 60);
+    }
+    format!("{} was thrown", js_type(e))
+}
+
+/// At most `max` characters of `s`, with an ellipsis when cut.
+pub(crate) fn clip(s: &str, max: usize) -> String {
+    if s.chars().count() <= max {
+        return s.to_string();
+    }
+    let mut out: String = s.chars().take(max.saturating_sub(1)).collect();
+    out.push('…');
+    out
+}

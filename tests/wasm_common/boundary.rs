@@ -1,0 +1,139 @@
+//! The options reader at the boundary (issue #10): JS exceptions raised while the options are
+//! read, hostile values and huge inputs must come back as clear `Error`s and never damage the
+//! instance.
+
+use super::{get, js, message, num};
+use js_sys::{Function, Object, Proxy, Reflect};
+use kinolab::wasm;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+const PATH: &str = r#"{"start":{"x":0,"y":0,"theta":0},"goal":{"x":4,"y":4,"theta":1.5707963267948966},"radius":1}"#;
+
+fn kind(err: &JsValue) -> String {
+    get(err, "kind").as_string().unwrap_or_default()
+}
+
+/// `options` with `key` replaced by a getter that throws.
+fn with_throwing_getter(json: &str, key: &str) -> JsValue {
+    let o = js(json);
+    let desc = Object::new();
+    let getter = Function::new_no_args("throw new Error('boom')");
+    Reflect::set(&desc, &"get".into(), &getter).expect("set");
+    Reflect::set(&desc, &"enumerable".into(), &JsValue::TRUE).expect("set");
+    let target: &Object = o.unchecked_ref();
+    Object::define_property(target, &key.into(), desc.unchecked_ref::<Object>());
+    o
+}
+
+use wasm_bindgen::JsCast;
+
+#[wasm_bindgen_test]
+fn throwing_getters_never_damage_the_instance() {
+    // Issue #10 item 1: 2,100 calls whose options throw while being read used to leave the
+    // instance failing every call with "memory access out of bounds".
+    let o = with_throwing_getter(PATH, "radius");
+    for _ in 0..2100 {
+        let e = wasm::dubins_path(o.clone()).expect_err("a throwing getter");
+        assert_eq!(kind(&e), "invalid-input");
+        let m = message(e);
+        assert!(m.starts_with("options.radius: reading it threw"), "{m}");
+        assert!(m.contains("boom"), "{m}");
+    }
+    let r = wasm::dubins_path(js(PATH)).expect("the README example still works");
+    assert!((num(&r, "length") - 5.813437).abs() < 1e-6);
+}
+
+#[wasm_bindgen_test]
+fn throwing_and_revoked_proxies_are_named() {
+    // A Proxy whose `get` trap throws, nested as `goal`.
+    let handler = Object::new();
+    Reflect::set(&handler, &"get".into(), &Function::new_no_args("throw new TypeError('trap')")).expect("set");
+    let proxy = Proxy::new(&js(r#"{"x":4,"y":4,"theta":0}"#), &handler);
+    let o = js(PATH);
+    Reflect::set(&o, &"goal".into(), &proxy).expect("set");
+    let m = message(wasm::dubins_path(o).expect_err("proxy"));
+    assert!(m.starts_with("options.goal"), "{m}");
+    assert!(m.contains("trap"), "{m}");
+    // A revoked Proxy as the whole options object.
+    let revocable = Function::new_no_args("const r = Proxy.revocable({}, {}); r.revoke(); return r.proxy;")
+        .call0(&JsValue::UNDEFINED)
+        .expect("a revoked proxy");
+    for _ in 0..500 {
+        let e = wasm::eta3_spline(revocable.clone()).expect_err("revoked");
+        assert_eq!(kind(&e), "invalid-input");
+        assert!(message(e).starts_with("options"));
+    }
+    assert!(wasm::dubins_path(js(PATH)).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn deep_nesting_long_strings_and_odd_types_give_short_clear_messages() {
+    let deep = Function::new_no_args("let v = 1; for (let i = 0; i < 4000; i++) v = [v]; return v;")
+        .call0(&JsValue::UNDEFINED)
+        .expect("nested");
+    let o = js(PATH);
+    Reflect::set(&o, &"radius".into(), &deep).expect("set");
+    let e = wasm::dubins_path(o).expect_err("deep");
+    assert_eq!(kind(&e), "invalid-input");
+    assert_eq!(message(e), "options.radius: expected a finite number, got an array");
+
+    // A 300,000-character string is described by its type, never echoed.
+    let long = "x".repeat(300_000);
+    let o = js(PATH);
+    Reflect::set(&o, &"radius".into(), &JsValue::from_str(&long)).expect("set");
+    let m = message(wasm::dubins_path(o).expect_err("long"));
+    assert_eq!(m, "options.radius: expected a finite number, got a string");
+    // An unknown key of that length is clipped.
+    let o = js(PATH);
+    Reflect::set(&o, &JsValue::from_str(&long), &JsValue::from_f64(1.0)).expect("set");
+    let m = message(wasm::dubins_path(o).expect_err("long key"));
+    assert!(m.starts_with("options: unknown field `xxx"), "{m}");
+    assert!(m.chars().count() <= 300, "{} characters", m.chars().count());
+
+    // Typed arrays, functions, BigInts, symbols: their type in words.
+    let cases: [(&str, &str); 4] = [
+        ("new Int32Array(2)", "options.goal.y: expected a finite number, got an array"),
+        ("() => 1", "options.goal.y: expected a finite number, got a function"),
+        ("10n", "options.goal.y: expected a finite number, got a BigInt"),
+        ("Symbol('s')", "options.goal.y: expected a finite number, got a symbol"),
+    ];
+    for (expr, want) in cases {
+        let v = Function::new_no_args(&format!("return {expr};")).call0(&JsValue::UNDEFINED).expect(expr);
+        let o = js(PATH);
+        Reflect::set(&get(&o, "goal"), &"y".into(), &v).expect("set");
+        let e = wasm::dubins_path(o).expect_err(expr);
+        assert_eq!(kind(&e), "invalid-input", "{expr}");
+        assert_eq!(message(e), want, "{expr}");
+    }
+    // Not an object at all.
+    for (v, want) in [
+        (JsValue::from_f64(3.0), "options: expected an object, got a number"),
+        (JsValue::from_str("{}"), "options: expected an object, got a string"),
+        (JsValue::NULL, "an options object is required"),
+    ] {
+        assert_eq!(message(wasm::dubins_path(v).expect_err("not an object")), want);
+    }
+    // A cycle.
+    let o = js(PATH);
+    Reflect::set(&get(&o, "goal"), &"self".into(), &o).expect("set");
+    let m = message(wasm::dubins_path(o).expect_err("cycle"));
+    assert!(m.contains("cycle"), "{m}");
+    assert!(wasm::dubins_path(js(PATH)).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn typed_arrays_are_accepted_where_arrays_of_numbers_are_expected() {
+    let o = js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":10,"y":4,"theta":0.5}}"#);
+    let eta = js_sys::Float64Array::from(&[11.0, 11.0][..]);
+    Reflect::set(&o, &"eta".into(), &eta).expect("set");
+    let r = wasm::eta3_spline(o).expect("a Float64Array for eta");
+    let plain = wasm::eta3_spline(js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":10,"y":4,"theta":0.5},"eta":[11,11]}"#))
+        .expect("plain");
+    assert_eq!(num(&r, "length"), num(&plain, "length"));
+    // `undefined` means "not given", as in JS.
+    let o = js(PATH);
+    Reflect::set(&o, &"samples".into(), &JsValue::UNDEFINED).expect("set");
+    let r = wasm::dubins_path(o).expect("undefined samples");
+    assert_eq!(get(&r, "x").unchecked_into::<js_sys::Float64Array>().length(), 200);
+}
