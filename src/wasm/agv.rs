@@ -4,39 +4,11 @@ use super::{js_error, parse, Obj};
 use crate::agv::{self, AgvRequest, AgvState, SteeringExtreme};
 use js_sys::Array;
 use serde::Deserialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
-/** The extended state of the AGV at one end. (x, y) is the rear-axle midpoint, `theta` the
- *  heading (rad), `v` the front-wheel speed (m/s, 0 … vMax), `a` its rate (m/s², |a| ≤ aMax),
- *  `delta` the steering angle (rad, |δ| < π/2) and `deltaRate` its rate (rad/s; must be 0 when
- *  v = 0). `v`, `a`, `delta`, `deltaRate` default to 0. */
-export interface AgvEnd {
-  x: number; y: number; theta: number;
-  v?: number; a?: number; delta?: number; deltaRate?: number;
-}
-/** Options of {@link agvInversion}. */
-export interface AgvOptions {
-  start: AgvEnd; end: AgvEnd;
-  /** Rear axle to front wheel (m), > 0. */
-  wheelbase: number;
-  /** Bounds on the front wheel: 0 ≤ v ≤ vMax, |v̇| ≤ aMax, |v̈| ≤ jMax. */
-  vMax: number; aMax: number; jMax: number;
-  /** η of the rear η³-spline: [η1, η2] (η3 … η6 = 0) or [η1 … η6]. Default [d, d], d = distance
-   *  between the two positions (the thesis' choice). */
-  eta?: number[];
-  /** dκ/ds of the rear path (1/m²) at [start, end], used only at an end where v = 0: there it is
-   *  free (κ′ = δ̇/(l v cos³δ) is 0/0). Default [0, 0]. */
-  restDkappa?: [number, number];
-  /** Number of time samples, 2 … 1e5 (default 400). */
-  samples?: number;
-  /** Number of samples of each path (uniform in its arc length), 2 … 1e5 (default 200). */
-  pathSamples?: number;
-  /** Also integrate the model open loop with the computed v(t), δ(t) (4000 RK4 steps) and
-   *  report the deviation (default false). */
-  simulate?: boolean;
-}
 /** An extreme steering angle: value (rad), curve parameter u and time (s). */
 export interface AgvSteeringExtreme { delta: number; u: number; t: number }
 /** The result of {@link agvInversion}. Time arrays have `samples` entries from t = 0 to tf. */
@@ -78,19 +50,28 @@ export interface AgvInversionResult {
 }
 "#;
 
-#[derive(Deserialize)]
+/// The extended state of the AGV at one end. (x, y) is the rear-axle midpoint, `theta` the
+/// heading (rad), `v` the front-wheel speed (m/s, 0 … vMax), `a` its rate (m/s², |a| ≤ aMax),
+/// `delta` the steering angle (rad, |δ| < π/2) and `deltaRate` its rate (rad/s; must be 0 when
+/// v = 0). `v`, `a`, `delta`, `deltaRate` default to 0.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[tsify(rename = "AgvEnd")]
 struct EndOptions {
     x: f64,
     y: f64,
     theta: f64,
     #[serde(default)]
+    #[tsify(optional)]
     v: f64,
     #[serde(default)]
+    #[tsify(optional)]
     a: f64,
     #[serde(default)]
+    #[tsify(optional)]
     delta: f64,
     #[serde(default)]
+    #[tsify(optional)]
     delta_rate: f64,
 }
 
@@ -107,24 +88,44 @@ fn default_path_samples() -> usize {
     200
 }
 
-#[derive(Deserialize)]
+/// Options of {@link agvInversion}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct AgvOptions {
+    #[tsify(type = "AgvEnd")]
     start: EndOptions,
+    #[tsify(type = "AgvEnd")]
     end: EndOptions,
+    /// Rear axle to front wheel (m), > 0.
     wheelbase: f64,
+    /// Bound on the front-wheel speed: 0 ≤ v ≤ vMax.
     v_max: f64,
+    /// Bound on its rate: |v̇| ≤ aMax.
     a_max: f64,
+    /// Bound on its second rate: |v̈| ≤ jMax.
     j_max: f64,
+    /// η of the rear η³-spline: [η1, η2] (η3 … η6 = 0) or [η1 … η6]. Default [d, d], d = the
+    /// distance between the two positions (the thesis' choice).
     #[serde(default)]
+    #[tsify(optional)]
     eta: Option<Vec<f64>>,
+    /// dκ/ds of the rear path (1/m²) at [start, end], used only at an end where v = 0: there it
+    /// is free (κ′ = δ̇/(l v cos³δ) is 0/0). Default [0, 0].
     #[serde(default)]
+    #[tsify(optional)]
     rest_dkappa: [f64; 2],
+    /// Number of time samples, 2 … 1e5 (default 400).
     #[serde(default = "default_samples")]
+    #[tsify(optional)]
     samples: usize,
+    /// Number of samples of each path (uniform in its arc length), 2 … 1e5 (default 200).
     #[serde(default = "default_path_samples")]
+    #[tsify(optional)]
     path_samples: usize,
+    /// Also integrate the model open loop with the computed v(t), δ(t) (4000 RK4 steps) and
+    /// report the deviation (default false).
     #[serde(default)]
+    #[tsify(optional)]
     simulate: bool,
 }
 

@@ -10,6 +10,7 @@ use crate::geometry::Pose;
 use crate::path::Path;
 use js_sys::Array;
 use serde::Deserialize;
+use tsify::Tsify;
 use std::f64::consts::TAU;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::intern;
@@ -23,14 +24,6 @@ export interface Pose3 { x: number; y: number; z: number; theta: number; }
 /** One piece of a horizontal path. `length` is horizontal (m); `radius` is the turning radius
  *  (m, 0 for a straight). A helix is one arc whose length spans all its full turns. */
 export interface DubinsSegment { kind: "L" | "S" | "R"; length: number; radius: number; }
-/** Options of {@link dubinsPath}. */
-export interface DubinsPathOptions {
-  start: Pose2; goal: Pose2;
-  /** Minimum turning radius ρ (m), > 0. */
-  radius: number;
-  /** Number of samples, uniform in arc length, 2 … 1e6 (default 200). */
-  samples?: number;
-}
 /** The shortest Dubins path, sampled uniformly in arc length. */
 export interface DubinsPathResult {
   /** Length (m). */
@@ -50,34 +43,6 @@ export interface DubinsPathResult {
   theta: Float64Array;
   /** Signed curvature (1/m): ±1/ρ on arcs, 0 on the straight. */
   kappa: Float64Array;
-}
-/** Options of {@link dubinsAirplane}. Lengths m, speeds m/s, angles rad. */
-export interface DubinsAirplaneOptions {
-  start: Pose3; goal: Pose3;
-  /** Minimum horizontal turning radius ρ (m), > 0. */
-  radius: number;
-  /** Horizontal speed v (m/s), > 0. */
-  speed: number;
-  /** Maximum climb rate w⁺ (m/s), > 0. */
-  climbRate: number;
-  /** Maximum sink rate w⁻ (m/s, positive), > 0; defaults to `climbRate`. */
-  sinkRate?: number;
-  /** High altitude: "single" (the paper: one circle of radius (h − Δ)/2π, default) or "owen"
-   *  (Owen–Beard–McLain: k = ⌊(h − Δ)/2πρ⌋ turns at an adjusted radius in [ρ, 2ρ)). */
-  helix?: "single" | "owen";
-  /** Medium altitude: "smoothest" (the exact path with the smallest ∫κ² ds, default) or
-   *  "first" (the first exact path found; equally fast, cheaper). */
-  medium?: "smoothest" | "first";
-  /** Medium altitude: prefer this family (a previous result's `family`, e.g. "F1-L") when it
-   *  has an exact path, so a dragged path does not flip between equally fast shapes. */
-  prefer?: string;
-  /** With `prefer`: the previous result's `familyParameter`; the search starts next to it
-   *  (a few dozen length evaluations instead of thousands) and falls back to the full search. */
-  warmStart?: number;
-  /** Airspeed V (m/s) of the fixed-wing (Owen) view; defaults to `speed`. */
-  airspeed?: number;
-  /** Number of samples, uniform in time, 2 … 1e6 (default 400). */
-  samples?: number;
 }
 /** A time-optimal Dubins-airplane path: constant horizontal speed, constant climb rate. */
 export interface DubinsAirplaneResult {
@@ -131,13 +96,19 @@ export interface DubinsAirplaneResult {
 }
 "#;
 
-#[derive(Deserialize)]
+/// Options of {@link dubinsPath}.
+#[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
-struct PathOptions {
+pub struct DubinsPathOptions {
+    #[tsify(type = "Pose2")]
     start: Pose,
+    #[tsify(type = "Pose2")]
     goal: Pose,
+    /// Minimum turning radius ρ (m), > 0.
     radius: f64,
+    /// Number of samples, uniform in arc length, 2 … 1e6 (default 200).
     #[serde(default = "default_path_samples")]
+    #[tsify(optional)]
     samples: usize,
 }
 
@@ -145,27 +116,51 @@ fn default_path_samples() -> usize {
     200
 }
 
-#[derive(Deserialize)]
+/// Options of {@link dubinsAirplane}. Lengths m, speeds m/s, angles rad.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct AirplaneOptions {
+pub struct DubinsAirplaneOptions {
+    #[tsify(type = "Pose3")]
     start: Pose3,
+    #[tsify(type = "Pose3")]
     goal: Pose3,
+    /// Minimum horizontal turning radius ρ (m), > 0.
     radius: f64,
+    /// Horizontal speed v (m/s), > 0.
     speed: f64,
+    /// Maximum climb rate w⁺ (m/s), > 0.
     climb_rate: f64,
+    /// Maximum sink rate w⁻ (m/s, positive), > 0; defaults to `climbRate`.
     #[serde(default)]
+    #[tsify(optional)]
     sink_rate: Option<f64>,
+    /// High altitude: "single" (the paper: one circle of radius (h − Δ)/2π, default) or "owen"
+    /// (Owen–Beard–McLain: k = ⌊(h − Δ)/2πρ⌋ turns at an adjusted radius in [ρ, 2ρ)).
     #[serde(default)]
+    #[tsify(optional, type = "\"single\" | \"owen\"")]
     helix: HelixStyle,
+    /// Medium altitude: "smoothest" (the exact path with the smallest ∫κ² ds, default) or
+    /// "first" (the first exact path found; equally fast, cheaper).
     #[serde(default)]
+    #[tsify(optional, type = "\"smoothest\" | \"first\"")]
     medium: MediumMode,
+    /// Medium altitude: prefer this family (a previous result's `family`, e.g. "F1-L") when it
+    /// has an exact path, so a dragged path does not flip between equally fast shapes.
     #[serde(default)]
+    #[tsify(optional, type = "string | null")]
     prefer: Option<String>,
+    /// With `prefer`: the previous result's `familyParameter`; the search starts next to it
+    /// (a few dozen length evaluations instead of thousands) and falls back to the full search.
     #[serde(default)]
+    #[tsify(optional, type = "number | null")]
     warm_start: Option<f64>,
+    /// Airspeed V (m/s) of the fixed-wing (Owen) view; defaults to `speed`.
     #[serde(default)]
+    #[tsify(optional)]
     airspeed: Option<f64>,
+    /// Number of samples, uniform in time, 2 … 1e6 (default 400).
     #[serde(default = "default_airplane_samples")]
+    #[tsify(optional)]
     samples: usize,
 }
 
@@ -199,7 +194,7 @@ fn segments_js(segs: &[Segment]) -> JsValue {
 pub fn dubins_path(
     #[wasm_bindgen(unchecked_param_type = "DubinsPathOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let o: PathOptions = parse(options)?;
+    let o: DubinsPathOptions = parse(options)?;
     check::count("samples", o.samples, 2, MAX_SAMPLES).map_err(|e| js_error(&e))?;
     let p = dubins::shortest(o.start, o.goal, o.radius).map_err(|e| js_error(&e))?;
     let all = dubins::all_words(o.start, o.goal, o.radius).map_err(|e| js_error(&e))?;
@@ -222,6 +217,51 @@ pub fn dubins_path(
         .f64s("theta", &samples.theta)
         .f64s("kappa", &samples.kappa)
         .build())
+}
+
+/// The core work of one `dubinsPath` call, without the conversions: for `benchCore`.
+pub(super) fn path_core(options: JsValue) -> Result<impl FnMut() -> Result<(), crate::Error>, JsValue> {
+    let o: DubinsPathOptions = parse(options)?;
+    check::count("samples", o.samples, 2, MAX_SAMPLES)?;
+    Ok(move || {
+        let p = dubins::shortest(o.start, o.goal, o.radius)?;
+        std::hint::black_box(dubins::all_words(o.start, o.goal, o.radius)?);
+        std::hint::black_box(p.sample_uniform(o.samples));
+        Ok(())
+    })
+}
+
+/// The core work of one `dubinsAirplane` call, without the conversions: for `benchCore`.
+pub(super) fn airplane_core(options: JsValue) -> Result<impl FnMut() -> Result<(), crate::Error>, JsValue> {
+    let o: DubinsAirplaneOptions = parse(options)?;
+    check::count("samples", o.samples, 2, MAX_SAMPLES)?;
+    let req = airplane_request(&o)?;
+    let airspeed = o.airspeed.unwrap_or(o.speed);
+    Ok(move || {
+        let p = plan_airplane(&req)?;
+        std::hint::black_box(p.fixed_wing(airspeed)?);
+        std::hint::black_box(p.sample(o.samples));
+        Ok(())
+    })
+}
+
+fn airplane_request(o: &DubinsAirplaneOptions) -> Result<AirplaneRequest, crate::Error> {
+    let prefer = match o.prefer.as_deref() {
+        None | Some("") => None,
+        Some(s) => Some(s.parse::<Family>()?),
+    };
+    Ok(AirplaneRequest {
+        start: o.start,
+        goal: o.goal,
+        radius: o.radius,
+        speed: o.speed,
+        climb_rate: o.climb_rate,
+        sink_rate: o.sink_rate,
+        helix: o.helix,
+        medium: o.medium,
+        prefer,
+        warm_start: o.warm_start,
+    })
 }
 
 fn method_label(m: &Method) -> (String, Option<String>) {
@@ -261,25 +301,10 @@ fn method_label(m: &Method) -> (String, Option<String>) {
 pub fn dubins_airplane(
     #[wasm_bindgen(unchecked_param_type = "DubinsAirplaneOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
-    let o: AirplaneOptions = parse(options)?;
-    check::count("samples", o.samples, 2, MAX_SAMPLES).map_err(|e| js_error(&e))?;
-    let prefer = match o.prefer.as_deref() {
-        None | Some("") => None,
-        Some(s) => Some(s.parse::<Family>().map_err(|e| js_error(&e))?),
-    };
-    let req = AirplaneRequest {
-        start: o.start,
-        goal: o.goal,
-        radius: o.radius,
-        speed: o.speed,
-        climb_rate: o.climb_rate,
-        sink_rate: o.sink_rate,
-        helix: o.helix,
-        medium: o.medium,
-        prefer,
-        warm_start: o.warm_start,
-    };
-    let p = plan_airplane(&req).map_err(|e| js_error(&e))?;
+    let o: DubinsAirplaneOptions = parse(options)?;
+    check::count("samples", o.samples, 2, MAX_SAMPLES)?;
+    let req = airplane_request(&o)?;
+    let p = plan_airplane(&req)?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
     let fw = p.fixed_wing(airspeed).map_err(|e| js_error(&e))?;
     Ok(airplane_result(&req, &p, airspeed, fw, o.samples))

@@ -4,31 +4,13 @@ use super::{js_error, parse, Obj};
 use crate::eta::{EndpointData, EtaOrder, EtaSpline};
 use crate::path::Path;
 use serde::Deserialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
-/** Data at one end of an η-spline. `kappa` = curvature κ (1/m), `dkappa` = dκ/ds (1/m²),
- *  `ddkappa` = d²κ/ds² (1/m³, η⁴ only); all default to 0. `theta` is the heading (rad). */
-export interface EtaEnd {
-  x: number; y: number; theta: number;
-  kappa?: number; dkappa?: number; ddkappa?: number;
-}
-/** Options of {@link eta3Spline}. */
-export interface Eta3Options {
-  start: EtaEnd; end: EtaEnd;
-  /** [η1 … η6], or [η1, η2] for the simplified spline (η3 … η6 = 0). η1, η2 > 0. */
-  eta: number[];
-  /** Number of samples, uniform in arc length, 2 … 1e6 (default 200). */
-  samples?: number;
-}
-/** Options of {@link eta4Spline}: as {@link Eta3Options} with [η1 … η8]. */
-export interface Eta4Options {
-  start: EtaEnd; end: EtaEnd;
-  /** [η1 … η8], or [η1, η2] (η3 … η8 = 0). η1, η2 > 0. */
-  eta: number[];
-  samples?: number;
-}
+/** Options of {@link eta4Spline}: as {@link Eta3Options}, with `eta` = [η1 … η8] (or [η1, η2]). */
+export type Eta4Options = Eta3Options;
 /** A sampled η-spline. Arrays hold `samples` points uniform in arc length from start to end. */
 export interface EtaSplineResult {
   /** Arc length (m). */
@@ -62,17 +44,23 @@ export interface Eta4SplineResult extends EtaSplineResult {
 }
 "#;
 
-#[derive(Deserialize)]
+/// Data at one end of an η-spline: position (m) and heading `theta` (rad); `kappa` = curvature
+/// κ (1/m), `dkappa` = dκ/ds (1/m²), `ddkappa` = d²κ/ds² (1/m³, η⁴ only), each default 0.
+#[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
+#[tsify(rename = "EtaEnd")]
 struct EndOptions {
     x: f64,
     y: f64,
     theta: f64,
     #[serde(default)]
+    #[tsify(optional)]
     kappa: f64,
     #[serde(default)]
+    #[tsify(optional)]
     dkappa: f64,
     #[serde(default)]
+    #[tsify(optional)]
     ddkappa: f64,
 }
 
@@ -86,14 +74,33 @@ fn default_samples() -> usize {
     200
 }
 
-#[derive(Deserialize)]
+/// Options of {@link eta3Spline} (and {@link eta4Spline}).
+#[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
+#[tsify(rename = "Eta3Options")]
 struct EtaOptions {
+    #[tsify(type = "EtaEnd")]
     start: EndOptions,
+    #[tsify(type = "EtaEnd")]
     end: EndOptions,
+    /// [η1 … η6] (η⁴: [η1 … η8]), or [η1, η2] for the simplified spline (the others 0).
+    /// η1, η2 > 0. A `Float64Array` is accepted too.
     eta: Vec<f64>,
+    /// Number of samples, uniform in arc length, 2 … 1e6 (default 200).
     #[serde(default = "default_samples")]
+    #[tsify(optional)]
     samples: usize,
+}
+
+/// The core work of one call (build and sample), without the conversions: for `benchCore`.
+pub(super) fn core(order: EtaOrder, options: JsValue) -> Result<impl FnMut() -> Result<(), crate::Error>, JsValue> {
+    let o: EtaOptions = parse(options)?;
+    let (a, b): (EndpointData, EndpointData) = (o.start.into(), o.end.into());
+    Ok(move || {
+        let sp = EtaSpline::new(order, a, b, &o.eta)?;
+        std::hint::black_box(sp.sample(o.samples)?);
+        Ok(())
+    })
 }
 
 fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {

@@ -12,6 +12,7 @@ use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 mod agv;
+mod bench;
 mod dubins;
 mod eta;
 mod parking;
@@ -20,6 +21,7 @@ mod trailer;
 mod velocity;
 
 pub use agv::agv_inversion;
+pub use bench::bench_core;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, plan_parking};
@@ -72,8 +74,10 @@ impl Obj {
         let _ = Reflect::set(&self.0, &JsValue::from_str(wasm_bindgen::intern(key)), value);
         self
     }
+    /// A number; `null` when it is not finite (JSON cannot carry NaN or ±Infinity, and a
+    /// result never holds them: "no value" is `null`).
     pub(crate) fn num(self, key: &str, v: f64) -> Self {
-        self.set(key, &JsValue::from_f64(v))
+        self.set(key, &if v.is_finite() { JsValue::from_f64(v) } else { JsValue::NULL })
     }
     pub(crate) fn bool(self, key: &str, v: bool) -> Self {
         self.set(key, &JsValue::from_bool(v))

@@ -8,35 +8,11 @@ use crate::velocity::lp::LpReport;
 use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, VelocityRequest};
 use js_sys::Array;
 use serde::Deserialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
-/** Options of {@link planVelocity}. Units: m, s, m/s, m/s², m/s³. The motion goes from
- *  (s, v, a) = (0, v0, a0) to (distance, vf, af) with |jerk| ≤ jMax, and optionally |a| ≤ aMax and
- *  vMin ≤ v ≤ vMax. Omitting aMax and vMax gives the jerk-only problem (v may go negative). */
-export interface PlanVelocityOptions {
-  /** Distance to travel, > 0. */
-  distance: number;
-  v0: number; a0: number; vf: number; af: number;
-  /** Jerk bound, > 0. */
-  jMax: number;
-  /** Acceleration bound, > 0 (optional). */
-  aMax?: number;
-  /** Velocity bound, > 0 (optional; needs aMax). */
-  vMax?: number;
-  /** Velocity floor (default −vMax; 0 forbids reversing; needs vMax). */
-  vMin?: number;
-  /** "exact" (default): the continuous-time optimum. "lp": the thesis' discretised LP. */
-  method?: "exact" | "lp";
-  /** LP only: fixed sampling time Ts (s); the number of steps is searched (thesis mode). */
-  ts?: number;
-  /** LP only: fixed number of steps N (2 … 20000, default 100); tf is bisected. Not with ts. */
-  steps?: number;
-  /** About this many samples uniform in time (2 … 1e6, default 500); every switch time is added
-   *  twice (left and right limit) so that the jerk plots as a staircase. */
-  samples?: number;
-}
 /** One constant-jerk piece. */
 export interface VelocitySegment { duration: number; jerk: number; }
 /** One extremal examined by the jerk-only MTVP (spec §2.5), in thesis order. */
@@ -47,8 +23,8 @@ export interface JerkCandidateRow {
   sign: number;
   /** The root (or single-bang duration), s. */
   tf: number;
-  /** Switch times (s); NaN when undefined (spurious root). */
-  t1: number; t2: number;
+  /** Switch times (s); null when undefined (spurious root). */
+  t1: number | null; t2: number | null;
   /** Denominator D = uM·tf − (af − a0) of the t2 formula (0 at the spurious root, E6). */
   d: number;
   /** Reaches the target with ordered switch times. */
@@ -116,10 +92,10 @@ export interface VelocityPlanResult {
   t: Float64Array; s: Float64Array; v: Float64Array; a: Float64Array; j: Float64Array;
   /** Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp"). */
   switches: Float64Array;
-  /** MTVP switch times (jerk-only exact requests; NaN otherwise). */
-  t1: number; t2: number;
-  /** The jerk-only MTVP and its candidate table (always present). */
-  jerkOnly: JerkOnlyReport;
+  /** MTVP switch times (jerk-only exact requests; null otherwise). */
+  t1: number | null; t2: number | null;
+  /** The jerk-only MTVP and its candidate table (with `teaching: true`, else null). */
+  jerkOnly: JerkOnlyReport | null;
   /** The LP report ("lp" only, else null). */
   lp: LpReportResult | null;
   /** Remarks: the vehicle reverses, ill-conditioned data, Prop. 2 not satisfied, … */
@@ -127,29 +103,59 @@ export interface VelocityPlanResult {
 }
 "#;
 
-#[derive(Deserialize)]
+/// Options of {@link planVelocity}. Units: m, s, m/s, m/s², m/s³. The motion goes from
+/// (s, v, a) = (0, v0, a0) to (distance, vf, af) with |jerk| ≤ jMax, and optionally |a| ≤ aMax
+/// and vMin ≤ v ≤ vMax. Omitting aMax and vMax gives the jerk-only problem (v may go negative).
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[tsify(rename = "PlanVelocityOptions")]
 struct Options {
+    /// Distance to travel, > 0.
     distance: f64,
+    /// Initial velocity.
     v0: f64,
+    /// Initial acceleration.
     a0: f64,
+    /// Final velocity.
     vf: f64,
+    /// Final acceleration.
     af: f64,
+    /// Jerk bound, > 0.
     j_max: f64,
+    /// Acceleration bound, > 0 (optional).
     #[serde(default)]
+    #[tsify(optional)]
     a_max: Option<f64>,
+    /// Velocity bound, > 0 (optional; needs aMax).
     #[serde(default)]
+    #[tsify(optional)]
     v_max: Option<f64>,
+    /// Velocity floor (default −vMax; 0 forbids reversing; needs vMax).
     #[serde(default)]
+    #[tsify(optional)]
     v_min: Option<f64>,
+    /// "exact" (default): the continuous-time optimum. "lp": the thesis' discretised LP.
     #[serde(default)]
+    #[tsify(optional, type = "\"exact\" | \"lp\"")]
     method: Option<String>,
+    /// LP only: fixed sampling time Ts (s); the number of steps is searched (thesis mode).
     #[serde(default)]
+    #[tsify(optional)]
     ts: Option<f64>,
+    /// LP only: fixed number of steps N (default 100); tf is bisected. Not with ts.
     #[serde(default)]
+    #[tsify(optional)]
     steps: Option<usize>,
+    /// About this many samples uniform in time (2 … 1e6, default 500); every switch time is
+    /// added twice (left and right limit) so that the jerk plots as a staircase.
     #[serde(default)]
+    #[tsify(optional)]
     samples: Option<usize>,
+    /// Also return the teaching table `jerkOnly` (every jerk-only candidate with its note, the
+    /// quartics); default false (it costs more than the plan itself).
+    #[serde(default)]
+    #[tsify(optional)]
+    teaching: bool,
 }
 
 fn segments(key: &str, segs: &[Segment]) -> (String, JsValue) {
@@ -251,14 +257,31 @@ fn request(o: &Options) -> Result<VelocityRequest, Error> {
     })
 }
 
+/// The core work of one call (plan and sample), without the conversions: for `benchCore`.
+pub(super) fn core(options: JsValue) -> Result<impl FnMut() -> Result<(), Error>, JsValue> {
+    let o: Options = parse(options)?;
+    let req = request(&o)?;
+    let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
+    Ok(move || {
+        let plan = velocity::plan(&req)?;
+        std::hint::black_box(plan.profile.sample_with_knots(samples));
+        Ok(())
+    })
+}
+
 fn run(o: Options) -> Result<JsValue, Error> {
     let req = request(&o)?;
     let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
     let p = Problem::from_request(&req)?;
     let plan = velocity::plan(&req)?;
-    let jp = match &plan.jerk_only {
-        Some(jp) => jp.clone(),
-        None => jerk_only::solve_problem(&p)?,
+    // The teaching table (every jerk-only candidate with its note, the quartics) only on request.
+    let jp = if o.teaching {
+        Some(match &plan.jerk_only {
+            Some(jp) => jp.clone(),
+            None => jerk_only::solve_problem(&p)?,
+        })
+    } else {
+        None
     };
     let smp = plan.profile.sample_with_knots(samples);
     let mut warnings = Vec::new();
@@ -266,7 +289,7 @@ fn run(o: Options) -> Result<JsValue, Error> {
     if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
         warnings.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
     }
-    if p.is_jerk_only() && jp.ill_conditioned() {
+    if p.is_jerk_only() && plan.jerk_only.as_ref().is_some_and(|j| j.ill_conditioned()) {
         warnings.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
     }
     let (is_lp, switches) = match plan.method {
@@ -274,8 +297,8 @@ fn run(o: Options) -> Result<JsValue, Error> {
         Method::Exact => (false, plan.profile.switch_times()),
     };
     let (t1, t2) = match (&plan.jerk_only, plan.method) {
-        (Some(j), Method::Exact) => (j.t1, j.t2),
-        _ => (f64::NAN, f64::NAN),
+        (Some(j), Method::Exact) => (JsValue::from_f64(j.t1), JsValue::from_f64(j.t2)),
+        _ => (JsValue::NULL, JsValue::NULL),
     };
     if let Some(r) = &plan.lp {
         warnings.extend(r.warnings.iter().cloned());
@@ -292,9 +315,9 @@ fn run(o: Options) -> Result<JsValue, Error> {
         .f64s("a", &smp.a)
         .f64s("j", &smp.j)
         .f64s("switches", &switches)
-        .num("t1", t1)
-        .num("t2", t2)
-        .obj("jerkOnly", jerk_report(&jp, &p));
+        .val("t1", &t1)
+        .val("t2", &t2)
+        .val("jerkOnly", &jp.map_or(JsValue::NULL, |jp| jerk_report(&jp, &p).build()));
     let out = match &plan.lp {
         Some(r) => out.obj("lp", lp_report(r)),
         None => out.set("lp", &JsValue::NULL),

@@ -78,7 +78,7 @@ fn jerk_only_example1_with_samples_and_marks() {
 
 #[wasm_bindgen_test]
 fn e5_counterexample_first_hit_is_not_the_minimum() {
-    let r = plan(r#"{"distance":0.1,"v0":3,"a0":-1.5,"vf":-2.5,"af":-1,"jMax":0.25}"#);
+    let r = plan(r#"{"distance":0.1,"v0":3,"a0":-1.5,"vf":-2.5,"af":-1,"jMax":0.25,"teaching":true}"#);
     close(num(&r, "tf"), 3.873874359, 1e-8);
     let jo = get(&r, "jerkOnly");
     assert_eq!(get(&jo, "case").as_string().as_deref(), Some("NJS"));
@@ -96,11 +96,13 @@ fn e5_counterexample_first_hit_is_not_the_minimum() {
 #[wasm_bindgen_test]
 fn bounded_exact_and_lp_agree() {
     let base = r#""distance":2,"v0":0,"a0":0,"vf":0,"af":0,"jMax":0.5,"aMax":0.5,"vMax":0.65"#;
-    let e = plan(&format!("{{{base}}}"));
+    let e = plan(&format!("{{{base},\"teaching\":true}}"));
     close(num(&e, "tf"), 4.6 + 0.505 / 0.65, 1e-9);
+    // Without `teaching` the candidate table is not built.
+    assert!(get(&plan(&format!("{{{base}}}")), "jerkOnly").is_null());
     assert_eq!(list(&e, "segments").len(), 7);
     assert_eq!(arr(&e, "switches").len(), 6);
-    assert!(num(&e, "t1").is_nan());
+    assert!(get(&e, "t1").is_null());
     // The jerk-only relaxation is a lower bound (5.0397, spec §3.6).
     close(num(&get(&e, "jerkOnly"), "tf"), 5.0397, 1e-4);
     for (v, a) in arr(&e, "v").iter().zip(arr(&e, "a")) {

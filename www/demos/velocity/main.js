@@ -288,7 +288,7 @@ function onChange({ dragging = false } = {}) {
 
 function solve() {
   syncOpacity();
-  const r = call('planVelocity', options());
+  const r = call('planVelocity', { ...options(), teaching: true }); // the page shows the candidate table
   exactMs = r.ms;
   if (!r.ok) {
     banner.show(r.error.message);

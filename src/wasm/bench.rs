@@ -1,0 +1,55 @@
+//! `benchCore`: times the core work of an export inside wasm, without the JS conversions, so a
+//! benchmark can tell the cost of the boundary (a full call minus this) from the planning.
+
+use super::{dubins, eta, parse::clip, velocity};
+use crate::error::Error;
+use crate::eta::EtaOrder;
+use js_sys::{Function, Reflect};
+use wasm_bindgen::prelude::*;
+use wasm_bindgen::JsCast;
+
+/// `performance.now()` in ms (Node and browsers), read with catching calls only.
+fn now() -> f64 {
+    let perf = Reflect::get(&js_sys::global(), &JsValue::from_str("performance")).unwrap_or(JsValue::UNDEFINED);
+    let f = Reflect::get(&perf, &JsValue::from_str("now")).unwrap_or(JsValue::UNDEFINED);
+    match f.dyn_ref::<Function>() {
+        Some(f) => f.call0(&perf).ok().and_then(|v| v.as_f64()).unwrap_or_else(js_sys::Date::now),
+        None => js_sys::Date::now(),
+    }
+}
+
+fn time(mut f: impl FnMut() -> Result<(), Error>, iterations: u32) -> Result<f64, JsValue> {
+    f()?; // warm up, and report an error before timing
+    let t0 = now();
+    for _ in 0..iterations {
+        f()?;
+    }
+    Ok((now() - t0) * 1000.0 / f64::from(iterations.max(1)))
+}
+
+/// Microseconds per call of the core work behind export `name` (`"eta3Spline"`,
+/// `"eta4Spline"`, `"planVelocity"`, `"dubinsPath"`, `"dubinsAirplane"`) on `options`, averaged
+/// over `iterations` calls (1 … 1e6) after one warm-up call. The options are read once.
+///
+/// ```js
+/// const core = benchCore("dubinsPath", opts, 10000);   // µs in the core
+/// // a full dubinsPath(opts) call minus `core` is the cost of the JS boundary
+/// ```
+#[wasm_bindgen(js_name = benchCore)]
+pub fn bench_core(name: &str, options: JsValue, iterations: u32) -> Result<f64, JsValue> {
+    if !(1..=1_000_000).contains(&iterations) {
+        return Err(Error::invalid(format!("iterations must be between 1 and 1000000 (got {iterations})")).into());
+    }
+    match name {
+        "eta3Spline" => time(eta::core(EtaOrder::Eta3, options)?, iterations),
+        "eta4Spline" => time(eta::core(EtaOrder::Eta4, options)?, iterations),
+        "planVelocity" => time(velocity::core(options)?, iterations),
+        "dubinsPath" => time(dubins::path_core(options)?, iterations),
+        "dubinsAirplane" => time(dubins::airplane_core(options)?, iterations),
+        _ => Err(Error::invalid(format!(
+            "benchCore times eta3Spline, eta4Spline, planVelocity, dubinsPath or dubinsAirplane (got {})",
+            clip(name, 40)
+        ))
+        .into()),
+    }
+}

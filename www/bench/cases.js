@@ -1,0 +1,65 @@
+// The calls timed by the benchmark page (www/bench/) and scripts/bench-overhead.mjs: a full
+// exported call, and the same core work timed inside wasm by `benchCore`, so that their
+// difference is the cost of the JS boundary.
+
+export const CASES = {
+  'planVelocity, 2 samples': ['planVelocity', { distance: 3.25, v0: 0, a0: 0, vf: 2.25, af: 1.5, jMax: 0.5, samples: 2 }],
+  'planVelocity, 200 samples': ['planVelocity', { distance: 3.25, v0: 0, a0: 0, vf: 2.25, af: 1.5, jMax: 0.5, samples: 200 }],
+  'planVelocity bounded, 200': ['planVelocity', { distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, samples: 200 }],
+  'dubinsPath, 2 samples': ['dubinsPath', { start: { x: 0, y: 0, theta: 0 }, goal: { x: 4, y: 4, theta: 1.57 }, radius: 1, samples: 2 }],
+  'dubinsPath, 200 samples': ['dubinsPath', { start: { x: 0, y: 0, theta: 0 }, goal: { x: 4, y: 4, theta: 1.57 }, radius: 1, samples: 200 }],
+  'dubinsAirplane, 200 samples': ['dubinsAirplane', {
+    start: { x: 0, y: 0, z: 0, theta: 0 }, goal: { x: 400, y: 300, z: 250, theta: Math.PI },
+    radius: 80, speed: 20, climbRate: 2, samples: 200 }],
+  'eta3Spline, 200 samples': ['eta3Spline', {
+    start: { x: 0, y: 0, theta: 0 }, end: { x: 12, y: 5, theta: 0.6 }, eta: [13, 13, 0, 0, 0, 0], samples: 200 }],
+};
+
+/** The exports that `benchCore` can time without their conversions. */
+export const CORE_TIMED = new Set(['eta3Spline', 'eta4Spline', 'planVelocity', 'dubinsPath', 'dubinsAirplane']);
+
+/** Every other export, timed as a whole call (the page's "all planners" table). */
+export const MORE_CASES = {
+  'eta4Spline, 200 samples': ['eta4Spline', {
+    start: { x: 18, y: 3, theta: 2.356, kappa: -0.25 }, end: { x: 0, y: 0, theta: Math.PI }, eta: [30.33, 17.31] }],
+  'agvInversion (thesis)': ['agvInversion', {
+    start: { x: 0, y: 0, theta: 0, v: 1, a: -1 }, end: { x: 16, y: 8, theta: 0, v: 3 },
+    wheelbase: 1.1, vMax: 3, aMax: 1, jMax: 0.5 }],
+  'planVelocity LP, N = 100': ['planVelocity', {
+    distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, method: 'lp', steps: 100 }, 3],
+  'planTrailer, evaluate': ['planTrailer', {
+    truck: { d0: 3, d1: 4 }, start: { x: 16, y: 4, theta0: Math.PI / 2, theta1: 3 * Math.PI / 4, delta: Math.PI / 12 },
+    goal: { x: 0, y: 0, theta0: Math.PI, theta1: Math.PI, delta: 0 }, parameters: 'simple' }],
+  'planTrailer, optimise (2.86)': ['planTrailer', {
+    truck: { d0: 3, d1: 4 }, start: { x: 16, y: 4, theta0: Math.PI / 2, theta1: 3 * Math.PI / 4, delta: Math.PI / 12 },
+    goal: { x: 0, y: 0, theta0: Math.PI, theta1: Math.PI, delta: 0 },
+    objective: { steer: 1, length: 0 }, parameters: 'simple', optimize: true }, 3],
+  'planParking, first preset (cold)': ['planParking', 'parkingPreset0', 2],
+};
+
+/** Median µs per call (full call and core only) of every case; `k` is the loaded module
+ *  (or any object with the planner functions and `benchCore`). */
+export function measure(k, cases, { batches = 15, n = 300, layer = null } = {}) {
+  const out = {};
+  const med = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  for (const [label, [fn, given, calls]] of Object.entries(cases)) {
+    const opts = given === 'parkingPreset0' ? k.parkingPresets()[0].options : given;
+    const count = calls ?? n, rounds = calls ? Math.min(batches, 3) : batches;
+    const time = (f) => {
+      for (let i = 0; i < Math.min(count, 300); i++) f(opts); // warm up
+      const v = [];
+      for (let b = 0; b < rounds; b++) {
+        const t0 = performance.now();
+        for (let i = 0; i < count; i++) f(opts);
+        v.push(((performance.now() - t0) / count) * 1000);
+      }
+      return med(v);
+    };
+    const full = time(k[fn]);
+    const core = CORE_TIMED.has(fn) ? med(Array.from({ length: rounds }, () => k.benchCore(fn, opts, count))) : null;
+    const viaLayer = layer ? time((o) => layer(fn, o)) : null;
+    out[label] = { full, core, overhead: core === null ? null : full - core, layer: viaLayer };
+  }
+  return out;
+}
+

@@ -1,0 +1,40 @@
+// The benchmark page: times every exported planner on the user's machine (see cases.js).
+import { ready, wasm, call } from '../lib/kinolab.js';
+import { CASES, MORE_CASES, measure } from './cases.js';
+
+const run = document.getElementById('run');
+const status = document.getElementById('status');
+const body = document.querySelector('#results tbody');
+const fmt = (v) => (v === null || v === undefined ? '–' : v < 100 ? v.toFixed(2) : v.toFixed(0));
+const results = {};
+
+function row(label, r) {
+  const tr = document.createElement('tr');
+  for (const v of [label, fmt(r.full), fmt(r.layer), fmt(r.core), fmt(r.overhead)]) {
+    const td = document.createElement('td');
+    td.textContent = v;
+    tr.append(td);
+  }
+  body.append(tr);
+}
+
+async function runAll() {
+  run.disabled = true;
+  body.replaceChildren();
+  await ready;
+  const all = { ...CASES, ...MORE_CASES };
+  const labels = Object.keys(all);
+  for (const [i, label] of labels.entries()) {
+    status.textContent = `timing ${label} (${i + 1}/${labels.length}) …`;
+    await new Promise((ok) => setTimeout(ok, 0)); // let the page paint between rows
+    const r = measure(wasm, { [label]: all[label] }, { layer: (fn, o) => call(fn, o) })[label];
+    results[label] = r;
+    row(label, r);
+  }
+  status.textContent = 'done';
+  run.disabled = false;
+  window.kinolab.done = true;
+}
+
+window.kinolab = { results, done: false, run: runAll };
+run.addEventListener('click', runAll);
