@@ -2,7 +2,8 @@
 //   /            -> www/
 //   /pkg/...     -> pkg/        (the generated wasm module)
 //   /vendor/...  -> node_modules/ (third-party JS installed from npm, served locally)
-// Used by scripts/serve.sh and by the end-to-end tests (startServer).
+// Used by scripts/serve.sh and by the end-to-end tests (startServer; startStatic serves one folder,
+// e.g. a copy of dist/, as any static web server would).
 import { createServer } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve, sep } from 'node:path';
@@ -21,8 +22,8 @@ const types = {
   '.svg': 'image/svg+xml', '.ts': 'text/plain; charset=utf-8', '.map': 'application/json',
 };
 
-async function resolveFile(urlPath) {
-  for (const [prefix, dir] of mounts) {
+async function resolveFile(urlPath, table = mounts) {
+  for (const [prefix, dir] of table) {
     if (!urlPath.startsWith(prefix)) continue;
     const rel = normalize(decodeURIComponent(urlPath.slice(prefix.length)));
     const file = resolve(dir, rel);
@@ -37,10 +38,20 @@ async function resolveFile(urlPath) {
   return null;
 }
 
+/** Serve the playground (the mounts above). */
 export function startServer(port = 0, host = '127.0.0.1') {
+  return serve(mounts, port, host);
+}
+
+/** Serve one folder as it is (e.g. a copy of dist/ inside a test site), nothing else. */
+export function startStatic(dir, port = 0, host = '127.0.0.1') {
+  return serve([['/', resolve(dir)]], port, host);
+}
+
+function serve(table, port, host) {
   const server = createServer(async (req, res) => {
     const path = new URL(req.url, 'http://x').pathname;
-    const file = await resolveFile(path);
+    const file = await resolveFile(path, table);
     if (!file) { res.writeHead(404).end('not found'); return; }
     // a folder without its trailing slash: redirect, so the page's relative URLs resolve
     if (file.endsWith(`${sep}index.html`) && !path.endsWith('/') && !path.endsWith('index.html')) {

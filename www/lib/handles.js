@@ -10,11 +10,12 @@ const ARM = 46; // px from the position to the heading handle
 export class PoseHandle {
   /**
    * @param {import('./view.js').WorldView} view
-   * @param {{ x: number, y: number, theta: number, label?: string, color?: string, onChange: (pose) => void }} opts
+   * @param {{ x: number, y: number, theta: number, pose?: { x: number, y: number, theta: number }, label?: string, color?: string, onChange: (pose) => void }} opts
+   *   pose: an object to move in place (e.g. the demo's state), instead of a copy of x, y, theta.
    */
-  constructor(view, { x, y, theta, label = '', color = '#2563eb', onChange }) {
+  constructor(view, { x, y, theta, pose, label = '', color = '#2563eb', onChange }) {
     this.view = view;
-    this.pose = { x, y, theta };
+    this.pose = pose ?? { x, y, theta };
     this.label = label;
     this.color = color;
     this.onChange = onChange;
@@ -103,7 +104,8 @@ PoseHandle.selected = null;
 
 window.addEventListener('keydown', (e) => {
   const h = PoseHandle.selected;
-  if (!h || e.target.closest?.('input, select, textarea')) return;
+  const target = e.composedPath?.()[0] ?? e.target; // inside a shadow root (embedded demos) too
+  if (!h || !h.view.canvas.isConnected || target.closest?.('input, select, textarea')) return;
   const step = (e.shiftKey ? 10 : e.altKey ? 0.1 : 1) * (20 / h.view.scale);
   const rot = (e.shiftKey ? 15 : e.altKey ? 0.5 : 3) * (Math.PI / 180);
   const moves = {

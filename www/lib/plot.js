@@ -14,6 +14,7 @@ export class SignalPlot {
   constructor(parent, { title, xLabel, series, height = 170 }) {
     this.el = document.createElement('div');
     this.el.className = 'plot';
+    this.title = title;
     parent.append(this.el);
     this.bounds = [];
     this.targets = [];

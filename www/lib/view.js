@@ -79,15 +79,18 @@ export class WorldView {
   }
 
   draw() {
-    const { ctx } = this;
-    beginFrame(ctx, this.width, this.height);
-    this._grid();
+    beginFrame(this.ctx, this.width, this.height);
+    this.drawTo(this.ctx);
+  }
+
+  /** Draw the grid, the scene and the items into any 2-D context (the canvas, or an SVG recorder). */
+  drawTo(ctx) {
+    this._grid(ctx);
     this.onDraw?.(ctx, this);
     for (const item of this.items) item.draw?.(ctx, this);
   }
 
-  _grid() {
-    const { ctx } = this;
+  _grid(ctx = this.ctx) {
     const step = niceStep(80 / this.scale);
     const [x0, y1] = this.toWorld(0, 0);
     const [x1, y0] = this.toWorld(this.width, this.height);

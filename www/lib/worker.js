@@ -1,0 +1,100 @@
+// One worker protocol for every demo: a planner call runs off the page thread, with progress and
+// cancel. The same file is both ends: loaded as a module worker it serves calls; imported by a page
+// it exports `PlanWorker`, the client.
+//
+// Messages, page → worker:
+//   { type: 'start', id, fn, options }   run kinolab's exported function `fn` on `options`
+//   { type: 'cancel', id }               (the client also terminates a busy worker: wasm calls are
+//                                        synchronous, so a running call can only be stopped that way)
+// worker → page:
+//   { type: 'progress', id, stage }      'started' when the call begins
+//   { type: 'result', id, ok, value | error: { message, kind }, ms }
+//
+// Page side:
+//   const w = new PlanWorker();
+//   const r = await w.start('planParking', options, { onProgress });  // { ok, value | error, ms, cancelled? }
+//   w.cancel();   // a pending start() resolves with { ok: false, cancelled: true }
+//   w.busy;       // true while a call runs
+//   w.terminate();
+
+const IN_WORKER = typeof window === 'undefined' && typeof self !== 'undefined' && typeof self.postMessage === 'function';
+
+if (IN_WORKER) {
+  const lib = import('./kinolab.js');
+  const cancelled = new Set();
+  self.onmessage = async (e) => {
+    const m = e.data;
+    if (m.type === 'cancel') { cancelled.add(m.id); return; }
+    if (m.type !== 'start') return;
+    const { ready, call } = await lib;
+    await ready;
+    if (cancelled.delete(m.id)) {
+      self.postMessage({ type: 'result', id: m.id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
+      return;
+    }
+    self.postMessage({ type: 'progress', id: m.id, stage: 'started' });
+    const r = call(m.fn, m.options);
+    const msg = r.ok
+      ? { type: 'result', id: m.id, ok: true, value: r.value, ms: r.ms }
+      : { type: 'result', id: m.id, ok: false, error: { message: r.error.message, kind: r.error.kind ?? 'unknown' }, ms: r.ms };
+    self.postMessage(msg);
+  };
+}
+
+/** The page's client of one planner worker (spawned on first use, respawned after a cancel). */
+export class PlanWorker {
+  constructor(url = new URL('./worker.js', import.meta.url)) {
+    this.url = url;
+    this.w = null;
+    this.nextId = 1;
+    this.pending = new Map(); // id → { resolve, onProgress }
+  }
+
+  get busy() {
+    return this.pending.size > 0;
+  }
+
+  _worker() {
+    if (!this.w) {
+      this.w = new Worker(this.url, { type: 'module' });
+      this.w.onmessage = (e) => {
+        const m = e.data;
+        const p = this.pending.get(m.id);
+        if (!p) return;
+        if (m.type === 'progress') { p.onProgress?.(m); return; }
+        this.pending.delete(m.id);
+        p.resolve(m);
+      };
+      this.w.onerror = (e) => {
+        const error = { message: `planner worker failed: ${e.message ?? 'unknown error'}`, kind: 'worker' };
+        for (const [id, p] of this.pending) p.resolve({ type: 'result', id, ok: false, error, ms: 0 });
+        this.pending.clear();
+      };
+    }
+    return this.w;
+  }
+
+  /** Run `fn(options)` in the worker. Resolves with { ok, value | error, ms, cancelled? }. */
+  start(fn, options, { onProgress } = {}) {
+    const id = this.nextId++;
+    return new Promise((resolve) => {
+      this.pending.set(id, { resolve, onProgress });
+      this._worker().postMessage({ type: 'start', id, fn, options });
+    });
+  }
+
+  /** Stop every pending call: they resolve with { ok: false, cancelled: true }. */
+  cancel() {
+    if (!this.busy) return;
+    this.w?.terminate();
+    this.w = null;
+    for (const [id, p] of this.pending) p.resolve({ type: 'result', id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
+    this.pending.clear();
+  }
+
+  terminate() {
+    this.cancel();
+    this.w?.terminate();
+    this.w = null;
+  }
+}
