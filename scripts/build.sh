@@ -1,8 +1,63 @@
 #!/usr/bin/env bash
-# Build the release wasm and generate pkg/ (kinolab.js, kinolab_bg.wasm, kinolab.d.ts).
+# Build the release wasm, generate pkg/ (kinolab.js, kinolab_bg.wasm, kinolab.d.ts, plus
+# package.json and node.js so that pkg/ is an npm package Node can import without a bundler),
+# and write dist/: the playground (gallery, every demo, embed.js), pkg/ and the vendored npm JS,
+# self-contained: copy it to any static server, under any sub-path; it works offline.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --lib --release --target wasm32-unknown-unknown
 wasm-bindgen --target web --out-dir pkg --out-name kinolab \
   "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
 printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes\n' "$(stat -c %s pkg/kinolab_bg.wasm)"
+
+# ---- pkg/ as an npm package ---------------------------------------------------------------------
+version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -n 1)
+cat > pkg/node.js <<'EOF'
+// Node entry of the kinolab package: instantiates the wasm from the package's own file (wasm-bindgen's
+// `--target web` init would fetch it, which Node cannot do for a file), then re-exports the API.
+import { readFileSync } from 'node:fs';
+import init from './kinolab.js';
+
+await init({ module_or_path: readFileSync(new URL('./kinolab_bg.wasm', import.meta.url)) });
+
+export * from './kinolab.js';
+export default init;
+EOF
+cat > pkg/package.json <<EOF
+{
+  "name": "kinolab",
+  "version": "${version}",
+  "description": "Optimal motion planning (velocity profiles, η-splines, parking, truck-trailer, AGV, Dubins airplane) in WebAssembly.",
+  "type": "module",
+  "main": "./node.js",
+  "module": "./kinolab.js",
+  "types": "./kinolab.d.ts",
+  "exports": {
+    ".": {
+      "types": "./kinolab.d.ts",
+      "node": "./node.js",
+      "default": "./kinolab.js"
+    },
+    "./web": { "types": "./kinolab.d.ts", "default": "./kinolab.js" },
+    "./kinolab_bg.wasm": "./kinolab_bg.wasm",
+    "./package.json": "./package.json"
+  },
+  "files": ["kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
+  "sideEffects": ["./node.js"]
+}
+EOF
+
+# ---- dist/ ----------------------------------------------------------------------------------------
+if [ ! -f node_modules/uplot/dist/uPlot.esm.js ]; then
+  echo "[build] node_modules/uplot is missing: run 'npm ci --no-audit --no-fund' first" >&2
+  exit 1
+fi
+rm -rf dist
+mkdir -p dist/pkg dist/vendor/uplot
+cp -r www/. dist/
+cp pkg/kinolab.js pkg/kinolab_bg.wasm pkg/kinolab.d.ts pkg/node.js pkg/package.json dist/pkg/
+[ -f pkg/kinolab_bg.wasm.d.ts ] && cp pkg/kinolab_bg.wasm.d.ts dist/pkg/
+[ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
+cp -r node_modules/uplot/dist dist/vendor/uplot/dist
+cp node_modules/uplot/LICENSE dist/vendor/uplot/ 2>/dev/null || true
+printf '\033[1m[build]\033[0m dist/: %s files, %s\n' "$(find dist -type f | wc -l)" "$(du -sh dist | cut -f1)"

@@ -15,8 +15,8 @@
 //     css: ['velocity.css'],            // optional stylesheets, relative to main.js
 //     state: () => ({ start: {...}, eta: [13, 13] }),  // JSON-serialisable defaults: the whole state
 //     keys: ['length', 'kappaMax'],     // optional: result numbers that "copy as code" prints
-//     samples: (result) => ({ s: result.s, x: result.x }),  // optional: CSV columns (default: the
-//                                       // top-level typed arrays of the most common length)
+//     samples: (result) => ({ s: result.s, x: result.x }),  // optional: where the CSV columns are
+//                                       // (their arrays of the most common length; default: the result)
 //     async setup(ctx) {
 //       // ctx.state: the state (defaults merged with the permalink / embed state; ctx.restored)
 //       // ctx.$(id), ctx.$$(selector): elements of this mount (never document.getElementById)
@@ -305,7 +305,7 @@ export async function mount(decl, container, opts = {}) {
   Object.defineProperties(api, shellHooks);
 
   // ---- exports ----------------------------------------------------------------------------------
-  const samples = () => (result ? (decl.samples ?? ex.defaultSamples)(result) : {});
+  const samples = () => (result ? ex.defaultSamples(decl.samples ? decl.samples(result) : result) : {});
   const keys = () => decl.keys ?? Object.keys(ex.keyNumbers(result));
   const plots = () => Object.values(api.plots ?? {}).filter((p) => p && p.data && p.u);
   const canvases = () => {

@@ -4,8 +4,8 @@
 //
 // Messages, page → worker:
 //   { type: 'start', id, fn, options }   run kinolab's exported function `fn` on `options`
-//   { type: 'cancel', id }               (the client also terminates a busy worker: wasm calls are
-//                                        synchronous, so a running call can only be stopped that way)
+//   { type: 'cancel', id }               skip a call that has not started (a running call is stopped
+//                                        by terminating the worker: wasm calls are synchronous)
 // worker → page:
 //   { type: 'progress', id, stage }      'started' when the call begins
 //   { type: 'result', id, ok, value | error: { message, kind }, ms }
@@ -61,7 +61,7 @@ export class PlanWorker {
         const m = e.data;
         const p = this.pending.get(m.id);
         if (!p) return;
-        if (m.type === 'progress') { p.onProgress?.(m); return; }
+        if (m.type === 'progress') { p.started = true; p.onProgress?.(m); return; }
         this.pending.delete(m.id);
         p.resolve(m);
       };
@@ -78,17 +78,27 @@ export class PlanWorker {
   start(fn, options, { onProgress } = {}) {
     const id = this.nextId++;
     return new Promise((resolve) => {
-      this.pending.set(id, { resolve, onProgress });
+      this.pending.set(id, { resolve, onProgress, started: false });
       this._worker().postMessage({ type: 'start', id, fn, options });
     });
   }
 
-  /** Stop every pending call: they resolve with { ok: false, cancelled: true }. */
+  /**
+   * Stop every pending call: they resolve with { ok: false, cancelled: true }. A call that has
+   * started is stopped by terminating the worker; one still waiting (e.g. while the worker loads
+   * the wasm module) is told to skip, so the worker and its module load survive.
+   */
   cancel() {
     if (!this.busy) return;
-    this.w?.terminate();
-    this.w = null;
-    for (const [id, p] of this.pending) p.resolve({ type: 'result', id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
+    const running = [...this.pending.values()].some((p) => p.started);
+    if (running) {
+      this.w?.terminate();
+      this.w = null;
+    }
+    for (const [id, p] of this.pending) {
+      if (!running) this.w?.postMessage({ type: 'cancel', id });
+      p.resolve({ type: 'result', id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
+    }
     this.pending.clear();
   }
 

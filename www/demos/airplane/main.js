@@ -68,6 +68,8 @@ export default defineDemo({
     airspeed: null, // null: the horizontal speed
     zScale: 2,
     samples: 1500,
+    /** The medium-altitude family (and its parameter) the shown path was kept in while dragging, or null. */
+    prefer: null,
   }),
   async setup(ctx) {
     let result = null; // the last successful dubinsAirplane result
@@ -343,6 +345,7 @@ export default defineDemo({
     let topPointers = 0;
     top.canvas.addEventListener('pointerdown', () => { topPointers++; });
     for (const ev of ['pointerup', 'pointercancel']) top.canvas.addEventListener(ev, () => { topPointers = Math.max(0, topPointers - 1); });
+    let restoredPrefer = ctx.restored ? state.prefer : null;
     const dragging = () => topPointers > 0 || side.dragging;
 
     function sinkRate() {
@@ -364,6 +367,9 @@ export default defineDemo({
       if (state.keepShape && dragging() && result?.family) {
         o.prefer = result.family;
         o.warmStart = result.familyParameter;
+      } else if (restoredPrefer) {
+        o.prefer = restoredPrefer.family;
+        o.warmStart = restoredPrefer.parameter;
       }
       if (state.airspeed !== null) o.airspeed = state.airspeed;
       return o;
@@ -371,6 +377,9 @@ export default defineDemo({
 
     function solve() {
       const o = options();
+      // The shape preference a result was planned with is part of the state (a permalink re-plans it exactly).
+      state.prefer = o.prefer ? { family: o.prefer, parameter: o.warmStart } : null;
+      restoredPrefer = null;
       const r = ctx.solve('dubinsAirplane', o, { readout });
       if (!r.ok) {
         regimeEl.textContent = 'no path';

@@ -1,6 +1,8 @@
 // Parking lab: edit the scene (obstacles, start pose, goal slot), tune the weights and bounds,
 // and watch the multi-optimised η³ maneuver re-plan while you drag. The planner runs in a Web
-// Worker (worker.js); every re-plan during a drag is warm-started from the last maneuver.
+// Worker (www/lib/worker.js); every re-plan during a drag is warm-started from the last maneuver.
+// The warm start a maneuver was planned from is part of the state, so that a permalink re-plans it
+// exactly (a full search from the same scene may end in a nearby optimum).
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
 import { PoseHandle, handleHooks } from '../../lib/handles.js';
@@ -34,6 +36,8 @@ export default defineDemo({
     goal: { x: 0.7, y: 0, theta: Math.PI, delta: 0 },
     goalMode: 'forward',
     weights: [0.5, 0.2, 0.3],
+    /** The warm start the shown maneuver was planned from (null: a full search). */
+    warmStart: null,
     maxPaths: 3,
     show: { swept: false, path: true },
   }),
@@ -197,6 +201,7 @@ export default defineDemo({
         banner.clear();
         result = value;
         warm = value.warmStart;
+        state.warmStart = o.warmStart ?? null;
         if (value.warmStarted) planner.warmMs.push(ms);
         showResult(ms);
       } else {
@@ -374,6 +379,7 @@ export default defineDemo({
       fitView();
       fitOnResult = true;
       warm = null;
+      state.warmStart = null;
       result = null;
       requestPlan({ cold: true });
     }
@@ -437,7 +443,8 @@ export default defineDemo({
       setObstacles(state.obstacles);
       const p = presets.find((q) => q.id === state.presetId);
       if (p) noteEl.textContent = `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`;
-      requestPlan({ cold: true });
+      warm = state.warmStart;
+      requestPlan({ cold: !warm });
     } else {
       loadPreset(state.presetId);
     }

@@ -1,0 +1,168 @@
+// Permalinks and exports on every demo (issue #15): drag, reload from the URL, same state and
+// result; PNG / SVG / CSV / JSON exports valid; "copy as code" run in Node reproduces the key
+// numbers. Needs pkg/ (scripts/build.sh).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, mkdirSync, symlinkSync, writeFileSync, rmSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { inflateSync } from 'node:zlib';
+import { launch, openPage } from './harness.mjs';
+
+const REPO = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+let env, work;
+before(async () => {
+  env = await launch({ width: 1300, height: 950 });
+  // A Node project that has the kinolab package installed (pkg/, as `npm install <dist>/pkg` would).
+  work = mkdtempSync(join(tmpdir(), 'kinolab-code-'));
+  mkdirSync(join(work, 'node_modules'));
+  symlinkSync(join(REPO, 'pkg'), join(work, 'node_modules', 'kinolab'), 'dir');
+  writeFileSync(join(work, 'package.json'), '{ "type": "module" }\n');
+});
+after(async () => {
+  await env?.close();
+  if (work) rmSync(work, { recursive: true, force: true });
+});
+
+/** How to change each demo's state with the mouse: the handle to drag and by how much. */
+const DEMOS = {
+  eta3: { handle: ['end', 'pos'], by: [-70, 50] },
+  agv: { handle: ['end', 'pos'], by: [-60, 40] },
+  trailer: { handle: ['goal', 'pos'], by: [30, -25] },
+  parking: { handle: ['start', 'pos'], by: [25, 15], settle: true },
+  airplane: { handle: ['goal', 'pos'], by: [-50, 30] },
+  // velocity: the LP search (in a worker) must finish before a reload, or its wasm request is cut off
+  velocity: { handle: ['v', 'v0'], by: [0, -30], idle: () => window.kinolab.lp !== null || window.kinolab.lpError !== null },
+};
+
+async function ready(page, d) {
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+}
+
+async function drag(page, d) {
+  // Bring the handle into the viewport first.
+  await page.evaluate((h) => { const [, y] = window.kinolab.handleClient(...h); if (y > innerHeight - 80 || y < 40) scrollBy(0, y - innerHeight / 2); }, d.handle);
+  const [hx, hy] = await page.evaluate((h) => window.kinolab.handleClient(...h), d.handle);
+  await page.mouse.move(hx, hy);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(hx + (d.by[0] * k) / 6, hy + (d.by[1] * k) / 6);
+  await page.mouse.up();
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+}
+
+/** The hash holds exactly the current state (after the debounce). */
+async function hashIsState(page) {
+  await page.evaluate(async () => { window.shellModule = await import(new URL('../../lib/shell.js', location.href).href); });
+  await page.waitForFunction(() => JSON.stringify(window.shellModule.stateFromHash()) === JSON.stringify(window.kinolab.state()), null, { timeout: 10000 });
+}
+
+const snapshot = (page) => page.evaluate(async () => {
+  const ex = await import(new URL('../../lib/export.js', location.href).href);
+  return { state: window.kinolab.state(), result: JSON.stringify(ex.plain(window.kinolab.result())) };
+});
+
+for (const [name, d] of Object.entries(DEMOS)) {
+  test(`${name}: the state survives a reload from the URL`, async () => {
+    const { page, problems } = await openPage(env.context, `${env.base}/demos/${name}/`);
+    await ready(page, d);
+    const s0 = await page.evaluate(() => window.kinolab.state());
+    await drag(page, d);
+    await hashIsState(page);
+    const before = await snapshot(page);
+    assert.notDeepEqual(before.state, s0, 'dragging changed the state');
+    assert.match(page.url(), /#state=/);
+    if (d.idle) await page.waitForFunction(d.idle, null, { timeout: 30000 });
+    await page.reload();
+    await ready(page, d);
+    const after = await snapshot(page);
+    assert.deepEqual(after.state, before.state);
+    const [r0, r1] = [JSON.parse(before.result), JSON.parse(after.result)];
+    const differ = Object.keys(r0).filter((k) => JSON.stringify(r0[k]) !== JSON.stringify(r1[k]));
+    assert.deepEqual(differ, [], 'the same result, number for number');
+    assert.equal(after.result, before.result);
+    assert.deepEqual(problems, []);
+    await page.close();
+  });
+}
+
+/** Width, height of a PNG, after checking its chunks' CRCs and inflating its image data. */
+function decodePng(buf) {
+  assert.deepEqual([...buf.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'PNG signature');
+  const crcTable = Array.from({ length: 256 }, (_, n) => { let c = n; for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1; return c >>> 0; });
+  const crc = (b) => { let c = 0xffffffff; for (const x of b) c = crcTable[(c ^ x) & 0xff] ^ (c >>> 8); return (c ^ 0xffffffff) >>> 0; };
+  let off = 8, w = 0, h = 0, colorType = 0, depth = 0;
+  const idat = [];
+  while (off < buf.length) {
+    const len = buf.readUInt32BE(off), type = buf.subarray(off + 4, off + 8).toString('ascii');
+    const body = buf.subarray(off + 8, off + 8 + len);
+    assert.equal(buf.readUInt32BE(off + 8 + len), crc(buf.subarray(off + 4, off + 8 + len)), `CRC of ${type}`);
+    if (type === 'IHDR') { w = body.readUInt32BE(0); h = body.readUInt32BE(4); depth = body[8]; colorType = body[9]; }
+    if (type === 'IDAT') idat.push(body);
+    off += 12 + len;
+    if (type === 'IEND') break;
+  }
+  const channels = { 2: 3, 6: 4 }[colorType];
+  assert.ok(channels && depth === 8, `8-bit RGB(A) (colour type ${colorType}, depth ${depth})`);
+  assert.equal(inflateSync(Buffer.concat(idat)).length, h * (1 + w * channels), 'image data inflates to the image size');
+  return { w, h };
+}
+
+for (const [name, d] of Object.entries(DEMOS)) {
+  test(`${name}: PNG, SVG, CSV and JSON exports are valid and copy-as-code reproduces the result in Node`, async () => {
+    const context = await env.browser.newContext({ viewport: { width: 1300, height: 950 }, deviceScaleFactor: 2 });
+    await context.route('**/*', (route) => (route.request().url().startsWith(env.base) ? route.continue() : route.abort()));
+    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/`);
+    await ready(page, d);
+    const out = await page.evaluate(async () => {
+      const k = window.kinolab, ex = await import(new URL('../../lib/export.js', location.href).href);
+      const svg = k.exports.svg();
+      const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
+      const canvas = k.exports.canvas();
+      const samples = k.exports.samples();
+      return {
+        png: await k.exports.png(),
+        canvas: { w: canvas.width, h: canvas.height, cssW: canvas.getBoundingClientRect().width, dpr: devicePixelRatio },
+        svgOk: !doc.querySelector('parsererror') && doc.documentElement.nodeName === 'svg',
+        svgPaths: doc.querySelectorAll('path').length,
+        csv: k.exports.csv(),
+        columns: Object.fromEntries(Object.entries(samples).map(([c, v]) => [c, Array.from(v)])),
+        jsonEqual: JSON.stringify(JSON.parse(k.exports.json())) === JSON.stringify(ex.plain(k.result())),
+        code: k.exports.code(),
+        keys: ex.keyNumbers(k.result(), k.exports.keys()),
+      };
+    });
+    // PNG: decodes, at device pixel ratio
+    const png = decodePng(Buffer.from(out.png.split(',')[1], 'base64'));
+    assert.deepEqual([png.w, png.h], [out.canvas.w, out.canvas.h]);
+    if (name !== 'airplane' && name !== 'velocity') assert.equal(png.w, Math.round(out.canvas.cssW * 2), 'the canvas at devicePixelRatio 2');
+    // SVG: parses, has the drawing
+    assert.ok(out.svgOk, 'the SVG parses');
+    assert.ok(out.svgPaths > 3, `the SVG has paths (${out.svgPaths})`);
+    // CSV: the header and one row per sample, the numbers of the result
+    const lines = out.csv.trim().split('\n');
+    const cols = Object.keys(out.columns);
+    assert.ok(cols.length >= 2);
+    assert.equal(lines[0], cols.join(','));
+    const n = out.columns[cols[0]].length;
+    assert.ok(n > 10, `${n} samples`);
+    assert.equal(lines.length, 1 + n);
+    const row = lines[Math.floor(n / 2) + 1].split(',').map(Number);
+    assert.deepEqual(row, cols.map((c) => out.columns[c][Math.floor(n / 2)]));
+    // JSON equals result()
+    assert.ok(out.jsonEqual, 'JSON export = result()');
+    // copy as code, run in Node
+    const file = join(work, `${name}.mjs`);
+    writeFileSync(file, out.code);
+    const printed = JSON.parse(execFileSync(process.execPath, [file], { cwd: work, encoding: 'utf8' }));
+    assert.ok(Object.keys(out.keys).length >= 2, `key numbers ${JSON.stringify(out.keys)}`);
+    for (const [k, v] of Object.entries(out.keys)) {
+      if (typeof v === 'number') assert.ok(Math.abs(printed[k] - v) <= 1e-9 * Math.max(1, Math.abs(v)), `${k}: Node ${printed[k]} vs page ${v}`);
+      else assert.equal(printed[k], v, k);
+    }
+    assert.deepEqual(problems, []);
+    await context.close();
+  });
+}
