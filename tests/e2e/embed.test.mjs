@@ -1,0 +1,183 @@
+// <kinolab-demo> in a plain HTML page outside the playground (issue #15): a copy of dist/ and the
+// page are served by a temporary static server under a sub-path; two demos of different kinds
+// render, are independent, keep keyboard and pointer input, round-trip `element.state`; nothing
+// is requested from another origin and no console error appears. Needs dist/ (scripts/build.sh).
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+import { CHROMIUM } from './harness.mjs';
+import { startStatic } from '../../scripts/serve.mjs';
+
+const REPO = resolve(fileURLToPath(new URL('../..', import.meta.url)));
+const LESSON = `<!doctype html>
+<html lang="en">
+<head>
+  <meta charset="utf-8">
+  <title>A lesson on splines and AGVs</title>
+  <style>body { font: 16px Georgia, serif; max-width: 1000px; margin: 1rem auto; } .narrow { width: 720px; }</style>
+  <script type="module" src="kinolab/embed.js"></script>
+</head>
+<body>
+  <h1>Splines</h1>
+  <p>Drag the end pose and watch the curvature.</p>
+  <kinolab-demo id="a" demo="eta3" height="360"></kinolab-demo>
+  <h1>An AGV</h1>
+  <div class="narrow"><kinolab-demo id="b" demo="agv" controls="minimal" height="300" autoplay></kinolab-demo></div>
+</body>
+</html>
+`;
+
+let site, server, base, browser;
+before(async () => {
+  assert.ok(existsSync(join(REPO, 'dist', 'embed.js')), 'dist/ is missing: run bash scripts/build.sh');
+  site = mkdtempSync(join(tmpdir(), 'kinolab-site-'));
+  mkdirSync(join(site, 'course'));
+  cpSync(join(REPO, 'dist'), join(site, 'course', 'kinolab'), { recursive: true });
+  writeFileSync(join(site, 'course', 'lesson.html'), LESSON);
+  server = await startStatic(site);
+  base = `http://127.0.0.1:${server.address().port}`;
+  browser = await chromium.launch({ executablePath: CHROMIUM, headless: true,
+    args: ['--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage', '--no-first-run', '--disable-background-networking', '--disable-component-update'] });
+});
+after(async () => {
+  await browser?.close();
+  if (server) await new Promise((ok) => server.close(ok));
+  if (site) rmSync(site, { recursive: true, force: true });
+});
+
+async function openLesson({ reducedMotion = 'no-preference' } = {}) {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1, reducedMotion });
+  const requests = [];
+  const problems = [];
+  context.on('request', (r) => requests.push(r.url()));
+  await context.route('**/*', (route) => (route.request().url().startsWith(base) ? route.continue() : route.abort()));
+  const page = await context.newPage();
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  await page.goto(`${base}/course/lesson.html`);
+  await page.waitForFunction(() => customElements.get('kinolab-demo'));
+  await page.evaluate(() => Promise.all([...document.querySelectorAll('kinolab-demo')].map((e) => e.ready)));
+  await page.waitForFunction(() => [...document.querySelectorAll('kinolab-demo')].every((e) => e.result));
+  return { context, page, requests, problems };
+}
+
+/** Non-background pixels of an element's first canvas (it has drawn something). */
+const inked = (page, id) => page.evaluate((i) => {
+  const c = document.getElementById(i).shadowRoot.querySelector('canvas');
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let n = 0;
+  for (let k = 0; k < d.length; k += 4) if (d[k + 3] > 0 && (d[k] < 200 || d[k + 1] < 200 || d[k + 2] < 200)) n++;
+  return { n, w: c.width, h: c.height };
+}, id);
+
+test('two embedded demos render, stay independent, round-trip their state, and stay on the origin', async () => {
+  const { context, page, requests, problems } = await openLesson();
+  // both render: a sized, non-blank canvas
+  for (const id of ['a', 'b']) {
+    const ink = await inked(page, id);
+    assert.ok(ink.w > 300 && ink.h > 200, `${id}: canvas ${ink.w}×${ink.h}`);
+    assert.ok(ink.n > 500, `${id}: ${ink.n} drawn pixels`);
+  }
+  // heights follow the attribute, widths the container
+  const size = await page.evaluate(() => ['a', 'b'].map((i) => {
+    const e = document.getElementById(i), c = e.shadowRoot.querySelector('canvas');
+    return { h: c.getBoundingClientRect().height, w: e.getBoundingClientRect().width, parent: e.parentElement.getBoundingClientRect().width };
+  }));
+  assert.equal(size[0].h, 360);
+  assert.equal(size[1].h, 300);
+  for (const s of size) assert.equal(s.w, s.parent);
+  // minimal controls: no panel on b, a panel on a
+  assert.deepEqual(await page.evaluate(() => ['a', 'b'].map((i) => getComputedStyle(document.getElementById(i).shadowRoot.querySelector('.panel')).display)), ['block', 'none']);
+
+  // drag a's end pose: a changes (and says so), b does not
+  const b0 = await page.evaluate(() => ({ state: document.getElementById('b').state, tf: document.getElementById('b').result.tf }));
+  const a0 = await page.evaluate(() => document.getElementById('a').state);
+  await page.evaluate(() => {
+    window.events = { change: 0, planned: 0 };
+    const a = document.getElementById('a');
+    a.addEventListener('change', () => window.events.change++);
+    a.addEventListener('planned', () => window.events.planned++);
+  });
+  await page.evaluate(() => document.getElementById('a').scrollIntoView({ block: 'center' }));
+  const [hx, hy] = await page.evaluate(() => document.getElementById('a').kinolab.handleClient('end', 'pos'));
+  await page.mouse.move(hx, hy);
+  await page.mouse.down();
+  for (let k = 1; k <= 8; k++) await page.mouse.move(hx - 8 * k, hy + 6 * k);
+  await page.mouse.up();
+  await page.waitForFunction(() => window.events.change > 0, null, { timeout: 5000 });
+  const a1 = await page.evaluate(() => document.getElementById('a').state);
+  assert.ok(Math.hypot(a1.end.x - a0.end.x, a1.end.y - a0.end.y) > 0.5, 'a moved');
+  assert.ok(await page.evaluate(() => window.events.planned) > 0, 'planned events');
+  const r = await page.evaluate(() => { const res = document.getElementById('a').result; return [res.x.at(-1), res.y.at(-1)]; });
+  assert.ok(Math.hypot(r[0] - a1.end.x, r[1] - a1.end.y) < 1e-9, 'the path ends at the dragged pose');
+  const b1 = await page.evaluate(() => ({ state: document.getElementById('b').state, tf: document.getElementById('b').result.tf }));
+  assert.deepEqual(b1, b0, 'b did not change');
+
+  // keyboard inside the shadow root: the selected handle nudges right
+  await page.keyboard.press('ArrowRight');
+  const a2 = await page.evaluate(() => document.getElementById('a').state);
+  assert.ok(a2.end.x > a1.end.x, 'arrow key moved the pose');
+
+  // element.state round-trips (also into another element of the same demo kind)
+  const wanted = { ...a2, end: { ...a2.end, x: a2.end.x + 1.5, y: a2.end.y - 0.5 }, eta: [9, 11, 0, 0, 0, 0, 0, 0] };
+  await page.evaluate((s) => { document.getElementById('a').state = s; }, wanted);
+  assert.deepEqual(await page.evaluate(() => document.getElementById('a').state), wanted, 'the set state reads back at once');
+  await page.evaluate(() => document.getElementById('a').ready);
+  assert.deepEqual(await page.evaluate(() => document.getElementById('a').state), wanted, 'and after the re-plan');
+  const end = await page.evaluate(() => { const res = document.getElementById('a').result; return [res.x.at(-1), res.y.at(-1)]; });
+  assert.ok(Math.hypot(end[0] - wanted.end.x, end[1] - wanted.end.y) < 1e-9, 'the result follows the set state');
+  assert.deepEqual(await page.evaluate(() => document.getElementById('b').state), b0.state, 'b still unchanged');
+  // a state attribute (as the embed code writes it) mounts a third element in that state
+  const third = await page.evaluate(async (s) => {
+    const el = document.createElement('kinolab-demo');
+    el.setAttribute('demo', 'eta3');
+    el.setAttribute('state', JSON.stringify(s));
+    document.body.append(el);
+    await new Promise((ok) => requestAnimationFrame(ok));
+    await el.ready;
+    return el.state;
+  }, wanted);
+  assert.deepEqual(third.end, wanted.end);
+  assert.deepEqual(third.eta, wanted.eta);
+
+  // autoplay: b plays (motion allowed)
+  assert.equal(await page.evaluate(() => document.getElementById('b').kinolab.animator.playing), true);
+
+  // nothing left the origin, nothing went wrong
+  const origin = new URL(base).origin;
+  assert.deepEqual(requests.filter((u) => new URL(u).origin !== origin), []);
+  assert.ok(requests.some((u) => u.endsWith('/course/kinolab/pkg/kinolab_bg.wasm')), 'the wasm came from the sub-path');
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('autoplay respects prefers-reduced-motion', async () => {
+  const { context, page, problems } = await openLesson({ reducedMotion: 'reduce' });
+  assert.equal(await page.evaluate(() => document.getElementById('b').kinolab.animator.playing), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('the copied dist/ gallery and a demo page work under the sub-path', async () => {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+  await context.route('**/*', (route) => (route.request().url().startsWith(base) ? route.continue() : route.abort()));
+  const page = await context.newPage();
+  const problems = [];
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
+  page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
+  await page.goto(`${base}/course/kinolab/`);
+  const cards = await page.$$eval('a.card', (as) => as.map((a) => a.getAttribute('href')));
+  assert.ok(cards.length >= 6);
+  await page.click('a.card[href="demos/parking/"]');
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30000 });
+  assert.match(page.url(), /\/course\/kinolab\/demos\/parking\//);
+  assert.ok(await page.evaluate(() => window.kinolab.result().totalLength > 0));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
