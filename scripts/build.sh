@@ -24,18 +24,20 @@ size=$(stat -c %s pkg/kinolab_bg.wasm)
 gz=$(gzip -9 -c pkg/kinolab_bg.wasm | wc -c)
 printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes (%s before wasm-opt), %s bytes gzipped\n' "$size" "$raw" "$gz"
 
+# The JS layer above the raw exports (what pages and users import).
+cp js/index.js js/index.d.ts pkg/
+
 # ---- pkg/ as an npm package ---------------------------------------------------------------------
 version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -n 1)
 cat > pkg/node.js <<'EOF'
 // Node entry of the kinolab package: instantiates the wasm from the package's own file (wasm-bindgen's
 // `--target web` init would fetch it, which Node cannot do for a file), then re-exports the API.
 import { readFileSync } from 'node:fs';
-import init from './kinolab.js';
+import { load } from './index.js';
 
-await init({ module_or_path: readFileSync(new URL('./kinolab_bg.wasm', import.meta.url)) });
+await load(readFileSync(new URL('./kinolab_bg.wasm', import.meta.url)));
 
-export * from './kinolab.js';
-export default init;
+export * from './index.js';
 EOF
 cat > pkg/package.json <<EOF
 {
@@ -44,19 +46,19 @@ cat > pkg/package.json <<EOF
   "description": "Optimal motion planning (velocity profiles, η-splines, parking, truck-trailer, AGV, Dubins airplane) in WebAssembly.",
   "type": "module",
   "main": "./node.js",
-  "module": "./kinolab.js",
-  "types": "./kinolab.d.ts",
+  "module": "./index.js",
+  "types": "./index.d.ts",
   "exports": {
     ".": {
-      "types": "./kinolab.d.ts",
+      "types": "./index.d.ts",
       "node": "./node.js",
-      "default": "./kinolab.js"
+      "default": "./index.js"
     },
     "./web": { "types": "./kinolab.d.ts", "default": "./kinolab.js" },
     "./kinolab_bg.wasm": "./kinolab_bg.wasm",
     "./package.json": "./package.json"
   },
-  "files": ["kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
+  "files": ["index.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
   "sideEffects": ["./node.js"]
 }
 EOF

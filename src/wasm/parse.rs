@@ -163,6 +163,10 @@ fn from_json<T: DeserializeOwned>(text: &str, name: &str) -> Result<T, Error> {
             MAX_JSON >> 20
         )));
     }
+    // Plain serde_json first; the path-tracking pass runs only to explain a failure.
+    if let Ok(v) = serde_json::from_str::<T>(text) {
+        return Ok(v);
+    }
     let mut de = serde_json::Deserializer::from_str(text);
     let out: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();

@@ -7,6 +7,9 @@ const status = document.getElementById('status');
 const body = document.querySelector('#results tbody');
 const fmt = (v) => (v === null || v === undefined ? '–' : v < 100 ? v.toFixed(2) : v.toFixed(0));
 const results = {};
+// `?quick`: few short batches (the end-to-end test); the figures are then rough.
+const quick = new URLSearchParams(location.search).has('quick');
+const settings = quick ? { batches: 3, n: 10 } : {};
 
 function row(label, r) {
   const tr = document.createElement('tr');
@@ -27,7 +30,9 @@ async function runAll() {
   for (const [i, label] of labels.entries()) {
     status.textContent = `timing ${label} (${i + 1}/${labels.length}) …`;
     await new Promise((ok) => setTimeout(ok, 0)); // let the page paint between rows
-    const r = measure(wasm, { [label]: all[label] }, { layer: (fn, o) => call(fn, o) })[label];
+    const [fn, opts, calls] = all[label];
+    const one = { [label]: quick && calls ? [fn, opts, 1] : all[label] };
+    const r = measure(wasm, one, { ...settings, layer: (name, o) => call(name, o) })[label];
     results[label] = r;
     row(label, r);
   }
