@@ -434,3 +434,96 @@ fn bad_input_gives_clear_errors() {
     let big = EtaSpline::eta3(EndpointData::pose(-1e6, 0.0, 0.0), EndpointData::pose(1e6, 1e6, 1.0), &[1e6, 1e6]).unwrap();
     assert!(big.length().is_finite() && big.sample(10).unwrap().path.kappa.iter().all(|k| k.is_finite()));
 }
+
+/// Issue #10 repros: inputs whose cost used to explode (12–20 s, 1.5–2.2 GB in Chromium: the
+/// arc-length table split every panel to full depth because |p′| overflowed) now give a clear
+/// error or a verified result, with the table's work bounded.
+#[test]
+fn huge_coordinates_and_eta_are_rejected_or_bounded() {
+    use kinolab::numeric::arclength::MAX_PANELS;
+    let g1 = (EndpointData::new(1.0, 2.0, 0.3, 0.1, -0.05, 0.0), EndpointData::new(8.0, 5.0, 1.2, -0.2, 0.02, 0.0));
+    let readme = (EndpointData::pose(0.0, 0.0, 0.0), EndpointData::new(12.0, 5.0, 0.6, -0.1, 0.0, 0.0));
+    let eta4 = (EndpointData::new(18.0, 3.0, 2.356, -0.25, 0.0, 0.0), EndpointData::pose(0.0, 0.0, PI));
+    let mut cases: Vec<(EtaOrder, EndpointData, EndpointData, Vec<f64>)> = Vec::new();
+    for y in [-4e153, 4e153, -1e150, -1e40, 1e31] {
+        for eta in [vec![13.0, 13.0], vec![1e153, 1e153], vec![13.0, 4e153], vec![1e40, 1e40, 0.0, 0.0, 0.0, 0.0]] {
+            let mut b = readme.1;
+            b.y = y;
+            cases.push((EtaOrder::Eta3, readme.0, b, eta));
+        }
+    }
+    for eta2 in [3.8e39, 1e34, 1e50, 1e100] {
+        cases.push((EtaOrder::Eta4, eta4.0, eta4.1, vec![30.33, eta2]));
+        cases.push((EtaOrder::Eta4, eta4.1, eta4.0, vec![eta2, 30.33]));
+        cases.push((EtaOrder::Eta4, g1.0, g1.1, vec![6.0, eta2, 1.0, -2.0, 3.0, -4.0, 5.0, -6.0]));
+    }
+    for (order, a, b, eta) in cases {
+        let ctx = format!("{order:?} {a:?} {b:?} {eta:?}");
+        match EtaSpline::new(order, a, b, &eta) {
+            Ok(sp) => {
+                assert!(sp.arc_length_panels() <= MAX_PANELS + 200, "{ctx}: {} panels", sp.arc_length_panels());
+                assert!(sp.length().is_finite(), "{ctx}");
+                check_endpoints(&sp, &sp.start().clone(), &sp.end().clone(), &ctx);
+            }
+            Err(e) => {
+                assert!(matches!(e.kind(), ErrorKind::InvalidInput | ErrorKind::Numerical), "{ctx}: {e}");
+                assert!(e.to_string().len() < 300, "{ctx}: {e}");
+            }
+        }
+    }
+    // The issue's two: rejected as too large, naming the limit.
+    let mut b = readme.1;
+    b.y = -4e153;
+    let e = EtaSpline::eta3(readme.0, b, &[1e153, 1e153]).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::InvalidInput);
+    assert!(e.to_string().starts_with("end.y is too large in magnitude"), "{e}");
+    let e = EtaSpline::eta4(eta4.1, eta4.0, &[3.8e39, 30.33]).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::InvalidInput);
+    assert!(e.to_string().contains("too large to represent"), "{e}");
+    // The η of the README example with η2 = 3.8e39 is rejected too (the curve is 10³⁸ m long).
+    assert!(EtaSpline::eta4(eta4.0, eta4.1, &[30.33, 3.8e39]).is_err());
+}
+
+/// Issue #10 repro: η = 5e-324 made p′ at that end a denormal vector, whose direction is not
+/// the end heading; the spline was returned (flagged irregular) with wrong end headings. Now
+/// every returned spline reproduces its end data, or the call is a `numerical` error.
+#[test]
+fn denormal_eta_never_gives_wrong_end_data() {
+    let ends = [
+        (EndpointData::pose(0.0, 0.0, 0.0), EndpointData::new(12.0, 5.0, 0.6, -0.1, 0.0, 0.0)),
+        (EndpointData::new(1.0, 2.0, 0.3, 0.1, -0.05, 0.02), EndpointData::new(8.0, 5.0, 1.2, -0.2, 0.02, -0.01)),
+        (EndpointData::new(18.0, 3.0, 2.356, -0.25, 0.0, 0.0), EndpointData::pose(0.0, 0.0, PI)),
+    ];
+    let mut rejected = 0;
+    for order in [EtaOrder::Eta3, EtaOrder::Eta4] {
+        for (a, b) in ends {
+            for eta in [[5e-324, 13.0], [13.0, 5e-324], [5e-324, 5e-324], [1e-300, 13.0], [1e-160, 1e-160], [1e-9, 13.0]] {
+                let ctx = format!("{order:?} {a:?} {b:?} {eta:?}");
+                match EtaSpline::new(order, a, b, &eta) {
+                    Ok(sp) => {
+                        let mut want = (a, b);
+                        if order == EtaOrder::Eta3 {
+                            want.0.ddkappa = 0.0;
+                            want.1.ddkappa = 0.0;
+                        }
+                        check_endpoints(&sp, &want.0, &want.1, &ctx);
+                        let s = sp.sample(50).unwrap();
+                        assert_angle(&ctx, s.path.theta[0], a.theta, 1e-8);
+                        assert_angle(&ctx, s.path.theta[49], b.theta, 1e-8);
+                    }
+                    Err(e) => {
+                        assert_eq!(e.kind(), ErrorKind::Numerical, "{ctx}: {e}");
+                        assert!(e.to_string().contains("cannot reproduce its"), "{ctx}: {e}");
+                        rejected += 1;
+                    }
+                }
+            }
+        }
+    }
+    assert!(rejected >= 6, "the denormal cases with a heading off the axes must be rejected ({rejected})");
+    // The README pose with η1 = 5e-324: the start heading 0 is exact, κ = 0 too; it is returned.
+    let sp = EtaSpline::eta3(ends[0].0, ends[0].1, &[5e-324, 13.0]).unwrap();
+    assert!(!sp.is_regular());
+    let e = EtaSpline::eta3(ends[0].0, ends[0].1, &[13.0, 5e-324]).unwrap_err();
+    assert_eq!(e.to_string(), "the η³ spline cannot reproduce its end heading in floating point (off by 1.85e-1): η2 = 5e-324 is too extreme for this geometry; change η");
+}

@@ -42,6 +42,12 @@ impl EtaOrder {
 /// Largest accepted number of samples in one call.
 pub const MAX_SAMPLES: usize = 1_000_000;
 
+/// Largest accepted size of an η-spline (m): the length of its control polygon, and each end
+/// coordinate. It keeps the curvature formulas, which raise |p′| to the 9th power, and the
+/// arc-length integrand finite (|p′| ≤ 9·size ⇒ |p′|⁹ < 10³⁰⁰); a curve of 10³⁰ m is far beyond
+/// any vehicle anyway.
+pub const MAX_SIZE: f64 = 1e30;
+
 /// A point of an η-spline with everything the spline knows there.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct SplinePoint {
@@ -101,6 +107,10 @@ impl EtaSpline {
         }
         start.validate("start")?;
         end.validate("end")?;
+        for (which, p) in [("start", &start), ("end", &end)] {
+            check::bounded(&format!("{which}.x"), p.x, MAX_SIZE)?;
+            check::bounded(&format!("{which}.y"), p.y, MAX_SIZE)?;
+        }
         if eta.len() != 2 && eta.len() != order.eta_len() {
             return Err(Error::invalid(format!(
                 "an {} spline takes {} η parameters (or just η1, η2), got {}",
@@ -120,17 +130,56 @@ impl EtaSpline {
         let b = end.derivative_vectors(m, [e[1], e[3], e[5], e[7]]);
         let curve = Bezier::hermite(&a[..=m], &b[..=m]);
         let scale = curve.polygon_length();
-        if !scale.is_finite() || curve.control_points().iter().any(|p| !p.is_finite()) {
-            return Err(Error::invalid(
-                "the spline is too large to represent in floating point: reduce η, the curvature data or the coordinates",
-            ));
+        if !(scale <= MAX_SIZE) || curve.control_points().iter().any(|p| !p.is_finite()) {
+            return Err(Error::invalid(format!(
+                "the spline is too large to represent in floating point (its control polygon is {scale:.3e} m long, the limit is {MAX_SIZE:e} m): reduce η, the curvature data or the coordinates",
+            )));
         }
         let local = TwoSidedTaylor::new(&a[..=m], &b[..=m]);
         let table = ArcLengthTable::new(&local, scale);
+        if table.exhausted() {
+            return Err(Error::numerical(format!(
+                "the {} spline's arc length could not be computed within the work limit ({} panels): its η are too extreme for its size",
+                order.name(),
+                crate::numeric::arclength::MAX_PANELS
+            )));
+        }
         if !table.length().is_finite() {
             return Err(Error::numerical("the spline's arc length could not be computed"));
         }
-        Ok(Self { order, start, end, eta: e, curve, local, table })
+        let spline = Self { order, start, end, eta: e, curve, local, table };
+        spline.verify_ends()?;
+        Ok(spline)
+    }
+
+    /// The curve must reproduce the end data it was built from (heading, κ, κ̇, and κ̈ for η⁴)
+    /// when evaluated in floating point. It does to ~1e-12 for any sensible η, but not when the
+    /// end speed η1 or η2 is so small that p′ underflows (η = 5e-324 gives the heading of a
+    /// rounded denormal vector) or the derivatives so large that the curvature formulas
+    /// overflow: such a spline is an error, never a result with the wrong end data.
+    fn verify_ends(&self) -> Result<()> {
+        for (which, u, d, eta) in [("start", 0.0, &self.start, self.eta[0]), ("end", 1.0, &self.end, self.eta[1])] {
+            let p = self.at_u(u);
+            let scale_k = d.kappa.abs().max(1.0);
+            let scale_dk = d.dkappa.abs().max(d.kappa * d.kappa).max(1.0);
+            let scale_ddk = d.ddkappa.abs().max((d.kappa * d.dkappa).abs()).max(d.kappa.abs().powi(3)).max(1.0);
+            let checks = [
+                ("heading", wrap_angle(p.theta - d.theta).abs(), 1e-8, true),
+                ("curvature", (p.kappa - d.kappa).abs() / scale_k, 1e-8, true),
+                ("dκ/ds", (p.dkappa - d.dkappa).abs() / scale_dk, 1e-6, true),
+                ("d²κ/ds²", (p.ddkappa - d.ddkappa).abs() / scale_ddk, 1e-5, self.order == EtaOrder::Eta4),
+            ];
+            for (what, err, tol, applies) in checks {
+                if applies && !(err <= tol) {
+                    let i = if u == 0.0 { 1 } else { 2 };
+                    return Err(Error::numerical(format!(
+                        "the {} spline cannot reproduce its {which} {what} in floating point (off by {err:.2e}): η{i} = {eta:e} is too extreme for this geometry; change η",
+                        self.order.name()
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 
     pub fn order(&self) -> EtaOrder {

@@ -10,6 +10,12 @@
 //! the build time for no visible gain). Inverting s(u)
 //! is then a safeguarded Newton iteration on one quintic, which is what makes sampling at
 //! uniform arc length cheap enough to run on every pointer move.
+//!
+//! **Work limit.** A curve whose speed cannot be integrated to the target anywhere (rounding
+//! noise at extreme scales, a speed that overflows) would be split to the full depth on every
+//! panel: 8·2²⁴ panels, seconds and gigabytes. The table stops splitting after
+//! [`MAX_PANELS`] panels and reports it ([`ArcLengthTable::exhausted`]); callers turn that into
+//! an error. Regular curves need a few dozen panels, a cusp costs about 2·24 more.
 
 use super::quadrature::gauss_legendre_8;
 
@@ -34,9 +40,14 @@ pub struct ArcLengthTable {
     min_speed: f64,
     /// True when the accuracy target was met on every panel.
     converged: bool,
+    /// True when the table stopped splitting at [`MAX_PANELS`] panels.
+    exhausted: bool,
 }
 
 const MAX_DEPTH: u32 = 24;
+/// Most panels one table builds (about 3.7 MB and 2.6 million speed evaluations). Past it the
+/// remaining panels are accepted unsplit and the table is marked [`ArcLengthTable::exhausted`].
+pub const MAX_PANELS: usize = 1 << 16;
 const INITIAL_PANELS: usize = 8;
 
 #[derive(Clone, Copy)]
@@ -58,7 +69,7 @@ impl ArcLengthTable {
     pub fn new<C: ParametricSpeed + ?Sized>(curve: &C, scale: f64) -> Self {
         let scale = scale.max(f64::MIN_POSITIVE);
         let tol = Tolerance { quadrature: 1e-12 * scale, interpolant: 1e-10 * scale };
-        let mut table = Self { u: vec![0.0], coef: Vec::new(), min_speed: f64::INFINITY, converged: true };
+        let mut table = Self { u: vec![0.0], coef: Vec::new(), min_speed: f64::INFINITY, converged: true, exhausted: false };
         let knot = |u: f64, s: f64| {
             let (ds, dds) = curve.speed_and_rate(u);
             Knot { u, s, ds, dds }
@@ -97,7 +108,11 @@ impl ArcLengthTable {
         let predicted_mid = eval5(&coef, 0.5);
         let quad_ok = (whole - (first + second)).abs() <= tol.quadrature;
         let interp_ok = (predicted_mid - mid.s).abs() <= tol.interpolant;
-        if (quad_ok && interp_ok) || depth >= MAX_DEPTH {
+        let budget_left = self.coef.len() < MAX_PANELS;
+        if !budget_left {
+            self.exhausted = true;
+        }
+        if (quad_ok && interp_ok) || depth >= MAX_DEPTH || !budget_left {
             if !(quad_ok && interp_ok) {
                 self.converged = false;
             }
@@ -123,6 +138,12 @@ impl ArcLengthTable {
     /// regular, where |p′| vanishes).
     pub fn converged(&self) -> bool {
         self.converged
+    }
+
+    /// Whether the table stopped splitting at [`MAX_PANELS`] panels (its length is then not
+    /// to be trusted).
+    pub fn exhausted(&self) -> bool {
+        self.exhausted
     }
 
     /// Number of panels.

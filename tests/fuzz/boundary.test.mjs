@@ -1,0 +1,61 @@
+// Fuzz campaign over every export of pkg/ (issue #10). Run: node --test tests/fuzz/
+// (after `bash scripts/build.sh`). KINOLAB_FUZZ=N multiplies the input counts and asserts the
+// per-call budget; KINOLAB_FUZZ_ONLY=export:i replays one input; KINOLAB_FUZZ_REPORT=file.json
+// writes the figures.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { writeFileSync } from 'node:fs';
+import { BUDGET_MS, LONG, MULT, campaign, instantiate } from './harness.mjs';
+import { CANARY, families } from './exports.mjs';
+
+const COUNTS = { cheap: 10_000, expensive: 100 };
+
+const state = { ...(await instantiate()) };
+state.reinstantiate = async () => Object.assign(state, await instantiate());
+
+// The README numbers, from a fresh instance.
+const reference = {
+  eta3Spline: state.api.eta3Spline(CANARY.eta3Spline).length,
+  dubinsPath: state.api.dubinsPath(CANARY.dubinsPath).length,
+};
+state.canary = (api) => {
+  for (const [name, options] of Object.entries(CANARY)) {
+    try {
+      const got = api[name](options).length;
+      if (got !== reference[name]) return `${name} README example gives ${got}, not ${reference[name]}`;
+    } catch (e) {
+      return `${name} README example throws ${e?.name}: ${String(e?.message).slice(0, 100)}`;
+    }
+  }
+  return null;
+};
+
+const all = families(state.api);
+const figures = [];
+
+test('every export is fuzzed', () => {
+  const exported = Object.keys(state.api).filter((k) => typeof state.api[k] === 'function' && !['default', 'initSync', 'start'].includes(k));
+  const listed = new Set(all.map((f) => f.name));
+  assert.deepEqual(exported.filter((k) => !listed.has(k)), [], 'add the new export to tests/fuzz/exports.mjs');
+});
+
+for (const family of all) {
+  const count = Math.ceil(COUNTS[family.cost] * MULT);
+  test(`${family.name}: ${count} mutated inputs`, async () => {
+    const fig = await campaign(family, count, state);
+    figures.push(fig);
+    const errs = Object.entries(fig.errors).map(([k, n]) => `${k} ${n}`).join(', ');
+    console.log(`# ${family.name}: ${fig.inputs} inputs, ${fig.ok} ok, errors ${errs}; max ${fig.maxMs.toFixed(1)} ms `
+      + `(${fig.maxInput}), total ${(fig.totalMs / 1000).toFixed(1)} s, wasm memory ${fig.memoryMB.toFixed(0)} MB, `
+      + `${fig.reinstantiations} re-instantiations`);
+    for (const f of fig.findings.slice(0, 40)) console.log(`#   ${f.check}: ${f.detail.slice(0, 200)}\n#     input ${f.input}`);
+    assert.ok(fig.inputs >= count || process.env.KINOLAB_FUZZ_ONLY, `${fig.inputs} inputs`);
+    assert.ok(fig.maxMs <= BUDGET_MS, `a call took ${fig.maxMs.toFixed(0)} ms (${LONG ? 'budget' : 'a hang'}): ${fig.maxInput}`);
+    assert.deepEqual(fig.findings.map((f) => `${f.check}: ${f.detail} [${f.input}]`), []);
+  });
+}
+
+test('the README examples still give their numbers after the campaign', () => {
+  assert.equal(state.canary(state.api), null);
+  if (process.env.KINOLAB_FUZZ_REPORT) writeFileSync(process.env.KINOLAB_FUZZ_REPORT, JSON.stringify(figures, null, 2));
+});
