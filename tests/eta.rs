@@ -428,7 +428,7 @@ fn bad_input_gives_clear_errors() {
     assert_eq!(e.kind(), ErrorKind::InvalidInput);
     assert!(e.to_string().contains("too large"), "{e}");
     let sp = EtaSpline::eta3(a, b, &[5.0, 5.0]).unwrap();
-    assert_eq!(sp.sample(1).unwrap_err().to_string(), "samples must be between 2 and 1000000 (got 1)");
+    assert_eq!(sp.sample(1).unwrap_err().to_string(), "samples must be between 2 and 100000 (got 1)");
     assert!(sp.sample(2_000_000).is_err());
     // Huge but representable values still give a finite result.
     let big = EtaSpline::eta3(EndpointData::pose(-1e6, 0.0, 0.0), EndpointData::pose(1e6, 1e6, 1.0), &[1e6, 1e6]).unwrap();

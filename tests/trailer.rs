@@ -360,7 +360,7 @@ fn bad_input_gives_clear_errors() {
     assert!(err.to_string().starts_with("the trailer path turns too sharply near s = "), "{err}");
     let fine = TrailerProblem { truck: Truck { d0: 3.0, d1: 4.0 }, ..sharp };
     assert!(fine.evaluate(&Params::simple(0.0, 0.0, 1.5, 1.5), 1000).is_ok());
-    assert_eq!(msg(plan(&PlanRequest { problem: ok, optimize: false, params: Some(p), samples: 1, settings: None })), "samples must be between 2 and 1000000 (got 1)");
+    assert_eq!(msg(plan(&PlanRequest { problem: ok, optimize: false, params: Some(p), samples: 1, settings: None })), "samples must be between 2 and 100000 (got 1)");
     // Simulation settings.
     let sp: EtaSpline = ok.spline(&p).unwrap();
     assert_eq!(msg(simulate(&sp, &ok.truck, Direction::Forward, -1.0, 0.01)), "duration must be > 0 (got -1)");

@@ -39,8 +39,9 @@ impl EtaOrder {
     }
 }
 
-/// Largest accepted number of samples in one call.
-pub const MAX_SAMPLES: usize = 1_000_000;
+/// Largest accepted number of samples in one call: 10⁵ samples take about 0.1 s in Chromium
+/// (10⁶ took several seconds, over the ~2 s budget of a call; issue #10).
+pub const MAX_SAMPLES: usize = 100_000;
 
 /// Largest accepted size of an η-spline (m): the length of its control polygon, and each end
 /// coordinate. It keeps the curvature formulas, which raise |p′| to the 9th power, and the
@@ -242,7 +243,7 @@ impl EtaSpline {
         }
     }
 
-    /// `n` samples (2 ≤ n ≤ 10⁶) uniform in arc length, from the start to the end; the
+    /// `n` samples (2 ≤ n ≤ [`MAX_SAMPLES`] = 10⁵) uniform in arc length, from the start to the end; the
     /// heading is continuous and starts at the start heading.
     pub fn sample(&self, n: usize) -> Result<EtaSamples> {
         check::count("samples", n, 2, MAX_SAMPLES)?;

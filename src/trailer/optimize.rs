@@ -21,6 +21,11 @@ use argmin::core::{CostFunction, Executor, State};
 use argmin::solver::neldermead::NelderMead;
 use std::cell::Cell;
 
+/// Largest accepted optimiser budget: the default of the ten-parameter problem. One cost
+/// evaluation takes about 0.2–0.8 ms in Chromium, so no request searches much longer than the
+/// default "full" run (the former limit, 10⁶ evaluations, allowed minutes; issue #10).
+pub const MAX_EVALUATIONS: usize = 30_000;
+
 /// Budget and stopping rule of [`optimize`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
@@ -141,7 +146,7 @@ pub fn optimize_in(
     settings: Settings,
 ) -> Result<(Params, Report)> {
     problem.validate()?;
-    check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, 1_000_000)?;
+    check::count("maxEvaluations (the optimiser budget)", settings.max_evaluations, 1, MAX_EVALUATIONS)?;
     let evaluations = Cell::new(0);
     let scene = scene.filter(|s| !s.is_empty());
     let naive = problem.naive_params();

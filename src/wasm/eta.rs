@@ -20,7 +20,7 @@ export interface Eta3Options {
   start: EtaEnd; end: EtaEnd;
   /** [η1 … η6], or [η1, η2] for the simplified spline (η3 … η6 = 0). η1, η2 > 0. */
   eta: number[];
-  /** Number of samples, uniform in arc length, 2 … 1e6 (default 200). */
+  /** Number of samples, uniform in arc length, 2 … 1e5 (default 200). */
   samples?: number;
 }
 /** Options of {@link eta4Spline}: as {@link Eta3Options} with [η1 … η8]. */

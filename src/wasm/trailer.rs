@@ -35,7 +35,7 @@ export interface TrailerOptions {
   /** true: minimise J (from `params` if given, else from κ̈ = 0, η = (d, d, 0…)); false: evaluate `params`. Default false. */
   optimize?: boolean;
   params?: TrailerParams;
-  /** Samples of the result, uniform in arc length, 2 … 1e6 (default 300). */
+  /** Samples of the result, uniform in arc length, 2 … 1e5 (default 300). */
   samples?: number;
   /** Optimiser budget in cost evaluations (default 4000 simple, 30000 full). */
   maxEvaluations?: number;
@@ -84,8 +84,8 @@ export interface TrailerResult {
    *  (RK4, steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f). */
   simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
   /** Smallest signed gap (m) between the truck or trailer body and an obstacle along the path, checked on ≥ 4001
-   *  samples ≤ 2 cm apart; negative: the deepest overlap. Infinity without obstacles. */
-  clearance: number;
+   *  samples ≤ 2 cm apart; negative: the deepest overlap. `null` without obstacles (nothing to be clear of). */
+  clearance: number | null;
   /** A body overlaps an obstacle somewhere along the path (then `collision` says where, and `warnings` too). */
   collides: boolean;
   /** The first overlap along the path: obstacle number (from 1), trailer arc length s (m) and which body. */
@@ -278,7 +278,7 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     let end = |d: &crate::eta::EndpointData| {
         Obj::new().num("theta", d.theta).num("kappa", d.kappa).num("dkappa", d.dkappa).num("ddkappa", d.ddkappa)
     };
-    let s_at_max = problem.spline(&plan.params).map(|sp| sp.s_at(e.u_at_max)).unwrap_or(f64::NAN);
+    let s_at_max = problem.spline(&plan.params).map_err(|e| js_error(&e))?.s_at(e.u_at_max);
     let mut out = Obj::new()
         .num("deltaMax", e.delta_max)
         .num("length", e.length)
@@ -347,7 +347,7 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
             let bytes = |f: Vec<bool>| js_sys::Uint8Array::from(f.into_iter().map(u8::from).collect::<Vec<u8>>().as_slice());
             out = out.obj("hits", Obj::new().val("truck", &bytes(truck).into()).val("trailer", &bytes(trailer).into()));
         }
-        _ => out = out.num("clearance", f64::INFINITY).bool("collides", false),
+        _ => out = out.val("clearance", &JsValue::NULL).bool("collides", false),
     }
     Ok(out.strs("warnings", &warnings).build())
 }

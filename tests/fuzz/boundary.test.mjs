@@ -35,7 +35,7 @@ const figures = [];
 
 test('every export is fuzzed', () => {
   const exported = Object.keys(state.api).filter((k) => typeof state.api[k] === 'function' && !['default', 'initSync', 'start'].includes(k));
-  const listed = new Set(all.map((f) => f.name));
+  const listed = new Set(all.map((f) => f.export || f.name));
   assert.deepEqual(exported.filter((k) => !listed.has(k)), [], 'add the new export to tests/fuzz/exports.mjs');
 });
 

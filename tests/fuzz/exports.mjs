@@ -79,8 +79,13 @@ function etaDegenerate(r, o) {
 const VELOCITY = [
   { distance: 3.25, v0: 0, a0: 0, vf: 2.25, af: 1.5, jMax: 0.5 },
   { distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, vMin: 0 },
-  { distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, method: 'lp', steps: 50 },
   { distance: 1.4165985794282738, v0: 0.3, a0: 1.2, vf: 0.5, af: 0.1, jMax: 0.55 },
+  { distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, samples: 50 },
+];
+/** The LP teaching mode costs a conic solve per horizon tried: an expensive family of its own. */
+const VELOCITY_LP = [
+  { distance: 10, v0: 0, a0: 0, vf: 0, af: 0, jMax: 1, aMax: 1, vMax: 2, method: 'lp', steps: 50 },
+  { distance: 3.25, v0: 0, a0: 0, vf: 2.25, af: 1.5, jMax: 0.5, aMax: 1, vMax: 3, method: 'lp', ts: 0.1 },
 ];
 
 function velocityContract(r, o) {
@@ -267,13 +272,14 @@ function presetsContract(r) {
 
 /**
  * Every export with its seeds and cost. `cheap`: ≥ 10⁴ inputs in the normal run; `expensive`:
- * ≥ 10². Exports added later must be listed here (the test fails for an unlisted export).
+ * ≥ 10². `export` is the function when `name` is a variant. Exports added later must be listed here (the test fails for an unlisted export).
  */
 export function families(api) {
   return [
     { name: 'eta3Spline', cost: 'cheap', seeds: ETA3, contract: etaContract, degenerate: etaDegenerate },
     { name: 'eta4Spline', cost: 'cheap', seeds: ETA4, contract: etaContract, degenerate: etaDegenerate },
     { name: 'planVelocity', cost: 'cheap', seeds: VELOCITY, contract: velocityContract },
+    { name: 'planVelocity (lp)', export: 'planVelocity', cost: 'expensive', seeds: VELOCITY_LP, contract: velocityContract },
     { name: 'agvInversion', cost: 'cheap', seeds: AGV, contract: agvContract, degenerate: agvDegenerate },
     { name: 'dubinsPath', cost: 'cheap', seeds: DUBINS, contract: dubinsContract, degenerate: dubinsDegenerate },
     { name: 'dubinsAirplane', cost: 'cheap', seeds: AIRPLANE, contract: airplaneContract, degenerate: airplaneDegenerate },

@@ -356,7 +356,7 @@ export async function campaign(family, count, state) {
   for (let i = 0; i < count; i++) {
     if (only && only !== `${family.name}:${i}`) continue;
     const input = makeInput(family, i);
-    const fn = state.api[family.name];
+    const fn = state.api[family.export || family.name];
     if (process.env.KINOLAB_FUZZ_TRACE) process.stderr.write(`${describeInput(family, i, input)}\n`);
     let result, error, threw = false;
     const t0 = performance.now();

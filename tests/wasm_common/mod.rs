@@ -98,7 +98,7 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
         (r#"{"start":{"x":0,"y":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start: missing field `theta`"),
         (r#"{"start":{"x":0,"y":0,"theta":"a"},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start.theta: invalid type"),
         (r#"{"start":{"x":0,"y":0,"theta":0,"kapa":1},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "unknown field `kapa`"),
-        (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1],"samples":1}"#, "samples must be between 2 and 1000000 (got 1)"),
+        (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1],"samples":1}"#, "samples must be between 2 and 100000 (got 1)"),
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1e300,1e300]}"#, "too large"),
     ];
     for (json, want) in cases {

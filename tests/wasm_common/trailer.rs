@@ -114,8 +114,8 @@ fn bad_input_throws_and_the_module_keeps_working() {
         (&[("objective", r#"{"steer":0,"length":0}"#)], "the objective weights steer and length must not both be 0"),
         (&[("params", r#"{"ddkappaA":0,"ddkappaB":0,"eta":[1,2,3]}"#)], "params.eta must hold 8 values η1 … η8 (or just η1, η2), got 3"),
         (&[("params", r#"{"ddkappaA":0,"ddkappaB":0,"eta":[-1,2]}"#)], "η1 must be > 0 (got -1)"),
-        (&[("samples", "1")], "samples must be between 2 and 1000000 (got 1)"),
-        (&[("optimize", "true"), ("maxEvaluations", "0")], "maxEvaluations (the optimiser budget) must be between 1 and 1000000 (got 0)"),
+        (&[("samples", "1")], "samples must be between 2 and 100000 (got 1)"),
+        (&[("optimize", "true"), ("maxEvaluations", "0")], "maxEvaluations (the optimiser budget) must be between 1 and 30000 (got 0)"),
         (&[("extra", "1")], "options: unknown field `extra`"),
     ];
     for (extra, want) in cases {
@@ -166,9 +166,9 @@ fn obstacles_are_reported_and_avoided() {
     let x = arr(&r, "x");
     near("x end", x[299], 0.0, 1e-9);
 
-    // Without obstacles: no scene, infinite clearance.
+    // Without obstacles: no scene, no clearance (null: JSON has no Infinity; issue #10).
     let r = wasm::plan_trailer(js(THESIS)).unwrap();
-    assert_eq!(num(&r, "clearance"), f64::INFINITY);
+    assert!(get(&r, "clearance").is_null());
     assert!(!get(&r, "collides").as_bool().unwrap() && get(&r, "hits").is_undefined());
 }
 
