@@ -86,7 +86,7 @@ struct EtaOptions {
     /// [η1 … η6] (η⁴: [η1 … η8]), or [η1, η2] for the simplified spline (the others 0).
     /// η1, η2 > 0. A `Float64Array` is accepted too.
     eta: Vec<f64>,
-    /// Number of samples, uniform in arc length, 2 … 1e6 (default 200).
+    /// Number of samples, uniform in arc length, 2 … 1e5 (default 200).
     #[serde(default = "default_samples")]
     #[tsify(optional)]
     samples: usize,
