@@ -28,13 +28,15 @@ pub mod model;
 pub mod obstacles;
 pub mod optimize;
 pub mod problem;
+pub mod request;
 pub mod simulate;
 
 pub use inversion::{invert, invert_point, steering_tan, Inverse, TrailerSamples};
 pub use model::{path_curvature, Configuration, Direction, TrailerState, Truck};
-pub use obstacles::{BodyDims, BodyPart, Clearance, TrailerScene};
+pub use obstacles::{BodyDims, BodyPart, Clearance, TrailerScene, DEFAULT_MARGIN};
 pub use optimize::{optimize, optimize_in, Report, Settings};
 pub use problem::{Evaluation, Objective, ParamSet, Params, ThesisProblem, TrailerProblem, OPT_GRID, REPORT_GRID};
+pub use request::{plan_request, BodyOverrides, Outcome, Request, SceneSpec};
 pub use simulate::{simulate, Simulation};
 
 use crate::error::{check, Result};

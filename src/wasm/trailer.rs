@@ -1,56 +1,14 @@
 //! `planTrailer`.
 
 use super::{js_error, parse, Obj};
-use crate::trailer::obstacles::DEFAULT_MARGIN;
-use crate::trailer::{
-    plan_in, simulate, BodyDims, Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem,
-    TrailerScene, Truck,
-};
+use crate::trailer::request::{plan_request, BodyOverrides, Outcome, Request, SceneSpec};
+use crate::trailer::{Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem, Truck};
 use serde::Deserialize;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
 const TS: &'static str = r#"
-/** The vehicle of {@link planTrailer}: truck wheelbase `d0` and hitch-to-trailer-axle distance
- *  `d1` (m; the hitch is at the truck's rear-axle midpoint), optional steering limit (rad). */
-export interface TrailerTruck { d0: number; d1: number; maxSteer?: number; }
-/** A configuration at rest: trailer-axle midpoint (x, y), truck heading `theta0`, trailer
- *  heading `theta1`, steering angle `delta` (rad, default 0). |theta0 − theta1| and |delta|
- *  must stay below π/2. */
-export interface TrailerConfig { x: number; y: number; theta0: number; theta1: number; delta?: number; }
-/** The free shaping parameters: κ̈ (1/m³) at the start and goal, and η1 … η8 (or η1, η2). */
-export interface TrailerParams { ddkappaA: number; ddkappaB: number; eta: number[] | Float64Array; }
-/** Options of {@link planTrailer}. */
-export interface TrailerOptions {
-  truck: TrailerTruck;
-  start: TrailerConfig;
-  goal: TrailerConfig;
-  /** Weights λ1 of δ_max (rad) and λ2 of the length (m) in J = λ1 δ_max + λ2 s_f; default { steer: 1, length: 0 }. */
-  objective?: { steer: number; length: number };
-  /** "simple": optimise κ̈A, κ̈B, η1, η2 (η3…η8 = 0; thesis (2.86)/(2.88)); "full": all ten ((2.84)/(2.87)). Default "simple". */
-  parameters?: "simple" | "full";
-  /** "forward": the truck pulls the trailer (default); "backward": it pushes it. */
-  direction?: "forward" | "backward";
-  /** true: minimise J (from `params` if given, else from κ̈ = 0, η = (d, d, 0…)); false: evaluate `params`. Default false. */
-  optimize?: boolean;
-  params?: TrailerParams;
-  /** Samples of the result, uniform in arc length, 2 … 1e5 (default 300). */
-  samples?: number;
-  /** Optimiser budget in cost evaluations (default 4000 simple, 30000 full). */
-  maxEvaluations?: number;
-  /** Also integrate the model open-loop with the computed inputs and report the drift (default false). */
-  simulate?: boolean;
-  /** Obstacles: simple polygons [[x, y], …] (≥ 3 vertices; non-convex ones are split into convex pieces), numbered
-   *  from 1 in messages. The optimiser keeps the truck and trailer bodies clear of them (by `margin`). */
-  obstacles?: [number, number][][];
-  /** The body rectangles (m), each field optional: default width 2.2; trailer from 1.4 behind its axle to
-   *  max(0.6, d1 − 1.2) ahead of it; truck from 0.9 behind the hitch to 1.1 ahead of its front axle. */
-  body?: TrailerBody;
-  /** Clearance (m) the optimiser aims for between the bodies and the obstacles (default 0.1). */
-  margin?: number;
-}
-/** Body dimensions of {@link TrailerOptions.body} (m). */
-export interface TrailerBody { width?: number; trailerRear?: number; trailerFront?: number; truckRear?: number; truckFront?: number; }
 /** A planned trailer path and its flat-output inversion, sampled uniformly in arc length. */
 export interface TrailerResult {
   /** max |δ(s)| (rad), on a fine grid with refined maxima. */
@@ -97,23 +55,32 @@ export interface TrailerResult {
 export interface TrailerEnd { theta: number; kappa: number; dkappa: number; ddkappa: number; }
 "#;
 
-#[derive(Deserialize)]
+/// The vehicle of {@link planTrailer}: truck wheelbase `d0` and hitch-to-trailer-axle distance
+/// `d1` (m; the hitch is at the truck's rear-axle midpoint), optional steering limit (rad).
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[tsify(rename = "TrailerTruck")]
 struct TruckOptions {
     d0: f64,
     d1: f64,
     #[serde(default)]
+    #[tsify(optional)]
     max_steer: Option<f64>,
 }
 
-#[derive(Deserialize)]
+/// A configuration at rest: trailer-axle midpoint (x, y), truck heading `theta0`, trailer
+/// heading `theta1`, steering angle `delta` (rad, default 0). |theta0 − theta1| and |delta|
+/// must stay below π/2.
+#[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
+#[tsify(rename = "TrailerConfig")]
 struct ConfigOptions {
     x: f64,
     y: f64,
     theta0: f64,
     theta1: f64,
     #[serde(default)]
+    #[tsify(optional)]
     delta: f64,
 }
 
@@ -123,51 +90,94 @@ impl From<ConfigOptions> for Configuration {
     }
 }
 
-#[derive(Deserialize)]
+/// The free shaping parameters: κ̈ (1/m³) at the start and goal, and η1 … η8 (or η1, η2).
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[tsify(rename = "TrailerParams")]
 struct ParamsOptions {
     ddkappa_a: f64,
     ddkappa_b: f64,
+    #[tsify(type = "number[] | Float64Array")]
     eta: Vec<f64>,
 }
 
-#[derive(Deserialize)]
+/// Options of {@link planTrailer}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TrailerOptions {
+    #[tsify(type = "TrailerTruck")]
     truck: TruckOptions,
+    #[tsify(type = "TrailerConfig")]
     start: ConfigOptions,
+    #[tsify(type = "TrailerConfig")]
     goal: ConfigOptions,
+    /// Weights λ1 of δ_max (rad) and λ2 of the length (m) in J = λ1 δ_max + λ2 s_f; default
+    /// { steer: 1, length: 0 }.
     #[serde(default)]
+    #[tsify(optional, type = "{ steer: number; length: number }")]
     objective: Option<Objective>,
+    /// "simple": optimise κ̈A, κ̈B, η1, η2 (η3…η8 = 0; thesis (2.86)/(2.88)); "full": all ten
+    /// ((2.84)/(2.87)). Default "simple".
     #[serde(default)]
+    #[tsify(optional, type = "\"simple\" | \"full\"")]
     parameters: ParamSet,
+    /// "forward": the truck pulls the trailer (default); "backward": it pushes it.
     #[serde(default)]
+    #[tsify(optional, type = "\"forward\" | \"backward\"")]
     direction: Direction,
+    /// true: minimise J (from `params` if given, else from κ̈ = 0, η = (d, d, 0…)); false:
+    /// evaluate `params`. Default false.
     #[serde(default)]
+    #[tsify(optional)]
     optimize: bool,
     #[serde(default)]
+    #[tsify(optional, type = "TrailerParams")]
     params: Option<ParamsOptions>,
+    /// Samples of the result, uniform in arc length, 2 … 1e5 (default 300).
     #[serde(default = "default_samples")]
+    #[tsify(optional)]
     samples: usize,
+    /// Optimiser budget in cost evaluations (default 4000 simple, 30000 full; at most 30000).
     #[serde(default)]
+    #[tsify(optional)]
     max_evaluations: Option<usize>,
+    /// Also integrate the model open-loop with the computed inputs and report the drift
+    /// (default false).
     #[serde(default)]
+    #[tsify(optional)]
     simulate: bool,
+    /// Obstacles: simple polygons [[x, y], …] (≥ 3 vertices; non-convex ones are split into
+    /// convex pieces), numbered from 1 in messages. The optimiser keeps the truck and trailer
+    /// bodies clear of them (by `margin`).
     #[serde(default)]
+    #[tsify(optional, type = "[number, number][][]")]
     obstacles: Vec<Vec<[f64; 2]>>,
+    /// The body rectangles (m), each field optional: default width 2.2; trailer from 1.4 behind
+    /// its axle to max(0.6, d1 − 1.2) ahead of it; truck from 0.9 behind the hitch to 1.1 ahead
+    /// of its front axle.
     #[serde(default)]
+    #[tsify(optional, type = "TrailerBody")]
     body: Option<BodyOptions>,
+    /// Clearance (m) the optimiser aims for between the bodies and the obstacles (default 0.1).
     #[serde(default)]
+    #[tsify(optional)]
     margin: Option<f64>,
 }
 
-#[derive(Deserialize, Default)]
+/// Body dimensions of {@link TrailerOptions.body} (m).
+#[derive(Deserialize, Default, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
+#[tsify(rename = "TrailerBody")]
 struct BodyOptions {
+    #[tsify(optional)]
     width: Option<f64>,
+    #[tsify(optional)]
     trailer_rear: Option<f64>,
+    #[tsify(optional)]
     trailer_front: Option<f64>,
+    #[tsify(optional)]
     truck_rear: Option<f64>,
+    #[tsify(optional)]
     truck_front: Option<f64>,
 }
 
@@ -223,51 +233,31 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     };
     let params = o.params.map(to_params).transpose()?;
     let settings = o.max_evaluations.map(|n| Settings { max_evaluations: n, ..Settings::for_params(o.parameters) });
-    let req = PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings };
-    let d = BodyDims::default_for(&problem.truck);
-    let body_given = o.body.is_some();
-    let b = o.body.unwrap_or_default();
-    let dims = BodyDims {
-        width: b.width.unwrap_or(d.width),
-        trailer_rear: b.trailer_rear.unwrap_or(d.trailer_rear),
-        trailer_front: b.trailer_front.unwrap_or(d.trailer_front),
-        truck_rear: b.truck_rear.unwrap_or(d.truck_rear),
-        truck_front: b.truck_front.unwrap_or(d.truck_front),
+    let body = o.body.map(|b| BodyOverrides {
+        width: b.width,
+        trailer_rear: b.trailer_rear,
+        trailer_front: b.trailer_front,
+        truck_rear: b.truck_rear,
+        truck_front: b.truck_front,
+    });
+    let req = Request {
+        plan: PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings },
+        scene: SceneSpec { obstacles: o.obstacles, body, margin: o.margin },
+        simulate: o.simulate,
     };
-    let scene = if o.obstacles.is_empty() && o.margin.is_none() && !body_given {
-        None
-    } else {
-        Some(TrailerScene::new(&o.obstacles, dims, &problem.truck, o.margin.unwrap_or(DEFAULT_MARGIN)).map_err(|e| js_error(&e))?)
-    };
-    let plan = plan_in(&req, scene.as_ref()).map_err(|e| js_error(&e))?;
-    let e = &plan.evaluation;
-    let sm = &plan.samples;
-    let mut warnings = Vec::new();
-    if !e.within_limit {
-        if let Some(m) = problem.max_steer {
-            warnings.push(format!(
-                "the largest steering angle {:.4} rad ({:.1}°) exceeds the limit {:.4} rad ({:.1}°)",
-                e.delta_max,
-                e.delta_max.to_degrees(),
-                m,
-                m.to_degrees()
-            ));
-        }
-    }
-    if problem.direction == Direction::Backward {
-        warnings.push(
-            "pushing a trailer is open-loop unstable: the computed inputs track the path exactly only without disturbances".to_string(),
-        );
-    }
+    Ok(result(&plan_request(&req)?))
+}
+
+fn result(r: &Outcome) -> JsValue {
+    let (plan, e, sm) = (&r.plan, &r.plan.evaluation, &r.plan.samples);
     let end = |d: &crate::eta::EndpointData| {
         Obj::new().num("theta", d.theta).num("kappa", d.kappa).num("dkappa", d.dkappa).num("ddkappa", d.ddkappa)
     };
-    let s_at_max = problem.spline(&plan.params).map_err(|e| js_error(&e))?.s_at(e.u_at_max);
     let mut out = Obj::new()
         .num("deltaMax", e.delta_max)
         .num("length", e.length)
         .num("cost", e.cost)
-        .num("sAtMax", s_at_max)
+        .num("sAtMax", r.s_at_max)
         .bool("withinLimit", e.within_limit)
         .obj(
             "params",
@@ -288,27 +278,18 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
         .f64s("dkappa", &sm.dkappa)
         .f64s("ddkappa", &sm.ddkappa)
         .obj("ends", Obj::new().obj("start", end(&plan.start)).obj("goal", end(&plan.end)));
-    if let Some(r) = plan.report {
-        if !r.converged {
-            warnings.push(format!("the optimiser stopped at its budget of {} evaluations; running it again continues from here", r.evaluations));
-        }
+    if let Some(rep) = &plan.report {
         out = out.obj(
             "optimizer",
             Obj::new()
-                .num("evaluations", r.evaluations as f64)
-                .num("runs", r.runs as f64)
-                .bool("converged", r.converged)
-                .num("startCost", r.start_cost)
-                .num("cost", r.cost),
+                .num("evaluations", rep.evaluations as f64)
+                .num("runs", rep.runs as f64)
+                .bool("converged", rep.converged)
+                .num("startCost", rep.start_cost)
+                .num("cost", rep.cost),
         );
     }
-    if o.simulate {
-        let sp = problem.spline(&plan.params).map_err(|e| js_error(&e))?;
-        // About 1 m/s on average; RK4 steps of 0.01 s (spec §7 item 20), longer only for paths
-        // over 130 m so that the check stays below 20 000 steps (a few ms in the browser).
-        let duration = (1.5 * e.length).max(1.0);
-        let dt = (duration / 20_000.0).max(0.01);
-        let sim = simulate(&sp, &problem.truck, problem.direction, duration, dt).map_err(|e| js_error(&e))?;
+    if let Some(sim) = &r.simulation {
         out = out.obj(
             "simulation",
             Obj::new()
@@ -320,18 +301,16 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
                 .f64s("y", &sim.y),
         );
     }
-    match (&plan.clearance, &scene) {
-        (Some(c), Some(sc)) => {
+    match (&plan.clearance, &r.hits) {
+        (Some(c), Some((truck, trailer))) => {
             out = out.num("clearance", c.clearance).bool("collides", c.collides);
-            if let (Some((s, k, body)), Some(m)) = (c.first_hit, c.message()) {
+            if let Some((s, k, body)) = c.first_hit {
                 out = out.obj("collision", Obj::new().num("obstacle", (k + 1) as f64).num("s", s).str("body", body.name()));
-                warnings.push(m);
             }
-            let (truck, trailer) = sc.flags(sm);
-            let bytes = |f: Vec<bool>| js_sys::Uint8Array::from(f.into_iter().map(u8::from).collect::<Vec<u8>>().as_slice());
+            let bytes = |f: &[bool]| js_sys::Uint8Array::from(f.iter().map(|&b| u8::from(b)).collect::<Vec<u8>>().as_slice());
             out = out.obj("hits", Obj::new().val("truck", &bytes(truck).into()).val("trailer", &bytes(trailer).into()));
         }
         _ => out = out.val("clearance", &JsValue::NULL).bool("collides", false),
     }
-    Ok(out.strs("warnings", &warnings).build())
+    out.strs("warnings", &r.warnings).build()
 }
