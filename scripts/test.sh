@@ -41,6 +41,8 @@ bold "[test] building the release wasm and pkg/"
 if bash scripts/build.sh; then
   run_suite wasm-node cargo cargo test --target wasm32-unknown-unknown --test wasm_node
   run_suite wasm-chromium cargo cargo test --target wasm32-unknown-unknown --test wasm_browser
+  # The seeded fuzz campaign over every export of pkg/ (issue #10; KINOLAB_FUZZ=N for N times more).
+  run_suite fuzz node node --test tests/fuzz/
   run_suite e2e node node --test --test-concurrency=1 tests/e2e/
 else
   summary+=("FAIL  build (wasm / pkg)"); failed=1

@@ -67,12 +67,24 @@ pub type Result<T> = std::result::Result<T, Error>;
 pub mod check {
     use super::{Error, Result};
 
+    /// A number as a message shows it: as written for ordinary magnitudes (`0`, `-2.5`, `1e6`
+    /// prints `1000000`), in exponent form beyond them, so `1e300` is `1e300` and not 301
+    /// digits (messages stay short; issue #10).
+    pub fn show(value: f64) -> String {
+        let a = value.abs();
+        if value == 0.0 || !value.is_finite() || (1e-6..1e16).contains(&a) {
+            format!("{value}")
+        } else {
+            format!("{value:e}")
+        }
+    }
+
     /// `value` must be a finite number.
     pub fn finite(name: &str, value: f64) -> Result<f64> {
         if value.is_finite() {
             Ok(value)
         } else {
-            Err(Error::invalid(format!("{name} must be finite (got {value})")))
+            Err(Error::invalid(format!("{name} must be finite (got {})", show(value))))
         }
     }
 
@@ -82,7 +94,7 @@ pub mod check {
         if value > 0.0 {
             Ok(value)
         } else {
-            Err(Error::invalid(format!("{name} must be > 0 (got {value})")))
+            Err(Error::invalid(format!("{name} must be > 0 (got {})", show(value))))
         }
     }
 
@@ -92,7 +104,7 @@ pub mod check {
         if value >= 0.0 {
             Ok(value)
         } else {
-            Err(Error::invalid(format!("{name} must be >= 0 (got {value})")))
+            Err(Error::invalid(format!("{name} must be >= 0 (got {})", show(value))))
         }
     }
 
@@ -104,7 +116,8 @@ pub mod check {
             Ok(value)
         } else {
             Err(Error::invalid(format!(
-                "{name} is too large in magnitude (got {value}, the limit is {limit:e})"
+                "{name} is too large in magnitude (got {}, the limit is {limit:e})",
+                show(value)
             )))
         }
     }

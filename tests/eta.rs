@@ -527,3 +527,16 @@ fn denormal_eta_never_gives_wrong_end_data() {
     let e = EtaSpline::eta3(ends[0].0, ends[0].1, &[13.0, 5e-324]).unwrap_err();
     assert_eq!(e.to_string(), "the η³ spline cannot reproduce its end heading in floating point (off by 1.85e-1): η2 = 5e-324 is too extreme for this geometry; change η");
 }
+
+/// Issue #10: a huge or tiny number in a message is shown in exponent form (it used to be
+/// written out in full: 301 digits for 1e300, a 300+ character message).
+#[test]
+fn messages_show_extreme_numbers_briefly() {
+    let a = EndpointData::pose(0.0, 0.0, 0.0);
+    let b = EndpointData::pose(5.0, 1.0, 0.5);
+    let msg = |r: kinolab::Result<EtaSpline>| r.unwrap_err().to_string();
+    assert_eq!(msg(EtaSpline::eta3(a, b, &[-1e300, 1.0])), "η1 must be > 0 (got -1e300)");
+    assert_eq!(msg(EtaSpline::eta3(a, b, &[-5e-324, 1.0])), "η1 must be > 0 (got -5e-324)");
+    assert_eq!(msg(EtaSpline::eta3(a, b, &[-2.5, 1.0])), "η1 must be > 0 (got -2.5)");
+    assert_eq!(msg(EtaSpline::eta3(a, EndpointData::pose(2e279, 0.0, 0.0), &[1.0, 1.0])), "end.x is too large in magnitude (got 2e279, the limit is 1e30)");
+}

@@ -520,3 +520,21 @@ fn bad_obstacles_give_clear_errors() {
     let bad = BodyDims { truck_rear: f64::NAN, ..dims };
     assert!(msg(TrailerScene::new(&[], bad, &t, 0.1).map(|_| ())).contains("body.truckRear"));
 }
+
+/// Issue #10: the optimiser budget is bounded (it used to accept 10⁶ evaluations, minutes of
+/// work in one call), and extreme samples counts are refused before any work.
+#[test]
+fn optimiser_budget_and_samples_are_bounded() {
+    let problem = ThesisProblem::P286.problem();
+    let over = Settings { max_evaluations: MAX_EVALUATIONS + 1, ..Settings::for_params(ParamSet::Simple) };
+    let err = optimize(&problem, None, over).unwrap_err();
+    assert_eq!(err.kind(), ErrorKind::InvalidInput);
+    assert_eq!(err.to_string(), "maxEvaluations (the optimiser budget) must be between 1 and 30000 (got 30001)");
+    assert!(MAX_EVALUATIONS >= Settings::for_params(ParamSet::Full).max_evaluations);
+    let req = PlanRequest { problem, optimize: false, params: None, samples: 1_000_000, settings: None };
+    assert_eq!(plan(&req).unwrap_err().to_string(), "samples must be between 2 and 100000 (got 1000000)");
+    // 1e5 samples are fine, and reach the goal.
+    let r = plan(&PlanRequest { samples: 100_000, ..req }).unwrap();
+    assert_eq!(r.samples.x.len(), 100_000);
+    assert!((r.samples.x[99_999] - problem.goal.x).abs() < 1e-9 && (r.samples.y[99_999] - problem.goal.y).abs() < 1e-9);
+}

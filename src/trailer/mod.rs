@@ -33,7 +33,7 @@ pub mod simulate;
 pub use inversion::{invert, invert_point, steering_tan, Inverse, TrailerSamples};
 pub use model::{path_curvature, Configuration, Direction, TrailerState, Truck};
 pub use obstacles::{BodyDims, BodyPart, Clearance, TrailerScene};
-pub use optimize::{optimize, optimize_in, Report, Settings};
+pub use optimize::{optimize, optimize_in, Report, Settings, MAX_EVALUATIONS};
 pub use problem::{Evaluation, Objective, ParamSet, Params, ThesisProblem, TrailerProblem, OPT_GRID, REPORT_GRID};
 pub use simulate::{simulate, Simulation};
 
@@ -65,7 +65,7 @@ pub struct Plan {
     /// Present when the request optimised.
     pub report: Option<Report>,
     /// Present with a scene ([`plan_in`]): the dense collision check of the bodies along the
-    /// path ([`TrailerScene::verify`] on ≥ 4001 samples, ≤ 2 cm apart).
+    /// path ([`TrailerScene::verify`] on ≥ 4001 samples, ≤ 2 cm apart up to 2 km).
     pub clearance: Option<Clearance>,
 }
 

@@ -174,9 +174,10 @@ impl TrailerScene {
         }
     }
 
-    /// The number of samples of the dense check for a path of length `length`.
+    /// The number of samples of the dense check for a path of length `length`: at most
+    /// [`crate::eta::MAX_SAMPLES`] (so the spacing exceeds 2 cm only on paths over 2 km).
     pub fn verify_samples(length: f64) -> usize {
-        ((length / VERIFY_SPACING).ceil() as usize + 1).clamp(VERIFY_MIN_SAMPLES, 200_001)
+        ((length / VERIFY_SPACING).ceil() as usize + 1).clamp(VERIFY_MIN_SAMPLES, crate::eta::MAX_SAMPLES)
     }
 
     /// The collision check of an inverted trailer path at its samples.

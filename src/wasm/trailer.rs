@@ -83,7 +83,7 @@ export interface TrailerResult {
    *  (RK4, steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f). */
   simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
   /** Smallest signed gap (m) between the truck or trailer body and an obstacle along the path, checked on ≥ 4001
-   *  samples ≤ 2 cm apart; negative: the deepest overlap. `null` without obstacles (nothing to be clear of). */
+   *  samples ≤ 2 cm apart (on paths up to 2 km); negative: the deepest overlap. `null` without obstacles (nothing to be clear of). */
   clearance: number | null;
   /** A body overlaps an obstacle somewhere along the path (then `collision` says where, and `warnings` too). */
   collides: boolean;

@@ -287,10 +287,20 @@ export function families(api) {
     { name: 'planTrailer', cost: 'expensive', seeds: TRAILER, contract: trailerContract, degenerate: trailerDegenerate },
     // Functions without options: called with a hostile argument, they must ignore it.
     { name: 'parkingPresets', cost: 'cheap', seeds: [{ x: 1 }], contract: presetsContract, call: (fn, arg) => fn(arg) },
+    // benchCore(name, options, iterations): the seed holds its three arguments.
+    { name: 'benchCore', cost: 'expensive', seeds: BENCH,
+      call: (fn, arg) => fn(safeGet(arg, 'name'), safeGet(arg, 'options'), safeGet(arg, 'iterations')),
+      contract: (r) => (typeof r === 'number' && r >= 0 ? null : `benchCore gives ${r}`) },
     { name: 'version', cost: 'cheap', seeds: [{ x: 1 }], call: (fn, arg) => fn(arg),
       contract: (r) => (typeof r === 'string' && /^\d+\.\d+\.\d+/.test(r) ? null : `version ${r}`) },
   ];
 }
+
+const BENCH = [
+  { name: 'dubinsPath', options: DUBINS[0], iterations: 10 },
+  { name: 'eta3Spline', options: ETA3[0], iterations: 5 },
+  { name: 'planVelocity', options: VELOCITY[1], iterations: 5 },
+];
 
 /** The README examples: their numbers must not change during and after the campaign. */
 export const CANARY = {

@@ -173,7 +173,8 @@ const EXTRA_KEYS = ['kapa', 'extra', 'Start', 'constructor', 'toString', '__fuzz
  */
 function mutateOnce(r, root, family) {
   const all = nodes(root);
-  const op = r.pick(['number', 'number', 'number', 'value', 'value', 'delete', 'extra', 'getter', 'geometry', 'samples']);
+  // Huge sample counts are rare: each such call does real work (10⁵ samples), the rest is cheap.
+  const op = r.chance(0.03) ? 'samples' : r.pick(['number', 'number', 'number', 'value', 'value', 'value', 'delete', 'extra', 'getter', 'geometry']);
   if (op === 'geometry' && family.degenerate) {
     const label = family.degenerate(r, root);
     return { root, mutation: { op, path: [], label, fieldSpecific: false } };
@@ -394,7 +395,8 @@ export async function campaign(family, count, state) {
       fig.ok += 1;
       const bad = result === undefined ? 'undefined result' : nonFinite(result);
       if (bad) finding('non-finite', i, input, bad);
-      if (family.contract) {
+      // A getter's value cannot be read back reliably (it may change, or throw): no contract then.
+      if (family.contract && !input.mutations.some((m) => m.op === 'getter')) {
         let broke;
         try { broke = family.contract(result, input.root); } catch (e) { broke = `contract check threw: ${e.message}`; }
         if (broke) finding('contract', i, input, broke);
