@@ -416,7 +416,7 @@ fn bad_input_gives_clear_errors() {
     assert_eq!(msg(EtaSpline::eta3(a, b, &[1.0, 1.0, f64::NAN, 0.0, 0.0, 0.0])), "η3 must be finite (got NaN)");
     assert_eq!(
         msg(EtaSpline::eta3(a, b, &[1.0, 1.0, 0.0])),
-        "an η³ spline takes 6 η parameters (or just η1, η2), got 3"
+        "eta must hold 6 values η1 … η6, or just η1, η2, for an η³ spline (got 3)"
     );
     let mut bad = a;
     bad.x = f64::INFINITY;

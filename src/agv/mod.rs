@@ -30,7 +30,8 @@
 pub mod forward;
 pub mod model;
 
-use crate::error::{check, Error, Result};
+use crate::error::check::{self, show};
+use crate::error::{Error, Result};
 use crate::eta::{EndpointData, EtaSamples, EtaSpline};
 use crate::geometry::{unit, wrap_angle, DVec2, Pose};
 use crate::profile::SpeedProfile;
@@ -120,19 +121,19 @@ fn validate_state(which: &str, s: &AgvState, v_max: f64, a_max: f64) -> Result<(
     if s.delta.abs() >= FRAC_PI_2 {
         return Err(Error::invalid(format!(
             "{which}.delta must lie strictly between -π/2 and π/2 (got {}): at ±π/2 the front wheel is across the body and the curvature is infinite",
-            s.delta
+            show(s.delta)
         )));
     }
     if s.v < 0.0 || s.v > v_max {
-        return Err(Error::invalid(format!("{which}.v must be in [0, vMax] = [0, {v_max}] (got {}): the AGV does not reverse", s.v)));
+        return Err(Error::invalid(format!("{which}.v must be in [0, vMax] = [0, {}] (got {}): the AGV does not reverse", show(v_max), show(s.v))));
     }
     if s.a.abs() > a_max {
-        return Err(Error::invalid(format!("|{which}.a| must be <= aMax = {a_max} (got {})", s.a)));
+        return Err(Error::invalid(format!("|{which}.a| must be <= aMax = {} (got {})", show(a_max), show(s.a))));
     }
     if s.v == 0.0 && s.delta_rate != 0.0 {
         return Err(Error::invalid(format!(
             "{which}: a steering rate (deltaRate = {}) at standstill (v = 0) cannot be followed: κ′ = δ̇/(l v cos³δ) would be infinite; set deltaRate to 0 or give a speed > 0",
-            s.delta_rate
+            show(s.delta_rate)
         )));
     }
     Ok(())

@@ -114,10 +114,10 @@ impl EtaSpline {
         }
         if eta.len() != 2 && eta.len() != order.eta_len() {
             return Err(Error::invalid(format!(
-                "an {} spline takes {} η parameters (or just η1, η2), got {}",
+                "eta must hold {n} values η1 … η{n}, or just η1, η2, for an {} spline (got {})",
                 order.name(),
-                order.eta_len(),
-                eta.len()
+                eta.len(),
+                n = order.eta_len()
             )));
         }
         let mut e = [0.0; 8];

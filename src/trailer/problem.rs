@@ -172,7 +172,7 @@ impl TrailerProblem {
         if let Some(m) = self.max_steer {
             check::positive("truck.maxSteer", m)?;
             if m >= FRAC_PI_2 {
-                return Err(Error::invalid(format!("truck.maxSteer must be below π/2 = 1.5708 rad (got {m})")));
+                return Err(Error::invalid(format!("truck.maxSteer must be below π/2 = 1.5708 rad (got {})", check::show(m))));
             }
         }
         if self.start.truck_axle(&self.truck).distance(self.goal.truck_axle(&self.truck)) == 0.0

@@ -5,7 +5,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { writeFileSync } from 'node:fs';
-import { BUDGET_MS, LONG, MULT, campaign, instantiate } from './harness.mjs';
+import { performance } from 'node:perf_hooks';
+import { BUDGET_MS, KINDS, LONG, MAX_MESSAGE, MULT, campaign, instantiate, sparse } from './harness.mjs';
 import { CANARY, families } from './exports.mjs';
 
 const COUNTS = { cheap: 10_000, expensive: 100 };
@@ -54,6 +55,24 @@ for (const family of all) {
     assert.deepEqual(fig.findings.map((f) => `${f.check}: ${f.detail} [${f.input}]`), []);
   });
 }
+
+test('a sparse array of length 2³² − 1 in any export is refused, with a kind, without a hang', () => {
+  const slow = [];
+  for (const family of all.filter((f) => !f.call)) {
+    const options = structuredClone(family.seeds[0]);
+    const key = Object.keys(options).find((k) => typeof options[k] === 'number' || Array.isArray(options[k]));
+    options[key] = sparse(2 ** 32 - 1);
+    const t0 = performance.now();
+    let error;
+    try { state.api[family.export || family.name](options); } catch (e) { error = e; }
+    const ms = performance.now() - t0;
+    if (ms > BUDGET_MS) slow.push(`${family.name}.${key}: ${ms.toFixed(0)} ms`);
+    assert.ok(error instanceof Error && KINDS.has(error.kind), `${family.name}.${key}: ${error?.name} ${error?.message}`);
+    assert.ok(error.message.length < MAX_MESSAGE, error.message);
+  }
+  assert.deepEqual(slow, []);
+  assert.equal(state.canary(state.api), null);
+});
 
 test('the README examples still give their numbers after the campaign', () => {
   assert.equal(state.canary(state.api), null);

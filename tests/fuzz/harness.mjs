@@ -84,6 +84,13 @@ function deep(depth, leaf, wrapArray) {
   return v;
 }
 
+/** An array of `length` holes but two. */
+export function sparse(length) {
+  const a = [1, 2];
+  a.length = length;
+  return a;
+}
+
 function throwingProxy(r, target) {
   const boom = (trap) => () => { throw new Error(`fuzz: ${trap} trap`); };
   const traps = ['get', 'has', 'ownKeys', 'getOwnPropertyDescriptor', 'getPrototypeOf'];
@@ -116,7 +123,9 @@ const VALUE_MUTATIONS = [
   ['deep-array', (r) => deep(r.pick([100, 1000, 4000]), 1, true)],
   ['deep-object', (r) => deep(r.pick([100, 1000, 4000]), 1, false)],
   ['long-string', (r) => 'x'.repeat(r.pick([1_000, 100_000, 1_000_000]))],
-  ['sparse-array', (r) => { const a = [1, 2]; a.length = r.pick([1e6, 2 ** 32 - 1]); return a; }],
+  // Length 2³² − 1 costs seconds per call in the reader (JSON.stringify of 4·10⁹ holes): it has
+  // one deterministic test per export (boundary.test.mjs) instead of ~70 random ones per 10⁴.
+  ['sparse-array', (r) => sparse(r.pick([1e5, 1e6]))],
   ['cyclic', () => { const o = { x: 1, y: 2, theta: 0 }; o.self = o; return o; }],
   ['cyclic-array', () => { const a = [1, 2]; a.push(a); return a; }],
   ['throwing-valueOf', () => ({ valueOf() { throw new Error('fuzz: valueOf'); }, toString() { throw new Error('fuzz: toString'); } })],

@@ -94,7 +94,7 @@ fn eta4_spline_returns_ddkappa() {
 fn bad_input_throws_an_error_and_the_next_call_still_works() {
     let cases: &[(&str, &str)] = &[
         (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[0,1]}"#, "η1 must be > 0 (got 0)"),
-        (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1,1]}"#, "an η³ spline takes 6 η parameters (or just η1, η2), got 3"),
+        (r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1,1]}"#, "eta must hold 6 values η1 … η6, or just η1, η2, for an η³ spline (got 3)"),
         (r#"{"start":{"x":0,"y":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start: missing field `theta`"),
         (r#"{"start":{"x":0,"y":0,"theta":"a"},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "options.start.theta: expected a finite number, got a string"),
         (r#"{"start":{"x":0,"y":0,"theta":0,"kapa":1},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#, "unknown field `kapa`"),
