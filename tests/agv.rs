@@ -339,6 +339,10 @@ fn bad_input_gives_a_clear_error() {
         (with(&|r| r.eta = vec![1.0, 2.0, 3.0]), "eta takes 2 values [η1, η2] or 6 values [η1 … η6] (got 3)"),
         (with(&|r| r.eta = vec![-1.0, 2.0]), "η1 must be > 0 (got -1)"),
         (with(&|r| r.start.y = 1e300), "start.y is too large in magnitude"),
+        // Issue #10: extreme numbers are shown in exponent form, so messages stay short.
+        (with(&|r| r.start.y = -1e300), "start.y is too large in magnitude (got -1e300, the limit is 1e9)"),
+        (with(&|r| r.a_max = 5e-324), "|start.a| must be <= aMax = 5e-324 (got -1)"),
+        (with(&|r| r.v_max = 3e-282), "start.v must be in [0, vMax] = [0, 3e-282] (got 1): the AGV does not reverse"),
     ];
     for (req, want) in cases {
         let e = agv::invert(&req).expect_err(want);
