@@ -84,6 +84,13 @@ function deep(depth, leaf, wrapArray) {
   return v;
 }
 
+/** An array of `length` holes but two. */
+export function sparse(length) {
+  const a = [1, 2];
+  a.length = length;
+  return a;
+}
+
 function throwingProxy(r, target) {
   const boom = (trap) => () => { throw new Error(`fuzz: ${trap} trap`); };
   const traps = ['get', 'has', 'ownKeys', 'getOwnPropertyDescriptor', 'getPrototypeOf'];
@@ -116,7 +123,9 @@ const VALUE_MUTATIONS = [
   ['deep-array', (r) => deep(r.pick([100, 1000, 4000]), 1, true)],
   ['deep-object', (r) => deep(r.pick([100, 1000, 4000]), 1, false)],
   ['long-string', (r) => 'x'.repeat(r.pick([1_000, 100_000, 1_000_000]))],
-  ['sparse-array', (r) => { const a = [1, 2]; a.length = r.pick([1e6, 2 ** 32 - 1]); return a; }],
+  // Length 2³² − 1 costs seconds per call in the reader (JSON.stringify of 4·10⁹ holes): it has
+  // one deterministic test per export (boundary.test.mjs) instead of ~70 random ones per 10⁴.
+  ['sparse-array', (r) => sparse(r.pick([1e5, 1e6]))],
   ['cyclic', () => { const o = { x: 1, y: 2, theta: 0 }; o.self = o; return o; }],
   ['cyclic-array', () => { const a = [1, 2]; a.push(a); return a; }],
   ['throwing-valueOf', () => ({ valueOf() { throw new Error('fuzz: valueOf'); }, toString() { throw new Error('fuzz: toString'); } })],
@@ -173,7 +182,8 @@ const EXTRA_KEYS = ['kapa', 'extra', 'Start', 'constructor', 'toString', '__fuzz
  */
 function mutateOnce(r, root, family) {
   const all = nodes(root);
-  const op = r.pick(['number', 'number', 'number', 'value', 'value', 'delete', 'extra', 'getter', 'geometry', 'samples']);
+  // Huge sample counts are rare: each such call does real work (10⁵ samples), the rest is cheap.
+  const op = r.chance(0.03) ? 'samples' : r.pick(['number', 'number', 'number', 'value', 'value', 'value', 'delete', 'extra', 'getter', 'geometry']);
   if (op === 'geometry' && family.degenerate) {
     const label = family.degenerate(r, root);
     return { root, mutation: { op, path: [], label, fieldSpecific: false } };
@@ -394,7 +404,8 @@ export async function campaign(family, count, state) {
       fig.ok += 1;
       const bad = result === undefined ? 'undefined result' : nonFinite(result);
       if (bad) finding('non-finite', i, input, bad);
-      if (family.contract) {
+      // A getter's value cannot be read back reliably (it may change, or throw): no contract then.
+      if (family.contract && !input.mutations.some((m) => m.op === 'getter')) {
         let broke;
         try { broke = family.contract(result, input.root); } catch (e) { broke = `contract check threw: ${e.message}`; }
         if (broke) finding('contract', i, input, broke);
