@@ -10,6 +10,7 @@
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
 //! | [`parking`] | autonomous parking: multi-optimised η³ maneuvers of 1–3 paths with cusps among convex obstacles |
 //! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
+//! | [`tracking`] | trajectory tracking by replanning (convex recursive, iterative output with Hermite corrections) against Samson's controller, unicycle and one-trailer |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
@@ -25,6 +26,8 @@ pub mod parking;
 pub mod path;
 pub mod profile;
 pub mod trailer;
+pub mod tracking;
+pub mod vehicle;
 pub mod velocity;
 
 pub use error::{Error, ErrorKind, Result};
