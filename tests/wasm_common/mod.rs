@@ -122,3 +122,4 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
 mod dubins;
 mod trailer;
 mod parking;
+mod tracking;

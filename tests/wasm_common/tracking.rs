@@ -1,0 +1,164 @@
+//! `simulateTracking` through the JS boundary: the spec's numbers (§7, constant bias), the
+//! result's shape, the trailer extras, identical explicit noise, and bad input.
+
+use super::{arr, get, js, message, num};
+use js_sys::Reflect;
+use kinolab::wasm;
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::wasm_bindgen_test;
+
+const POINTS: &str = "[[-4,-2],[-3,-5],[0,-5.5],[3,-5],[4.2,-2],[2,0.5],[2.5,3.5],[4,6.5],[1,8],[-1.5,6],[-4,7],[-4.5,3.5],[-2,1]]";
+
+fn opts(extra: &str) -> JsValue {
+    js(&format!(
+        r#"{{"model":"unicycle","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"convex","period":1,"duration":40{extra}}}"#
+    ))
+}
+
+#[track_caller]
+fn near(got: f64, want: f64, tol: f64) {
+    assert!((got - want).abs() <= tol, "got {got}, want {want} (tol {tol:e})");
+}
+
+#[wasm_bindgen_test]
+fn convex_constant_bias_matches_spec_section7() {
+    let r = wasm::simulate_tracking(opts(r#","noise":{"kind":"const","amplitude":[0.5,0.5,0.5]}"#)).expect("valid options");
+    // spec §7: A under a constant +0.5 bias: max ‖e‖ 1.69, rms 1.17
+    near(num(&r, "maxError"), 1.69, 0.08);
+    near(num(&r, "rmsError"), 1.17, 0.06);
+    let jump = get(&r, "maxInputJump");
+    assert!(num(&jump, "v") < 1e-9 && num(&jump, "omega") < 1e-9, "Method A's inputs are continuous");
+    let t = arr(&r, "t");
+    assert_eq!(t.len(), 4001);
+    near(t[4000], 40.0, 1e-9);
+    for k in ["x", "y", "theta", "v", "omega", "error", "headingError"] {
+        assert_eq!(arr(&r, k).len(), 4001, "{k}");
+    }
+    let reference = get(&r, "reference");
+    near(arr(&reference, "x")[0], 0.0017, 1e-4);
+    near(arr(&reference, "y")[0], -5.225, 1e-3);
+    let times = arr(&r, "replanTimes");
+    assert_eq!(times.len(), 40);
+    near(times[0], 1.0, 1e-12);
+    let plans = get(&r, "plans");
+    assert_eq!(arr(&plans, "x").len(), 40 * num(&plans, "points") as usize);
+    assert_eq!(arr(&get(&r, "ghosts"), "theta").len(), 40);
+    // the thesis's noise level is outside the corrected guarantee (spec §2.7 d)
+    let b = get(&get(&r, "bounds"), "convex");
+    assert!(!get(&b, "valid").as_bool().unwrap());
+    near(num(&b, "kNT"), 1.6126, 1e-3);
+    assert!(get(&b, "v1").is_null() || num(&b, "v1").is_finite());
+    assert!(get(&get(&r, "guards"), "stoppedAt").is_null());
+}
+
+#[wasm_bindgen_test]
+fn zero_noise_is_exact_and_bounds_are_finite_in_the_bound_regime() {
+    // keys repeated after the defaults override them (JSON.parse keeps the last)
+    let r = wasm::simulate_tracking(opts(r#","period":0.5,"duration":20,"noise":{"kind":"uniform","amplitude":[0.1,0.1,0.1],"hold":0.1,"seed":3},"samples":101"#))
+        .expect("valid");
+    assert_eq!(arr(&r, "t").len(), 101);
+    let clean = wasm::simulate_tracking(opts(r#","method":"iterative""#)).expect("valid");
+    assert!(num(&clean, "maxError") < 1e-9);
+    let it = wasm::simulate_tracking(js(&format!(
+        r#"{{"model":"unicycle","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"iterative","period":0.5,"duration":20,
+            "noise":{{"kind":"uniform","amplitude":[0.1,0.1,0.1],"hold":0.1,"seed":3}}}}"#
+    )))
+    .expect("valid");
+    let bounds = get(&it, "bounds");
+    let c = get(&bounds, "convex");
+    assert!(get(&c, "valid").as_bool().unwrap());
+    near(num(&c, "v1"), 0.152, 0.002);
+    near(num(&c, "heading"), 0.436, 0.002);
+    let ib = get(&bounds, "iterative");
+    assert!(num(&it, "maxError") <= num(&ib, "trackingAPosteriori"));
+    assert!(num(&it, "maxError") <= num(&ib, "trackingAPriori"));
+    assert!(num(&r, "maxError") <= num(&get(&get(&r, "bounds"), "convex"), "tracking"));
+}
+
+#[wasm_bindgen_test]
+fn trailer_pushing_reports_both_headings() {
+    let r = wasm::simulate_tracking(js(&format!(
+        r#"{{"model":"trailer","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"iterative","period":1,"duration":10,
+            "direction":-1,"hitch":1,"noise":{{"kind":"uniform","amplitude":[0.2,0.2,0.2,0.2],"hold":0.1,"seed":1}}}}"#
+    )))
+    .expect("valid");
+    let (th0, th1, hx, x) = (arr(&r, "theta0"), arr(&r, "theta1"), arr(&r, "hitchX"), arr(&r, "x"));
+    assert_eq!(th0.len(), arr(&r, "t").len());
+    assert_eq!(th1, arr(&r, "theta"));
+    assert!((hx[0] - x[0]).abs() > 0.5, "the hitch is 1 m from the trailer axle");
+    let range = get(&r, "inputRange");
+    assert!(num(&range, "vMax") < 0.0, "pushing");
+    assert!(num(&r, "maxError") < 0.3);
+    assert!(num(&get(&r, "maxInputJump"), "v") < 1e-9);
+    assert!(get(&get(&r, "bounds"), "convex").is_null());
+    // the circle reference and Samson's continuous observer
+    let c = wasm::simulate_tracking(js(
+        r#"{"model":"unicycle","reference":{"kind":"circle","radius":0.3,"speed":0.2,"center":[1,1]},"method":"samson","observer":"continuous",
+            "period":0.8,"duration":10,"initialOffset":{"x":0.05,"y":0,"theta":0},"kicks":[{"t":5,"dx":0.1,"dy":0,"dtheta":0.2}],"delay":0.08}"#,
+    ))
+    .expect("valid");
+    assert!(num(&c, "maxError") > 0.05 && num(&c, "maxError") < 0.3);
+}
+
+#[wasm_bindgen_test]
+fn identical_explicit_noise_gives_identical_open_loop_runs() {
+    let noise = r#","method":"feedforward","duration":3,"noise":{"hold":0.5,"values":[[0.1,0,0],[0,0.2,0],[0,0,-0.3],[0.2,0.2,0.2]]}"#;
+    let a = wasm::simulate_tracking(opts(noise)).expect("valid");
+    let b = wasm::simulate_tracking(opts(noise)).expect("valid");
+    assert_eq!(arr(&a, "x"), arr(&b, "x"));
+    assert!(num(&a, "maxError") > 0.05);
+}
+
+#[wasm_bindgen_test]
+fn bad_input_throws_and_the_module_keeps_working() {
+    let p = |points: &str| format!(r#"{{"model":"unicycle","reference":{{"kind":"bspline","points":{points},"speed":1}},"method":"convex","period":1,"duration":5}}"#);
+    let cases: Vec<(String, &str)> = vec![
+        (p("[]"), "reference.points (number of control points) must be between 6 and 256 (got 0)"),
+        (p("[[0,0],[1,0],[1,1]]"), "(got 3)"),
+        (p("[[0,0],[0,0],[0,0],[0,0],[0,0],[0,0]]"), "cusp"),
+    ];
+    for (json, want) in &cases {
+        let msg = message(wasm::simulate_tracking(js(json)).expect_err(json));
+        assert!(msg.contains(want), "{json}: {msg:?} should contain {want:?}");
+    }
+    let bad = |extra: &str, want: &str| {
+        let msg = message(wasm::simulate_tracking(opts(extra)).expect_err(extra));
+        assert!(msg.contains(want), "{extra}: {msg:?} should contain {want:?}");
+    };
+    bad(r#","period":0"#, "period must be > 0 (got 0)");
+    bad(r#","period":-1"#, "period must be > 0 (got -1)");
+    bad(r#","duration":0"#, "duration must be > 0 (got 0)");
+    bad(r#","duration":1e6"#, "steps is more than the limit");
+    bad(r#","noise":{"hold":0.1,"values":[[0.1,0.1,0.1],[0.1,0.1]]}"#, "noise.values[1] must have 3 components");
+    bad(r#","noise":{"kind":"uniform","amplitude":[0.1,0.1],"hold":0.1,"seed":1}"#, "noise.amplitude must have 3 components");
+    bad(r#","noise":{"kind":"uniform","amplitude":[0.1,0.1,0.1],"hold":0.1,"seed":-2}"#, "noise.seed");
+    bad(r#","method":"samson","model":"trailer""#, "unicycle only");
+    bad(r#","method":"iterative","smoothness":3"#, "smoothness must be 0, 1 or 2");
+    bad(r#","method":"magic""#, "options.method");
+    bad(r#","hitch":2"#, "trailer");
+    let msg = message(
+        wasm::simulate_tracking(js(r#"{"model":"unicycle","reference":{"kind":"circle","radius":1,"speed":0},"method":"convex","period":1,"duration":5}"#))
+            .expect_err("speed 0"),
+    );
+    assert!(msg.contains("reference.speed must be > 0"), "{msg}");
+    let msg = message(wasm::simulate_tracking(js(r#"{"model":"unicycle","method":"convex","period":1,"duration":5}"#)).expect_err("no reference"));
+    assert!(msg.contains("reference"), "{msg}");
+    // NaN cannot be written in JSON: set it directly, at the top level and inside the points.
+    let o = opts("");
+    Reflect::set(&o, &"period".into(), &JsValue::from_f64(f64::NAN)).expect("set");
+    assert_eq!(message(wasm::simulate_tracking(o).expect_err("NaN")), "period must be finite (got NaN)");
+    let o = opts("");
+    let pt = js_sys::Array::from(&js_sys::Array::from(&get(&get(&o, "reference"), "points")).get(2));
+    pt.set(1, JsValue::from_f64(f64::NAN));
+    assert_eq!(message(wasm::simulate_tracking(o).expect_err("NaN point")), "reference.points[2][1] must be finite (got NaN)");
+    let o = opts(r#","noise":{"hold":0.1,"values":[[0.1,0.1,0.1]]}"#);
+    let row = js_sys::Array::from(&js_sys::Array::from(&get(&get(&o, "noise"), "values")).get(0));
+    row.set(0, JsValue::from_f64(f64::NAN));
+    assert!(message(wasm::simulate_tracking(o).expect_err("NaN noise")).contains("noise.values[0][0] must be finite"));
+    let err = wasm::simulate_tracking(opts(r#","period":-1"#)).expect_err("kind");
+    assert_eq!(get(&err, "kind").as_string().as_deref(), Some("invalid-input"));
+    assert_eq!(message(wasm::simulate_tracking(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");
+    // The module still works.
+    let r = wasm::simulate_tracking(opts(r#","duration":5"#)).expect("valid after errors");
+    assert!(num(&r, "maxError") < 1e-9);
+}
