@@ -4,7 +4,7 @@
 use super::{arr, get, js, message, num};
 use js_sys::Reflect;
 use kinolab::wasm;
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 const POINTS: &str = "[[-4,-2],[-3,-5],[0,-5.5],[3,-5],[4.2,-2],[2,0.5],[2.5,3.5],[4,6.5],[1,8],[-1.5,6],[-4,7],[-4.5,3.5],[-2,1]]";
@@ -148,11 +148,14 @@ fn bad_input_throws_and_the_module_keeps_working() {
     Reflect::set(&o, &"period".into(), &JsValue::from_f64(f64::NAN)).expect("set");
     assert_eq!(message(wasm::simulate_tracking(o).expect_err("NaN")), "period must be finite (got NaN)");
     let o = opts("");
-    let pt = js_sys::Array::from(&js_sys::Array::from(&get(&get(&o, "reference"), "points")).get(2));
+    // (Array::from would copy: take the nested arrays by reference)
+    let points: js_sys::Array = get(&get(&o, "reference"), "points").unchecked_into();
+    let pt: js_sys::Array = points.get(2).unchecked_into();
     pt.set(1, JsValue::from_f64(f64::NAN));
     assert_eq!(message(wasm::simulate_tracking(o).expect_err("NaN point")), "reference.points[2][1] must be finite (got NaN)");
     let o = opts(r#","noise":{"hold":0.1,"values":[[0.1,0.1,0.1]]}"#);
-    let row = js_sys::Array::from(&js_sys::Array::from(&get(&get(&o, "noise"), "values")).get(0));
+    let rows: js_sys::Array = get(&get(&o, "noise"), "values").unchecked_into();
+    let row: js_sys::Array = rows.get(0).unchecked_into();
     row.set(0, JsValue::from_f64(f64::NAN));
     assert!(message(wasm::simulate_tracking(o).expect_err("NaN noise")).contains("noise.values[0][0] must be finite"));
     let err = wasm::simulate_tracking(opts(r#","period":-1"#)).expect_err("kind");
