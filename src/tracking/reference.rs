@@ -94,7 +94,7 @@ impl SplineReference {
         let mut max_k: f64 = 0.0;
         for k in 0..m * SUB {
             let (a, b) = (k as f64 / SUB as f64, (k + 1) as f64 / SUB as f64);
-            s += gauss_legendre_8(a, b, |u| r.derivs(u)[1].length());
+            s += gauss_legendre_8(a, b, |u| r.speed_at(u));
             r.knots.push(s);
             for q in 0..4 {
                 let d = r.derivs(a + (b - a) * q as f64 / 4.0);
@@ -129,7 +129,19 @@ impl SplineReference {
         [p, d1, d2, d3]
     }
 
+    /// |p′(u)| alone (the arc-length integrand: the hot path of [`Self::locate`]).
+    fn speed_at(&self, u: f64) -> f64 {
+        let m = self.coef.len();
+        let u = u.rem_euclid(m as f64);
+        let j = (u.floor() as usize).min(m - 1);
+        let t = u - j as f64;
+        let c = &self.coef[j];
+        ((((c[5] * (5.0 * t) + c[4] * 4.0) * t + c[3] * 3.0) * t + c[2] * 2.0) * t + c[1]).length()
+    }
+
     /// The parameter u with s(u) = s, s ∈ [0, L), by Newton steps on the exact arc length.
+    /// Newton converges quadratically from the linear guess (error ~1e-3): once a step is
+    /// below 1e-9 the next error is ~1e-18, so that step is the last.
     fn locate(&self, s: f64) -> f64 {
         let n = self.knots.len() - 1;
         let k = match self.knots.binary_search_by(|x| x.total_cmp(&s)) {
@@ -140,11 +152,11 @@ impl SplineReference {
         let u0 = k as f64 / SUB as f64;
         let h = 1.0 / SUB as f64;
         let mut u = u0 + h * ((s - s0) / (s1 - s0)).clamp(0.0, 1.0);
-        for _ in 0..6 {
-            let f = s0 + gauss_legendre_8(u0, u, |w| self.derivs(w)[1].length()) - s;
-            let step = f / self.derivs(u)[1].length();
+        for _ in 0..8 {
+            let f = s0 + gauss_legendre_8(u0, u, |w| self.speed_at(w)) - s;
+            let step = f / self.speed_at(u);
             u = (u - step).clamp(u0, u0 + h);
-            if step.abs() < 1e-15 {
+            if step.abs() < 1e-9 {
                 break;
             }
         }
