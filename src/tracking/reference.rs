@@ -105,7 +105,7 @@ impl SplineReference {
                 }
             }
         }
-        if !(min_speed > 1e-9 * scale) {
+        if min_speed.is_nan() || min_speed <= 1e-9 * scale {
             return Err(Error::invalid(
                 "reference.points: the spline through these control points has a cusp or a point where it stops (zero parametric speed); move the control points apart",
             ));

@@ -307,7 +307,7 @@ pub fn simulate(req: &Request) -> Result<Run> {
                 stats.max_input_jump[0] = stats.max_input_jump[0].max(jump[0]);
                 stats.max_input_jump[1] = stats.max_input_jump[1].max(jump[1]);
             }
-            if !(mismatch <= 1e-6) && !after.low_speed {
+            if (mismatch.is_nan() || mismatch > 1e-6) && !after.low_speed {
                 guards.plan_mismatch += 1;
             }
             let curve = match ctl.plan_jet(t, &r_start) {
