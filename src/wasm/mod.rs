@@ -17,6 +17,7 @@ mod dubins;
 mod eta;
 mod parking;
 mod parse;
+mod tracking;
 mod trailer;
 mod velocity;
 
@@ -25,6 +26,7 @@ pub use bench::bench_core;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, plan_parking};
+pub use tracking::simulate_tracking;
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 

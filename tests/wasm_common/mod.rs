@@ -123,3 +123,4 @@ mod dubins;
 mod trailer;
 mod parking;
 mod boundary;
+mod tracking;
