@@ -9,6 +9,7 @@
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
 //! | [`parking`] | autonomous parking: multi-optimised η³ maneuvers of 1–3 paths with cusps among convex obstacles |
+//! | [`raceline`] | minimum-lap-time race line: forward–backward profile, minimum-curvature QP, full OCP by SCP (point mass, linear and MF bicycle) |
 //! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
@@ -24,6 +25,7 @@ pub mod numeric;
 pub mod parking;
 pub mod path;
 pub mod profile;
+pub mod raceline;
 pub mod trailer;
 pub mod velocity;
 

@@ -1,0 +1,671 @@
+//! The full spatial OCP by sequential convex programming on clarabel (spec §5.3, and §5.4 for
+//! the Magic Formula car).
+//!
+//! Discretisation (spec §4.4): N intervals of length h in s, states at the nodes, inputs
+//! piecewise constant, RK4 per interval ([`rk4`], with `m` substeps for the stiffness guard
+//! I10), `Δt_i` by RK4 quadrature of Sf. Fixed start `x_0 = x0` (§3.1), free end.
+//!
+//! Convex subproblem at the iterate `(x̄, ū)`, in scaled steps `w = D⁻¹δz` (scales D: n w,
+//! ξ 0.2, v 20, vy 1, r 1, ax aMax, δ 0.1, an aMax):
+//!
+//! ```text
+//! minimise   Σ ∇Δt_iᵀ δz_i + λ Σ 1ᵀ(ν⁺_i + ν⁻_i) + λ Σ σ_k + ½ ε ‖w‖² (+ steering smoothing)
+//! s.t.       x̄_{i+1} + δx_{i+1} = Φ_i + A_i δx_i + B_i δu_i + ν⁺_i − ν⁻_i,   δx_0 = 0
+//!            max(lb − z̄, −Δ D) ≤ δz ≤ min(ub − z̄, Δ D)       (bounds ∩ box trust region)
+//!            ‖(āx + δax, āy + ∇ayᵀδz)‖ ≤ aMax + σ            (g-g circle, linear bicycle)
+//!            ‖(āt + δat, ān + δan)‖ ≤ aMax                   (friction circle, point mass: exact)
+//!            |ᾱ + ∇αᵀδz| ≤ αmax + σ                          (slip bounds, MF)
+//! ```
+//! Jacobians by central differences of the RK4 map. Merit
+//! `φ = Σ Δt_i + λ Σ ‖x_{i+1} − Φ_i‖₁ + λ Σ max(0, violation) (+ smoothing)`, ratio
+//! ρ = actual / predicted reduction: accept if ρ > 0, double Δ (cap 4) if ρ > 0.25, halve it if
+//! ρ ≤ 0 (λ = 5, Δ₀ = 1, ε = 1e−4, as the spec's prototype).
+//!
+//! **Convergence test**: after an accepted step, converged when the defect
+//! `Σ ‖x_{i+1} − Φ_i‖₁ ≤ 1e−6` and either the largest scaled step is below `1e−4` or the
+//! relative cost change is below `1e−9`. Stalled when Δ falls below 1e−6. Every accepted
+//! subproblem must be clarabel `Solved`/`AlmostSolved` (I21).
+
+use super::model::{rk4, Input, State, Tyres, Vehicle, N, R, V, VY, XI};
+use crate::error::{Error, Result};
+use clarabel::algebra::CscMatrix;
+use clarabel::solver::{
+    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SecondOrderConeT, SolverStatus, SupportedConeT,
+    ZeroConeT,
+};
+
+/// Exact-penalty weight λ on defects and violations.
+pub const PENALTY: f64 = 5.0;
+/// Proximal weight ε on the scaled step.
+pub const PROX: f64 = 1e-4;
+/// Converged defect.
+pub const DEFECT_TOL: f64 = 1e-6;
+/// Converged scaled step.
+pub const STEP_TOL: f64 = 1e-4;
+
+/// Why the SCP stopped.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Status {
+    /// The convergence test passed.
+    Converged,
+    /// The iteration budget ran out; the last accepted iterate is returned.
+    MaxIterations,
+    /// The trust region collapsed before the test passed.
+    Stalled,
+}
+
+impl Status {
+    /// `"converged"`, `"max-iterations"`, `"stalled"`.
+    pub fn as_str(&self) -> &'static str {
+        match self {
+            Status::Converged => "converged",
+            Status::MaxIterations => "max-iterations",
+            Status::Stalled => "stalled",
+        }
+    }
+}
+
+/// Reported after every SCP iteration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Progress {
+    /// Iteration number (1-based; one convex subproblem each).
+    pub iteration: usize,
+    /// Lap time Σ Δt of the current (accepted) iterate (s).
+    pub time: f64,
+    /// Its defect Σ ‖x_{i+1} − Φ_i‖₁.
+    pub defect: f64,
+    /// Trust radius after the iteration.
+    pub trust_radius: f64,
+    /// Whether this iteration's step was accepted.
+    pub accepted: bool,
+}
+
+/// The discretised problem.
+#[derive(Debug, Clone)]
+pub struct Problem {
+    /// Vehicle model.
+    pub vehicle: Vehicle,
+    /// Number of intervals.
+    pub intervals: usize,
+    /// Interval length (m).
+    pub h: f64,
+    /// RK4 substeps per interval.
+    pub substeps: usize,
+    /// κ at spacing h/(2·substeps), `intervals·2·substeps + 1` values.
+    pub kappa: Vec<f64>,
+    /// Fixed start state.
+    pub x0: State,
+    /// State bounds (first nx entries used).
+    pub x_lb: State,
+    /// Upper state bounds.
+    pub x_ub: State,
+    /// Input bounds.
+    pub u_lb: Input,
+    /// Upper input bounds.
+    pub u_ub: Input,
+    /// Friction-circle radius (point mass and linear bicycle), `None` for MF.
+    pub a_max: Option<f64>,
+    /// Slip bound (MF), `None` otherwise.
+    pub alpha_max: Option<f64>,
+    /// Steering smoothing weight w in `w Σ (Δδ)²/h` (bicycle).
+    pub smoothing: f64,
+}
+
+/// A trajectory of the discretised problem.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Iterate {
+    /// States at the nodes (N + 1).
+    pub x: Vec<State>,
+    /// Inputs per interval (N).
+    pub u: Vec<Input>,
+}
+
+/// The SCP's answer.
+#[derive(Debug, Clone)]
+pub struct Solution {
+    /// The last accepted iterate.
+    pub iterate: Iterate,
+    /// Time steps Δt_i.
+    pub dt: Vec<f64>,
+    /// Defect Σ ‖x_{i+1} − Φ_i‖₁.
+    pub defect: f64,
+    /// Number of convex subproblems solved.
+    pub iterations: usize,
+    /// Why it stopped.
+    pub status: Status,
+    /// Every iteration's report.
+    pub history: Vec<Progress>,
+}
+
+impl Problem {
+    fn nx(&self) -> usize {
+        self.vehicle.nx()
+    }
+
+    fn kap(&self, i: usize) -> &[f64] {
+        let m2 = 2 * self.substeps;
+        &self.kappa[i * m2..=(i + 1) * m2]
+    }
+
+    fn scales(&self) -> (State, Input) {
+        let w = self.x_ub[N].max(1e-3);
+        match self.vehicle {
+            Vehicle::PointMass => {
+                let a = self.a_max.unwrap_or(10.0);
+                ([w, 0.2, 20.0, 1.0, 1.0], [a, a])
+            }
+            Vehicle::Bicycle { .. } => ([w, 0.2, 20.0, 1.0, 1.0], [self.u_ub[0].abs().max(self.u_lb[0].abs()).max(1.0), 0.1]),
+        }
+    }
+
+    /// Φ_i and Δt_i.
+    pub fn step(&self, i: usize, x: &State, u: &Input) -> (State, f64) {
+        rk4(&self.vehicle, x, u, self.h, self.kap(i))
+    }
+
+    /// The soft constraints at node `node` with input `u`: values (ay for the circle; αf, αr).
+    fn soft(&self, x: &State, u: &Input) -> [f64; 2] {
+        match (self.a_max, self.alpha_max) {
+            (_, Some(_)) => self.vehicle.slip(x, u),
+            (Some(_), None) => [self.vehicle.ay(x, u), 0.0],
+            _ => [0.0; 2],
+        }
+    }
+
+    fn has_circle_cone(&self) -> bool {
+        self.a_max.is_some()
+    }
+
+    fn circle_soft(&self) -> bool {
+        self.a_max.is_some() && matches!(self.vehicle, Vehicle::Bicycle { .. })
+    }
+
+    /// Violation of the nonlinear path constraints at (x, u).
+    fn violation(&self, x: &State, u: &Input) -> f64 {
+        let mut v = 0.0;
+        if let Some(a) = self.a_max {
+            let ay = self.vehicle.ay(x, u);
+            v += (u[0].hypot(ay) - a).max(0.0);
+        }
+        if let Some(am) = self.alpha_max {
+            for al in self.vehicle.slip(x, u) {
+                v += (al.abs() - am).max(0.0);
+            }
+        }
+        v
+    }
+
+    fn smoothing_cost(&self, it: &Iterate) -> f64 {
+        if self.smoothing <= 0.0 || !matches!(self.vehicle, Vehicle::Bicycle { .. }) {
+            return 0.0;
+        }
+        it.u.windows(2).map(|p| (p[1][1] - p[0][1]).powi(2)).sum::<f64>() * self.smoothing / self.h
+    }
+
+    /// `(Σ Δt, defect, violation, Δt per interval)`; `None` when a step leaves the model's
+    /// domain (backwards motion, non-finite numbers).
+    pub fn evaluate(&self, it: &Iterate) -> Option<(f64, f64, f64, Vec<f64>)> {
+        let nx = self.nx();
+        let mut t = 0.0;
+        let mut defect = 0.0;
+        let mut viol = 0.0;
+        let mut dts = Vec::with_capacity(self.intervals);
+        for i in 0..self.intervals {
+            let (phi, dt) = self.step(i, &it.x[i], &it.u[i]);
+            if !(dt > 0.0) || !dt.is_finite() {
+                return None;
+            }
+            t += dt;
+            dts.push(dt);
+            for c in 0..nx {
+                let d = (it.x[i + 1][c] - phi[c]).abs();
+                if !d.is_finite() {
+                    return None;
+                }
+                defect += d;
+            }
+            viol += self.violation(&it.x[i], &it.u[i]);
+        }
+        viol += self.violation(&it.x[self.intervals], &it.u[self.intervals - 1]);
+        Some((t, defect, viol, dts))
+    }
+
+    fn merit(&self, it: &Iterate) -> Option<(f64, f64, f64)> {
+        let (t, d, v, _) = self.evaluate(it)?;
+        Some((t + PENALTY * (d + v) + self.smoothing_cost(it), t, d))
+    }
+}
+
+/// Linearisation of one interval: Φ, Δt, and the Jacobians with respect to (x, u) in
+/// scaled variables (columns multiplied by the scales).
+struct Lin {
+    phi: State,
+    dt: f64,
+    /// d(Φ_c)/d(w_j), j over nx states then 2 inputs.
+    jac: [[f64; 7]; 5],
+    /// dΔt/dw_j.
+    gdt: [f64; 7],
+}
+
+fn perturb(x: &State, u: &Input, nx: usize, j: usize, d: f64) -> (State, Input) {
+    let (mut x, mut u) = (*x, *u);
+    if j < nx {
+        x[j] += d;
+    } else {
+        u[j - nx] += d;
+    }
+    (x, u)
+}
+
+fn linearise(p: &Problem, i: usize, x: &State, u: &Input, sx: &State, su: &Input) -> Option<Lin> {
+    let nx = p.nx();
+    let (phi, dt) = p.step(i, x, u);
+    if !dt.is_finite() {
+        return None;
+    }
+    let mut jac = [[0.0; 7]; 5];
+    let mut gdt = [0.0; 7];
+    for j in 0..nx + 2 {
+        let scale = if j < nx { sx[j] } else { su[j - nx] };
+        let e = 1e-6 * scale;
+        let (xp, up) = perturb(x, u, nx, j, e);
+        let (xm, um) = perturb(x, u, nx, j, -e);
+        let (fp, tp) = p.step(i, &xp, &up);
+        let (fm, tm) = p.step(i, &xm, &um);
+        for c in 0..nx {
+            jac[c][j] = (fp[c] - fm[c]) / (2.0 * e) * scale;
+        }
+        gdt[j] = (tp - tm) / (2.0 * e) * scale;
+    }
+    if gdt.iter().chain(jac.iter().flatten()).any(|v| !v.is_finite()) {
+        return None;
+    }
+    Some(Lin { phi, dt, jac, gdt })
+}
+
+/// Gradient of the soft-constraint values at (x, u) in scaled variables.
+fn soft_grad(p: &Problem, x: &State, u: &Input, sx: &State, su: &Input) -> ([f64; 2], [[f64; 7]; 2]) {
+    let nx = p.nx();
+    let val = p.soft(x, u);
+    let mut g = [[0.0; 7]; 2];
+    for j in 0..nx + 2 {
+        let scale = if j < nx { sx[j] } else { su[j - nx] };
+        let e = 1e-6 * scale;
+        let (xp, up) = perturb(x, u, nx, j, e);
+        let (xm, um) = perturb(x, u, nx, j, -e);
+        let a = p.soft(&xp, &up);
+        let b = p.soft(&xm, &um);
+        for k in 0..2 {
+            g[k][j] = (a[k] - b[k]) / (2.0 * e) * scale;
+        }
+    }
+    (val, g)
+}
+
+struct Triplets {
+    r: Vec<usize>,
+    c: Vec<usize>,
+    v: Vec<f64>,
+}
+
+impl Triplets {
+    fn push(&mut self, r: usize, c: usize, v: f64) {
+        if v != 0.0 {
+            self.r.push(r);
+            self.c.push(c);
+            self.v.push(v);
+        }
+    }
+}
+
+/// Run the SCP from `guess` (which must start at `x0` and lie within the bounds).
+pub fn solve(
+    p: &Problem,
+    guess: Iterate,
+    max_iterations: usize,
+    progress: &mut dyn FnMut(&Progress) -> bool,
+) -> Result<Solution> {
+    let nx = p.nx();
+    let nu = 2;
+    let nn = p.intervals;
+    let (sx, su) = p.scales();
+    let mut cur = guess;
+    cur.x[0] = p.x0;
+    clamp(p, &mut cur);
+    let Some((mut phi_cur, mut t_cur, mut d_cur)) = p.merit(&cur) else {
+        return Err(Error::numerical("the initial guess leaves the model's domain"));
+    };
+    let mut delta = 1.0;
+    let mut history = Vec::new();
+    let mut status = Status::MaxIterations;
+    let mut failures = 0;
+    let mut iterations = 0;
+    let blk = nx + nu;
+    let nw = nn * blk + nx;
+    let xcol = |i: usize, c: usize| i * blk + c;
+    let ucol = |i: usize, j: usize| i * blk + nx + j;
+    let nd = nn * nx;
+    let circle_soft = p.circle_soft();
+    let slip = p.alpha_max.is_some();
+    // Soft items: one per node for the circle (bicycle), two per node for the slips (MF).
+    let n_soft = if slip { 2 * (nn + 1) } else if circle_soft { nn + 1 } else { 0 };
+    let nvar = nw + 2 * nd + n_soft;
+    let col_np = |i: usize, c: usize| nw + i * nx + c;
+    let col_nm = |i: usize, c: usize| nw + nd + i * nx + c;
+    let col_sig = |k: usize| nw + 2 * nd + k;
+    let mut lins: Option<Vec<Lin>> = None;
+    let mut softs: Vec<([f64; 2], [[f64; 7]; 2])> = Vec::new();
+    while iterations < max_iterations {
+        if lins.is_none() {
+            let mut v = Vec::with_capacity(nn);
+            for i in 0..nn {
+                match linearise(p, i, &cur.x[i], &cur.u[i], &sx, &su) {
+                    Some(l) => v.push(l),
+                    None => return Err(Error::numerical("the linearisation failed (non-finite derivatives)")),
+                }
+            }
+            softs.clear();
+            if circle_soft || slip {
+                for k in 0..=nn {
+                    let ui = k.min(nn - 1);
+                    softs.push(soft_grad(p, &cur.x[k], &cur.u[ui], &sx, &su));
+                }
+            }
+            lins = Some(v);
+        }
+        let Some(lin) = lins.as_ref() else { break };
+        iterations += 1;
+        // ---- the convex subproblem ----
+        let mut q = vec![0.0; nvar];
+        let mut pdiag = vec![PROX; nw];
+        let mut poff: Vec<(usize, usize, f64)> = Vec::new();
+        for i in 0..nn {
+            for j in 0..nx {
+                q[xcol(i, j)] += lin[i].gdt[j];
+            }
+            for j in 0..nu {
+                q[ucol(i, j)] += lin[i].gdt[nx + j];
+            }
+        }
+        for v in q.iter_mut().skip(nw) {
+            *v = PENALTY;
+        }
+        if p.smoothing > 0.0 && matches!(p.vehicle, Vehicle::Bicycle { .. }) {
+            let c = p.smoothing / p.h;
+            let a = su[1];
+            for i in 0..nn.saturating_sub(1) {
+                let d = cur.u[i + 1][1] - cur.u[i][1];
+                pdiag[ucol(i, 1)] += 2.0 * c * a * a;
+                pdiag[ucol(i + 1, 1)] += 2.0 * c * a * a;
+                poff.push((ucol(i, 1), ucol(i + 1, 1), -2.0 * c * a * a));
+                q[ucol(i + 1, 1)] += 2.0 * c * a * d;
+                q[ucol(i, 1)] -= 2.0 * c * a * d;
+            }
+        }
+        let mut pt = Triplets { r: Vec::new(), c: Vec::new(), v: Vec::new() };
+        for (j, v) in pdiag.iter().enumerate() {
+            pt.push(j, j, *v);
+        }
+        for (r, c, v) in poff {
+            pt.push(r, c, v);
+        }
+        let pm = CscMatrix::new_from_triplets(nvar, nvar, pt.r, pt.c, pt.v);
+        let mut at = Triplets { r: Vec::new(), c: Vec::new(), v: Vec::new() };
+        let mut b = Vec::new();
+        let mut row = 0;
+        // Zero cone: start and dynamics.
+        for c in 0..nx {
+            at.push(row, xcol(0, c), 1.0);
+            b.push(0.0);
+            row += 1;
+        }
+        for i in 0..nn {
+            for c in 0..nx {
+                at.push(row, xcol(i + 1, c), sx[c]);
+                for j in 0..nx {
+                    at.push(row, xcol(i, j), -lin[i].jac[c][j]);
+                }
+                for j in 0..nu {
+                    at.push(row, ucol(i, j), -lin[i].jac[c][nx + j]);
+                }
+                at.push(row, col_np(i, c), -1.0);
+                at.push(row, col_nm(i, c), 1.0);
+                b.push(lin[i].phi[c] - cur.x[i + 1][c]);
+                row += 1;
+            }
+        }
+        let n_zero = row;
+        // Nonnegative cone: box (bounds ∩ trust region), slacks ≥ 0, slip rows.
+        let box_row = |at: &mut Triplets, b: &mut Vec<f64>, row: &mut usize, col: usize, value: f64, lb: f64, ub: f64, s: f64| {
+            let lo = ((lb - value) / s).max(-delta).min(0.0);
+            let hi = ((ub - value) / s).min(delta).max(0.0);
+            at.push(*row, col, 1.0);
+            b.push(hi);
+            *row += 1;
+            at.push(*row, col, -1.0);
+            b.push(-lo);
+            *row += 1;
+        };
+        for i in 0..=nn {
+            for c in 0..nx {
+                box_row(&mut at, &mut b, &mut row, xcol(i, c), cur.x[i][c], p.x_lb[c], p.x_ub[c], sx[c]);
+            }
+            if i < nn {
+                for j in 0..nu {
+                    box_row(&mut at, &mut b, &mut row, ucol(i, j), cur.u[i][j], p.u_lb[j], p.u_ub[j], su[j]);
+                }
+            }
+        }
+        for col in nw..nvar {
+            at.push(row, col, -1.0);
+            b.push(0.0);
+            row += 1;
+        }
+        if slip {
+            let am = p.alpha_max.unwrap_or(0.175);
+            for k in 0..=nn {
+                let ui = k.min(nn - 1);
+                let (val, g) = &softs[k];
+                for a in 0..2 {
+                    for sgn in [1.0, -1.0] {
+                        // sgn (val + g·w) ≤ am + σ
+                        for j in 0..nx {
+                            at.push(row, xcol(k, j), sgn * g[a][j]);
+                        }
+                        for j in 0..nu {
+                            at.push(row, ucol(ui, j), sgn * g[a][nx + j]);
+                        }
+                        at.push(row, col_sig(2 * k + a), -1.0);
+                        b.push(am - sgn * val[a]);
+                        row += 1;
+                    }
+                }
+            }
+        }
+        let n_nonneg = row - n_zero;
+        // Second-order cones: the friction circle at every node.
+        let mut n_soc = 0;
+        if p.has_circle_cone() {
+            let amax = p.a_max.unwrap_or(10.0);
+            for k in 0..=nn {
+                let ui = k.min(nn - 1);
+                if matches!(p.vehicle, Vehicle::PointMass) && k == nn {
+                    break; // the last node repeats the last input: the same cone
+                }
+                // s0 = amax + σ
+                if circle_soft {
+                    at.push(row, col_sig(k), -1.0);
+                }
+                b.push(amax);
+                row += 1;
+                // s1 = ū0 + su0 w
+                at.push(row, ucol(ui, 0), -su[0]);
+                b.push(cur.u[ui][0]);
+                row += 1;
+                // s2 = ay
+                if circle_soft {
+                    let (val, g) = &softs[k];
+                    for j in 0..nx {
+                        at.push(row, xcol(k, j), -g[0][j]);
+                    }
+                    for j in 0..nu {
+                        at.push(row, ucol(ui, j), -g[0][nx + j]);
+                    }
+                    b.push(val[0]);
+                } else {
+                    at.push(row, ucol(ui, 1), -su[1]);
+                    b.push(cur.u[ui][1]);
+                }
+                row += 1;
+                n_soc += 1;
+            }
+        }
+        let a = CscMatrix::new_from_triplets(row, nvar, at.r, at.c, at.v);
+        let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_zero), NonnegativeConeT(n_nonneg)];
+        cones.extend((0..n_soc).map(|_| SecondOrderConeT(3)));
+        let settings = DefaultSettingsBuilder::default()
+            .verbose(false)
+            .max_iter(100)
+            .build()
+            .map_err(|e| Error::numerical(format!("clarabel settings: {e:?}")))?;
+        let mut solver = DefaultSolver::new(&pm, &q, &a, &b, &cones, settings)
+            .map_err(|e| Error::numerical(format!("SCP subproblem setup failed: {e:?}")))?;
+        solver.solve();
+        let sol = &solver.solution;
+        let solved = matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved);
+        let mut accepted = false;
+        if !solved {
+            failures += 1;
+            if failures >= 4 {
+                return Err(Error::numerical(format!(
+                    "the SCP subproblem failed {failures} times in a row ({:?})",
+                    sol.status
+                )));
+            }
+            delta *= 0.5;
+        } else {
+            failures = 0;
+            let w = &sol.x;
+            // Model value (without the proximal term) and the trial point.
+            let mut model = 0.0;
+            for i in 0..nn {
+                model += lin[i].dt;
+                for j in 0..nx {
+                    model += lin[i].gdt[j] * w[xcol(i, j)];
+                }
+                for j in 0..nu {
+                    model += lin[i].gdt[nx + j] * w[ucol(i, j)];
+                }
+            }
+            model += PENALTY * w[nw..].iter().map(|v| v.max(0.0)).sum::<f64>();
+            let mut trial = cur.clone();
+            let mut step = 0.0f64;
+            for i in 0..=nn {
+                for c in 0..nx {
+                    trial.x[i][c] += sx[c] * w[xcol(i, c)];
+                    step = step.max(w[xcol(i, c)].abs());
+                }
+                if i < nn {
+                    for j in 0..nu {
+                        trial.u[i][j] += su[j] * w[ucol(i, j)];
+                        step = step.max(w[ucol(i, j)].abs());
+                    }
+                }
+            }
+            trial.x[0] = p.x0;
+            clamp(p, &mut trial);
+            model += p.smoothing_cost(&trial);
+            let pred = phi_cur - model;
+            match p.merit(&trial) {
+                Some((phi_new, t_new, d_new)) if pred > 1e-12 * phi_cur.abs().max(1.0) && phi_new < phi_cur => {
+                    let rho = (phi_cur - phi_new) / pred;
+                    accepted = true;
+                    let dphi = phi_cur - phi_new;
+                    cur = trial;
+                    phi_cur = phi_new;
+                    t_cur = t_new;
+                    d_cur = d_new;
+                    lins = None;
+                    if rho > 0.25 {
+                        delta = (2.0 * delta).min(4.0);
+                    }
+                    if d_cur <= DEFECT_TOL && (step < STEP_TOL || dphi < 1e-9 * phi_cur) {
+                        status = Status::Converged;
+                    }
+                }
+                _ => {
+                    if pred <= 1e-12 * phi_cur.abs().max(1.0) && d_cur <= DEFECT_TOL {
+                        status = Status::Converged; // no model decrease left
+                    }
+                    delta *= 0.5;
+                }
+            }
+        }
+        let report = Progress { iteration: iterations, time: t_cur, defect: d_cur, trust_radius: delta, accepted };
+        history.push(report);
+        if !progress(&report) {
+            return Err(Error::invalid("the solve was cancelled by the progress callback"));
+        }
+        if status == Status::Converged {
+            break;
+        }
+        if delta < 1e-6 {
+            status = if d_cur <= DEFECT_TOL { Status::Converged } else { Status::Stalled };
+            break;
+        }
+    }
+    let Some((_, defect, _, dt)) = p.evaluate(&cur) else {
+        return Err(Error::numerical("the final iterate leaves the model's domain"));
+    };
+    Ok(Solution { iterate: cur, dt, defect, iterations, status, history })
+}
+
+/// Keep an iterate inside the bounds (removes the solver's tolerance-level excursions).
+fn clamp(p: &Problem, it: &mut Iterate) {
+    let nx = p.nx();
+    for x in &mut it.x {
+        for c in 0..nx {
+            x[c] = x[c].clamp(p.x_lb[c], p.x_ub[c]);
+        }
+    }
+    for u in &mut it.u {
+        for j in 0..2 {
+            u[j] = u[j].clamp(p.u_lb[j], p.u_ub[j]);
+        }
+    }
+}
+
+/// The state bounds of spec §5.3: |n| ≤ w, |ξ| ≤ 1, 0.5 ≤ v ≤ vMax, |vy| ≤ 20, |r| ≤ 5.
+pub fn state_bounds(half_width: f64, v_max: f64) -> (State, State) {
+    let mut lb = [0.0; 5];
+    let mut ub = [0.0; 5];
+    lb[N] = -half_width;
+    ub[N] = half_width;
+    lb[XI] = -1.0;
+    ub[XI] = 1.0;
+    lb[V] = 0.5;
+    ub[V] = v_max;
+    lb[VY] = -20.0;
+    ub[VY] = 20.0;
+    lb[R] = -5.0;
+    ub[R] = 5.0;
+    (lb, ub)
+}
+
+/// Input bounds: point mass `|at|, |an| ≤ aMax`; bicycle `ax` in ±aMax (MF: also inside the
+/// friction-ellipse range), `|δ| ≤ 1`.
+pub fn input_bounds(vehicle: &Vehicle, a_max: f64) -> (Input, Input) {
+    match vehicle {
+        Vehicle::PointMass => ([-a_max, -a_max], [a_max, a_max]),
+        Vehicle::Bicycle { chassis, tyres } => {
+            let (lo, hi) = match tyres {
+                Tyres::Linear(_) => (-a_max, a_max),
+                Tyres::MagicFormula(mf) => {
+                    let (lo, hi) = mf.ax_range(chassis);
+                    (lo.max(-a_max), hi.min(a_max))
+                }
+            };
+            ([lo, -1.0], [hi, 1.0])
+        }
+    }
+}

@@ -1,0 +1,267 @@
+//! Race line (spec seed001 §4.4, §6): reference lap times, invariants I1 I2 I5 I7 I8 I9 I11
+//! I18 I20, bad input. Default grids are coarse (ds 2 m for the bicycle, within 0.1 % of the
+//! ds 1 m references); `KINOLAB_LONG=1` runs the ds 1 m campaign and 3 laps.
+
+use kinolab::raceline::{self, verify, Method, Request, Shape, Vehicle};
+use kinolab::ErrorKind;
+
+fn long() -> bool {
+    std::env::var("KINOLAB_LONG").is_ok_and(|v| v == "1")
+}
+
+#[track_caller]
+fn rel(got: f64, want: f64, tol: f64) {
+    assert!(((got - want) / want).abs() <= tol, "got {got}, want {want} (rel tol {tol:e})");
+}
+
+fn req(shape: Shape, laps: usize, vehicle: Vehicle, method: Method, ds: f64) -> Request {
+    Request { shape, laps, vehicle, method, ds, ..Request::default() }
+}
+
+fn ellipse() -> Shape {
+    Shape::thesis_ellipse()
+}
+
+/// I1, I2, I18 and the time sum on any returned plan (the core checks them too; this is the
+/// independent test).
+fn invariants(p: &raceline::Plan) {
+    let n = p.s.len();
+    for i in 0..n {
+        assert!(p.n[i].abs() <= p.half_width + 1e-6, "I1 at {i}: n = {}", p.n[i]);
+        if !matches!(p.vehicle, Vehicle::Bicycle { tyres: raceline::Tyres::MagicFormula(_), .. }) || p.method != Method::Ocp {
+            assert!(p.ax[i].powi(2) + p.ay[i].powi(2) <= p.a_max.powi(2) * (1.0 + 1e-6), "I2 at {i}");
+        }
+    }
+    assert_eq!((p.n[0], p.xi[0], p.vy[0], p.v[0]), (0.0, 0.0, 0.0, p.v0), "I18");
+    if p.method == Method::Ocp && matches!(p.vehicle, Vehicle::Bicycle { .. }) {
+        assert_eq!(p.r[0], 0.0, "I18");
+    }
+    let sum: f64 = p.t.windows(2).map(|w| w[1] - w[0]).sum();
+    rel(sum, p.time, 1e-12);
+    rel(p.lap_times.iter().sum(), p.time, 1e-12);
+}
+
+#[test]
+fn i20_track_geometry() {
+    let t = raceline::Track::new(&ellipse(), 5.0).unwrap();
+    assert!((t.length() - 453.963).abs() < 0.01, "{}", t.length());
+    let (lo, hi) = t.curvature_range();
+    assert!((lo - 0.004986).abs() < 2e-6 && (hi - 0.046914).abs() < 2e-6, "{lo} {hi}");
+    let f = raceline::Track::new(&Shape::Flower, 5.0).unwrap();
+    assert!((f.length() - 1439.772).abs() < 0.01, "{}", f.length());
+    let (lo, hi) = f.curvature_range();
+    assert!((lo + 0.01875).abs() < 1e-5 && (hi - 0.01528).abs() < 1e-5, "{lo} {hi}");
+    // The start of the ellipse: (45, 0) heading +Y; a lap later the heading has turned by 2π.
+    let p = t.at(0.0);
+    assert!((p.x - 45.0).abs() < 1e-9 && p.y.abs() < 1e-9 && (p.psi - std::f64::consts::FRAC_PI_2).abs() < 1e-9);
+    let q = t.at(t.length() + 1.0);
+    let r = t.at(1.0);
+    assert!((q.psi - r.psi - std::f64::consts::TAU).abs() < 1e-9 && (q.x - r.x).abs() < 1e-9);
+    // The printed 45 × 90 ellipse (spec §2.1): 435.98 m.
+    let e90 = raceline::Track::new(&Shape::Ellipse { a: 45.0, b: 90.0 }, 5.0).unwrap();
+    assert!((e90.length() - 435.980).abs() < 0.01);
+}
+
+#[test]
+fn centerline_spline_through_ellipse_points_matches_the_ellipse() {
+    let k = 64;
+    let (x, y): (Vec<f64>, Vec<f64>) = (0..k)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::TAU / k as f64;
+            (45.0 * t.cos(), 95.0 * t.sin())
+        })
+        .unzip();
+    let t = raceline::Track::new(&Shape::Centerline { x, y }, 5.0).unwrap();
+    rel(t.length(), 453.963, 2e-4);
+    let (lo, hi) = t.curvature_range();
+    rel(hi, 0.046914, 0.02);
+    rel(lo, 0.004986, 0.05);
+}
+
+#[test]
+fn bad_tracks_get_clear_errors() {
+    let err = |shape: Shape, w: f64| raceline::Track::new(&shape, w).unwrap_err();
+    let e = err(Shape::Centerline { x: vec![0.0; 5], y: vec![0.0; 5] }, 5.0);
+    assert_eq!(e.message(), "a centre line needs at least 8 points (got 5)");
+    // A figure eight crosses itself.
+    let (x, y): (Vec<f64>, Vec<f64>) = (0..16)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::TAU / 16.0;
+            (100.0 * t.sin(), 50.0 * (2.0 * t).sin())
+        })
+        .unzip();
+    let e = err(Shape::Centerline { x, y }, 2.0);
+    assert!(e.message().contains("crosses itself"), "{}", e.message());
+    // A small circle (radius 10) with half-width 10.
+    let (x, y): (Vec<f64>, Vec<f64>) = (0..12)
+        .map(|i| {
+            let t = i as f64 * std::f64::consts::TAU / 12.0;
+            (10.0 * t.cos(), 10.0 * t.sin())
+        })
+        .unzip();
+    let e = err(Shape::Centerline { x: x.clone(), y: y.clone() }, 10.0);
+    assert!(e.message().contains("too tight for the half-width 10 m"), "{}", e.message());
+    // Clockwise.
+    let xr: Vec<f64> = x.iter().rev().copied().collect();
+    let yr: Vec<f64> = y.iter().rev().copied().collect();
+    let e = err(Shape::Centerline { x: xr, y: yr }, 2.0);
+    assert!(e.message().contains("clockwise"), "{}", e.message());
+    let mut xn = x.clone();
+    xn[3] = f64::NAN;
+    let e = err(Shape::Centerline { x: xn, y: y.clone() }, 2.0);
+    assert_eq!(e.message(), "track.x[3] must be finite (got NaN)");
+    assert_eq!(e.kind(), ErrorKind::InvalidInput);
+    let e = err(ellipse(), -1.0);
+    assert!(e.message().contains("half-width must be > 0"));
+    let e = raceline::plan(&Request { laps: 0, ..Request::default() }).unwrap_err();
+    assert_eq!(e.message(), "laps must be between 1 and 5 (got 0)");
+    let e = raceline::plan(&Request { ds: 0.01, ..Request::default() }).unwrap_err();
+    assert!(e.message().contains("ds must be >= 0.25"));
+}
+
+/// Spec §4.4 QSS baselines: centre line + FB 18.711 / 48.425 s, minimum curvature + FB
+/// 18.253 / 44.013 s (ds 1 m). The discrete curvature differs from the prototype's, hence 0.3 %.
+#[test]
+fn quasi_steady_baselines() {
+    for (shape, centre, mincurv, path) in [(ellipse(), 18.711, 18.253, 439.5), (Shape::Flower, 48.425, 44.013, 1388.9)] {
+        let c = raceline::plan(&req(shape.clone(), 1, Vehicle::PointMass, Method::Centerline, 1.0)).unwrap();
+        invariants(&c);
+        rel(c.time, centre, 3e-3);
+        let m = raceline::plan(&req(shape, 1, Vehicle::PointMass, Method::MinCurvature, 1.0)).unwrap();
+        invariants(&m);
+        rel(m.time, mincurv, 3e-3);
+        rel(m.path_length, path, 2e-3);
+        assert!(m.time < c.time);
+    }
+}
+
+/// §4.4: the linear bicycle, ellipse 1 lap, 18.058 s (ds 1); ds 2 within 0.2 %. Also I5, I11.
+#[test]
+fn ocp_linear_ellipse_one_lap() {
+    let ds = if long() { 1.0 } else { 2.0 };
+    let p = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
+    invariants(&p);
+    eprintln!("ellipse 1 lap: T = {} in {} iterations, defect {:e}, status {:?}", p.time, p.iterations, p.defect, p.status);
+    assert_eq!(p.status, raceline::Status::Converged);
+    assert!(p.defect <= 1e-6);
+    rel(p.time, 18.058, 2e-3);
+    // I5 method ordering.
+    let m = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::MinCurvature, ds)).unwrap();
+    let c = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Centerline, ds)).unwrap();
+    assert!(p.time <= m.time && m.time <= c.time, "{} {} {}", p.time, m.time, c.time);
+    // I11 time-domain re-simulation.
+    let sim = verify::resimulate(&p, 8);
+    eprintln!("I11: finish {} vs {}, max deviation {} m, final {} m", sim.finish_time, p.time, sim.max_deviation, sim.final_deviation);
+    rel(sim.finish_time, p.time, 1e-3);
+    assert!(sim.max_deviation <= 0.2, "{}", sim.max_deviation);
+    // Shape (§4.4): corner minima ≈ 13 m/s at the inner edge, |a| on the circle.
+    let vmin = p.v.iter().skip(20).fold(f64::INFINITY, |a, b| a.min(*b));
+    assert!((12.5..13.5).contains(&vmin), "{vmin}");
+    let on = p.ax.iter().zip(&p.ay).filter(|(a, b)| a.hypot(**b) >= 9.99).count();
+    assert!(on as f64 >= 0.9 * p.ax.len() as f64, "{on} of {}", p.ax.len());
+}
+
+/// I8: the point mass within 0.2 % of the bicycle (spec: 18.059 vs 18.058 s); I9: the point
+/// mass's grid convergence, |T(4) − T(2)|/T ≤ 0.1 %.
+#[test]
+fn point_mass_matches_the_bicycle_and_converges_in_ds() {
+    let pm2 = raceline::plan(&req(ellipse(), 1, Vehicle::PointMass, Method::Ocp, 2.0)).unwrap();
+    invariants(&pm2);
+    assert_eq!(pm2.status, raceline::Status::Converged);
+    rel(pm2.time, 18.059, 2e-3);
+    let pm4 = raceline::plan(&req(ellipse(), 1, Vehicle::PointMass, Method::Ocp, 4.0)).unwrap();
+    eprintln!("point mass: T(2) = {}, T(4) = {}, {} / {} iterations", pm2.time, pm4.time, pm2.iterations, pm4.iterations);
+    rel(pm4.time, pm2.time, 1e-3);
+    let bic = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 2.0)).unwrap();
+    rel(pm2.time, bic.time, 2e-3);
+    // The same line, to within half a metre everywhere.
+    let dn = pm2.n.iter().zip(&bic.n).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    assert!(dn < 0.5, "{dn}");
+}
+
+/// §4.4: 2 laps 35.261 s (ds 1); I7 lap additivity: the second lap 17.20 ± 0.05 s.
+#[test]
+fn ocp_linear_ellipse_two_laps() {
+    let ds = if long() { 1.0 } else { 2.0 };
+    let p = raceline::plan(&req(ellipse(), 2, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
+    invariants(&p);
+    eprintln!("ellipse 2 laps: T = {} laps {:?} in {} iterations", p.time, p.lap_times, p.iterations);
+    assert_eq!(p.status, raceline::Status::Converged);
+    rel(p.time, 35.261, 2e-3);
+    assert_eq!(p.lap_times.len(), 2);
+    assert!((p.lap_times[1] - 17.15).abs() < 0.06, "{:?}", p.lap_times);
+    let one = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
+    assert!((p.time - one.time - 17.20).abs() < 0.05, "T(2) − T(1) = {}", p.time - one.time);
+}
+
+/// §4.4: flower 1 lap 42.275 s (ds 1; ds 2: 42.304 s).
+#[test]
+fn ocp_linear_flower_one_lap() {
+    let ds = if long() { 1.0 } else { 2.0 };
+    let p = raceline::plan(&req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
+    invariants(&p);
+    eprintln!("flower 1 lap: T = {} in {} iterations, defect {:e}", p.time, p.iterations, p.defect);
+    assert_eq!(p.status, raceline::Status::Converged);
+    rel(p.time, 42.275, 2e-3);
+    let m = raceline::plan(&req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::MinCurvature, ds)).unwrap();
+    assert!(p.time < m.time, "I5");
+    let sim = verify::resimulate(&p, 8);
+    rel(sim.finish_time, p.time, 1e-3);
+    assert!(sim.max_deviation <= 0.2, "{}", sim.max_deviation);
+}
+
+/// §4.4: 3 laps 52.464 s (long campaign only).
+#[test]
+fn ocp_linear_ellipse_three_laps_long() {
+    if !long() {
+        return;
+    }
+    let p = raceline::plan(&req(ellipse(), 3, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
+    invariants(&p);
+    rel(p.time, 52.464, 2e-3);
+    let two = raceline::plan(&req(ellipse(), 2, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
+    assert!((p.time - two.time - 17.20).abs() < 0.05, "I7");
+}
+
+/// I9 for the bicycle (long campaign): |T(1) − T(0.5)|/T ≤ 0.1 %.
+#[test]
+fn bicycle_grid_convergence_long() {
+    if !long() {
+        return;
+    }
+    let a = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
+    let b = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 0.5)).unwrap();
+    rel(a.time, b.time, 1e-3);
+}
+
+/// The experimental MF car runs on the ellipse (spec §4.4: 18.255 s, ds 1; 18.256 ds 2) and
+/// satisfies its own limits: slip bounds, the friction-ellipse ax range (I3, I4).
+#[test]
+fn mf_bicycle_runs_on_the_ellipse() {
+    let p = raceline::plan(&req(ellipse(), 1, Vehicle::mf_bicycle(), Method::Ocp, 2.0)).unwrap();
+    invariants(&p);
+    eprintln!("MF ellipse: T = {} in {} iterations, defect {:e}, {:?}", p.time, p.iterations, p.defect, p.status);
+    assert_eq!(p.v0, 15.0);
+    assert!(p.alpha_f.iter().chain(&p.alpha_r).all(|a| a.abs() <= 0.175 + 1e-4));
+    assert!(p.ax.iter().all(|a| (-9.579..=8.347).contains(a)));
+    // A local optimum near the spec's 18.256 s (the prototype without the Lagrangian Hessian
+    // stalled at 18.46 s; allow 2 %).
+    assert!(p.time > 18.0 && p.time < 18.256 * 1.02, "{}", p.time);
+}
+
+#[test]
+fn mf_tyre_facts() {
+    let mf = raceline::MagicFormula::default();
+    let c = raceline::Chassis::default();
+    let l = mf.loads(&c, 0.0);
+    assert!((l.fz[0] - 7875.5).abs() < 0.1 && (l.fz[1] - 7324.8).abs() < 0.1);
+    assert!((l.b[0] - 7.81).abs() < 0.01 && (l.b[1] - 8.08).abs() < 0.01);
+    let zero = raceline::MagicFormula { radicand_min: 0.0, ..mf };
+    let (lo, hi) = zero.ax_range(&c);
+    assert!((lo + 9.579).abs() < 1e-3 && (hi - 8.347).abs() < 1e-3, "{lo} {hi}");
+    // I16: understeer gradient of the linear car.
+    let k = Vehicle::linear_bicycle().understeer_gradient();
+    assert!((k - 3.051e-3).abs() < 1e-6, "{k}");
+    // §4.5 eigenvalues: |λ| = 17.1 at 10 m/s.
+    assert!((Vehicle::linear_bicycle().lateral_eigenvalue(10.0) - 17.1).abs() < 0.05);
+}
