@@ -135,9 +135,12 @@ fn quasi_steady_baselines() {
     }
 }
 
-/// §4.4: the linear bicycle, ellipse 1 lap, 18.058 s (ds 1); ds 2 within 0.2 %. Also I5, I11.
+/// §4.4 on the thesis ellipse, linear bicycle: 1 lap 18.058 s, 2 laps 35.261 s (ds 1; the
+/// default ds 2 within 0.2 %); I7 additivity (lap 2 17.15 s, T(2) − T(1) = 17.20 ± 0.05 s);
+/// I5 method ordering; I11 time-domain re-simulation; the point mass: I8 (≤ 0.2 % from the
+/// bicycle), I9 (|T(4) − T(2)|/T ≤ 0.1 %), I12 (FB on the OCP path within 0.5 %).
 #[test]
-fn ocp_linear_ellipse_one_lap() {
+fn ellipse_reference_times_and_invariants() {
     let ds = if long() { 1.0 } else { 2.0 };
     let p = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
     invariants(&p);
@@ -145,26 +148,34 @@ fn ocp_linear_ellipse_one_lap() {
     assert_eq!(p.status, raceline::Status::Converged);
     assert!(p.defect <= 1e-6);
     rel(p.time, 18.058, 2e-3);
-    // I5 method ordering.
+    // I5 method ordering (spec 18.06 < 18.25 < 18.71).
     let m = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::MinCurvature, ds)).unwrap();
     let c = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Centerline, ds)).unwrap();
     assert!(p.time <= m.time && m.time <= c.time, "{} {} {}", p.time, m.time, c.time);
-    // I11 time-domain re-simulation.
+    // I11 time-domain re-simulation (spec: 18.059 vs 18.058 s, deviation 0.117 m).
     let sim = verify::resimulate(&p, 8);
     eprintln!("I11: finish {} vs {}, max deviation {} m, final {} m", sim.finish_time, p.time, sim.max_deviation, sim.final_deviation);
     rel(sim.finish_time, p.time, 1e-3);
     assert!(sim.max_deviation <= 0.2, "{}", sim.max_deviation);
-    // Shape (§4.4): corner minima ≈ 13 m/s at the inner edge, |a| on the circle.
+    // Shape (§4.4): corner minima ≈ 13 m/s, |a| on the circle almost everywhere, apexes at the
+    // inner edge.
     let vmin = p.v.iter().skip(20).fold(f64::INFINITY, |a, b| a.min(*b));
     assert!((12.5..13.5).contains(&vmin), "{vmin}");
     let on = p.ax.iter().zip(&p.ay).filter(|(a, b)| a.hypot(**b) >= 9.99).count();
     assert!(on as f64 >= 0.9 * p.ax.len() as f64, "{on} of {}", p.ax.len());
-}
+    assert!(p.n.iter().any(|n| *n > 4.999));
 
-/// I8: the point mass within 0.2 % of the bicycle (spec: 18.059 vs 18.058 s); I9: the point
-/// mass's grid convergence, |T(4) − T(2)|/T ≤ 0.1 %.
-#[test]
-fn point_mass_matches_the_bicycle_and_converges_in_ds() {
+    // Two laps.
+    let two = raceline::plan(&req(ellipse(), 2, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
+    invariants(&two);
+    eprintln!("ellipse 2 laps: T = {} laps {:?} in {} iterations", two.time, two.lap_times, two.iterations);
+    assert_eq!(two.status, raceline::Status::Converged);
+    rel(two.time, 35.261, 2e-3);
+    assert_eq!(two.lap_times.len(), 2);
+    assert!((two.lap_times[0] - 18.112).abs() < 0.03 && (two.lap_times[1] - 17.151).abs() < 0.03, "{:?}", two.lap_times);
+    assert!((two.time - p.time - 17.20).abs() < 0.05, "T(2) − T(1) = {}", two.time - p.time);
+
+    // The point mass.
     let pm2 = raceline::plan(&req(ellipse(), 1, Vehicle::PointMass, Method::Ocp, 2.0)).unwrap();
     invariants(&pm2);
     assert_eq!(pm2.status, raceline::Status::Converged);
@@ -172,32 +183,21 @@ fn point_mass_matches_the_bicycle_and_converges_in_ds() {
     let pm4 = raceline::plan(&req(ellipse(), 1, Vehicle::PointMass, Method::Ocp, 4.0)).unwrap();
     eprintln!("point mass: T(2) = {}, T(4) = {}, {} / {} iterations", pm2.time, pm4.time, pm2.iterations, pm4.iterations);
     rel(pm4.time, pm2.time, 1e-3);
-    let bic = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 2.0)).unwrap();
-    rel(pm2.time, bic.time, 2e-3);
-    // The same line, to within half a metre everywhere.
-    let dn = pm2.n.iter().zip(&bic.n).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-    assert!(dn < 0.5, "{dn}");
+    rel(pm2.time, p.time, 2e-3);
+    if ds == 2.0 {
+        let dn = pm2.n.iter().zip(&p.n).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+        assert!(dn < 0.5, "the same line to within 0.5 m: {dn}");
+    }
+    let k = raceline::fb::polyline_curvature(&pm2.x, &pm2.y);
+    let fb = raceline::fb::profile(&pm2.x, &pm2.y, &k, 10.0, 10.0, 100.0).unwrap();
+    eprintln!("I12: FB on the OCP path {} vs {}", fb.time(), pm2.time);
+    rel(fb.time(), pm2.time, 5e-3);
 }
 
-/// §4.4: 2 laps 35.261 s (ds 1); I7 lap additivity: the second lap 17.20 ± 0.05 s.
-#[test]
-fn ocp_linear_ellipse_two_laps() {
-    let ds = if long() { 1.0 } else { 2.0 };
-    let p = raceline::plan(&req(ellipse(), 2, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
-    invariants(&p);
-    eprintln!("ellipse 2 laps: T = {} laps {:?} in {} iterations", p.time, p.lap_times, p.iterations);
-    assert_eq!(p.status, raceline::Status::Converged);
-    rel(p.time, 35.261, 2e-3);
-    assert_eq!(p.lap_times.len(), 2);
-    assert!((p.lap_times[1] - 17.15).abs() < 0.06, "{:?}", p.lap_times);
-    let one = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
-    assert!((p.time - one.time - 17.20).abs() < 0.05, "T(2) − T(1) = {}", p.time - one.time);
-}
-
-/// §4.4: flower 1 lap 42.275 s (ds 1; ds 2: 42.304 s).
+/// §4.4: flower 1 lap 42.275 s (ds 1; the default ds 4 with RK4 substeps, I10, within 0.2 %).
 #[test]
 fn ocp_linear_flower_one_lap() {
-    let ds = if long() { 1.0 } else { 2.0 };
+    let ds = if long() { 1.0 } else { 4.0 };
     let p = raceline::plan(&req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::Ocp, ds)).unwrap();
     invariants(&p);
     eprintln!("flower 1 lap: T = {} in {} iterations, defect {:e}", p.time, p.iterations, p.defect);
@@ -234,19 +234,29 @@ fn bicycle_grid_convergence_long() {
     rel(a.time, b.time, 1e-3);
 }
 
-/// The experimental MF car runs on the ellipse (spec §4.4: 18.255 s, ds 1; 18.256 ds 2) and
-/// satisfies its own limits: slip bounds, the friction-ellipse ax range (I3, I4).
+/// The experimental MF car runs on the ellipse (spec §4.4: 18.255 s, ds 1; 18.256 s, ds 2) and
+/// satisfies its own limits: slip bounds, the friction-ellipse ax range (I3, I4). The default
+/// run is coarse (ds 4, 20 MF iterations after the linear warm start); the long one runs ds 2
+/// and the flower, where the thesis found no optimum (spec: 42.806 s).
 #[test]
-fn mf_bicycle_runs_on_the_ellipse() {
-    let p = raceline::plan(&req(ellipse(), 1, Vehicle::mf_bicycle(), Method::Ocp, 2.0)).unwrap();
-    invariants(&p);
-    eprintln!("MF ellipse: T = {} in {} iterations, defect {:e}, {:?}", p.time, p.iterations, p.defect, p.status);
-    assert_eq!(p.v0, 15.0);
-    assert!(p.alpha_f.iter().chain(&p.alpha_r).all(|a| a.abs() <= 0.175 + 1e-4));
-    assert!(p.ax.iter().all(|a| (-9.579..=8.347).contains(a)));
-    // A local optimum near the spec's 18.256 s (the prototype without the Lagrangian Hessian
-    // stalled at 18.46 s; allow 2 %).
-    assert!(p.time > 18.0 && p.time < 18.256 * 1.02, "{}", p.time);
+fn mf_bicycle_runs() {
+    let mut cases = vec![(ellipse(), if long() { 2.0 } else { 4.0 }, if long() { 160 } else { 80 }, 18.256)];
+    if long() {
+        cases.push((Shape::Flower, 4.0, 160, 42.806));
+    }
+    for (shape, ds, budget, spec) in cases {
+        let r = Request { max_iterations: Some(budget), ..req(shape, 1, Vehicle::mf_bicycle(), Method::Ocp, ds) };
+        let p = raceline::plan(&r).unwrap();
+        invariants(&p);
+        eprintln!("MF: T = {} in {} iterations, defect {:e}, {:?}", p.time, p.iterations, p.defect, p.status);
+        assert_eq!(p.v0, 15.0);
+        assert!(p.iterations <= budget);
+        assert!(p.alpha_f.iter().chain(&p.alpha_r).all(|a| a.abs() <= 0.175 + 1e-4));
+        assert!(p.ax.iter().all(|a| (-9.579..=8.347).contains(a)));
+        // A local optimum near the spec's IPOPT time (the prototype SCP without the Lagrangian
+        // Hessian stalled 1.1 % above it; allow 2 %).
+        assert!(p.time > spec * 0.99 && p.time < spec * 1.02, "{}", p.time);
+    }
 }
 
 #[test]
@@ -264,4 +274,43 @@ fn mf_tyre_facts() {
     assert!((k - 3.051e-3).abs() < 1e-6, "{k}");
     // §4.5 eigenvalues: |λ| = 17.1 at 10 m/s.
     assert!((Vehicle::linear_bicycle().lateral_eigenvalue(10.0) - 17.1).abs() < 0.05);
+}
+
+/// I14 similarity (point mass, exact on a similar grid): lengths × 4, v0 × 2 → T × 2;
+/// I15 monotonicity: a wider track or a larger aMax never makes the lap slower.
+#[test]
+fn similarity_and_monotonicity() {
+    let base = Request { vehicle: Vehicle::PointMass, ds: 4.0, ..Request::default() };
+    let a = raceline::plan(&base).unwrap();
+    let big = Request { shape: Shape::Ellipse { a: 180.0, b: 380.0 }, half_width: 20.0, ds: 16.0, v0: Some(20.0), ..base.clone() };
+    let b = raceline::plan(&big).unwrap();
+    eprintln!("I14: T = {} and {} (ratio {})", a.time, b.time, b.time / a.time);
+    rel(b.time / a.time, 2.0, 1e-4);
+    let wide = raceline::plan(&Request { half_width: 6.0, ..base.clone() }).unwrap();
+    assert!(wide.time <= a.time * (1.0 + 1e-3), "wider: {} vs {}", wide.time, a.time);
+    for m in [Method::Centerline, Method::MinCurvature] {
+        let lo = raceline::plan(&Request { method: m, ..base.clone() }).unwrap();
+        let hi = raceline::plan(&Request { method: m, a_max: 12.0, ..base.clone() }).unwrap();
+        assert!(hi.time < lo.time);
+    }
+}
+
+/// Not a test of speed (benches/raceline.rs is): with KINOLAB_TIMING=1, print how long the
+/// reference cases take in the test profile.
+#[test]
+fn timing_report() {
+    if std::env::var("KINOLAB_TIMING").is_err() {
+        return;
+    }
+    for (name, r) in [
+        ("bicycle ellipse ds2", req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 2.0)),
+        ("bicycle flower ds4", req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::Ocp, 4.0)),
+        ("point mass ellipse ds4", req(ellipse(), 1, Vehicle::PointMass, Method::Ocp, 4.0)),
+        ("MF ellipse ds4", req(ellipse(), 1, Vehicle::mf_bicycle(), Method::Ocp, 4.0)),
+        ("min-curvature flower ds2", req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::MinCurvature, 2.0)),
+    ] {
+        let t0 = std::time::Instant::now();
+        let p = raceline::plan(&r).unwrap();
+        eprintln!("{name}: {:.3} s wall, T = {:.4}, {} iterations, {:?}", t0.elapsed().as_secs_f64(), p.time, p.iterations, p.status);
+    }
 }

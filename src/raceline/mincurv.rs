@@ -10,7 +10,7 @@
 use super::track::TrackPoint;
 use crate::error::{Error, Result};
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
+use clarabel::solver::{NonnegativeConeT, ZeroConeT};
 
 /// The minimum-curvature offsets `n_i` at the given centre-line nodes, and clarabel's
 /// iteration count.
@@ -76,21 +76,12 @@ pub fn solve(nodes: &[TrackPoint], half_width: f64) -> Result<(Vec<f64>, u32)> {
     }
     let a = CscMatrix::new_from_triplets(row, n, ar, ac, av);
     let cones = [ZeroConeT(2), NonnegativeConeT(row - 2)];
-    let settings = DefaultSettingsBuilder::default()
-        .verbose(false)
-        .max_iter(100)
-        .build()
-        .map_err(|e| Error::numerical(format!("clarabel settings: {e:?}")))?;
-    let mut solver = DefaultSolver::new(&p, &q, &a, &b, &cones, settings)
-        .map_err(|e| Error::numerical(format!("minimum-curvature QP setup failed: {e:?}")))?;
-    solver.solve();
-    let sol = &solver.solution;
-    if !matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
+    let sol = super::conic::solve(&p, &q, &a, &b, &cones, "the minimum-curvature QP")?;
+    if !super::conic::solved(&sol) {
         return Err(Error::numerical(format!("the minimum-curvature QP was not solved ({:?})", sol.status)));
     }
     // Clip the solver's tolerance-level excursions so the line is exactly inside the track.
-    let nvec: Vec<f64> = sol.x.iter().map(|v| v.clamp(-half_width, half_width)).collect();
-    let mut nvec = nvec;
+    let mut nvec: Vec<f64> = sol.x.iter().map(|v| v.clamp(-half_width, half_width)).collect();
     nvec[0] = 0.0;
     nvec[1] = 0.0;
     Ok((nvec, sol.iterations))

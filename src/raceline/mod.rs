@@ -16,7 +16,7 @@
 //!
 //! Pieces: [`track`] (centre lines by arc length), [`spline`] (closed spline through points),
 //! [`model`] (Frenet dynamics, tyres), [`fb`] (speed profile), [`mincurv`] (QP), [`scp`]
-//! (SCP), [`verify`] (the invariants every plan is checked against, time-domain
+//! (SCP), [`conic`] (the clarabel call), [`verify`] (the invariants every plan is checked against, time-domain
 //! re-simulation).
 //!
 //! ```
@@ -25,6 +25,7 @@
 //! assert!((plan.time - 18.25).abs() < 0.1); // spec §4.4: 18.253 s
 //! ```
 
+pub mod conic;
 pub mod fb;
 pub mod mincurv;
 pub mod model;
@@ -100,8 +101,8 @@ pub struct Request {
     pub v_max: f64,
     /// Method, default [`Method::Ocp`].
     pub method: Method,
-    /// SCP iteration budget; default 60 (linear, point mass) or 100 (MF, after the linear
-    /// warm start's own 60).
+    /// SCP iteration budget, 1 … [`MAX_ITERATIONS`]; default 60, or 160 for the MF car (of which
+    /// the linear warm start takes at most half, and at most 60).
     pub max_iterations: Option<usize>,
     /// SCP initial guess, default [`InitialGuess::Centerline`].
     pub initial: InitialGuess,
@@ -402,6 +403,7 @@ impl Context {
         };
         let mf = matches!(self.vehicle, Vehicle::Bicycle { tyres: Tyres::MagicFormula(_), .. });
         let smoothing = check::non_negative("steerSmoothing", req.steer_smoothing.unwrap_or(if mf { 0.01 } else { 0.0 }))?;
+        let total = budget(if mf { 160 } else { 60 })?;
         let mut history = Vec::new();
         let mut iterations = 0;
         let guess = if mf {
@@ -412,7 +414,7 @@ impl Context {
             let lin_vehicle = Vehicle::Bicycle { chassis, tyres: Tyres::Linear(LinearTyres::default()) };
             let g = self.guess(&lin_vehicle, &n0)?;
             let p = self.problem(lin_vehicle, &g, 0.0)?;
-            let sol = scp::solve(&p, g, budget(60)?.min(60), progress)?;
+            let sol = scp::solve(&p, g, (total / 2).clamp(1, 60), progress)?;
             iterations += sol.iterations;
             history.extend(sol.history.iter().copied());
             sol.iterate
@@ -422,7 +424,7 @@ impl Context {
         let p = self.problem(self.vehicle, &guess, smoothing)?;
         let offset = iterations;
         let mut report = |pr: &Progress| progress(&Progress { iteration: pr.iteration + offset, ..*pr });
-        let sol = scp::solve(&p, guess, budget(if mf { 100 } else { 60 })?, &mut report)?;
+        let sol = scp::solve(&p, guess, total.saturating_sub(offset).max(1), &mut report)?;
         iterations += sol.iterations;
         history.extend(sol.history.iter().map(|pr| Progress { iteration: pr.iteration + offset, ..*pr }));
         self.ocp_plan(&p, sol, iterations, history)

@@ -16,7 +16,9 @@
 //!            ‖(āt + δat, ān + δan)‖ ≤ aMax                   (friction circle, point mass: exact)
 //!            |ᾱ + ∇αᵀδz| ≤ αmax + σ                          (slip bounds, MF)
 //! ```
-//! Jacobians by central differences of the RK4 map. Merit
+//! Once the defect is below [`HARD_DEFECT`] the slacks ν are dropped and the linearised dynamics
+//! are imposed exactly (a smaller KKT system); if that subproblem is infeasible it is re-solved
+//! with the slacks. Jacobians by central differences of the RK4 map. Merit
 //! `φ = Σ Δt_i + λ Σ ‖x_{i+1} − Φ_i‖₁ + λ Σ max(0, violation) (+ smoothing)`, ratio
 //! ρ = actual / predicted reduction: accept if ρ > 0, double Δ (cap 4) if ρ > 0.25, halve it if
 //! ρ ≤ 0 (λ = 5, Δ₀ = 1, ε = 1e−4, as the spec's prototype).
@@ -29,10 +31,7 @@
 use super::model::{rk4, Input, State, Tyres, Vehicle, N, R, V, VY, XI};
 use crate::error::{Error, Result};
 use clarabel::algebra::CscMatrix;
-use clarabel::solver::{
-    DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SecondOrderConeT, SolverStatus, SupportedConeT,
-    ZeroConeT,
-};
+use clarabel::solver::{NonnegativeConeT, SecondOrderConeT, SupportedConeT, ZeroConeT};
 
 /// Exact-penalty weight λ on defects and violations.
 pub const PENALTY: f64 = 5.0;
@@ -40,6 +39,8 @@ pub const PENALTY: f64 = 5.0;
 pub const PROX: f64 = 1e-4;
 /// Converged defect.
 pub const DEFECT_TOL: f64 = 1e-6;
+/// Below this defect the subproblem imposes the linearised dynamics exactly.
+pub const HARD_DEFECT: f64 = 1e-4;
 /// Converged scaled step.
 pub const STEP_TOL: f64 = 1e-4;
 
@@ -344,15 +345,14 @@ pub fn solve(
     let nw = nn * blk + nx;
     let xcol = |i: usize, c: usize| i * blk + c;
     let ucol = |i: usize, j: usize| i * blk + nx + j;
-    let nd = nn * nx;
     let circle_soft = p.circle_soft();
     let slip = p.alpha_max.is_some();
     // Soft items: one per node for the circle (bicycle), two per node for the slips (MF).
     let n_soft = if slip { 2 * (nn + 1) } else if circle_soft { nn + 1 } else { 0 };
-    let nvar = nw + 2 * nd + n_soft;
-    let col_np = |i: usize, c: usize| nw + i * nx + c;
-    let col_nm = |i: usize, c: usize| nw + nd + i * nx + c;
-    let col_sig = |k: usize| nw + 2 * nd + k;
+    // Once the iterate is nearly consistent the dynamics are imposed exactly (no defect
+    // slacks: a KKT system about 40 % smaller); a subproblem that is then infeasible is
+    // re-solved with the slacks.
+    let mut force_soft = false;
     let mut lins: Option<Vec<Lin>> = None;
     let mut softs: Vec<([f64; 2], [[f64; 7]; 2])> = Vec::new();
     while iterations < max_iterations {
@@ -375,6 +375,12 @@ pub fn solve(
         }
         let Some(lin) = lins.as_ref() else { break };
         iterations += 1;
+        let soft = force_soft || d_cur > HARD_DEFECT;
+        let nd = if soft { nn * nx } else { 0 };
+        let nvar = nw + 2 * nd + n_soft;
+        let col_np = |i: usize, c: usize| nw + i * nx + c;
+        let col_nm = |i: usize, c: usize| nw + nd + i * nx + c;
+        let col_sig = |k: usize| nw + 2 * nd + k;
         // ---- the convex subproblem ----
         let mut q = vec![0.0; nvar];
         let mut pdiag = vec![PROX; nw];
@@ -428,8 +434,10 @@ pub fn solve(
                 for j in 0..nu {
                     at.push(row, ucol(i, j), -lin[i].jac[c][nx + j]);
                 }
-                at.push(row, col_np(i, c), -1.0);
-                at.push(row, col_nm(i, c), 1.0);
+                if soft {
+                    at.push(row, col_np(i, c), -1.0);
+                    at.push(row, col_nm(i, c), 1.0);
+                }
                 b.push(lin[i].phi[c] - cur.x[i + 1][c]);
                 row += 1;
             }
@@ -523,18 +531,12 @@ pub fn solve(
         let a = CscMatrix::new_from_triplets(row, nvar, at.r, at.c, at.v);
         let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_zero), NonnegativeConeT(n_nonneg)];
         cones.extend((0..n_soc).map(|_| SecondOrderConeT(3)));
-        let settings = DefaultSettingsBuilder::default()
-            .verbose(false)
-            .max_iter(100)
-            .build()
-            .map_err(|e| Error::numerical(format!("clarabel settings: {e:?}")))?;
-        let mut solver = DefaultSolver::new(&pm, &q, &a, &b, &cones, settings)
-            .map_err(|e| Error::numerical(format!("SCP subproblem setup failed: {e:?}")))?;
-        solver.solve();
-        let sol = &solver.solution;
-        let solved = matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved);
+        let sol = super::conic::solve(&pm, &q, &a, &b, &cones, "the SCP subproblem")?;
+        let solved = super::conic::solved(&sol);
         let mut accepted = false;
-        if !solved {
+        if !solved && !soft {
+            force_soft = true; // the exact linearised dynamics do not fit the trust region
+        } else if !solved {
             failures += 1;
             if failures >= 4 {
                 return Err(Error::numerical(format!(
@@ -586,6 +588,7 @@ pub fn solve(
                     t_cur = t_new;
                     d_cur = d_new;
                     lins = None;
+                    force_soft = false;
                     if rho > 0.25 {
                         delta = (2.0 * delta).min(4.0);
                     }
