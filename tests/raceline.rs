@@ -309,6 +309,13 @@ fn timing_report() {
         ("MF ellipse ds4", req(ellipse(), 1, Vehicle::mf_bicycle(), Method::Ocp, 4.0)),
         ("min-curvature flower ds2", req(Shape::Flower, 1, Vehicle::linear_bicycle(), Method::MinCurvature, 2.0)),
     ] {
+        if r.method == Method::MinCurvature {
+            let t = raceline::Track::new(&r.shape, 5.0).unwrap();
+            let nodes = t.sample(t.length() / 720.0, 720);
+            let t0 = std::time::Instant::now();
+            let (_, it) = raceline::mincurv::solve(&nodes, 5.0).unwrap();
+            eprintln!("  min-curvature QP alone: {:.4} s, {it} clarabel iterations", t0.elapsed().as_secs_f64());
+        }
         let t0 = std::time::Instant::now();
         let p = raceline::plan(&r).unwrap();
         eprintln!("{name}: {:.3} s wall, T = {:.4}, {} iterations, {:?}", t0.elapsed().as_secs_f64(), p.time, p.iterations, p.status);

@@ -25,6 +25,9 @@
 //! assert!((plan.time - 18.25).abs() < 0.1); // spec §4.4: 18.253 s
 //! ```
 
+// `!(x > 0.0)` is the deliberate NaN-rejecting form throughout this family.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod conic;
 pub mod fb;
 pub mod mincurv;

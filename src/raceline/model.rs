@@ -17,6 +17,9 @@
 //!
 //! States are stored in `[f64; 5]` for both models (the point mass uses the first three).
 
+// Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 /// Standard gravity (m/s², Modelica `g_n`).
 pub const G: f64 = 9.80665;
 /// Slots of the state vector.

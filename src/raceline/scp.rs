@@ -28,6 +28,9 @@
 //! relative cost change is below `1e−9`. Stalled when Δ falls below 1e−6. Every accepted
 //! subproblem must be clarabel `Solved`/`AlmostSolved` (I21).
 
+// Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use super::model::{rk4, Input, State, Tyres, Vehicle, N, R, V, VY, XI};
 use crate::error::{Error, Result};
 use clarabel::algebra::CscMatrix;

@@ -2,6 +2,9 @@
 //! continuous) in the cumulative chord length, and the checks a drawn track must pass
 //! (issue #12: at least 8 points, no self-intersection).
 
+// Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use crate::error::{check, Error, Result};
 
 /// Fewest points of a centre line.

@@ -12,6 +12,9 @@
 //! Curvature is signed, `κ = (x′y″ − y′x″)/|c′|³` (spec §2.1 FIX 1), heading `ψt = atan2(y′, x′)`
 //! unwrapped (FIX 3). The arc-length map uses the shared [`ArcLengthTable`].
 
+// Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
+#![allow(clippy::needless_range_loop)]
+
 use super::spline::{first_self_intersection, PeriodicSpline};
 use crate::error::{check, Error, Result};
 use crate::numeric::arclength::{ArcLengthTable, ParametricSpeed};

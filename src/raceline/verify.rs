@@ -49,7 +49,7 @@ pub fn check_plan(p: &Plan, track: &Track) -> Result<()> {
             return fail(format!("{name}[{i}] is not finite"));
         }
     }
-    if !(p.time.is_finite() && p.time > 0.0) || !p.defect.is_finite() {
+    if !p.time.is_finite() || p.time <= 0.0 || !p.defect.is_finite() {
         return fail("the time or the defect is not finite".into());
     }
     let w = track.half_width();

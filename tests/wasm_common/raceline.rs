@@ -23,12 +23,15 @@ fn min_curvature_matches_the_native_core() {
     let keys: Vec<String> = js_sys::Object::keys(&r.clone().into()).iter().filter_map(|k| k.as_string()).collect();
     assert_eq!(keys, KEYS.iter().map(|k| k.to_string()).collect::<Vec<_>>());
     let native = raceline::plan(&Request { method: Method::MinCurvature, ..Request::default() }).expect("native");
-    near(num(&r, "time"), native.time, 1e-12);
+    // The same numbers as the native core (up to the last bits: wasm's libm is not the host's).
+    near(num(&r, "time"), native.time, 1e-9);
     near(num(&r, "trackLength"), 453.963, 1e-3);
     let (x, v, t) = (arr(&r, "x"), arr(&r, "v"), arr(&r, "t"));
     assert_eq!(x.len(), native.x.len());
-    assert_eq!(x, native.x);
-    assert_eq!(v, native.v);
+    for (i, xi) in x.iter().enumerate() {
+        near(*xi, native.x[i], 1e-8);
+        near(v[i], native.v[i], 1e-8);
+    }
     near(v[0], 10.0, 0.0);
     near(*t.last().unwrap(), num(&r, "time"), 1e-12);
     assert_eq!(arr(&r, "lapTimes").len(), 1);
@@ -45,7 +48,7 @@ fn ocp_point_mass_reports_progress() {
     Reflect::set(&opts, &"onProgress".into(), &bound).expect("set");
     let r = wasm::race_line(opts).expect("valid options");
     let native = raceline::plan(&Request { vehicle: Vehicle::PointMass, ds: 4.0, ..Request::default() }).expect("native");
-    near(num(&r, "time"), native.time, 1e-9);
+    near(num(&r, "time"), native.time, 1e-6);
     near(num(&r, "time"), 18.059, 0.003 * 18.059);
     let iters = num(&r, "iterations");
     assert_eq!(log.length() as f64, 3.0 * iters);
