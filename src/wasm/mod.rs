@@ -18,6 +18,7 @@ mod eta;
 mod parking;
 mod parse;
 mod tracking;
+mod raceline;
 mod trailer;
 mod velocity;
 
@@ -27,6 +28,7 @@ pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, plan_parking};
 pub use tracking::simulate_tracking;
+pub use raceline::race_line;
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 
