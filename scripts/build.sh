@@ -71,7 +71,7 @@ fi
 rm -rf dist
 mkdir -p dist/pkg dist/vendor/uplot
 cp -r www/. dist/
-cp pkg/kinolab.js pkg/kinolab_bg.wasm pkg/kinolab.d.ts pkg/node.js pkg/package.json dist/pkg/
+cp pkg/index.js pkg/index.d.ts pkg/kinolab.js pkg/kinolab_bg.wasm pkg/kinolab.d.ts pkg/node.js pkg/package.json dist/pkg/
 [ -f pkg/kinolab_bg.wasm.d.ts ] && cp pkg/kinolab_bg.wasm.d.ts dist/pkg/
 [ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
 cp -r node_modules/uplot/dist dist/vendor/uplot/dist

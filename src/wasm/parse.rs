@@ -188,7 +188,20 @@ fn describe(field: &str, e: &serde_json::Error) -> String {
             Some(i) => (&rest[..i], &rest[i + ", expected ".len()..]),
             None => (rest, ""),
         };
-        return format!("{field}: expected {}, got {}", expected_words(expected), unexpected_words(got));
+        let got = unexpected_words(got);
+        // A NaN or an infinity where a number belongs reads as the core's own check does
+        // ("start.x must be finite (got NaN)").
+        let non_finite = match got.as_str() {
+            "NaN" => Some("NaN"),
+            "Infinity" => Some("inf"),
+            "-Infinity" => Some("-inf"),
+            _ => None,
+        };
+        if let (Some(v), "f64" | "f32") = (non_finite, expected.trim()) {
+            let short = field.strip_prefix("options.").unwrap_or(field);
+            return format!("{short} must be finite (got {v})");
+        }
+        return format!("{field}: expected {}, got {got}", expected_words(expected));
     }
     if let Some(rest) = raw.strip_prefix("missing field ") {
         return format!("{field}: missing field `{}`", clip(rest.trim_matches('`'), 40));

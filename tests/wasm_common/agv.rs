@@ -114,7 +114,7 @@ fn agv_bad_input_throws_and_the_module_keeps_working() {
     // NaN cannot be written in JSON: set it directly.
     let opts = js(THESIS);
     Reflect::set(&get(&opts, "start"), &"theta".into(), &JsValue::from_f64(f64::NAN)).expect("set");
-    assert_eq!(message(wasm::agv_inversion(opts).expect_err("NaN")), "options.start.theta: expected a finite number, got NaN");
+    assert_eq!(message(wasm::agv_inversion(opts).expect_err("NaN")), "start.theta must be finite (got NaN)");
     assert_eq!(message(wasm::agv_inversion(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");
     // Still working.
     let r = wasm::agv_inversion(js(THESIS)).expect("valid options after errors");

@@ -246,10 +246,10 @@ fn dubins_bad_input_throws_and_the_module_keeps_working() {
     // Non-finite numbers cannot be written in JSON: set them directly.
     let opts = js(&air(r#","speed":1,"climbRate":1"#));
     Reflect::set(&get(&opts, "goal"), &"z".into(), &JsValue::from_f64(f64::NAN)).expect("set");
-    assert_eq!(message(wasm::dubins_airplane(opts).expect_err("NaN")), "options.goal.z: expected a finite number, got NaN");
+    assert_eq!(message(wasm::dubins_airplane(opts).expect_err("NaN")), "goal.z must be finite (got NaN)");
     let opts = js(&planar(r#","radius":1"#));
     Reflect::set(&get(&opts, "start"), &"theta".into(), &JsValue::from_f64(f64::INFINITY)).expect("set");
-    assert_eq!(message(wasm::dubins_path(opts).expect_err("inf")), "options.start.theta: expected a finite number, got Infinity");
+    assert_eq!(message(wasm::dubins_path(opts).expect_err("inf")), "start.theta must be finite (got inf)");
     assert_eq!(message(wasm::dubins_airplane(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");
     // The module still works.
     let r = airplane((2.0, 0.0, 3.0, 0.0), "");

@@ -110,7 +110,7 @@ fn bad_input_throws_an_error_and_the_next_call_still_works() {
     // Non-finite numbers cannot be written in JSON: set them directly.
     let opts = js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[1,1]}"#);
     Reflect::set(&get(&opts, "end"), &"x".into(), &JsValue::from_f64(f64::NAN)).expect("set");
-    assert_eq!(message(wasm::eta3_spline(opts).expect_err("NaN")), "options.end.x: expected a finite number, got NaN");
+    assert_eq!(message(wasm::eta3_spline(opts).expect_err("NaN")), "end.x must be finite (got NaN)");
     let err = wasm::eta3_spline(JsValue::UNDEFINED).expect_err("undefined");
     assert_eq!(message(err), "an options object is required");
     let err = wasm::eta3_spline(js(r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":1,"y":0,"theta":0},"eta":[-1,1]}"#))

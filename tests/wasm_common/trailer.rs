@@ -132,7 +132,7 @@ fn bad_input_throws_and_the_module_keeps_working() {
     // NaN cannot be written in JSON.
     let o = js(THESIS);
     Reflect::set(&get(&o, "start"), &"x".into(), &JsValue::from_f64(f64::NAN)).unwrap();
-    assert_eq!(message(wasm::plan_trailer(o).expect_err("NaN")), "options.start.x: expected a finite number, got NaN");
+    assert_eq!(message(wasm::plan_trailer(o).expect_err("NaN")), "start.x must be finite (got NaN)");
     assert_eq!(message(wasm::plan_trailer(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");
     let r = wasm::plan_trailer(js(THESIS)).expect("still works");
     near("deltaMax", num(&r, "deltaMax"), 0.7314, 1e-4);

@@ -155,7 +155,7 @@ fn bad_input_throws_and_the_module_keeps_working() {
     Reflect::set(&opts, &"vf".into(), &JsValue::from_f64(f64::NAN)).expect("set");
     let err = wasm::plan_velocity(opts).expect_err("NaN");
     assert_eq!(get(&err, "kind").as_string().as_deref(), Some("invalid-input"));
-    assert_eq!(message(err), "options.vf: expected a finite number, got NaN");
+    assert_eq!(message(err), "vf must be finite (got NaN)");
     let err = wasm::plan_velocity(js(&format!(r#"{{{ok},"aMax":1,"vMax":1,"v0":2}}"#).replace(r#""v0":0,"#, ""))).expect_err("v0 > vMax");
     assert_eq!(get(&err, "kind").as_string().as_deref(), Some("infeasible"));
     assert_eq!(message(wasm::plan_velocity(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");

@@ -46,7 +46,7 @@ export function measure(k, cases, { batches = 15, n = 300, layer = null } = {}) 
     const opts = given === 'parkingPreset0' ? k.parkingPresets()[0].options : given;
     const count = calls ?? n, rounds = calls ? Math.min(batches, 3) : batches;
     const time = (f) => {
-      for (let i = 0; i < Math.min(count, 300); i++) f(opts); // warm up
+      for (let i = 0; i < Math.min(count, 300, n); i++) f(opts); // warm up
       const v = [];
       for (let b = 0; b < rounds; b++) {
         const t0 = performance.now();

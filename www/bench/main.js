@@ -9,7 +9,7 @@ const fmt = (v) => (v === null || v === undefined ? '–' : v < 100 ? v.toFixed(
 const results = {};
 // `?quick`: few short batches (the end-to-end test); the figures are then rough.
 const quick = new URLSearchParams(location.search).has('quick');
-const settings = quick ? { batches: 3, n: 10 } : {};
+const settings = quick ? { batches: 1, n: 5 } : {};
 
 function row(label, r) {
   const tr = document.createElement('tr');
