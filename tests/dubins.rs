@@ -905,3 +905,20 @@ fn gap_prefers_the_loop_on_ties() {
         assert_close!(p.segments[0].length, TAU * 80.0, 1e-9);
     }
 }
+
+#[test]
+fn issue10_tiny_airspeed_and_speed_are_rejected() {
+    // `airspeed: 5e-324` gave fixedWing.duration = Infinity.
+    let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(4.0, 4.0, 3.0, std::f64::consts::FRAC_PI_2), 1.0, 1.0, 1.0);
+    let p = plan_airplane(&q).unwrap();
+    let (kind, msg) = err_msg(p.fixed_wing(5e-324));
+    assert_eq!(kind, ErrorKind::InvalidInput);
+    assert_eq!(msg, "airspeed must be at least 1e-9 m/s (got 5e-324)");
+    // The smallest accepted airspeed gives finite numbers.
+    let fw = p.fixed_wing(kinolab::dubins::MIN_SPEED).unwrap();
+    assert!(fw.duration.is_finite() && (fw.duration - fw.length_3d / 1e-9).abs() <= 1e-6 * fw.duration);
+    // The same for the horizontal speed of the request.
+    let mut q2 = q;
+    q2.speed = 5e-324;
+    assert_eq!(err_msg(plan_airplane(&q2)).1, "speed must be at least 1e-9 m/s (got 5e-324)");
+}

@@ -409,7 +409,9 @@ fn lp_fixed_steps_table() {
 // helpers (first hit vs global minimum, corner-keeping samples).
 
 fn ts_options(ts: f64, search: Search) -> LpOptions {
-    LpOptions { search, ts, ..LpOptions::default() }
+    // The thesis' examples need up to ~15,000 steps over all LPs (k* = 1066 for the AGV at
+    // Ts = 0.01): natively fine, above the browser-sized default budget.
+    LpOptions { search, ts, max_work: usize::MAX, ..LpOptions::default() }
 }
 
 #[test]
@@ -661,7 +663,7 @@ fn bad_inputs_give_precise_errors() {
     assert_eq!(msg(VelocityRequest { a0: 0.7, ..ok }), "initial acceleration a0 = 0.7 exceeds aMax = 0.5 in magnitude");
     assert_eq!(kind(VelocityRequest { af: -0.6, ..ok }), ErrorKind::Infeasible);
     // LP options.
-    assert_eq!(msg(ok.with_lp(None, Some(1))), "steps must be between 2 and 20000 (got 1)");
+    assert_eq!(msg(ok.with_lp(None, Some(1))), "steps must be between 2 and 2000 (got 1)");
     assert_eq!(msg(ok.with_lp(Some(0.0), None)), "ts must be > 0 (got 0)");
     assert!(msg(ok.with_lp(Some(1e-6), None)).contains("ts = 0.000001 is too small") || msg(ok.with_lp(Some(1e-6), None)).contains("too small"));
     // The same boundary violation through the LP mode.
@@ -675,11 +677,27 @@ fn fuzzed_inputs_never_panic() {
     let mut rng = SmallRng::seed_from_u64(31337);
     let wide = |rng: &mut SmallRng| -> f64 { let m = 10f64.powf(rng.gen_range(-4.0..4.0)); if rng.gen_bool(0.5) { m } else { -m } };
     let mut ok = 0;
+    let mut inaccurate = 0;
     for i in 0..3000 {
         let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
         let args = (sf, v0, a0, vf, af, jm);
-        let j = velocity::plan(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)).unwrap_or_else(|e| panic!("{e} for {args:?}"));
+        // Issue 10: a profile whose end state cannot be represented accurately (pieces of
+        // ~1e6 s when |af − a0|/jMax is huge against the time scale) is a `numerical` error,
+        // never a wrong answer; every returned profile reaches the target.
+        let req = VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm);
+        let j = match velocity::plan(&req) {
+            Ok(j) => j,
+            Err(e) => {
+                assert!(e.kind() == ErrorKind::Numerical && e.message().contains("badly conditioned"), "{e} for {args:?}");
+                let ratio = (af - a0).abs() / jm / (sf / jm).cbrt();
+                assert!(ratio > 1e3, "numerical error on well-conditioned data (ratio {ratio:.1e}) {args:?}");
+                inaccurate += 1;
+                continue;
+            }
+        };
         assert!(j.tf > 0.0 && j.tf.is_finite());
+        let p = velocity::Problem::from_request(&req).unwrap();
+        assert!(velocity::optimum::check_terminal(&p, &j.segments).is_ok(), "{args:?}");
         let (am, vm) = (wide(&mut rng).abs(), wide(&mut rng).abs());
         let req = VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, if i % 2 == 0 { -vm } else { 0.0 });
         match velocity::plan(&req) {
@@ -690,7 +708,8 @@ fn fuzzed_inputs_never_panic() {
             Err(e) => assert!(!e.message().is_empty()),
         }
     }
-    eprintln!("bounded fuzz: {ok} of 3000 solved");
+    eprintln!("bounded fuzz: {ok} of 3000 solved; jerk-only: {inaccurate} badly conditioned");
+    assert!(inaccurate < 800, "{inaccurate} numerical errors");
 }
 
 #[test]
@@ -726,4 +745,92 @@ fn teaching_first_hit_samples_and_flags() {
     assert!(s.t.len() <= 300 + 12 && s.t.len() >= 300 + 6, "{}", s.t.len());
     assert!(s.t.windows(2).all(|w| w[0] <= w[1]));
     assert!(s.v.iter().all(|&v| v <= 0.65 * (1.0 + 1e-12)) && s.a.iter().all(|&a| a.abs() <= 0.5 * (1.0 + 1e-12)));
+}
+
+// ---------------------------------------------------------------- issue 10 (fuzz campaign repros)
+
+#[test]
+fn issue10_wrong_end_state_is_a_numerical_error() {
+    // Returned a profile ending at s = −58 (instead of 1.4166) with only a warning. Reaching
+    // af = 156301 at jMax = 0.547 takes ≥ 2.9e5 s, over which |s| grows to ~1e15 m: no f64
+    // profile ends within 1e-8 of the data's scale, so it is a `numerical` error naming that.
+    let r = VelocityRequest::jerk_only(1.4165985794282738, -0.32715147361159325, 1.2545006331056356, -3.989149013068527, 156301.81397572032, 0.5472735459046436);
+    let e = velocity::plan(&r).expect_err("must not return a wrong profile");
+    assert_eq!(e.kind(), ErrorKind::Numerical);
+    assert!(e.message().contains("badly conditioned") && e.message().contains("misses the target by"), "{e}");
+    assert!(velocity::optimum(&r).is_err() && jerk_only::solve(r.distance, r.v0, r.a0, r.vf, r.af, r.j_max).is_err());
+    // jMax = 5e-7 with the Example 1 data ended at s = 3.2461: the pieces last ~1e7 s at
+    // ~1e7 m/s, so one ulp of a duration moves the end by ~1e-2 m: not representable either.
+    let r = VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-7);
+    let e = velocity::plan(&r).expect_err("must not return a wrong profile");
+    assert_eq!(e.kind(), ErrorKind::Numerical);
+    // A thousand times the jerk is well conditioned and exact.
+    let p = velocity::plan(&VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-4)).unwrap();
+    let end = end_of(0.0, 0.0, &p.segments);
+    assert!((end.s - 3.25).abs() < 1e-8 && (end.v - 2.25).abs() < 1e-9 && (end.a - 1.5).abs() < 1e-12, "{end:?}");
+}
+
+#[test]
+fn issue10_every_returned_profile_reaches_its_target() {
+    // Log-uniform magnitudes 1e-6..1e6, both problems: a result is within the documented
+    // end-state tolerance (`optimum::terminal_tolerance`) or an error; never a miss.
+    let mut rng = SmallRng::seed_from_u64(10);
+    let wide = |rng: &mut SmallRng| -> f64 { let m = 10f64.powf(rng.gen_range(-6.0..6.0)); if rng.gen_bool(0.5) { m } else { -m } };
+    let (mut solved, mut numerical) = (0, 0);
+    for i in 0..4000 {
+        let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
+        let req = if i % 2 == 0 {
+            VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)
+        } else {
+            let (am, vm) = (wide(&mut rng).abs().max(a0.abs()).max(af.abs()), wide(&mut rng).abs().max(v0.abs()).max(vf.abs()));
+            VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, -vm)
+        };
+        match velocity::plan(&req) {
+            Ok(p) => {
+                let prob = velocity::Problem::from_request(&req).unwrap();
+                assert!(velocity::optimum::check_terminal(&prob, &p.segments).is_ok(), "{req:?}");
+                assert!(p.tf.is_finite() && p.segments.iter().all(|g| g.duration.is_finite() && g.jerk.is_finite()));
+                solved += 1;
+            }
+            Err(e) => {
+                assert!(!e.message().is_empty() && e.message().len() < 600, "{e}");
+                if e.kind() == ErrorKind::Numerical {
+                    numerical += 1;
+                }
+            }
+        }
+    }
+    eprintln!("{solved} of 4000 solved, {numerical} numerical errors");
+    assert!(solved > 1500, "{solved}");
+}
+
+#[test]
+fn issue10_lp_steps_are_limited_and_budgeted() {
+    let ok = VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    // steps: 20000 (documented before, > 40 s in Chromium) is now outside the range.
+    let e = velocity::plan(&ok.with_lp(None, Some(20_000))).unwrap_err();
+    assert_eq!(e.message(), "steps must be between 2 and 2000 (got 20000)");
+    // At the limit the search stops at its work budget, 6000 steps over all LPs: three LPs of
+    // 2000 steps (the lower bound, the continuous optimum, just above it), then says so.
+    let r = velocity::plan(&ok.with_lp(None, Some(2_000))).unwrap();
+    let rep = r.lp.as_ref().unwrap();
+    assert_eq!(rep.calls.iter().map(|c| c.steps).collect::<Vec<_>>(), vec![2000, 2000, 2000]);
+    assert!(rep.warnings.iter().any(|w| w == "LP budget exhausted before the bisection converged"), "{:?}", rep.warnings);
+    assert!(r.tf >= 5.376923 && r.tf < 5.376923 * (1.0 + 2e-5), "{}", r.tf);
+    // Without a feasible horizon within the budget: a clear error. With the fixed-Ts search at
+    // Ts = 0.002 the AGV example needs k ≥ 5000 > 2000 steps: rejected up front.
+    let agv = VelocityRequest::bounded(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0);
+    let e = velocity::plan(&agv.with_lp(Some(0.002), None)).unwrap_err();
+    assert!(e.message().contains("too small for this problem") && e.message().contains("the limit is 2000"), "{e}");
+    // At Ts = 0.01 (k* = 1066 natively, tests above) the gallop 991, 992, 994, … spends the
+    // budget before it finds a feasible k.
+    let e = velocity::plan(&agv.with_lp(Some(0.01), None)).unwrap_err();
+    assert_eq!(e.kind(), ErrorKind::InvalidInput);
+    assert!(e.message().starts_with("the LP search ran out of its work budget (6000 steps over all LPs"), "{e}");
+    // N = 400 (the page's largest) converges within the budget, near the continuous optimum.
+    let r = velocity::plan(&ok.with_lp(None, Some(400))).unwrap();
+    let rep = r.lp.unwrap();
+    assert!(rep.calls.iter().map(|c| c.steps).sum::<usize>() <= lp::MAX_WORK);
+    assert!(rep.warnings.iter().all(|w| !w.contains("budget")), "{:?}", rep.warnings);
+    assert!((r.tf - 5.376923).abs() < 1e-4 * 5.376923, "{}", r.tf);
 }

@@ -279,20 +279,39 @@ impl AirplanePath {
     }
 
     /// 3-D length and time in the constant-airspeed (Owen) model at airspeed `airspeed` (m/s).
+    ///
+    /// Errors: `airspeed` not finite, below [`MIN_SPEED`] or above [`MAX_MAGNITUDE`].
     pub fn fixed_wing(&self, airspeed: f64) -> Result<FixedWingView> {
-        check::positive("airspeed", airspeed)?;
+        check_speed("airspeed", airspeed)?;
         let dz = self.goal.z - self.start.z;
         let length_3d = self.ground_length.hypot(dz);
-        Ok(FixedWingView {
-            length_3d,
-            duration: length_3d / airspeed,
-            flight_path_angle: self.flight_path_angle,
-        })
+        let duration = length_3d / airspeed;
+        if !(duration.is_finite() && length_3d.is_finite()) {
+            return Err(Error::numerical(format!(
+                "the fixed-wing time is not finite (3-D length {length_3d:e} m at airspeed {airspeed:e} m/s)"
+            )));
+        }
+        Ok(FixedWingView { length_3d, duration, flight_path_angle: self.flight_path_angle })
     }
 }
 
+/// Smallest accepted horizontal speed or airspeed (m/s): below it the times (length / speed)
+/// leave the range of finite numbers or lose all precision. (A tiny climb or sink rate is
+/// caught by the altitude check instead: it needs too many turning radii.)
+pub const MIN_SPEED: f64 = 1e-9;
+
+/// A speed in `[MIN_SPEED, MAX_MAGNITUDE]`.
+fn check_speed(name: &str, v: f64) -> Result<()> {
+    check::positive(name, v)?;
+    check::bounded(name, v, MAX_MAGNITUDE)?;
+    if v < MIN_SPEED {
+        return Err(Error::invalid(format!("{name} must be at least {MIN_SPEED:e} m/s (got {v:e})")));
+    }
+    Ok(())
+}
+
 fn check_pose3(name: &str, p: &Pose3) -> Result<()> {
-    check::bounded(&format!("{name}.z"), p.z, MAX_MAGNITUDE)?;
+    super::check_coordinate(name, "z", p.z, MAX_MAGNITUDE)?;
     super::check_pose(name, &p.planar())
 }
 
@@ -301,8 +320,7 @@ fn validate(r: &AirplaneRequest) -> Result<f64> {
     check_pose3("start", &r.start)?;
     check_pose3("goal", &r.goal)?;
     check_planar(&r.start.planar(), &r.goal.planar(), r.radius)?;
-    check::positive("speed", r.speed)?;
-    check::bounded("speed", r.speed, MAX_MAGNITUDE)?;
+    check_speed("speed", r.speed)?;
     check::positive("climb rate", r.climb_rate)?;
     check::bounded("climb rate", r.climb_rate, MAX_MAGNITUDE)?;
     if let Some(s) = r.sink_rate {

@@ -41,7 +41,7 @@ use crate::path::{Path, PathPoint};
 
 pub use airplane::{
     plan_airplane, AirplanePath, AirplaneRequest, AirplaneSamples, FixedWingView, Gap, HelixStyle,
-    MediumMode, Method, Pose3, Regime,
+    MediumMode, Method, Pose3, Regime, MIN_SPEED,
 };
 pub use prescribed::{prescribed_length, Family, PrescribedPath};
 pub use segment::{advance, point_on_chain};
@@ -174,7 +174,7 @@ pub struct DubinsPath {
     pub radius: f64,
     pub word: Word,
     /// The three segments of the word (some may have length 0).
-    pub segments: Vec<Segment>,
+    pub segments: [Segment; 3],
 }
 
 impl DubinsPath {
@@ -205,12 +205,19 @@ impl Path for DubinsPath {
     }
 }
 
+/// Validate one coordinate `name.field`; the field name is formatted only for the error.
+pub(crate) fn check_coordinate(name: &str, field: &str, value: f64, limit: f64) -> Result<()> {
+    if value.abs() <= limit {
+        return Ok(());
+    }
+    check::bounded(&format!("{name}.{field}"), value, limit).map(|_| ())
+}
+
 /// Validate a planar pose; `name` is used in messages ("start", "goal").
 pub(crate) fn check_pose(name: &str, p: &Pose) -> Result<()> {
-    check::bounded(&format!("{name}.x"), p.x, MAX_MAGNITUDE)?;
-    check::bounded(&format!("{name}.y"), p.y, MAX_MAGNITUDE)?;
-    check::bounded(&format!("{name}.theta"), p.theta, MAX_HEADING)?;
-    Ok(())
+    check_coordinate(name, "x", p.x, MAX_MAGNITUDE)?;
+    check_coordinate(name, "y", p.y, MAX_MAGNITUDE)?;
+    check_coordinate(name, "theta", p.theta, MAX_HEADING)
 }
 
 /// Validate a turning radius.

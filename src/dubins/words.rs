@@ -186,5 +186,5 @@ pub(crate) fn word_segments(radius: f64, word: Word, tpq: [f64; 3]) -> [Segment;
 
 /// Build a [`super::DubinsPath`] from a word and its normalised parameters.
 pub fn word_path(start: Pose, radius: f64, word: Word, tpq: [f64; 3]) -> super::DubinsPath {
-    super::DubinsPath { start, radius, word, segments: word_segments(radius, word, tpq).to_vec() }
+    super::DubinsPath { start, radius, word, segments: word_segments(radius, word, tpq) }
 }

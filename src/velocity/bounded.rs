@@ -17,7 +17,7 @@
 //! Where no profile exists the error says why (typically: the distance is too short to stop
 //! and restart without reversing below `vMin`).
 
-use super::{bounded_cruise, bounded_ramps, canonical, residual, Problem, Segment, VelocityRequest};
+use super::{residual, Problem, Segment, VelocityRequest};
 use crate::error::{Error, Result};
 
 /// Tolerance on the normalised end-state residual.
@@ -34,8 +34,6 @@ pub struct BoundedPlan {
     pub segments: Vec<Segment>,
     /// Name of the profile family that won ("cruise at vMax", "three ramps", ...).
     pub family: &'static str,
-    /// Number of candidates that passed verification.
-    pub valid_candidates: usize,
 }
 
 /// Convenience: solve from raw numbers (validated like [`super::plan`]).
@@ -50,34 +48,11 @@ pub fn solve_problem(p: &Problem) -> Result<Vec<Segment>> {
     Ok(solve_detailed(p)?.segments)
 }
 
-/// The optimum with its family name.
+/// The optimum with its family name (the hot path [`super::optimum::solve`], packed with
+/// allocated pieces).
 pub fn solve_detailed(p: &Problem) -> Result<BoundedPlan> {
-    check_boundary(p)?;
-    let n = p.normalized();
-    let mut cands = bounded_ramps::candidates(&n);
-    cands.extend(bounded_cruise::candidates(&n));
-    let mut best: Option<(f64, usize, &'static str, Vec<Segment>)> = None;
-    let mut valid = 0;
-    for (name, segs) in cands {
-        let Some(tf) = verify(&n, &segs) else { continue };
-        valid += 1;
-        let segs = canonical(&segs);
-        let better = match &best {
-            None => true,
-            Some((bt, bn, _, _)) => tf < bt * (1.0 - 1e-12) || (tf <= bt * (1.0 + 1e-12) && segs.len() < *bn),
-        };
-        if better {
-            best = Some((tf, segs.len(), name, segs));
-        }
-    }
-    match best {
-        Some((_, _, family, segs)) => {
-            let segments = p.denormalize(&segs);
-            let tf = segments.iter().map(|g| g.duration).sum();
-            Ok(BoundedPlan { tf, segments, family, valid_candidates: valid })
-        }
-        None => Err(diagnose(p)),
-    }
+    let o = super::optimum::solve(p)?;
+    Ok(BoundedPlan { tf: o.tf, segments: o.segments().to_vec(), family: o.family.as_str() })
 }
 
 /// End state and bounds check in normalised units; returns the duration when valid.
@@ -170,7 +145,7 @@ fn overshoot(p: &Problem) -> Result<()> {
 }
 
 /// Error when no candidate survived verification.
-fn diagnose(p: &Problem) -> Error {
+pub(crate) fn diagnose(p: &Problem) -> Error {
     if let Err(e) = overshoot(p) {
         return e;
     }

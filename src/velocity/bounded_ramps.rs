@@ -25,7 +25,8 @@
 //! more points; if it does not reproduce the miss (rounding trouble), the safeguarded dense
 //! sign-change scan plus bisection ([`super::poly::scan_roots`]) is used instead.
 
-use super::{jerk_only, poly, propagate, Problem, Segment};
+use super::optimum::Family;
+use super::{poly, propagate, Problem, Segment};
 
 /// Samples per sub-interval of the 1-D scans.
 const SCAN: usize = 160;
@@ -56,19 +57,23 @@ fn miss(p: &Problem, segs: Option<[Segment; 5]>) -> f64 {
 }
 
 /// Intervals of `[lo, hi]` where `|x| >= r` (r may be <= 0 meaning everywhere).
-fn outside(lo: f64, hi: f64, r2: f64) -> Vec<(f64, f64)> {
+fn outside(lo: f64, hi: f64, r2: f64) -> ([(f64, f64); 2], usize) {
+    let mut v = [(0.0, 0.0); 2];
     if r2 <= 0.0 {
-        return vec![(lo, hi)];
+        v[0] = (lo, hi);
+        return (v, 1);
     }
     let r = r2.sqrt();
-    let mut v = Vec::new();
+    let mut n = 0;
     if lo <= -r {
-        v.push((lo, hi.min(-r)));
+        v[n] = (lo, hi.min(-r));
+        n += 1;
     }
     if hi >= r {
-        v.push((lo.max(r), hi));
+        v[n] = (lo.max(r), hi);
+        n += 1;
     }
-    v
+    (v, n)
 }
 
 /// Maximum number of roots returned by [`roots_1d`].
@@ -142,19 +147,14 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
     (out, n)
 }
 
-/// Every candidate of the family (unverified: the caller checks bounds and residuals).
-pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
-    let mut out = Vec::new();
+/// Calls `f` on every candidate of the family with at least one plateau (unverified: the
+/// caller checks bounds and residuals), on the stack. The plateau-free members are the
+/// jerk-only extremals ([`super::jerk_only::visit`]), which the caller visits first.
+pub(crate) fn visit_plateaus(p: &Problem, f: &mut dyn FnMut(Family, &[Segment])) {
     let dv = p.vf - p.v0;
     let (a0, af, am) = (p.a0, p.af, p.a_max);
-    // No plateau: the jerk-only extremals.
-    for c in jerk_only::candidates_with(p, false) {
-        if c.valid {
-            out.push(("three ramps", c.segments));
-        }
-    }
     if !am.is_finite() {
-        return out;
+        return;
     }
     for sigma in [1.0, -1.0] {
         // Plateau at a1 = σ aMax; unknown a2, t2 from the velocity condition.
@@ -162,12 +162,13 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
         let t2_of = |a2: f64| (dv - (2.0 * am * am - 2.0 * a2 * a2 - a0 * a0 + af * af) / (2.0 * sigma)) / (sigma * am);
         let m = am * am - sigma * dv + (af * af - a0 * a0) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (-am, af.min(am)) } else { (af.max(-am), am) };
-        for (l, h) in outside(lo, hi, m) {
-            let f = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
-            let (roots, nr) = roots_1d(&f, l, h);
+        let (iv, ni) = outside(lo, hi, m);
+        for &(l, h) in &iv[..ni] {
+            let mf = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
+            let (roots, nr) = roots_1d(&mf, l, h);
             for &a2 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, t2_of(a2), a2, 0.0) {
-                    out.push(("plateau at the first acceleration peak", s.to_vec()));
+                    f(Family::PlateauFirst, &s);
                 }
             }
         }
@@ -176,12 +177,13 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
         let t6_of = |a1: f64| (dv - (2.0 * a1 * a1 - 2.0 * am * am - a0 * a0 + af * af) / (2.0 * sigma)) / (-sigma * am);
         let m2 = am * am + sigma * dv + (a0 * a0 - af * af) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (a0.max(-am), am) } else { (-am, a0.min(am)) };
-        for (l, h) in outside(lo, hi, m2) {
-            let f = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
-            let (roots, nr) = roots_1d(&f, l, h);
+        let (iv, ni) = outside(lo, hi, m2);
+        for &(l, h) in &iv[..ni] {
+            let mf = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
+            let (roots, nr) = roots_1d(&mf, l, h);
             for &a1 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, 0.0, a2, t6_of(a1)) {
-                    out.push(("plateau at the second acceleration peak", s.to_vec()));
+                    f(Family::PlateauSecond, &s);
                 }
             }
         }
@@ -196,12 +198,12 @@ pub(crate) fn candidates(p: &Problem) -> Vec<(&'static str, Vec<Segment>)> {
             let qb = f1 - f0 - qa;
             let coeffs = [f0, qb, qa];
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
-            for x in poly::real_roots(&coeffs, 0.0, bound) {
+            let (xs, nx) = poly::real_roots4(&coeffs, 0.0, bound);
+            for &x in &xs[..nx.min(xs.len())] {
                 if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
-                    out.push(("plateaus at both acceleration peaks", s.to_vec()));
+                    f(Family::PlateauBoth, &s);
                 }
             }
         }
     }
-    out
 }

@@ -86,13 +86,7 @@ pub fn solve(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Result<
 pub fn solve_problem(p: &Problem) -> Result<JerkPlan> {
     let n = p.normalized();
     let cands = candidates(&n);
-    let best = best_index(&cands).ok_or_else(|| {
-        let table: Vec<String> = cands.iter().map(|c| format!("{:?} tf={:.6}: {}", c.case, c.tf, c.note)).collect();
-        Error::numerical(format!(
-            "jerk-only planner found no valid candidate (this is a numerical failure: a solution always exists); candidates: [{}]",
-            table.join("; ")
-        ))
-    })?;
+    let best = best_index(&cands).ok_or_else(|| no_candidate(&cands))?;
     let t = p.time_scale();
     // To physical units in place (the same arithmetic as `Problem::denormalize`).
     let phys: Vec<JerkCandidate> = cands
@@ -112,15 +106,19 @@ pub fn solve_problem(p: &Problem) -> Result<JerkPlan> {
         JerkCase::Pjds | JerkCase::Pjs => 1.0,
         _ => -1.0,
     };
-    Ok(JerkPlan {
-        tf: b.tf,
-        u_m: sigma * p.j_max,
-        t1: b.t1,
-        t2: b.t2,
-        case: b.case,
-        segments: canonical(&b.segments),
-        candidates: phys,
-    })
+    // The end state is checked once more in physical units (refined or an error).
+    let segments = super::optimum::accept(p, &b.segments)?;
+    let tf = if segments == canonical(&b.segments) { b.tf } else { segments.iter().map(|g| g.duration).sum() };
+    Ok(JerkPlan { tf, u_m: sigma * p.j_max, t1: b.t1, t2: b.t2, case: b.case, segments, candidates: phys })
+}
+
+/// The `numerical` error when no candidate of the table verifies.
+pub(crate) fn no_candidate(cands: &[JerkCandidate]) -> Error {
+    let table: Vec<String> = cands.iter().map(|c| format!("{:?} tf={:.6}: {}", c.case, c.tf, c.note)).collect();
+    Error::numerical(format!(
+        "jerk-only planner found no valid candidate (this is a numerical failure: a solution always exists); candidates: [{}]",
+        table.join("; ")
+    ))
 }
 
 /// Index of the minimum-time valid candidate. Ties (within 1e-9 relative) go to the profile
@@ -161,30 +159,129 @@ pub fn quartic(p: &Problem, u: f64) -> [f64; 5] {
     ]
 }
 
-/// Every candidate (valid or not) for the problem `p` in its own units, in thesis order.
-/// Used with normalised data by [`solve_problem`] and by the bounded solver.
-pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
-    candidates_with(p, true)
+/// Why a candidate was kept or rejected. The teaching note is formatted from it only when the
+/// candidate table is asked for ([`candidates`]); the hot path ([`best`]) never formats.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Verdict {
+    /// Reaches the target within [`TOL_RESIDUAL`] with ordered switch times.
+    Valid,
+    /// A single bang that misses the target (normalised residual).
+    BangMiss(f64),
+    /// The spurious quartic root `D = u·tf − Δa = 0` (erratum E6).
+    Spurious,
+    /// Switch times out of order `(t1, t2)`.
+    OutOfOrder(f64, f64),
+    /// A two-switch profile that misses the target after propagation (normalised residual).
+    Miss(f64),
 }
 
-/// [`candidates`]; with `notes = false` the rejection notes are left empty (the bounded solver
-/// keeps only the valid candidates, so formatting them would be wasted work).
-pub(crate) fn candidates_with(p: &Problem, notes: bool) -> Vec<JerkCandidate> {
+impl Verdict {
+    /// The teaching note ("" when valid).
+    fn note(self) -> String {
+        match self {
+            Verdict::Valid => String::new(),
+            Verdict::BangMiss(r) => format!("single bang misses the target (residual {r:.2e})"),
+            Verdict::Spurious => "spurious root of the quartic (D = u·tf − Δa = 0, erratum E6)".into(),
+            Verdict::OutOfOrder(t1, t2) => format!("switch times out of order (t1 = {t1:.6}, t2 = {t2:.6})"),
+            Verdict::Miss(r) => format!("misses the target after propagation (residual {r:.2e})"),
+        }
+    }
+}
+
+/// One candidate on the stack (no allocation): the pieces are `segs[..n]`.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Cand {
+    pub case: JerkCase,
+    pub tf: f64,
+    pub t1: f64,
+    pub t2: f64,
+    pub residual: f64,
+    pub verdict: Verdict,
+    pub segs: [Segment; 3],
+    pub n: usize,
+}
+
+impl Cand {
+    pub fn valid(&self) -> bool {
+        self.verdict == Verdict::Valid
+    }
+    pub fn segments(&self) -> &[Segment] {
+        &self.segs[..self.n]
+    }
+}
+
+/// Number of pieces of [`canonical`]`(segs)`, without allocating.
+pub(crate) fn canonical_len(segs: &[Segment]) -> usize {
+    let mut n = 0;
+    let mut last = f64::NAN;
+    for g in segs {
+        if g.duration > 0.0 && (n == 0 || g.jerk != last) {
+            n += 1;
+            last = g.jerk;
+        }
+    }
+    n
+}
+
+/// Every candidate (valid or not) for the problem `p` in its own units, in thesis order.
+/// Used with normalised data by [`solve_problem`]: the teaching table with its notes.
+pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
     let mut out = Vec::with_capacity(6);
+    visit(p, |c| {
+        out.push(JerkCandidate {
+            case: c.case,
+            tf: c.tf,
+            t1: c.t1,
+            t2: c.t2,
+            valid: c.valid(),
+            residual: c.residual,
+            note: c.verdict.note(),
+            segments: c.segments().to_vec(),
+        })
+    });
+    out
+}
+
+/// The minimum-time valid candidate, decided on the stack: the same candidates and the same
+/// tie rule as [`best_index`] over [`candidates`] (so the same numbers), without building the
+/// table. `None` only on a numerical failure.
+pub(crate) fn best(p: &Problem) -> Option<Cand> {
+    let mut best: Option<(Cand, usize)> = None;
+    visit(p, |c| {
+        if !c.valid() {
+            return;
+        }
+        match &best {
+            None => best = Some((*c, canonical_len(c.segments()))),
+            Some((b, bn)) => {
+                let tie = (c.tf - b.tf).abs() <= 1e-9 * b.tf.max(1e-300);
+                if (!tie && c.tf < b.tf) || (tie && canonical_len(c.segments()) < *bn) {
+                    best = Some((*c, canonical_len(c.segments())));
+                }
+            }
+        }
+    });
+    best.map(|(c, _)| c)
+}
+
+/// Calls `f` on every candidate of `p` (its own units) in thesis order: the single bangs
+/// (PJDS, NJDS) where their duration is positive, then every positive real root of the `+`
+/// and the `−` quartic (PJS, NJS), each verified by exact propagation.
+pub(crate) fn visit(p: &Problem, mut f: impl FnMut(&Cand)) {
     let da = p.af - p.a0;
     let dv = p.vf - p.v0;
     let start = p.start();
     let target = p.target();
+    let none = Segment { duration: 0.0, jerk: 0.0 };
     // Degenerate single bangs.
     for (sigma, case) in [(1.0, JerkCase::Pjds), (-1.0, JerkCase::Njds)] {
         let u = sigma * p.j_max;
         let tau = da / u;
         if tau > 0.0 && tau.is_finite() {
-            let segs = vec![Segment { duration: tau, jerk: u }];
-            let r = residual(p, propagate(start, &segs), tau);
-            let valid = r <= TOL_RESIDUAL;
-            let note = if valid || !notes { String::new() } else { format!("single bang misses the target (residual {r:.2e})") };
-            out.push(JerkCandidate { case, tf: tau, t1: 0.0, t2: 0.0, valid, residual: r, note, segments: segs });
+            let segs = [Segment { duration: tau, jerk: u }, none, none];
+            let r = residual(p, propagate(start, &segs[..1]), tau);
+            let verdict = if r <= TOL_RESIDUAL { Verdict::Valid } else { Verdict::BangMiss(r) };
+            f(&Cand { case, tf: tau, t1: 0.0, t2: 0.0, residual: r, verdict, segs, n: 1 });
         }
     }
     // Two-switch extremals.
@@ -195,26 +292,23 @@ pub(crate) fn candidates_with(p: &Problem, notes: bool) -> Vec<JerkCandidate> {
         // the outer isolating interval short.
         let bound = poly::cauchy_bound(&q).min(poly::fujiwara_bound(&q));
         let (roots, nr) = poly::real_roots4(&q, 0.0, bound);
-        for &tau in &roots[..nr] {
+        for &tau in &roots[..nr.min(roots.len())] {
             if !(tau > 0.0) {
                 continue;
             }
             let d = u * tau - da;
-            let mut cand = JerkCandidate {
+            let mut cand = Cand {
                 case,
                 tf: tau,
                 t1: f64::NAN,
                 t2: f64::NAN,
-                valid: false,
                 residual: f64::INFINITY,
-                note: String::new(),
-                segments: Vec::new(),
+                verdict: Verdict::Spurious,
+                segs: [none; 3],
+                n: 0,
             };
             if d.abs() <= 1e-12 * (u.abs() * tau + da.abs() + 1.0) {
-                if notes {
-                    cand.note = "spurious root of the quartic (D = u·tf − Δa = 0, erratum E6)".into();
-                }
-                out.push(cand);
+                f(&cand);
                 continue;
             }
             let mut t2 = (0.75 * u * tau * tau - 0.5 * (3.0 * p.af - p.a0) * tau + da * da / (4.0 * u) + dv) / d;
@@ -223,15 +317,13 @@ pub(crate) fn candidates_with(p: &Problem, notes: bool) -> Vec<JerkCandidate> {
             cand.t2 = t2;
             let eps = 1e-9 * tau.max(1.0);
             if !(t1 >= -eps && t1 <= t2 + eps && t2 <= tau + eps) {
-                if notes {
-                    cand.note = format!("switch times out of order (t1 = {t1:.6}, t2 = {t2:.6})");
-                }
-                out.push(cand);
+                cand.verdict = Verdict::OutOfOrder(t1, t2);
+                f(&cand);
                 continue;
             }
             t1 = t1.clamp(0.0, tau);
             t2 = t2.clamp(t1, tau);
-            let mut segs = vec![
+            let mut segs = [
                 Segment { duration: t1, jerk: u },
                 Segment { duration: t2 - t1, jerk: -u },
                 Segment { duration: tau - t2, jerk: u },
@@ -245,29 +337,22 @@ pub(crate) fn candidates_with(p: &Problem, notes: bool) -> Vec<JerkCandidate> {
                     r = rb;
                 }
             }
-            let tf: f64 = segs.iter().map(|g| g.duration).sum();
-            cand.tf = tf;
+            cand.tf = segs.iter().map(|g| g.duration).sum();
             cand.t1 = segs[0].duration;
             cand.t2 = segs[0].duration + segs[1].duration;
             cand.residual = r;
-            cand.valid = r <= TOL_RESIDUAL;
-            if !cand.valid && notes {
-                cand.note = format!("misses the target after propagation (residual {r:.2e})");
-            }
-            cand.segments = segs;
-            out.push(cand);
+            cand.verdict = if r <= TOL_RESIDUAL { Verdict::Valid } else { Verdict::Miss(r) };
+            cand.segs = segs;
+            cand.n = 3;
+            f(&cand);
         }
     }
-    out
 }
 
 /// Up to three Newton steps on the three durations of a three-piece profile so that the end
 /// state hits `target`. Returns `None` if a step fails or makes a duration negative.
-pub(crate) fn polish(start: Kin, target: Kin, segs: &[Segment]) -> Option<Vec<Segment>> {
-    if segs.len() != 3 {
-        return None;
-    }
-    let mut cur = segs.to_vec();
+pub(crate) fn polish(start: Kin, target: Kin, segs: &[Segment; 3]) -> Option<[Segment; 3]> {
+    let mut cur = *segs;
     for _ in 0..3 {
         let end = propagate(start, &cur);
         let f = [end.s - target.s, end.v - target.v, end.a - target.a];

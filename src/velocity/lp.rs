@@ -28,8 +28,16 @@ use crate::error::{check, Error, Result};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
 
-/// Largest number of steps of one LP.
-pub const MAX_STEPS: usize = 20_000;
+/// Largest number of steps of one LP (one LP costs about `N` times a constant: sparse
+/// interior point). What one call may spend in total is [`LpOptions::max_work`].
+pub const MAX_STEPS: usize = 2_000;
+/// Default work budget of one search ([`LpOptions::max_work`]): the sum of the steps of all
+/// its LPs. Measured cost: about 0.35 ms per step and LP in Chromium (N = 1000: 0.34 s per LP),
+/// so 6,000 keeps one call within about 2 s there (e.g. N = 100: ~13 LPs, 0.5 s; N = 400:
+/// ~13 LPs, 1.8 s). When the next LP would exceed it the search stops: with a feasible horizon
+/// found it returns it (with a warning that the bisection did not converge), without one it is
+/// an error that says to use fewer steps.
+pub const MAX_WORK: usize = 6_000;
 /// Default number of steps of the fixed-N search.
 pub const DEFAULT_STEPS: usize = 100;
 /// Threshold on the optimal ε (normalised units) for "feasible".
@@ -58,13 +66,15 @@ pub struct LpOptions {
     pub k_max: Option<usize>,
     /// Budget of LP solves.
     pub max_lp_calls: usize,
+    /// Work budget: the sum of the steps of all LPs of the search (default [`MAX_WORK`]).
+    pub max_work: usize,
     /// Tighten the velocity bounds by `jMax·Ts²/8` so that they also hold between samples.
     pub tighten: bool,
 }
 
 impl Default for LpOptions {
     fn default() -> Self {
-        Self { search: Search::FixedSteps, ts: 0.01, steps: DEFAULT_STEPS, k_max: None, max_lp_calls: 80, tighten: false }
+        Self { search: Search::FixedSteps, ts: 0.01, steps: DEFAULT_STEPS, k_max: None, max_lp_calls: 80, max_work: MAX_WORK, tighten: false }
     }
 }
 
@@ -144,10 +154,15 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
     }
     let n = p.normalized();
     let t_scale = p.time_scale();
-    let lower = jerk_only::solve_problem(p)?.tf;
-    let lower_n = lower / t_scale;
+    let lower_n = jerk_only::best(&n).ok_or_else(|| Error::numerical("the jerk-only lower bound of the LP search failed"))?.tf;
+    // The continuous optimum: where the fixed-N search starts (not a bound: the LP checks the
+    // velocity only at the samples and can be slightly faster).
+    let exact_n = super::optimum::solve(p).map_or(lower_n, |o| o.tf / t_scale);
+    let lower = lower_n * t_scale;
     let mut calls: Vec<LpCall> = Vec::new();
-    let budget = o.max_lp_calls.max(1);
+    let max_calls = o.max_lp_calls.max(1);
+    // Stop before the next LP (of `next` steps) would exceed the call or the work budget.
+    let spent = |calls: &Vec<LpCall>, next: usize| calls.len() >= max_calls || calls.iter().map(|c| c.steps).sum::<usize>() + next > o.max_work;
     let run = |steps: usize, ts_n: f64, calls: &mut Vec<LpCall>| -> Option<Vec<f64>> {
         let (call, u) = feasibility_lp(&n, steps, ts_n, o.tighten);
         calls.push(LpCall { tf: call.tf * t_scale, ts: call.ts * t_scale, ..call });
@@ -162,22 +177,43 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
                 hi = Some((lower_n, u));
             } else {
                 lo = lower_n;
+                // Gallop from the continuous optimum (the LP optimum is within ~1e-4 of it),
+                // upwards while infeasible, downwards (to the lower bound) while feasible.
+                let t_e = exact_n.max(lower_n);
                 for i in 0..=40 {
-                    if calls.len() >= budget {
+                    if spent(&calls, steps) {
                         break;
                     }
-                    let t = lower_n * (1.0 + 1e-4 * 2f64.powi(i));
+                    let t = t_e * (1.0 + 1e-5 * (2f64.powi(i) - 1.0));
                     if let Some(u) = run(steps, t / steps as f64, &mut calls) {
                         hi = Some((t, u));
                         break;
                     }
                     lo = t;
                 }
+                if lo == lower_n {
+                    if let Some((h0, _)) = hi {
+                        // Feasible at the continuous optimum already (sampled bounds): go down.
+                        for i in 0..=40 {
+                            let t = h0 * (1.0 - 1e-5 * 2f64.powi(i));
+                            if t <= lower_n || spent(&calls, steps) {
+                                break;
+                            }
+                            match run(steps, t / steps as f64, &mut calls) {
+                                Some(u) => hi = Some((t, u)),
+                                None => {
+                                    lo = t;
+                                    break;
+                                }
+                            }
+                        }
+                    }
+                }
             }
             match hi {
                 None => None,
                 Some((mut h, mut hu)) => {
-                    while h - lo > 1e-6 * h && calls.len() < budget {
+                    while h - lo > 1e-6 * h && !spent(&calls, steps) {
                         let m = 0.5 * (lo + h);
                         match run(steps, m / steps as f64, &mut calls) {
                             Some(u) => {
@@ -207,13 +243,18 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
             let k_max = o.k_max.unwrap_or(20 * k_lo + 1000).min(MAX_STEPS);
             let mut last_bad = if o.search == Search::FixedTs { k_lo - 1 } else { 0 };
             let mut good: Option<(usize, Vec<f64>)> = None;
+            let mut exhausted = false;
             let mut i = 0u32;
             loop {
                 let k = match o.search {
                     Search::FixedTs => k_lo + (1usize << i.min(40)) - 1,
                     _ => 1usize << i.min(40),
                 };
-                if k > k_max || calls.len() >= budget {
+                if k > k_max {
+                    break;
+                }
+                if spent(&calls, k) {
+                    exhausted = true;
                     break;
                 }
                 if let Some(u) = run(k, ts_n, &mut calls) {
@@ -224,6 +265,14 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
                 i += 1;
             }
             match good {
+                None if exhausted => {
+                    return Err(Error::invalid(format!(
+                        "the LP search ran out of its work budget ({} steps over all LPs, {} LPs tried up to k = {last_bad}) before finding a feasible horizon at ts = {}; use a larger ts or the fixed-steps mode with fewer steps",
+                        o.max_work,
+                        calls.len(),
+                        o.ts
+                    )));
+                }
                 None => {
                     let kind = if o.search == Search::ThesisDoubling { "the thesis' doubling" } else { "the gallop" };
                     return Err(Error::infeasible(format!(
@@ -237,7 +286,7 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
                 }
                 Some((mut h, mut hu)) => {
                     let mut l = last_bad;
-                    while h - l > 1 && calls.len() < budget {
+                    while h - l > 1 && !spent(&calls, (h + l) / 2) {
                         let m = (h + l) / 2;
                         match run(m, ts_n, &mut calls) {
                             Some(u) => {
@@ -257,6 +306,14 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
     };
     let Some((steps, ts_n, u)) = found else {
         let last = calls.last().map(|c| c.status.clone()).unwrap_or_default();
+        if spent(&calls, o.steps) {
+            return Err(Error::invalid(format!(
+                "the LP search ran out of its work budget ({} steps over all LPs, {} LPs of {} steps) before finding a feasible horizon; use fewer steps (or the exact method)",
+                o.max_work,
+                calls.len(),
+                o.steps
+            )));
+        }
         return Err(Error::infeasible(format!(
             "no feasible horizon: {} LPs with {} steps up to tf = {:.6} s found none (last status {last}){}",
             calls.len(),

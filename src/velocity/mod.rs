@@ -12,6 +12,7 @@
 //! | [`bounded`] | jerk + acceleration + velocity bounds: driver, verification, infeasibility diagnosis |
 //! | `bounded_ramps` | profiles without a cruise: three jerk ramps with optional acceleration plateaus |
 //! | `bounded_cruise` | profiles with a cruise at `vMax`/`vMin`: two velocity-level halves |
+//! | [`optimum`] | the hot path: the family decided first, early exits, nothing allocated |
 //! | [`lp`] | the thesis' discretised LP (teaching mode) on Clarabel, with robust searches |
 //! | `teaching` | what the playground shows: corner-keeping samples, first hit vs global minimum |
 //!
@@ -27,8 +28,11 @@ mod bounded_cruise;
 mod bounded_ramps;
 pub mod jerk_only;
 pub mod lp;
+pub mod optimum;
 pub mod poly;
 mod teaching;
+
+pub use optimum::{optimum, Family, Optimum};
 
 pub use teaching::{case_name, case_sign};
 
@@ -374,10 +378,11 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
                 let family = case_name(jp.case).to_string();
                 Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
             } else {
-                let b = bounded::solve_detailed(&p)?;
-                let profile = VelocityProfile::new(p.start(), b.segments.clone());
-                let family = b.family.to_string();
-                Ok(VelocityPlan { tf: profile.duration(), segments: b.segments, profile, method: Method::Exact, family, jerk_only: None, lp: None })
+                let o = optimum::solve(&p)?;
+                let segments = o.segments().to_vec();
+                let profile = VelocityProfile::new(p.start(), segments.clone());
+                let family = o.family.as_str().to_string();
+                Ok(VelocityPlan { tf: profile.duration(), segments, profile, method: Method::Exact, family, jerk_only: None, lp: None })
             }
         }
         Method::Lp => {

@@ -31,7 +31,9 @@ export interface PlanVelocityOptions {
   method?: "exact" | "lp";
   /** LP only: fixed sampling time Ts (s); the number of steps is searched (thesis mode). */
   ts?: number;
-  /** LP only: fixed number of steps N (2 … 20000, default 100); tf is bisected. Not with ts. */
+  /** LP only: fixed number of steps N (2 … 2000, default 100); tf is bisected. Not with ts. The
+   *  search has a work budget (6000 steps over all its LPs, about 2 s in a browser): a large N
+   *  may stop before the bisection converges (warning) or fail with an error saying so. */
   steps?: number;
   /** About this many samples uniform in time (2 … 1e6, default 500); every switch time is added
    *  twice (left and right limit) so that the jerk plots as a staircase. */

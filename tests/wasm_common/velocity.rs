@@ -138,7 +138,7 @@ fn bad_input_throws_and_the_module_keeps_working() {
         (format!(r#"{{{ok},"method":"fast"}}"#), "method must be \"exact\" or \"lp\" (got \"fast\")"),
         (format!(r#"{{{ok},"ts":0.01}}"#), "ts and steps apply only to method \"lp\""),
         (format!(r#"{{{ok},"method":"lp","ts":0.01,"steps":100}}"#), "give either ts"),
-        (format!(r#"{{{ok},"method":"lp","steps":1}}"#), "steps must be between 2 and 20000 (got 1)"),
+        (format!(r#"{{{ok},"method":"lp","steps":1}}"#), "steps must be between 2 and 2000 (got 1)"),
         (format!(r#"{{{ok},"samples":1}}"#), "samples must be between 2 and 1000000 (got 1)"),
         (format!(r#"{{{ok},"jmax":1}}"#), "unknown field `jmax`"),
         (r#"{"distance":2,"v0":0,"a0":0,"vf":0,"af":0}"#.into(), "missing field `jMax`"),

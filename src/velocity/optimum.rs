@@ -1,0 +1,349 @@
+//! The hot path of the exact planner: decide the profile family first, allocate nothing.
+//!
+//! [`solve`] returns the same optimum as the full enumeration of [`super::bounded`] and the
+//! candidate table of [`super::jerk_only`] (the same candidates, verified by the same checks,
+//! compared by the same tie rule), but on the stack and with early exits, cheapest first:
+//!
+//! 1. **jerk only**: the best of the single bangs and the roots of the two quartics
+//!    ([`super::jerk_only::best`]); no notes, no table.
+//! 2. **rest to rest** (`v0 = a0 = vf = af = 0`, bounded): the classical symmetric S-curve in
+//!    closed form (accelerate to a peak velocity `vp` — with an acceleration plateau when
+//!    `vp > aMax²/jMax` — cruise at `vMax` if the distance allows, mirror). It is verified like
+//!    any candidate and falls through to step 3 if the check fails.
+//! 3. **bounds inactive**: the jerk-only optimum is a lower bound on the bounded minimum time
+//!    (the bounded feasible set is a subset); if it respects the bounds it is the optimum.
+//! 4. otherwise every bounded family ([`super::bounded_ramps`], [`super::bounded_cruise`]),
+//!    the jerk-only extremals of step 3 reused, each candidate verified as it is produced and
+//!    only the best kept.
+//!
+//! Every returned profile is checked once more in physical units ([`check_terminal`]): its
+//! end state, by exact propagation, must be the target to within a tolerance relative to the
+//! data (not to the profile, whose own magnitudes can be huge when the data are badly
+//! conditioned). A profile that fails is refined by Newton steps on its durations; if it still
+//! fails the result is a `numerical` error, never a wrong profile.
+
+use super::bounded::{self, verify};
+use super::jerk_only::{self, Cand, JerkCase};
+use super::{bounded_cruise, bounded_ramps, propagate, Kin, Method, Problem, Segment, VelocityRequest};
+use crate::error::{Error, Result};
+
+/// Most pieces of an optimal profile (a cruise with two plateaus: 3 + 1 + 3).
+pub const MAX_PIECES: usize = 7;
+
+/// Relative tolerance of the end-state check in physical units (see [`check_terminal`]).
+pub const TOL_TERMINAL: f64 = 1e-8;
+
+/// The profile family of an optimum: a jerk-only case or a bounded family.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Family {
+    /// Jerk only: a single bang `+jMax`.
+    Pjds,
+    /// Jerk only: a single bang `−jMax`.
+    Njds,
+    /// Jerk only: `+jMax` first, two switches.
+    Pjs,
+    /// Jerk only: `−jMax` first, two switches.
+    Njs,
+    /// Bounded: three jerk ramps, no plateau, no cruise (a jerk-only extremal within bounds).
+    ThreeRamps,
+    /// Bounded: an acceleration plateau at the first peak.
+    PlateauFirst,
+    /// Bounded: an acceleration plateau at the second peak.
+    PlateauSecond,
+    /// Bounded: acceleration plateaus at both peaks.
+    PlateauBoth,
+    /// Bounded: a cruise at `vMax`.
+    CruiseMax,
+    /// Bounded: a cruise at `vMin`.
+    CruiseMin,
+}
+
+impl Family {
+    /// The name shown by the playground ("PJS", "cruise at vMax", ...).
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Family::Pjds => "PJDS",
+            Family::Njds => "NJDS",
+            Family::Pjs => "PJS",
+            Family::Njs => "NJS",
+            Family::ThreeRamps => "three ramps",
+            Family::PlateauFirst => "plateau at the first acceleration peak",
+            Family::PlateauSecond => "plateau at the second acceleration peak",
+            Family::PlateauBoth => "plateaus at both acceleration peaks",
+            Family::CruiseMax => "cruise at vMax",
+            Family::CruiseMin => "cruise at vMin",
+        }
+    }
+
+    /// The family of a jerk-only case.
+    pub fn of_case(c: JerkCase) -> Self {
+        match c {
+            JerkCase::Pjds => Family::Pjds,
+            JerkCase::Njds => Family::Njds,
+            JerkCase::Pjs => Family::Pjs,
+            JerkCase::Njs => Family::Njs,
+        }
+    }
+}
+
+impl std::fmt::Display for Family {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// Up to [`MAX_PIECES`] canonical pieces on the stack.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Pieces {
+    segs: [Segment; MAX_PIECES],
+    n: usize,
+}
+
+impl Pieces {
+    const EMPTY: Pieces = Pieces { segs: [Segment { duration: 0.0, jerk: 0.0 }; MAX_PIECES], n: 0 };
+
+    /// The canonical form of `segs` (zero-length pieces dropped, equal jerks merged), as
+    /// [`super::canonical`] computes it.
+    fn canonical(segs: &[Segment]) -> Pieces {
+        let mut out = Pieces::EMPTY;
+        for g in segs {
+            if !(g.duration > 0.0) {
+                continue;
+            }
+            if out.n > 0 && out.segs[out.n - 1].jerk == g.jerk {
+                out.segs[out.n - 1].duration += g.duration;
+            } else if out.n < MAX_PIECES {
+                out.segs[out.n] = *g;
+                out.n += 1;
+            }
+        }
+        out
+    }
+    fn as_slice(&self) -> &[Segment] {
+        &self.segs[..self.n]
+    }
+}
+
+/// A minimum-time profile, on the stack.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Optimum {
+    /// Minimum time (s).
+    pub tf: f64,
+    /// The family of the profile.
+    pub family: Family,
+    /// Jerk only: the MTVP switch times (s; 0 for single bangs). NaN for bounded problems.
+    pub t1: f64,
+    /// See [`Optimum::t1`].
+    pub t2: f64,
+    pieces: Pieces,
+}
+
+impl Optimum {
+    /// The canonical constant-jerk pieces (physical units).
+    pub fn segments(&self) -> &[Segment] {
+        self.pieces.as_slice()
+    }
+}
+
+/// The exact minimum-time profile of a request (its `method` is ignored), validated like
+/// [`super::plan`], without the teaching details and without allocating.
+pub fn optimum(req: &VelocityRequest) -> Result<Optimum> {
+    let p = Problem::from_request(&VelocityRequest { method: Method::Exact, ts: None, steps: None, ..*req })?;
+    solve(&p)
+}
+
+/// [`optimum`] for validated data.
+pub fn solve(p: &Problem) -> Result<Optimum> {
+    let n = p.normalized();
+    if p.is_jerk_only() {
+        let Some(c) = jerk_only::best(&n) else { return Err(no_jerk_candidate(&n)) };
+        return finish(p, Family::of_case(c.case), c.segments(), (c.t1, c.t2), Some(c.tf));
+    }
+    bounded::check_boundary(p)?;
+    if n.v0 == 0.0 && n.a0 == 0.0 && n.vf == 0.0 && n.af == 0.0 {
+        if let Some((family, segs)) = rest_to_rest(&n) {
+            if verify(&n, &segs).is_some() {
+                return finish(p, family, &segs, NO_SWITCHES, None);
+            }
+        }
+    }
+    // The jerk-only extremals, kept for step 4; the best of them first (step 3).
+    let mut jo = [None::<Cand>; 24];
+    let mut njo = 0;
+    jerk_only::visit(&n, |c| {
+        if c.valid() && njo < jo.len() {
+            jo[njo] = Some(*c);
+            njo += 1;
+        }
+    });
+    let mut best = Best::default();
+    for c in jo[..njo].iter().flatten() {
+        best.consider(&n, Family::ThreeRamps, c.segments());
+    }
+    if let Some((tf, _, _)) = best.0 {
+        // The least time of all extremals is verified within bounds: nothing is faster.
+        let lower = jo[..njo].iter().flatten().map(|c| c.tf).fold(f64::INFINITY, f64::min);
+        if tf <= lower * (1.0 + 1e-12) {
+            return best.finish(p);
+        }
+    }
+    bounded_ramps::visit_plateaus(&n, &mut |family, segs| best.consider(&n, family, segs));
+    bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
+    if best.0.is_none() {
+        return Err(bounded::diagnose(p));
+    }
+    best.finish(p)
+}
+
+const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
+
+/// The best verified candidate so far: `(tf, family, canonical pieces)` (normalised units).
+#[derive(Default)]
+struct Best(Option<(f64, Family, Pieces)>);
+
+impl Best {
+    /// Verifies a candidate and keeps it if it is faster (ties within 1e-12 relative go to
+    /// fewer pieces, then to the earlier one), as the full enumeration decides.
+    fn consider(&mut self, n: &Problem, family: Family, segs: &[Segment]) {
+        let Some(tf) = verify(n, segs) else { return };
+        let c = Pieces::canonical(segs);
+        let better = match &self.0 {
+            None => true,
+            Some((bt, _, bp)) => tf < bt * (1.0 - 1e-12) || (tf <= bt * (1.0 + 1e-12) && c.n < bp.n),
+        };
+        if better {
+            self.0 = Some((tf, family, c));
+        }
+    }
+    fn finish(&self, p: &Problem) -> Result<Optimum> {
+        match &self.0 {
+            Some((_, family, pieces)) => finish(p, *family, pieces.as_slice(), NO_SWITCHES, None),
+            None => Err(bounded::diagnose(p)),
+        }
+    }
+}
+
+/// The rest-to-rest optimum in normalised units (`sf = jMax = 1`): see the module doc.
+fn rest_to_rest(n: &Problem) -> Option<(Family, [Segment; 7])> {
+    let (am, vm) = (n.a_max, n.v_max);
+    if !(am > 0.0 && vm > 0.0 && n.v_min <= 0.0) {
+        return None;
+    }
+    // Distance to accelerate from rest to rest at velocity v (and the same to stop).
+    let s_acc = |v: f64| if v <= am * am { v * v.sqrt() } else { 0.5 * v * (am + v / am) };
+    let (vp, cruise) = if 2.0 * s_acc(vm) <= 1.0 {
+        (vm, (1.0 - 2.0 * s_acc(vm)) / vm)
+    } else if 2.0 * am * am * am >= 1.0 {
+        (0.5f64.powf(2.0 / 3.0), 0.0)
+    } else {
+        // v (aMax + v/aMax) = 1, the root in its cancellation-free form.
+        (2.0 / (am + (am * am + 4.0 / am).sqrt()), 0.0)
+    };
+    let (ap, plateau) = if vp <= am * am { (vp.sqrt(), 0.0) } else { (am, vp / am - am) };
+    let g = |d: f64, j: f64| Segment { duration: d, jerk: j };
+    let segs = [g(ap, 1.0), g(plateau, 0.0), g(ap, -1.0), g(cruise, 0.0), g(ap, -1.0), g(plateau, 0.0), g(ap, 1.0)];
+    let family = if cruise > 0.0 {
+        Family::CruiseMax
+    } else if plateau > 0.0 {
+        Family::PlateauBoth
+    } else {
+        Family::ThreeRamps
+    };
+    Some((family, segs))
+}
+
+/// Denormalises the canonical pieces, checks the end state in physical units (refining once
+/// if needed) and packs the result. `tf_n`: the candidate's own normalised duration (jerk
+/// only, as the candidate table reports it); otherwise the sum of the physical pieces.
+fn finish(p: &Problem, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64), tf_n: Option<f64>) -> Result<Optimum> {
+    let ts = p.time_scale();
+    let mut phys = Pieces::EMPTY;
+    for g in segs_n {
+        if phys.n < MAX_PIECES {
+            phys.segs[phys.n] = Segment { duration: g.duration * ts, jerk: g.jerk * p.j_max };
+            phys.n += 1;
+        }
+    }
+    let mut pieces = Pieces::canonical(phys.as_slice());
+    let mut tf = match tf_n {
+        Some(t) => t * ts,
+        None => pieces.as_slice().iter().map(|g| g.duration).sum(),
+    };
+    if let Err(miss) = check_terminal(p, pieces.as_slice()) {
+        match refine(p, pieces.as_slice()) {
+            Some(r) if check_terminal(p, r.as_slice()).is_ok() => {
+                pieces = r;
+                tf = pieces.as_slice().iter().map(|g| g.duration).sum();
+            }
+            _ => return Err(inaccurate(p, pieces.as_slice(), miss)),
+        }
+    }
+    Ok(Optimum { tf, family, t1: t1 * ts, t2: t2 * ts, pieces })
+}
+
+/// Tolerances `(s, v, a)` of the end-state check: [`TOL_TERMINAL`] relative to the scale of
+/// the data (distance, boundary velocities and accelerations over the time scale
+/// `(distance/jMax)^(1/3)`).
+pub fn terminal_tolerance(p: &Problem) -> (f64, f64, f64) {
+    let t = p.time_scale();
+    let vs = p.v0.abs() + p.vf.abs();
+    let as_ = p.a0.abs() + p.af.abs();
+    let ss = p.sf + vs * t + as_ * t * t;
+    let vsc = vs + as_ * t + p.sf / t;
+    let asc = as_ + p.j_max * t;
+    (TOL_TERMINAL * ss, TOL_TERMINAL * vsc, TOL_TERMINAL * asc)
+}
+
+/// The end-state miss `(Δs, Δv, Δa)` of `segs` (physical units) when it exceeds the tolerance
+/// of [`terminal_tolerance`] (or is not finite).
+pub fn check_terminal(p: &Problem, segs: &[Segment]) -> std::result::Result<(), Kin> {
+    let e = propagate(p.start(), segs);
+    let miss = Kin::new(e.s - p.sf, e.v - p.vf, e.a - p.af);
+    let (ts, tv, ta) = terminal_tolerance(p);
+    if miss.s.abs() <= ts && miss.v.abs() <= tv && miss.a.abs() <= ta {
+        Ok(())
+    } else {
+        Err(miss)
+    }
+}
+
+/// Newton steps on the durations of a three-piece profile in physical units (the profiles
+/// that can lose accuracy are the long jerk-only ones).
+fn refine(p: &Problem, segs: &[Segment]) -> Option<Pieces> {
+    let three: [Segment; 3] = segs.try_into().ok()?;
+    let r = jerk_only::polish(p.start(), p.target(), &three)?;
+    Some(Pieces::canonical(&r))
+}
+
+fn inaccurate(p: &Problem, segs: &[Segment], miss: Kin) -> Error {
+    let tf: f64 = segs.iter().map(|g| g.duration).sum();
+    let (ts, _, _) = terminal_tolerance(p);
+    Error::numerical(format!(
+        "the optimal profile cannot be computed accurately for these data: it lasts {tf:.6e} s and misses the target by \
+         Δs = {:.3e} m, Δv = {:.3e} m/s, Δa = {:.3e} m/s² after exact propagation (tolerance on s: {ts:.1e} m); \
+         the data are badly conditioned (e.g. |af − a0| / jMax = {:.3e} s against a time scale (distance/jMax)^(1/3) = {:.3e} s)",
+        miss.s,
+        miss.v,
+        miss.a,
+        (p.af - p.a0).abs() / p.j_max,
+        p.time_scale()
+    ))
+}
+
+/// The error when no jerk-only candidate verifies (the table is built only here).
+fn no_jerk_candidate(n: &Problem) -> Error {
+    jerk_only::no_candidate(&jerk_only::candidates(n))
+}
+
+/// The end-state check of [`finish`] for a profile built elsewhere (the teaching table's
+/// optimum): the canonical pieces, refined if needed, or the `numerical` error.
+pub(crate) fn accept(p: &Problem, segs: &[Segment]) -> Result<Vec<Segment>> {
+    let pieces = Pieces::canonical(segs);
+    match check_terminal(p, pieces.as_slice()) {
+        Ok(()) => Ok(pieces.as_slice().to_vec()),
+        Err(miss) => match refine(p, pieces.as_slice()) {
+            Some(r) if check_terminal(p, r.as_slice()).is_ok() => Ok(r.as_slice().to_vec()),
+            _ => Err(inaccurate(p, pieces.as_slice(), miss)),
+        },
+    }
+}
