@@ -150,7 +150,14 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
 /// Calls `f` on every candidate of the family with at least one plateau (unverified: the
 /// caller checks bounds and residuals), on the stack. The plateau-free members are the
 /// jerk-only extremals ([`super::jerk_only::visit`]), which the caller visits first.
-pub(crate) fn visit_plateaus(p: &Problem, f: &mut dyn FnMut(Family, &[Segment])) {
+///
+/// `cutoff()` is the duration to beat (the best verified candidate so far, with the tie
+/// margin): a sub-interval whose least possible duration exceeds it is skipped without its
+/// root search. On every sub-interval the duration is a convex quadratic of the unknown
+/// (`t2` or `t6` is `C + x²/aMax`, the ramps are linear in it), so its minimum is at the end
+/// nearest the vertex (`a2 = σ·aMax`, resp. `a1 = −σ·aMax`); with both plateaus it grows with
+/// `t2`.
+pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn FnMut(Family, &[Segment])) {
     let dv = p.vf - p.v0;
     let (a0, af, am) = (p.a0, p.af, p.a_max);
     if !am.is_finite() {
@@ -163,7 +170,11 @@ pub(crate) fn visit_plateaus(p: &Problem, f: &mut dyn FnMut(Family, &[Segment]))
         let m = am * am - sigma * dv + (af * af - a0 * a0) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (-am, af.min(am)) } else { (af.max(-am), am) };
         let (iv, ni) = outside(lo, hi, m);
+        let tf_of = |a2: f64| sigma * (a1 - a0) + t2_of(a2) + sigma * (a1 - a2) + sigma * (af - a2);
         for &(l, h) in &iv[..ni] {
+            if tf_of((sigma * am).clamp(l, h)) > cutoff() {
+                continue;
+            }
             let mf = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
             let (roots, nr) = roots_1d(&mf, l, h);
             for &a2 in &roots[..nr] {
@@ -178,7 +189,11 @@ pub(crate) fn visit_plateaus(p: &Problem, f: &mut dyn FnMut(Family, &[Segment]))
         let m2 = am * am + sigma * dv + (a0 * a0 - af * af) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (a0.max(-am), am) } else { (-am, a0.min(am)) };
         let (iv, ni) = outside(lo, hi, m2);
+        let tf_of = |a1: f64| sigma * (a1 - a0) + sigma * (a1 - a2) + t6_of(a1) + sigma * (af - a2);
         for &(l, h) in &iv[..ni] {
+            if tf_of((-sigma * am).clamp(l, h)) > cutoff() {
+                continue;
+            }
             let mf = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
             let (roots, nr) = roots_1d(&mf, l, h);
             for &a1 in &roots[..nr] {
@@ -191,6 +206,9 @@ pub(crate) fn visit_plateaus(p: &Problem, f: &mut dyn FnMut(Family, &[Segment]))
         let cc = (af * af - a0 * a0) / (2.0 * sigma);
         let c = sigma * (dv - cc) / am;
         let base = c.max(0.0);
+        if sigma * (sigma * am - a0) + base + 2.0 * am + (base - c) + sigma * (af + sigma * am) > cutoff() {
+            continue;
+        }
         let g = |x: f64| miss(p, build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c));
         let (f0, f1, f2) = (g(0.0), g(1.0), g(2.0));
         if f0.is_finite() && f1.is_finite() && f2.is_finite() {

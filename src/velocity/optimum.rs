@@ -187,8 +187,13 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
             return best.finish(p);
         }
     }
-    bounded_ramps::visit_plateaus(&n, &mut |family, segs| best.consider(&n, family, segs));
+    // The cruises first (closed forms, cheap): their time prunes the plateau families.
     bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
+    let cutoff = std::cell::Cell::new(best.cutoff());
+    bounded_ramps::visit_plateaus(&n, &|| cutoff.get(), &mut |family, segs| {
+        best.consider(&n, family, segs);
+        cutoff.set(best.cutoff());
+    });
     if best.0.is_none() {
         return Err(bounded::diagnose(p));
     }
@@ -197,23 +202,41 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
 
 const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
 
+/// Order of the families in the full enumeration (for ties).
+fn rank(f: Family) -> u8 {
+    match f {
+        Family::CruiseMax | Family::CruiseMin => 2,
+        Family::PlateauFirst | Family::PlateauSecond | Family::PlateauBoth => 1,
+        _ => 0,
+    }
+}
+
 /// The best verified candidate so far: `(tf, family, canonical pieces)` (normalised units).
 #[derive(Default)]
 struct Best(Option<(f64, Family, Pieces)>);
 
 impl Best {
-    /// Verifies a candidate and keeps it if it is faster (ties within 1e-12 relative go to
-    /// fewer pieces, then to the earlier one), as the full enumeration decides.
+    /// Verifies a candidate and keeps it if it is faster. Ties within 1e-12 relative go to
+    /// fewer pieces, then to the family earlier in the enumeration order (ramps, plateaus,
+    /// cruises: the cruises are visited first but rank last), then to the earlier one: the
+    /// decision of the full enumeration.
     fn consider(&mut self, n: &Problem, family: Family, segs: &[Segment]) {
         let Some(tf) = verify(n, segs) else { return };
         let c = Pieces::canonical(segs);
         let better = match &self.0 {
             None => true,
-            Some((bt, _, bp)) => tf < bt * (1.0 - 1e-12) || (tf <= bt * (1.0 + 1e-12) && c.n < bp.n),
+            Some((bt, bf, bp)) => {
+                let tie = tf <= bt * (1.0 + 1e-12);
+                tf < bt * (1.0 - 1e-12) || (tie && c.n < bp.n) || (tie && c.n == bp.n && rank(family) < rank(*bf))
+            }
         };
         if better {
             self.0 = Some((tf, family, c));
         }
+    }
+    /// The duration a candidate must not exceed to have a chance (infinite before the first).
+    fn cutoff(&self) -> f64 {
+        self.0.as_ref().map_or(f64::INFINITY, |(t, _, _)| t * (1.0 + 1e-12))
     }
     fn finish(&self, p: &Problem) -> Result<Optimum> {
         match &self.0 {
