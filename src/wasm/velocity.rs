@@ -142,7 +142,9 @@ struct Options {
     #[serde(default)]
     #[tsify(optional)]
     ts: Option<f64>,
-    /// LP only: fixed number of steps N (default 100); tf is bisected. Not with ts.
+    /// LP only: fixed number of steps N (2 … 2000, default 100); tf is bisected. Not with ts.
+    /// The search has a work budget (6000 steps over all its LPs, about 2 s in a browser): a
+    /// large N may stop before the bisection converges (warning) or fail with an error saying so.
     #[serde(default)]
     #[tsify(optional)]
     steps: Option<usize>,
