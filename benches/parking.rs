@@ -5,7 +5,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinolab::parking::{self, evaluate, presets, search::Context, scene::Scene};
+use kinolab::parking::{self, evaluate, presets, search::Context, Scene};
 
 fn bench_evaluation(c: &mut Criterion) {
     let p = presets::thesis_garage();

@@ -5,6 +5,7 @@
 //!
 //! | module | method |
 //! |---|---|
+//! | [`collision`] | shared: convex obstacles, oriented body rectangles, signed separating-axis gap, swept checks |
 //! | [`agv`] | time-optimal dynamic path inversion of an AGV: rear η³ path, forward path, speed plan, steering δ(t) |
 //! | [`dubins`] | Dubins car (six words, prescribed length) and time-optimal Dubins airplane |
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
@@ -16,6 +17,7 @@
 //! else in the crate knows about JavaScript.
 
 pub mod agv;
+pub mod collision;
 pub mod dubins;
 pub mod error;
 pub mod eta;

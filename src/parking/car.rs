@@ -1,6 +1,7 @@
 //! The car-like vehicle (spec §1.1, §5.0): rear-axle reference point, wheelbase, steering
 //! limit, curvature-rate bound and the body rectangle.
 
+use crate::collision::Body;
 use crate::error::{check, Error, Result};
 use crate::geometry::DVec2;
 
@@ -32,21 +33,39 @@ impl Default for Car {
 
 /// Largest accepted size of a car dimension (m).
 const MAX_SIZE: f64 = 100.0;
+/// Smallest accepted wheelbase and width (m): below that the sampling rules of the search
+/// (body-point steps ∝ 1 + κM·reach) would explode.
+const MIN_SIZE: f64 = 0.1;
 
 impl Car {
-    /// Checks every field ("car.width must be > 0 (got -1)").
+    /// The mid-size car of the scene families (issue #14): 4.4 m × 1.8 m, wheelbase 2.6 m,
+    /// overhangs 0.9 m, δM = 0.55 rad (κM = 0.236 1/m, turning radius 4.24 m), κ̇M = 2.5 1/m².
+    pub fn midsize() -> Self {
+        Self { wheelbase: 2.6, max_steer: 0.55, max_curvature_rate: 2.5, rear_overhang: 0.9, front_overhang: 0.9, width: 1.8 }
+    }
+
+    /// Checks every field ("car.width must be > 0 (got -1)"); degenerate cars (a wheelbase or
+    /// width under 0.1 m, a steering limit under 0.05 rad, κ̇M under 0.001) are rejected up front.
     pub fn validate(&self) -> Result<()> {
+        let range = |name: &str, v: f64, lo: f64, hi: f64, unit: &str| -> Result<f64> {
+            if !(lo..=hi).contains(&v) {
+                return Err(Error::invalid(format!("{name} must be between {lo} and {hi}{unit} (got {v})")));
+            }
+            Ok(v)
+        };
         let l = check::positive("car.wheelbase", self.wheelbase)?;
-        check::bounded("car.wheelbase", l, MAX_SIZE)?;
+        range("car.wheelbase", l, MIN_SIZE, MAX_SIZE, " m")?;
         let d = check::positive("car.maxSteer", self.max_steer)?;
         if d >= 1.5 {
             return Err(Error::invalid(format!("car.maxSteer must be < 1.5 rad (got {d})")));
         }
+        range("car.maxSteer", d, 0.05, 1.5, " rad")?;
         let r = check::positive("car.maxCurvatureRate", self.max_curvature_rate)?;
-        check::bounded("car.maxCurvatureRate", r, 1e3)?;
+        range("car.maxCurvatureRate", r, 1e-3, 1e3, " 1/m²")?;
         check::bounded("car.rearOverhang", check::non_negative("car.rearOverhang", self.rear_overhang)?, MAX_SIZE)?;
         check::bounded("car.frontOverhang", check::non_negative("car.frontOverhang", self.front_overhang)?, MAX_SIZE)?;
-        check::bounded("car.width", check::positive("car.width", self.width)?, MAX_SIZE)?;
+        let w = check::positive("car.width", self.width)?;
+        range("car.width", w, MIN_SIZE, MAX_SIZE, " m")?;
         Ok(())
     }
 
@@ -85,19 +104,6 @@ impl Car {
 
     /// Body rectangle at a rear-axle position `p` with unit forward axis `f`.
     pub fn body(&self, p: DVec2, f: DVec2) -> Body {
-        let left = f.perp();
-        let c = self.local_corners().map(|b| p + f * b.x + left * b.y);
-        Body { corners: c, axes: [f, left], center: 0.5 * (c[0] + c[2]) }
+        Body::rect(p, f, -self.rear_overhang, self.wheelbase + self.front_overhang, 0.5 * self.width)
     }
-}
-
-/// The car body placed in the plane.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Body {
-    /// Corners, counter-clockwise.
-    pub corners: [DVec2; 4],
-    /// Unit forward and left axes (the rectangle's edge normals).
-    pub axes: [DVec2; 2],
-    /// Centre of the rectangle.
-    pub center: DVec2,
 }

@@ -11,7 +11,7 @@
 
 use super::car::Car;
 use super::maneuver::PathData;
-use super::scene::Scene;
+use crate::collision::{Body, Scene};
 use crate::eta::bernstein::Bezier;
 use crate::eta::{curvature, EtaSpline};
 use crate::geometry::DVec2;
@@ -129,7 +129,7 @@ pub fn evaluate(car: &Car, scene: &Scene, paths: &[PathData], s: &Sampling) -> M
             let left = f.perp();
             let p = dv[0];
             let c = corners.map(|b| p + f * b.x + left * b.y);
-            let body = super::car::Body { corners: c, axes: [f, left], center: 0.5 * (c[0] + c[2]) };
+            let body = Body { corners: c, axes: [f, left], center: 0.5 * (c[0] + c[2]) };
             let (g, who) = scene.gap(&body, radius, margin + 0.1);
             if g < m.min_gap {
                 m.min_gap = g;

@@ -4,13 +4,13 @@
 //! | file | piece |
 //! |---|---|
 //! | [`car`] | the car: wheelbase, δM → κM, κ̇M, body rectangle |
-//! | [`scene`] | obstacles (convex pieces), bounds, separating-axis gap |
 //! | [`maneuver`] | direction patterns, the z layout of Table 2.1, the interpolation data (§4.3) |
 //! | [`evaluate`] | the optimiser's kernel and the final dense verification |
-//! | [`nelder_mead`] | the deterministic simplex minimiser |
-//! | [`search`] | guesses, scaled penalised optimisation, the h = 1, 2, 3 sequence search |
+//! | [`seed`] | the geometric seed search: a hybrid A* per direction pattern (cusps, pattern) |
+//! | [`search`] | guesses, scaled penalised optimisation (argmin Nelder–Mead) of one pattern |
 //! | [`timing`] | velocity profiles per path (stopping at cusps) and δ(t) |
-//! | [`presets`] | the thesis' examples on placeholder geometry and three more scenes |
+//! | [`scenes`] | scene builders: parallel, perpendicular, garage, three-point turn |
+//! | [`presets`] | the thesis' examples on placeholder geometry and the scene families |
 //!
 //! Entry point: [`plan`] with a [`Request`]. Only maneuvers that pass the dense verification
 //! are returned; otherwise the error says what blocked the search.
@@ -22,23 +22,28 @@
 pub mod car;
 pub mod evaluate;
 pub mod maneuver;
-pub mod nelder_mead;
 pub mod presets;
-pub mod scene;
+pub mod scenes;
 pub mod search;
+pub mod seed;
 pub mod timing;
 
 pub use car::Car;
 pub use maneuver::{Config, GoalMode, PathData, Pattern};
-pub use scene::Scene;
-pub use search::Effort;
+pub use crate::collision::Scene;
+pub use search::{Effort, Progress};
+pub use seed::SeedSettings;
 pub use timing::{SpeedLimits, Timing};
 
 use crate::error::{check, Error, Result};
 use crate::eta::EtaSpline;
 use crate::geometry::DVec2;
 use evaluate::{Sampling, Verification};
-use search::{Candidate, Context};
+use search::{Candidate, Context, ProgressFn};
+use seed::SeedSearch;
+
+/// Largest distance between start and goal (m).
+pub const MAX_DISTANCE: f64 = 200.0;
 
 /// Largest number of paths a request may ask for.
 pub const MAX_PATHS: usize = 3;
@@ -101,9 +106,12 @@ pub const VERIFY_FACTOR: usize = 10;
 /// One pattern tried by the search.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Attempt {
+    /// The pattern, e.g. "+ − +".
     pub sequence: String,
+    /// A verified maneuver was found for it.
     pub feasible: bool,
-    pub cost: f64,
+    /// J of that maneuver; `None` when there is none.
+    pub cost: Option<f64>,
     /// Why it was rejected (empty when feasible).
     pub reason: String,
 }
@@ -122,8 +130,9 @@ pub struct Maneuver {
     pub total_length: f64,
     /// J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
     pub cost: f64,
-    /// Smallest separating-axis gap between the body and the scene on the verification grid (m).
-    pub clearance: f64,
+    /// Smallest separating-axis gap between the body and the scene on the verification grid
+    /// (m); `None` when the scene has no obstacles and no bounds.
+    pub clearance: Option<f64>,
     pub verify_samples: Vec<usize>,
     /// Largest body-point step of the verification grid (m).
     pub verify_eps: f64,
@@ -152,8 +161,8 @@ impl Maneuver {
 }
 
 fn check_config(name: &str, c: &Config, car: &Car) -> Result<()> {
-    check::bounded(&format!("{name}.x"), c.x, scene::COORD_LIMIT)?;
-    check::bounded(&format!("{name}.y"), c.y, scene::COORD_LIMIT)?;
+    check::bounded(&format!("{name}.x"), c.x, crate::collision::COORD_LIMIT)?;
+    check::bounded(&format!("{name}.y"), c.y, crate::collision::COORD_LIMIT)?;
     check::bounded(&format!("{name}.theta"), c.theta, 1e3)?;
     check::finite(&format!("{name}.delta"), c.delta)?;
     if c.delta.abs() > car.max_steer {
@@ -188,6 +197,12 @@ fn validate(r: &Request) -> Result<Scene> {
     }
     let a = DVec2::new(r.start.x, r.start.y);
     let b = DVec2::new(r.goal.x, r.goal.y);
+    if a.distance(b) > MAX_DISTANCE {
+        return Err(Error::invalid(format!(
+            "the start and goal are {:.0} m apart: a parking maneuver is planned within {MAX_DISTANCE} m",
+            a.distance(b)
+        )));
+    }
     if a.distance(b) < 1e-6 && crate::geometry::wrap_angle(r.start.theta - r.goal.theta).abs() < 1e-9 {
         return Err(Error::invalid("the start and goal configurations coincide: there is nothing to plan"));
     }
@@ -220,7 +235,7 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
         kappa_max: v.kappa_max,
         dkappa_max: v.dkappa_max,
         total_length: v.length,
-        clearance: v.clearance,
+        clearance: v.clearance.is_finite().then_some(v.clearance),
         verify_samples: v.samples,
         verify_eps: v.eps,
         splines: v.splines,
@@ -231,10 +246,17 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
     })
 }
 
-/// Plan a parking maneuver: warm start (if given and still compatible), else the sequence
-/// search h = 1 … maxPaths over both first directions allowed by the goal mode; the first h
-/// with a verified candidate wins, and among its patterns the lowest J.
+/// Plan a parking maneuver: warm start (if given and still compatible), else the cold search
+/// over every pattern of h = 1 … maxPaths paths allowed by the goal mode, seeded by the
+/// geometric search ([`seed`]); the first h with a verified maneuver wins, and among its
+/// patterns the lowest J (the thesis' sequence search, spec §4.2).
 pub fn plan(r: &Request) -> Result<Maneuver> {
+    plan_with_progress(r, None)
+}
+
+/// As [`plan`], reporting progress of the cold search to `progress` every 256 objective
+/// evaluations (and at each stage); the search stops when it returns `false`.
+pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'p>>) -> Result<Maneuver> {
     let scene = validate(r)?;
     let car = &r.car;
     let (g, who) = pose_gap(car, &scene, &r.start);
@@ -247,6 +269,8 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
     }
     let sampling = Sampling { eps: r.eps, min_n: 16, max_n: 400, buffer: 0.5 * r.verify_eps };
     let mut ctx = Context::new(car, &scene, r.start, r.goal, r.weights, sampling);
+    ctx.limit = r.effort.max_evaluations;
+    ctx.progress = progress;
     let mut attempts = Vec::new();
 
     if let Some(w) = &r.warm_start {
@@ -261,28 +285,80 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
                 match v.failure {
                     None => {
                         let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
-                        attempts.push(Attempt { sequence: p.label(), feasible: true, cost, reason: String::new() });
+                        attempts.push(Attempt { sequence: p.label(), feasible: true, cost: Some(cost), reason: String::new() });
                         return finish(&ctx, r, &c, v, true, attempts);
                     }
                     Some(w) => why = w,
                 }
                 z = c.z;
             }
-            attempts.push(Attempt { sequence: format!("{} (warm start)", p.label()), feasible: false, cost: f64::NAN, reason: why });
+            attempts.push(Attempt { sequence: format!("{} (warm start)", p.label()), feasible: false, cost: None, reason: why });
         }
     }
 
-    let mut last_reason = String::new();
+    cold_search(&mut ctx, r, attempts)
+}
+
+/// The cold search, the thesis' sequence search (spec §4.2): for h = 1, 2, … maxPaths, the
+/// patterns of h paths allowed by the goal mode get their geometric seeds ([`seed`]) and are
+/// refined by the η³ multi-optimisation; the first h with a verified maneuver wins, and among
+/// its patterns the lowest J.
+fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Result<Maneuver> {
+    let mut patterns = Vec::new();
     for h in 1..=r.max_paths {
-        let mut best: Option<(Candidate, Verification)> = None;
         for first in [1i8, -1] {
             let p = Pattern::new(h, first);
-            if !r.goal_mode.allows(p.last()) {
-                continue;
+            if r.goal_mode.allows(p.last()) {
+                patterns.push(p);
             }
-            let cands = ctx.search_pattern(&p, &r.effort);
+        }
+    }
+    let e = &r.effort;
+    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals;
+    let mut seeder = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, e.seed);
+    let mut best: Option<(Candidate, Verification, f64)> = None;
+    let mut last_reason = String::new();
+    let n = patterns.len().max(1) as f64;
+    let mut done = 0usize;
+    for h in 1..=r.max_paths {
+        if ctx.stopped || best.is_some() {
+            break;
+        }
+        // The geometric seeds of this h's patterns first (a 1-path pattern gets a quarter of
+        // the expansions: it is usually blocked), then their refinement.
+        let mut seeded: Vec<(Pattern, Vec<seed::Seed>)> = Vec::new();
+        for p in patterns.iter().filter(|p| p.h == h) {
+            ctx.begin_stage(format!("seed search {}", p.label()), done as f64 / n, 0.0, 1);
+            if ctx.stopped {
+                break;
+            }
+            seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
+            seeded.push((*p, seeder.search(p)));
+        }
+        for (p, seeds) in &seeded {
+            done += 1;
+            if ctx.stopped {
+                break;
+            }
+            ctx.begin_stage(format!("refining {}", p.label()), (done - 1) as f64 / n, 1.0 / n, per_pattern);
+            // Patterns without a geometric seed are optimised from the local heuristic guesses
+            // (for h = 3 only if no pattern has a seed: they are 625).
+            let cands = if !seeds.is_empty() {
+                ctx.search_seeded(p, seeds, e)
+            } else if h < 3 || seeded.iter().all(|(_, s)| s.is_empty()) {
+                ctx.search_pattern(p, e)
+            } else {
+                attempts.push(Attempt {
+                    sequence: p.label(),
+                    feasible: false,
+                    cost: None,
+                    reason: "the geometric search found no collision-free maneuver of this pattern".to_string(),
+                });
+                continue;
+            };
             let mut reason = String::from("no candidate");
             let mut found = None;
+            let first = cands.first().cloned();
             for c in cands {
                 let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
                 match &v.failure {
@@ -293,25 +369,52 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
                     Some(why) => reason = why.clone(),
                 }
             }
+            // A near miss (κ within 30 % of κM, penetration under 0.15 m) gets up to three more
+            // polishes with smaller simplexes: penalty optima sit on the constraint boundary.
+            if let (None, Some(mut c)) = (&found, first) {
+                for factor in [0.3, 0.15, 0.3] {
+                    let km = ctx.car.max_curvature();
+                    if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {
+                        break;
+                    }
+                    c = ctx.optimise(p, &c.z, factor, e.polish_evals);
+                    let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+                    match &v.failure {
+                        None => {
+                            found = Some((c, v));
+                            break;
+                        }
+                        Some(why) => reason = why.clone(),
+                    }
+                }
+            }
             match found {
                 Some((c, v)) => {
                     let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
-                    attempts.push(Attempt { sequence: p.label(), feasible: true, cost, reason: String::new() });
-                    if best.as_ref().map_or(true, |(_, bv)| cost < ctx.cost(bv.kappa_max, bv.dkappa_max, bv.length)) {
-                        best = Some((c, v));
+                    attempts.push(Attempt { sequence: p.label(), feasible: true, cost: Some(cost), reason: String::new() });
+                    if best.as_ref().map_or(true, |(_, _, bc)| cost < *bc) {
+                        best = Some((c, v, cost));
                     }
                 }
                 None => {
                     last_reason = format!("best candidate {} {}", p.label(), reason);
-                    attempts.push(Attempt { sequence: p.label(), feasible: false, cost: f64::NAN, reason });
+                    attempts.push(Attempt { sequence: p.label(), feasible: false, cost: None, reason });
                 }
             }
         }
-        if let Some((c, v)) = best {
-            return finish(&ctx, r, &c, v, false, attempts);
-        }
+    }
+    if let Some((c, v, _)) = best {
+        return finish(ctx, r, &c, v, false, attempts);
     }
     let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };
+    if ctx.stopped {
+        return Err(Error::infeasible(format!(
+            "the search was stopped (evaluation budget spent or cancelled) before a collision-free maneuver with {paths} was found"
+        )));
+    }
+    if last_reason.is_empty() {
+        last_reason = "the geometric search found no collision-free path for any pattern".to_string();
+    }
     Err(Error::infeasible(format!(
         "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
     )))

@@ -7,7 +7,7 @@
 
 use super::car::Car;
 use super::maneuver::{Config, GoalMode};
-use super::Request;
+use super::{scenes, Request};
 use std::f64::consts::PI;
 
 /// A named scene.
@@ -111,9 +111,42 @@ pub fn tight_garage() -> Preset {
     }
 }
 
-/// All presets, the thesis' examples first.
+/// The default sizes of the four scene families (issue #14's car, [`Car::midsize`]): parallel
+/// gap 7.5 m (1.7 car lengths) with the start beside it, bay 2.6 m with the start 6 m before
+/// it, garage 2.6 m wide (car + 0.8 m) from a 6 m street, three-point turn between kerbs 10 m
+/// apart (narrower streets, down to the issue's 8 m, are not yet solved reliably).
+pub fn family_defaults() -> [(scenes::Family, f64); 4] {
+    [
+        (scenes::Family::Parallel { gap: 7.5 }, 0.0),
+        (scenes::Family::Perpendicular { bay: 2.6 }, -6.0),
+        (scenes::Family::Garage { width: 2.6, street: 6.0 }, -6.0),
+        (scenes::Family::ThreePointTurn { street: 10.0 }, 0.0),
+    ]
+}
+
+/// A scene family as a preset, for the mid-size car ([`Car::midsize`]).
+pub fn family(f: scenes::Family, start_offset: f64) -> Option<Preset> {
+    family_for(&Car::midsize(), f, start_offset).ok()
+}
+
+/// A scene family as a preset, for `car`.
+pub fn family_for(car: &Car, f: scenes::Family, start_offset: f64) -> crate::error::Result<Preset> {
+    let (name, note) = match f {
+        scenes::Family::Parallel { .. } => ("Parallel parking (scene builder)", "Gap between two parked cars along a kerb, start beside the gap."),
+        scenes::Family::Perpendicular { .. } => ("Perpendicular bay (scene builder)", "Reverse into a bay between two parked cars from a 6 m aisle."),
+        scenes::Family::Garage { .. } => ("Garage from a street (scene builder)", "Nose-in into a garage from a street; the last move is forward."),
+        scenes::Family::ThreePointTurn { .. } => ("Three-point turn (scene builder)", "Turn round between two kerbs."),
+    };
+    let request = scenes::build(car, f, start_offset)?;
+    Ok(Preset { id: f.id(), name, note, request })
+}
+
+/// All presets, the thesis' examples first, then the hand-drawn scenes and the four scene
+/// families at their default sizes.
 pub fn all() -> Vec<Preset> {
-    vec![thesis_garage(), thesis_parallel(), parallel_between_cars(), perpendicular_bay(), tight_garage()]
+    let mut v = vec![thesis_garage(), thesis_parallel(), parallel_between_cars(), perpendicular_bay(), tight_garage()];
+    v.extend(family_defaults().into_iter().filter_map(|(f, o)| family(f, o)));
+    v
 }
 
 /// A preset by id.

@@ -1,6 +1,7 @@
-//! The sequence search (§4.2, §4.6): for h = 1, 2, 3 and both first directions allowed by the
-//! goal mode, initial guesses for the cusps, a penalised Nelder–Mead on scaled variables, and
-//! the dense verification of the best candidates.
+//! The η³ multi-optimisation of one direction pattern (§4.3–§4.6): initial guesses for the
+//! cusps (from the geometric seeds of [`super::seed`], or the local heuristic guesses of §4.6
+//! item 5), a penalised Nelder–Mead (argmin, [`crate::numeric::optim`]) on scaled variables,
+//! and the dense verification of the best candidates.
 //!
 //! **Scaled variables.** κ̇ / κ̇M, ln(η / R), cusp position relative to the start–goal midpoint
 //! in units of R (R = start–goal distance + car length), Θ in radians (unbounded, wrapped by
@@ -14,13 +15,29 @@
 use super::car::Car;
 use super::evaluate::{evaluate, verify, Metrics, Sampling, Verification};
 use super::maneuver::{path_data, Config, PathData, Pattern};
-use super::nelder_mead::minimize;
-use super::scene::Scene;
+use super::seed::{Seed, SeedSettings};
+use crate::numeric::optim;
+use crate::collision::Scene;
 use crate::geometry::{unit, DVec2};
 use std::f64::consts::PI;
 
+/// What a progress callback is told.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Progress {
+    /// Rough share of the search done, 0 … 1.
+    pub fraction: f64,
+    /// Objective evaluations so far.
+    pub evaluations: usize,
+    /// What is running, e.g. "refining + − +".
+    pub stage: String,
+}
+
+/// A progress callback: return `false` to stop the search (the best verified maneuver so far
+/// is returned, or an error if there is none).
+pub type ProgressFn<'p> = dyn FnMut(&Progress) -> bool + 'p;
+
 /// Everything the objective needs.
-pub struct Context<'a> {
+pub struct Context<'a, 'p> {
     pub car: &'a Car,
     pub scene: &'a Scene,
     pub start: Config,
@@ -31,23 +48,72 @@ pub struct Context<'a> {
     pub scale: f64,
     pub mu: f64,
     pub evaluations: usize,
+    /// Evaluation cap of the whole search.
+    pub limit: usize,
+    /// Set when the budget is spent or the progress callback asked to stop.
+    pub stopped: bool,
+    /// Progress callback, called every 256 evaluations.
+    pub progress: Option<&'p mut ProgressFn<'p>>,
+    /// Share of the search done before the current stage, and the stage's share.
+    pub stage: (f64, f64),
+    /// Evaluations at the start of the current stage and its budget.
+    pub stage_evals: (usize, usize),
+    /// Label of the current stage.
+    pub stage_label: String,
 }
 
-/// Evaluation budgets of the search.
+/// Budgets of the search.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Effort {
-    /// Candidates (ranked by their initial objective) given a short run.
+    /// Candidates per pattern (ranked by their initial objective) given a short run.
     pub short_runs: usize,
+    /// Evaluations of each short run.
     pub short_evals: usize,
     /// Best short runs polished.
     pub polish_runs: usize,
+    /// Evaluations of each polish run.
     pub polish_evals: usize,
+    /// Evaluations of the warm re-plan's first polish (the second gets 3×).
     pub warm_evals: usize,
+    /// Objective evaluations of the whole search, at most (the budget option).
+    pub max_evaluations: usize,
+    /// The geometric seed search.
+    pub seed: SeedSettings,
+    /// Also rank the local heuristic guesses of §4.6 item 5 with the seeds (h ≤ 2).
+    pub heuristic_guesses: bool,
 }
 
 impl Default for Effort {
+    /// 3 short runs of 500 evaluations and 1 polish of 2 500 per pattern; at most 40 000
+    /// evaluations in all (≈ 1 s natively in the worst case).
     fn default() -> Self {
-        Self { short_runs: 6, short_evals: 600, polish_runs: 2, polish_evals: 5000, warm_evals: 400 }
+        Self {
+            short_runs: 3,
+            short_evals: 500,
+            polish_runs: 1,
+            polish_evals: 2500,
+            warm_evals: 400,
+            max_evaluations: 40_000,
+            seed: SeedSettings::default(),
+            heuristic_guesses: true,
+        }
+    }
+}
+
+impl Effort {
+    /// A long search for reference (tests, benchmarks): finer seed lattice, more seeds, more
+    /// and longer runs.
+    pub fn exhaustive() -> Self {
+        Self {
+            short_runs: 10,
+            short_evals: 1500,
+            polish_runs: 4,
+            polish_evals: 8000,
+            warm_evals: 400,
+            max_evaluations: 200_000,
+            seed: SeedSettings { cell: 0.35, headings: 96, step: 0.7, max_expansions: 20_000, max_seeds: 8, greed: 1.2, ..SeedSettings::default() },
+            heuristic_guesses: true,
+        }
     }
 }
 
@@ -60,13 +126,54 @@ pub struct Candidate {
     pub metrics: Metrics,
 }
 
-impl<'a> Context<'a> {
+impl<'a, 'p> Context<'a, 'p> {
     pub fn new(car: &'a Car, scene: &'a Scene, start: Config, goal: Config, weights: [f64; 3], sampling: Sampling) -> Self {
         let a = DVec2::new(start.x, start.y);
         let b = DVec2::new(goal.x, goal.y);
         let scale = a.distance(b) + car.length();
         let j_ref = weights[0] * car.max_curvature() + weights[1] * car.max_curvature_rate + weights[2] * scale;
-        Self { car, scene, start, goal, weights, sampling, center: 0.5 * (a + b), scale, mu: 100.0 * (1.0 + j_ref), evaluations: 0 }
+        Self {
+            car,
+            scene,
+            start,
+            goal,
+            weights,
+            sampling,
+            center: 0.5 * (a + b),
+            scale,
+            mu: 100.0 * (1.0 + j_ref),
+            evaluations: 0,
+            limit: usize::MAX,
+            stopped: false,
+            progress: None,
+            stage: (0.0, 1.0),
+            stage_evals: (0, 1),
+            stage_label: String::new(),
+        }
+    }
+
+    /// Start a stage of the search: `share` of the whole starting at `done`, with about
+    /// `budget` evaluations; reports progress.
+    pub fn begin_stage(&mut self, label: String, done: f64, share: f64, budget: usize) {
+        self.stage = (done, share);
+        self.stage_evals = (self.evaluations, budget.max(1));
+        self.stage_label = label;
+        self.report();
+    }
+
+    /// Call the progress callback; a `false` answer stops the search.
+    pub fn report(&mut self) {
+        let in_stage = (self.evaluations - self.stage_evals.0) as f64 / self.stage_evals.1 as f64;
+        let p = Progress {
+            fraction: (self.stage.0 + self.stage.1 * in_stage.min(1.0)).clamp(0.0, 1.0),
+            evaluations: self.evaluations,
+            stage: self.stage_label.clone(),
+        };
+        if let Some(cb) = self.progress.as_mut() {
+            if !cb(&p) {
+                self.stopped = true;
+            }
+        }
     }
 
     pub fn paths(&self, p: &Pattern, z: &[f64]) -> Vec<PathData> {
@@ -78,13 +185,23 @@ impl<'a> Context<'a> {
         self.weights[0] * kappa_max + self.weights[1] * dkappa_max + self.weights[2] * length
     }
 
+    /// The kernel's metrics of z (counts one evaluation).
     pub fn metrics(&mut self, p: &Pattern, z: &[f64]) -> Metrics {
         self.evaluations += 1;
+        if self.evaluations % 256 == 0 && self.progress.is_some() {
+            self.report();
+        }
+        if self.evaluations >= self.limit {
+            self.stopped = true;
+        }
         evaluate(self.car, self.scene, &self.paths(p, z), &self.sampling)
     }
 
-    /// Penalised objective of z.
+    /// Penalised objective of z (`f64::MAX` once the search is stopped).
     pub fn penalised(&mut self, p: &Pattern, z: &[f64]) -> (f64, Metrics) {
+        if self.stopped {
+            return (f64::MAX, Metrics { kappa_max: f64::MAX, min_gap: f64::MIN, ..Metrics::default() });
+        }
         let m = self.metrics(p, z);
         let km = self.car.max_curvature();
         let dkm = self.car.max_curvature_rate;
@@ -153,18 +270,14 @@ impl<'a> Context<'a> {
     pub fn optimise(&mut self, p: &Pattern, z: &[f64], factor: f64, budget: usize) -> Candidate {
         let x0 = self.to_x(p, z);
         let steps = self.steps(p, factor);
-        let m = minimize(
-            |x| {
-                let z = self.to_z(p, x);
-                self.penalised(p, &z).0
-            },
-            &x0,
-            &steps,
-            budget,
-            1e-10,
-            1e-6,
-        );
-        let z = self.to_z(p, &m.x);
+        let f0 = self.penalised(p, &self.to_z(p, &x0)).0;
+        let settings = optim::Settings { max_evaluations: budget, restarts: 12, sd_tolerance: 1e-9, improvement: 1e-9, hard_budget: true };
+        let mut f = |x: &[f64]| {
+            let z = self.to_z(p, x);
+            self.penalised(p, &z).0
+        };
+        let x = optim::minimize(&mut f, &x0, f0, &steps, settings).map_or(x0, |m| m.x);
+        let z = self.to_z(p, &x);
         let (f, metrics) = self.penalised(p, &z);
         Candidate { pattern: *p, z, f, metrics }
     }
@@ -239,9 +352,53 @@ impl<'a> Context<'a> {
             .collect()
     }
 
-    /// Optimise one pattern from its guesses; returns the polished candidates, best first.
+    /// The z of a geometric seed (§4.6 item 5 with the seed's cusps): Θ from the car heading
+    /// at each cusp (+π after a backward path), K = 0, κ̇ = 0, and η of each path its seed
+    /// length (`by_length`) or its chord (the thesis' heuristic), at least 0.3 car lengths.
+    pub fn seed_z(&self, p: &Pattern, seed: &Seed, by_length: bool) -> Vec<f64> {
+        let mut z = vec![0.0; p.dim()];
+        let mut pts = vec![DVec2::new(self.start.x, self.start.y)];
+        for (c, (pos, heading)) in seed.cusps.iter().enumerate().take(p.h - 1) {
+            let k = p.cusp_pos(c);
+            z[k] = pos.x;
+            z[k + 1] = pos.y;
+            z[p.cusp_theta(c)] = heading + if p.direction(c) < 0.0 { PI } else { 0.0 };
+            pts.push(*pos);
+        }
+        pts.push(DVec2::new(self.goal.x, self.goal.y));
+        let min = 0.3 * self.car.length();
+        for i in 0..p.h {
+            let chord = pts[i].distance(pts[i + 1]);
+            let eta = if by_length { seed.lengths.get(i).copied().unwrap_or(chord) } else { chord };
+            z[p.eta(i, false)] = eta.max(min);
+            z[p.eta(i, true)] = eta.max(min);
+        }
+        z
+    }
+
+    /// Optimise one pattern from its geometric seeds (and, with `effort.heuristic_guesses`
+    /// and h ≤ 2, the local heuristic guesses); returns the polished candidates, best first.
+    pub fn search_seeded(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort) -> Vec<Candidate> {
+        let mut guesses: Vec<Vec<f64>> = Vec::new();
+        for s in seeds {
+            guesses.push(self.seed_z(p, s, true));
+            guesses.push(self.seed_z(p, s, false));
+        }
+        if effort.heuristic_guesses && p.h <= 2 {
+            guesses.extend(self.guesses(p));
+        }
+        self.optimise_guesses(p, guesses, effort)
+    }
+
+    /// Optimise one pattern from its heuristic guesses; returns the polished candidates, best first.
     pub fn search_pattern(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
         let guesses = self.guesses(p);
+        self.optimise_guesses(p, guesses, effort)
+    }
+
+    /// Rank the guesses by their penalised objective, give the best ones a short run and
+    /// polish the best short runs.
+    fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<Vec<f64>>, effort: &Effort) -> Vec<Candidate> {
         let mut ranked: Vec<(f64, Vec<f64>)> = guesses
             .into_iter()
             .map(|z| {

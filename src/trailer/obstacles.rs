@@ -1,7 +1,6 @@
 //! Obstacle scenes for the trailer planner: convex (or simple, split into convex pieces)
 //! obstacle polygons, the truck and trailer body rectangles swept along the trailer path, and
-//! their signed clearance (the separating-axis test of the parking scene,
-//! [`crate::parking::scene`], reused unchanged).
+//! their signed clearance (the shared separating-axis test of [`crate::collision`]).
 //!
 //! The bodies follow the flat-output inversion: the trailer rectangle is placed at the trailer
 //! axle (x1, y1) with heading θ1, the truck rectangle at the hitch (x0, y0) = (x1, y1) +
@@ -13,8 +12,7 @@ use super::inversion::TrailerSamples;
 use super::model::Truck;
 use crate::error::{check, Error, Result};
 use crate::geometry::DVec2;
-use crate::parking::car::Body;
-use crate::parking::scene::Scene;
+use crate::collision::{Body, Scene};
 
 /// Largest accepted body dimension (m).
 const MAX_SIZE: f64 = 100.0;

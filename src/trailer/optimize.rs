@@ -3,7 +3,7 @@
 //!
 //! δ_max is a maximum over the path, so J is not smooth; the thesis "reduces the minimax to a
 //! standard minimisation by a sweeping discretisation over u" and uses local optimisation. We
-//! do the same with the Nelder–Mead simplex of the `argmin` crate (derivative-free, robust to
+//! do the same with the Nelder–Mead simplex of the `argmin` crate ([`crate::numeric::optim`]) (derivative-free, robust to
 //! the kinks of a max; deterministic: no random restarts), restarted from the best point with
 //! a fresh simplex while that still improves.
 //!
@@ -16,9 +16,8 @@
 
 use super::obstacles::TrailerScene;
 use super::problem::{ParamSet, Params, TrailerProblem};
-use crate::error::{check, Error, Result};
-use argmin::core::{CostFunction, Executor, State};
-use argmin::solver::neldermead::NelderMead;
+use crate::error::{check, Result};
+use crate::numeric::optim;
 use std::cell::Cell;
 
 /// Budget and stopping rule of [`optimize`].
@@ -107,15 +106,13 @@ struct Cost<'a> {
     evaluations: &'a Cell<usize>,
 }
 
-impl CostFunction for Cost<'_> {
-    type Param = Vec<f64>;
-    type Output = f64;
-    fn cost(&self, z: &Self::Param) -> std::result::Result<f64, argmin::core::Error> {
+impl Cost<'_> {
+    fn eval(&self, z: &[f64]) -> f64 {
         self.evaluations.set(self.evaluations.get() + 1);
         if z.iter().any(|v| !v.is_finite() || v.abs() > 50.0) {
-            return Ok(1e6);
+            return 1e6;
         }
-        Ok(self.problem.penalised_cost_in(&self.scaling.params_of(z), self.scene))
+        self.problem.penalised_cost_in(&self.scaling.params_of(z), self.scene)
     }
 }
 
@@ -226,53 +223,18 @@ fn run_restarts(
     evaluations: &Cell<usize>,
 ) -> Result<(Params, (usize, bool))> {
     let scaling = Scaling { params: problem.params, d, base: params };
-    let used_before = evaluations.get();
-    let mut z = scaling.z_of(&params);
-    let mut best = problem.penalised_cost_in(&params, scene);
-    let steps = scaling.steps();
-    let mut runs = 0;
-    let mut converged = false;
-    for restart in 0..=settings.restarts {
-        let used = evaluations.get() - used_before;
-        if used + 2 * (z.len() + 1) >= settings.max_evaluations {
-            break;
-        }
-        // Fresh simplex around the best point; later restarts use smaller edges.
-        let shrink = [1.0, 0.5, 0.25][restart % 3];
-        let mut simplex = vec![z.clone()];
-        for (i, s) in steps.iter().enumerate() {
-            let mut v = z.clone();
-            v[i] += s * shrink;
-            simplex.push(v);
-        }
-        let solver = NelderMead::new(simplex)
-            .with_sd_tolerance(settings.tolerance)
-            .map_err(|e| Error::numerical(format!("optimiser set-up failed: {e}")))?;
-        // A Nelder–Mead iteration costs 1–2 evaluations (n + 2 when the simplex shrinks).
-        let iters = ((settings.max_evaluations - used) / 2).max(1) as u64;
-        let cost = Cost { problem, scene, scaling, evaluations };
-        let res = Executor::new(cost, solver)
-            .configure(|state| state.max_iters(iters))
-            .timer(false)
-            .run()
-            .map_err(|e| Error::numerical(format!("the optimiser failed: {e}")))?;
-        runs += 1;
-        let state = res.state();
-        let cand = state.get_best_param().cloned();
-        let cand_cost = state.get_best_cost();
-        let met_tolerance = state.get_termination_status().terminated()
-            && state.get_iter() < iters;
-        let improved = cand_cost < best - 1e-9;
-        if let Some(c) = cand {
-            if cand_cost < best {
-                best = cand_cost;
-                z = c;
-            }
-        }
-        if !improved && met_tolerance && restart > 0 {
-            converged = true;
-            break;
-        }
-    }
+    let z0 = scaling.z_of(&params);
+    let best = problem.penalised_cost_in(&params, scene);
+    let cost = Cost { problem, scene, scaling, evaluations };
+    let mut f = |z: &[f64]| cost.eval(z);
+    let opt = optim::Settings {
+        max_evaluations: settings.max_evaluations,
+        restarts: settings.restarts,
+        sd_tolerance: settings.tolerance,
+        improvement: 1e-9,
+        hard_budget: false,
+    };
+    let m = optim::minimize(&mut f, &z0, best, &scaling.steps(), opt)?;
+    let (z, runs, converged) = (m.x, m.runs, m.converged);
     Ok((scaling.params_of(&z), (runs, converged)))
 }

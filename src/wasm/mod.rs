@@ -22,7 +22,7 @@ mod velocity;
 pub use agv::agv_inversion;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
-pub use parking::{parking_presets, plan_parking};
+pub use parking::{parking_presets, parking_scene, plan_parking};
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 

@@ -1,7 +1,7 @@
 //! `planParking`, `parkingPresets`.
 
 use super::{js_error, parse, reject_unknown, Obj};
-use crate::parking::{self, presets, Car, Config, GoalMode, Maneuver, Request, SpeedLimits, WarmStart};
+use crate::parking::{self, presets, scenes, Car, Config, GoalMode, Maneuver, Progress, Request, SpeedLimits, WarmStart};
 use crate::path::Path;
 use js_sys::Array;
 use serde::Deserialize;
@@ -40,7 +40,14 @@ export interface ParkingOptions {
   samples?: number;
   /** Body-point step of the optimiser's sampling (m, default 0.2) and of the verification (default 0.02). */
   eps?: number; verifyEps?: number;
+  /** Budget of the cold search: objective evaluations (default 40000, 100 … 1000000) and/or
+   *  wall-clock milliseconds (checked every 256 evaluations). When it is spent the best verified
+   *  maneuver so far is returned, or an "infeasible" error if there is none. */
+  budget?: { evaluations?: number; timeMs?: number };
 }
+/** What {@link planParking}'s progress callback receives (every 256 evaluations and at each
+ *  stage). Return `false` from the callback to stop the search. */
+export interface ParkingProgress { fraction: number; evaluations: number; stage: string; }
 /** One path of a maneuver. `theta` is the car heading (the path tangent + π on a backward path). */
 export interface ParkingPath {
   /** +1 forward, −1 backward. */
@@ -65,8 +72,9 @@ export interface ParkingResult {
   kappaMax: number; dkappaMax: number; totalLength: number;
   /** J = λ1 κMax + λ2 dkappaMax + λ3 totalLength. */
   cost: number;
-  /** Smallest gap between body and obstacles on the verification grid (m). */
-  clearance: number;
+  /** Smallest gap between body and obstacles on the verification grid (m); `null` when the
+   *  scene has no obstacles and no bounds (nothing to hit). */
+  clearance: number | null;
   /** κM = tan δM / l and κ̇M. */
   kappaBound: number; dkappaBound: number;
   /** The optimal z (thesis Table 2.1 layout: κ̇ ends, η, cusp positions, cusp tangents, cusp curvatures). */
@@ -76,8 +84,8 @@ export interface ParkingResult {
   warmStarted: boolean;
   /** Objective evaluations spent. */
   evaluations: number;
-  /** Patterns tried by the search. */
-  attempts: { sequence: string; feasible: boolean; cost: number; reason: string }[];
+  /** Patterns tried by the search; `cost` is `null` for a pattern without a verified maneuver. */
+  attempts: { sequence: string; feasible: boolean; cost: number | null; reason: string }[];
   /** Verification samples per path and the largest body-point step between them (m). */
   verifySamples: number[]; verifyEps: number;
   /** Time samples (every 40 ms): the car stops (v = 0) at each cusp. v < 0 backward. */
@@ -89,6 +97,16 @@ export interface ParkingResult {
 }
 /** A shipped scene: its id, a name, a note (what is placeholder) and its {@link ParkingOptions}. */
 export interface ParkingPreset { id: string; name: string; note: string; options: ParkingOptions; }
+/** Options of {@link parkingScene}: a scene family with its sizes (m) for a car (default: the
+ *  mid-size car of the families, 4.4 m × 1.8 m, wheelbase 2.6 m, overhangs 0.9 m, δM 0.55 rad).
+ *  `gap`: parallel gap bumper to bumper (default 1.7 car lengths); `bay`: perpendicular bay
+ *  width (default car width + 0.8); `width`: garage inside width (default car width + 0.8);
+ *  `street`: street width of the garage (default 6) or of the three-point turn (default 10);
+ *  `startOffset`: moves the start along the street (defaults 0, −6, −6, 0). */
+export interface ParkingSceneOptions {
+  family: "parallel" | "perpendicular" | "garage" | "three-point-turn";
+  car?: ParkingCar; gap?: number; bay?: number; width?: number; street?: number; startOffset?: number;
+}
 "#;
 
 #[derive(Deserialize)]
@@ -135,6 +153,13 @@ struct SpeedOptions {
 }
 
 #[derive(Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct BudgetOptions {
+    evaluations: Option<usize>,
+    time_ms: Option<f64>,
+}
+
+#[derive(Deserialize)]
 #[serde(rename_all = "lowercase")]
 enum ModeOption {
     Forward,
@@ -159,15 +184,15 @@ struct ParkingOptions {
     samples: Option<usize>,
     eps: Option<f64>,
     verify_eps: Option<f64>,
+    budget: Option<BudgetOptions>,
 }
 
 const FIELDS: &[&str] = &[
-    "car", "obstacles", "bounds", "start", "goal", "goalMode", "weights", "maxPaths", "warmStart", "speed", "samples", "eps", "verifyEps",
+    "car", "obstacles", "bounds", "start", "goal", "goalMode", "weights", "maxPaths", "warmStart", "speed", "samples", "eps", "verifyEps", "budget",
 ];
 
-fn request(o: ParkingOptions) -> Request {
-    let d = Car::default();
-    let car = match o.car {
+fn car_of(o: Option<CarOptions>, d: Car) -> Car {
+    match o {
         None => d,
         Some(c) => Car {
             wheelbase: c.wheelbase.unwrap_or(d.wheelbase),
@@ -177,7 +202,11 @@ fn request(o: ParkingOptions) -> Request {
             front_overhang: c.front_overhang.unwrap_or(d.front_overhang),
             width: c.width.unwrap_or(d.width),
         },
-    };
+    }
+}
+
+fn request(o: ParkingOptions) -> Request {
+    let car = car_of(o.car, Car::default());
     let ds = SpeedLimits::default();
     let speed = match o.speed {
         None => ds,
@@ -202,7 +231,10 @@ fn request(o: ParkingOptions) -> Request {
         speed,
         eps: o.eps.unwrap_or(def.eps),
         verify_eps: o.verify_eps.unwrap_or(def.verify_eps),
-        effort: def.effort,
+        effort: parking::Effort {
+            max_evaluations: o.budget.as_ref().and_then(|b| b.evaluations).unwrap_or(def.effort.max_evaluations),
+            ..def.effort
+        },
     }
 }
 
@@ -246,7 +278,14 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
     let attempts: Array = m
         .attempts
         .iter()
-        .map(|a| Obj::new().str("sequence", &a.sequence).bool("feasible", a.feasible).num("cost", a.cost).str("reason", &a.reason).build())
+        .map(|a| {
+            let o = Obj::new().str("sequence", &a.sequence).bool("feasible", a.feasible);
+            let o = match a.cost {
+                Some(c) => o.num("cost", c),
+                None => o.val("cost", &JsValue::NULL),
+            };
+            o.str("reason", &a.reason).build()
+        })
         .collect();
     let t = &m.timing;
     let path_idx: Vec<f64> = t.path.iter().map(|&i| i as f64).collect();
@@ -272,7 +311,7 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
         .num("dkappaMax", m.dkappa_max)
         .num("totalLength", m.total_length)
         .num("cost", m.cost)
-        .num("clearance", m.clearance)
+        .val("clearance", &m.clearance.map_or(JsValue::NULL, JsValue::from_f64))
         .num("kappaBound", r.car.max_curvature())
         .num("dkappaBound", r.car.max_curvature_rate)
         .f64s("z", &m.z)
@@ -304,10 +343,16 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
 /// r.sequence; // "− +"
 /// const again = planParking({ ...opts, warmStart: r.warmStart });
 /// ```
+/// `onProgress` (optional) is called during the cold search with a {@link ParkingProgress};
+/// returning `false` (or throwing) stops it.
+///
 /// Throws an `Error` with a readable message (kind "invalid-input" or "infeasible", e.g. "no
 /// collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 2").
 #[wasm_bindgen(js_name = planParking, unchecked_return_type = "ParkingResult")]
-pub fn plan_parking(#[wasm_bindgen(unchecked_param_type = "ParkingOptions")] options: JsValue) -> Result<JsValue, JsValue> {
+pub fn plan_parking(
+    #[wasm_bindgen(unchecked_param_type = "ParkingOptions")] options: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "(p: ParkingProgress) => boolean | void")] on_progress: Option<js_sys::Function>,
+) -> Result<JsValue, JsValue> {
     reject_unknown(&options, "options", FIELDS)?;
     // serde-wasm-bindgen reads only the fields it knows, so typos in nested objects are
     // caught here.
@@ -318,6 +363,7 @@ pub fn plan_parking(#[wasm_bindgen(unchecked_param_type = "ParkingOptions")] opt
         ("bounds", &["min", "max"][..]),
         ("warmStart", &["directions", "z"][..]),
         ("speed", &["vMax", "aMax", "jMax"][..]),
+        ("budget", &["evaluations", "timeMs"][..]),
     ] {
         let v = js_sys::Reflect::get(&options, &key.into()).unwrap_or(JsValue::UNDEFINED);
         reject_unknown(&v, &format!("options.{key}"), allowed)?;
@@ -325,8 +371,36 @@ pub fn plan_parking(#[wasm_bindgen(unchecked_param_type = "ParkingOptions")] opt
     let o: ParkingOptions = parse(options)?;
     let samples = o.samples.unwrap_or(200);
     crate::error::check::count("samples", samples, 2, 10_000).map_err(|e| js_error(&e))?;
+    let time_ms = o.budget.as_ref().and_then(|b| b.time_ms);
+    if let Some(b) = &o.budget {
+        if let Some(n) = b.evaluations {
+            crate::error::check::count("budget.evaluations", n, 100, 1_000_000).map_err(|e| js_error(&e))?;
+        }
+        if let Some(t) = b.time_ms {
+            crate::error::check::bounded("budget.timeMs", crate::error::check::positive("budget.timeMs", t).map_err(|e| js_error(&e))?, 1e7)
+                .map_err(|e| js_error(&e))?;
+        }
+    }
     let r = request(o);
-    let m = parking::plan(&r).map_err(|e| js_error(&e))?;
+    let t0 = js_sys::Date::now();
+    let mut cb = |p: &Progress| -> bool {
+        if time_ms.is_some_and(|t| js_sys::Date::now() - t0 > t) {
+            return false;
+        }
+        match &on_progress {
+            None => true,
+            Some(f) => {
+                let arg = Obj::new().num("fraction", p.fraction).num("evaluations", p.evaluations as f64).str("stage", &p.stage).build();
+                // A throwing callback (caught here) stops the search too.
+                match f.call1(&JsValue::NULL, &arg) {
+                    Ok(v) => v.as_bool() != Some(false),
+                    Err(_) => false,
+                }
+            }
+        }
+    };
+    let progress: Option<&mut parking::search::ProgressFn> = if on_progress.is_some() || time_ms.is_some() { Some(&mut cb) } else { None };
+    let m = parking::plan_with_progress(&r, progress).map_err(|e| js_error(&e))?;
     result(&m, &r, samples)
 }
 
@@ -334,13 +408,8 @@ fn config_obj(c: &Config) -> Obj {
     Obj::new().num("x", c.x).num("y", c.y).num("theta", c.theta).num("delta", c.delta)
 }
 
-/// The shipped scenes (the thesis' two examples with placeholder obstacles, and three more),
-/// each with ready-to-use {@link ParkingOptions}.
-#[wasm_bindgen(js_name = parkingPresets, unchecked_return_type = "ParkingPreset[]")]
-pub fn parking_presets() -> JsValue {
-    let out = Array::new();
-    for p in presets::all() {
-        let r = &p.request;
+fn preset_obj(p: &presets::Preset) -> JsValue {
+    let r = &p.request;
         let obstacles: Array = r
             .obstacles
             .iter()
@@ -367,7 +436,62 @@ pub fn parking_presets() -> JsValue {
             .str("goalMode", mode)
             .set("weights", &nums(&r.weights))
             .num("maxPaths", r.max_paths as f64);
-        out.push(&Obj::new().str("id", p.id).str("name", p.name).str("note", p.note).obj("options", options).build());
-    }
-    out.into()
+        Obj::new().str("id", p.id).str("name", p.name).str("note", p.note).obj("options", options).build()
+}
+
+/// The shipped scenes (the thesis' two examples with placeholder obstacles, three hand-drawn
+/// scenes, and the four scene families of {@link parkingScene} at their default sizes), each
+/// with ready-to-use {@link ParkingOptions}.
+#[wasm_bindgen(js_name = parkingPresets, unchecked_return_type = "ParkingPreset[]")]
+pub fn parking_presets() -> JsValue {
+    presets::all().iter().map(preset_obj).collect::<Array>().into()
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "kebab-case")]
+enum FamilyOption {
+    Parallel,
+    Perpendicular,
+    Garage,
+    ThreePointTurn,
+}
+
+#[derive(Deserialize)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct SceneOptions {
+    family: FamilyOption,
+    car: Option<CarOptions>,
+    gap: Option<f64>,
+    bay: Option<f64>,
+    width: Option<f64>,
+    street: Option<f64>,
+    start_offset: Option<f64>,
+}
+
+/// A scene of one of the four families (parallel, perpendicular, garage, three-point turn) built
+/// for a car and sizes, as a {@link ParkingPreset} whose `options` go to {@link planParking}.
+///
+/// ```js
+/// const s = parkingScene({ family: "parallel", gap: 8.0 });
+/// planParking(s.options).sequence; // e.g. "+ − +"
+/// ```
+#[wasm_bindgen(js_name = parkingScene, unchecked_return_type = "ParkingPreset")]
+pub fn parking_scene(#[wasm_bindgen(unchecked_param_type = "ParkingSceneOptions")] options: JsValue) -> Result<JsValue, JsValue> {
+    reject_unknown(&options, "options", &["family", "car", "gap", "bay", "width", "street", "startOffset"])?;
+    let car_js = js_sys::Reflect::get(&options, &"car".into()).unwrap_or(JsValue::UNDEFINED);
+    reject_unknown(&car_js, "options.car", &["wheelbase", "maxSteer", "maxCurvatureRate", "rearOverhang", "frontOverhang", "width"])?;
+    let o: SceneOptions = parse(options)?;
+    let car = car_of(o.car, Car::midsize());
+    let family = match o.family {
+        FamilyOption::Parallel => scenes::Family::Parallel { gap: o.gap.unwrap_or(1.7 * car.length()) },
+        FamilyOption::Perpendicular => scenes::Family::Perpendicular { bay: o.bay.unwrap_or(car.width + 0.8) },
+        FamilyOption::Garage => scenes::Family::Garage { width: o.width.unwrap_or(car.width + 0.8), street: o.street.unwrap_or(6.0) },
+        FamilyOption::ThreePointTurn => scenes::Family::ThreePointTurn { street: o.street.unwrap_or(10.0) },
+    };
+    let offset = o.start_offset.unwrap_or(match family {
+        scenes::Family::Perpendicular { .. } | scenes::Family::Garage { .. } => -6.0,
+        _ => 0.0,
+    });
+    let p = presets::family_for(&car, family, offset).map_err(|e| js_error(&e))?;
+    Ok(preset_obj(&p))
 }

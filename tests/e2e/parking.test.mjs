@@ -167,3 +167,46 @@ test('parking page: an obstacle can be selected, rotated with its knob and delet
     await close();
   }
 });
+
+test('parking page: a scene family built for a custom car plans, and a cold search can be cancelled', async () => {
+  const { base, context, close } = await launch();
+  try {
+    const { page, problems } = await openPage(context, `${base}/demos/parking/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await settle(page);
+    // A garage 0.9 m wider than a 1.7 m wide car, from a 6.5 m street.
+    const built = await page.evaluate(() => {
+      const k = window.kinolab;
+      k.state.car.width = 1.7;
+      Object.assign(k.state.family, { family: 'garage', width: 2.6, street: 6.5, startOffset: -6 });
+      const s = k.buildFamilyScene();
+      return { id: s.id, obstacles: s.options.obstacles.length, width: s.options.car.width };
+    });
+    assert.deepEqual(built, { id: 'garage', obstacles: 6, width: 1.7 });
+    await settle(page);
+    const r = await page.evaluate(() => {
+      const k = window.kinolab;
+      const r = k.result;
+      return r && { sequence: r.sequence, last: r.directions[r.directions.length - 1], clearance: r.clearance, width: k.state.car.width, polys: k.polygons().length };
+    });
+    assert.ok(r, `the garage scene is planned (banner: ${await page.locator('#error').textContent()})`);
+    assert.equal(r.last, 1, 'nose-in: the last move is forward');
+    assert.ok(r.clearance > 0);
+    assert.equal(r.width, 1.7);
+    assert.equal(r.polys, 6);
+
+    // A cold search cancelled right away: the worker is replaced and the page keeps working.
+    await page.evaluate(() => { window.kinolab.loadPreset('three-point-turn'); window.kinolab.cancelSearch(); });
+    await settle(page);
+    const c = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, text: document.querySelector('[aria-live]').textContent }));
+    assert.equal(c.cancelled, 1);
+    assert.equal(c.text, 'search cancelled');
+    await page.getByRole('button', { name: 'search all sequences' }).click();
+    await settle(page);
+    const again = await page.evaluate(() => window.kinolab.result && window.kinolab.result.sequence);
+    assert.ok(again, 'the cancelled scene is planned after all');
+    assert.deepEqual(problems, []);
+  } finally {
+    await close();
+  }
+});

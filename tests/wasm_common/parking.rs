@@ -22,7 +22,7 @@ fn with(base: &str, key: &str, value: &str) -> JsValue {
 
 #[wasm_bindgen_test]
 fn plan_parking_garage_connects_and_respects_bounds() {
-    let r = wasm::plan_parking(js(GARAGE)).expect("feasible");
+    let r = wasm::plan_parking(js(GARAGE), None).expect("feasible");
     assert_eq!(get(&r, "sequence").as_string().unwrap(), "− +");
     let paths: Array = get(&r, "paths").dyn_into().unwrap();
     assert_eq!(paths.length(), 2);
@@ -60,10 +60,10 @@ fn plan_parking_garage_connects_and_respects_bounds() {
 
 #[wasm_bindgen_test]
 fn plan_parking_warm_start_round_trip() {
-    let r = wasm::plan_parking(js(GARAGE)).unwrap();
+    let r = wasm::plan_parking(js(GARAGE), None).unwrap();
     let o = with(GARAGE, "start", r#"{"x": 7.2, "y": -6, "theta": 2.3}"#);
     Reflect::set(&o, &"warmStart".into(), &get(&r, "warmStart")).unwrap();
-    let w = wasm::plan_parking(o).expect("warm re-plan");
+    let w = wasm::plan_parking(o, None).expect("warm re-plan");
     assert_eq!(get(&w, "warmStarted").as_bool(), Some(true));
     assert!(num(&w, "evaluations") < num(&r, "evaluations") / 5.0);
     let paths: Array = get(&w, "paths").dyn_into().unwrap();
@@ -81,22 +81,27 @@ fn plan_parking_errors_are_readable() {
         (with(GARAGE, "weights", "[0, 0, 0]"), "weights: at least one of λ1, λ2, λ3 must be > 0"),
         (with(GARAGE, "obstacles", "[[[0, 5], [1, 5]]]"), "obstacle 1 must have between 3 and 200 vertices (got 2)"),
         (with(GARAGE, "samples", "1"), "samples must be between 2 and 10000 (got 1)"),
-        (with(GARAGE, "colour", "1"), "options: unknown field `colour`, expected one of `car`, `obstacles`, `bounds`, `start`, `goal`, `goalMode`, `weights`, `maxPaths`, `warmStart`, `speed`, `samples`, `eps`, `verifyEps`"),
+        (with(GARAGE, "colour", "1"), "options: unknown field `colour`, expected one of `car`, `obstacles`, `bounds`, `start`, `goal`, `goalMode`, `weights`, `maxPaths`, `warmStart`, `speed`, `samples`, `eps`, `verifyEps`, `budget`"),
+        (with(GARAGE, "car", r#"{"wheelbase": 1e-6}"#), "car.wheelbase must be between 0.1 and 100 m (got 0.000001)"),
+        (with(GARAGE, "budget", r#"{"evaluations": 5}"#), "budget.evaluations must be between 100 and 1000000 (got 5)"),
+        (with(GARAGE, "budget", r#"{"timeMs": -1}"#), "budget.timeMs must be > 0 (got -1)"),
     ];
     for (o, want) in cases {
-        let e = wasm::plan_parking(o).expect_err(want);
+        let e = wasm::plan_parking(o, None).expect_err(want);
         assert_eq!(message(e), want);
     }
-    let e = wasm::plan_parking(JsValue::UNDEFINED).unwrap_err();
+    let e = wasm::plan_parking(JsValue::UNDEFINED, None).unwrap_err();
     assert_eq!(message(e), "an options object is required");
     // The module keeps working after errors.
-    assert!(wasm::plan_parking(with(GARAGE, "maxPaths", "2")).is_ok());
+    assert!(wasm::plan_parking(with(GARAGE, "maxPaths", "2"), None).is_ok());
 }
 
 #[wasm_bindgen_test]
 fn parking_presets_are_plannable_options() {
     let p: Array = wasm::parking_presets().dyn_into().unwrap();
-    assert_eq!(p.length(), 5);
+    assert_eq!(p.length(), 9);
+    let ids: Vec<String> = p.iter().map(|q| get(&q, "id").as_string().unwrap()).collect();
+    assert_eq!(ids[5..], ["parallel", "perpendicular", "garage", "three-point-turn"]);
     let first = p.get(0);
     assert_eq!(get(&first, "id").as_string().unwrap(), "thesis-garage");
     let opts = get(&first, "options");
@@ -107,6 +112,63 @@ fn parking_presets_are_plannable_options() {
     assert_eq!(obstacles.length(), 3);
     // The preset's options are accepted as they are (the tight garage needs 3 paths).
     let tight = p.get(4);
-    let r = wasm::plan_parking(get(&tight, "options")).expect("tight garage plans");
+    let r = wasm::plan_parking(get(&tight, "options"), None).expect("tight garage plans");
     assert!(num(&r, "clearance") > 0.0);
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_results_carry_no_nan_or_infinity() {
+    // #10: infeasible attempts have cost null (not NaN), and without obstacles clearance is null.
+    let r = wasm::plan_parking(js(GARAGE), None).unwrap();
+    let attempts: Array = get(&r, "attempts").dyn_into().unwrap();
+    for a in attempts.iter() {
+        let c = get(&a, "cost");
+        if get(&a, "feasible").as_bool() == Some(true) {
+            assert!(c.as_f64().is_some_and(f64::is_finite));
+        } else {
+            assert!(c.is_null(), "cost {c:?}");
+        }
+    }
+    let free = js(r#"{"start": {"x": -8, "y": 0, "theta": 0}, "goal": {"x": 0, "y": 1, "theta": 0}, "maxPaths": 1}"#);
+    let r = wasm::plan_parking(free, None).unwrap();
+    assert!(get(&r, "clearance").is_null());
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_progress_and_budget() {
+    // A progress callback is called with fractions in [0, 1]; returning false stops the search.
+    let seen = Array::new();
+    let f = js_sys::Function::new_with_args("p", "this.push(p.fraction); return this.length < 3;");
+    let f = f.bind(&seen);
+    let res = wasm::plan_parking(js(GARAGE), Some(f));
+    assert_eq!(seen.length(), 3);
+    assert!(seen.iter().all(|v| v.as_f64().is_some_and(|x| (0.0..=1.0).contains(&x))));
+    if let Err(e) = res {
+        assert!(message(e).starts_with("the search was stopped"));
+    }
+    // A throwing callback stops it as well and the module keeps working.
+    let throws = js_sys::Function::new_with_args("p", "throw new Error('no')");
+    let _ = wasm::plan_parking(js(GARAGE), Some(throws));
+    assert!(wasm::plan_parking(js(GARAGE), None).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn parking_scene_builds_the_four_families() {
+    for (fam, seq_len) in [("parallel", 4), ("perpendicular", 4), ("garage", 6), ("three-point-turn", 2)] {
+        let s = wasm::parking_scene(js(&format!(r#"{{"family": "{fam}"}}"#))).unwrap();
+        assert_eq!(get(&s, "id").as_string().unwrap(), fam);
+        let o = get(&s, "options");
+        let obstacles: Array = get(&o, "obstacles").dyn_into().unwrap();
+        assert_eq!(obstacles.length(), seq_len, "{fam}");
+        assert_eq!(num(&get(&o, "car"), "wheelbase"), 2.6);
+    }
+    let e = wasm::parking_scene(js(r#"{"family": "parallel", "gap": 3}"#)).unwrap_err();
+    assert_eq!(message(e), "gap must be between 4.50 and 17.60 m for this car (got 3)");
+    let e = wasm::parking_scene(js(r#"{"family": "carwash"}"#)).unwrap_err();
+    assert!(message(e).starts_with("options.family: unknown variant `carwash`"));
+    let e = wasm::parking_scene(js(r#"{"family": "garage", "wdth": 3}"#)).unwrap_err();
+    assert!(message(e).starts_with("options: unknown field `wdth`"));
+    // A custom car changes the scene.
+    let s = wasm::parking_scene(js(r#"{"family": "garage", "car": {"width": 1.6}}"#)).unwrap();
+    assert_eq!(num(&get(&get(&s, "options"), "car"), "width"), 1.6);
 }

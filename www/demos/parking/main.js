@@ -11,6 +11,8 @@ import * as draw from '../../lib/draw.js';
 
 const state = {
   presetId: 'thesis-garage',
+  /** Sizes of the scene-family builder (parkingScene). */
+  family: { family: 'parallel', gap: 7.5, bay: 2.6, width: 2.6, street: 6, startOffset: 0 },
   car: { wheelbase: 2.3, maxSteer: 0.464, maxCurvatureRate: 2.5, rearOverhang: 0.6, frontOverhang: 0.75, width: 1.6 },
   /** Obstacles as a centre, a rotation and vertices relative to the centre. */
   obstacles: [],
@@ -137,8 +139,26 @@ const handles = {
 };
 
 // ---- planning in the worker -----------------------------------------------------------------
-const worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
-const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [] };
+let worker = null;
+const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [], progress: null, cancelled: 0 };
+function startWorker() {
+  worker = new Worker(new URL('./worker.js', import.meta.url), { type: 'module' });
+  worker.onmessage = onWorkerMessage;
+  worker.onerror = (e) => banner.show(`planner worker failed: ${e.message}`);
+}
+/** Cancel the running search: the worker is terminated and a fresh one started. */
+function cancelSearch() {
+  if (!planner.busy) return;
+  worker.terminate();
+  startWorker();
+  planner.busy = false;
+  planner.queued = null;
+  planner.done = planner.version;
+  planner.cancelled++;
+  planner.progress = null;
+  showProgress();
+  status.textContent = 'search cancelled';
+}
 
 function options(withWarm) {
   const o = {
@@ -168,11 +188,19 @@ function pump() {
   planner.queued = null;
   planner.busy = true;
   status.textContent = cold ? 'searching all sequences…' : 're-planning…';
+  planner.progress = null;
   worker.postMessage({ id: planner.version, options: options(!cold) });
 }
-worker.onmessage = (e) => {
-  const { id, ok, value, error, ms } = e.data;
+function onWorkerMessage(e) {
+  const { id, ok, value, error, ms, progress } = e.data;
+  if (progress) {
+    planner.progress = progress;
+    showProgress();
+    return;
+  }
   planner.busy = false;
+  planner.progress = null;
+  showProgress();
   planner.done = id;
   planner.plans++;
   planner.lastMs = ms;
@@ -197,8 +225,8 @@ worker.onmessage = (e) => {
     document.body.dataset.ready = 'true';
   }
   pump();
-};
-worker.onerror = (e) => banner.show(`planner worker failed: ${e.message}`);
+}
+startWorker();
 
 function sceneChanged() {
   view.requestDraw();
@@ -238,7 +266,53 @@ mixed.className = 'hint';
 mixed.textContent = 'The units are mixed (1/m, 1/m², m): the weights depend on the scene\'s scale.';
 panel.append(mixed);
 
-h('Car bounds');
+h('Scene family (builder)');
+const famRow = document.createElement('label');
+famRow.className = 'param';
+famRow.innerHTML = `<span class="param-name">family</span><select aria-label="scene family" style="grid-column: span 3">
+  <option value="parallel">parallel parking</option><option value="perpendicular">perpendicular bay</option>
+  <option value="garage">garage from a street</option><option value="three-point-turn">three-point turn</option></select>`;
+const famSel = famRow.querySelector('select');
+panel.append(famRow);
+const famSliders = {
+  gap: slider(panel, { label: 'gap', min: 4.5, max: 12, step: 0.05, value: state.family.gap, unit: 'm', title: 'parallel: gap between the parked cars', onInput: (v) => { state.family.gap = v; } }),
+  bay: slider(panel, { label: 'bay', min: 2.0, max: 4, step: 0.05, value: state.family.bay, unit: 'm', title: 'perpendicular: bay width', onInput: (v) => { state.family.bay = v; } }),
+  width: slider(panel, { label: 'garage', min: 2.0, max: 4, step: 0.05, value: state.family.width, unit: 'm', title: 'garage: inside width', onInput: (v) => { state.family.width = v; } }),
+  street: slider(panel, { label: 'street', min: 4.5, max: 14, step: 0.1, value: state.family.street, unit: 'm', title: 'garage / three-point turn: street width', onInput: (v) => { state.family.street = v; } }),
+  startOffset: slider(panel, { label: 'start', min: -12, max: 12, step: 0.1, value: state.family.startOffset, unit: 'm', title: 'start offset along the street', onInput: (v) => { state.family.startOffset = v; } }),
+};
+famSel.addEventListener('change', () => {
+  state.family.family = famSel.value;
+  const d = { parallel: 0, perpendicular: -6, garage: -6, 'three-point-turn': 0 }[famSel.value];
+  state.family.startOffset = d;
+  famSliders.startOffset.set(d);
+  state.family.street = famSel.value === 'garage' ? 6 : 10;
+  famSliders.street.set(state.family.street);
+});
+buttons(panel, { 'build scene': () => buildFamilyScene() });
+
+/** Build a scene of the selected family with the panel's sizes and car, and plan it. */
+function buildFamilyScene() {
+  const f = state.family;
+  const o = { family: f.family, car: { ...state.car }, startOffset: f.startOffset };
+  if (f.family === 'parallel') o.gap = f.gap;
+  if (f.family === 'perpendicular') o.bay = f.bay;
+  if (f.family === 'garage') { o.width = f.width; o.street = f.street; }
+  if (f.family === 'three-point-turn') o.street = f.street;
+  const r = call('parkingScene', o);
+  if (!r.ok) { banner.show(r.error.message); return null; }
+  banner.clear();
+  applyPreset(r.value);
+  return r.value;
+}
+
+h('Car');
+const carSliders = {
+  wheelbase: slider(panel, { label: 'wheelbase', min: 1.5, max: 4, step: 0.01, value: state.car.wheelbase, unit: 'm', title: 'l: rear axle to front axle', onInput: (v) => { state.car.wheelbase = v; sceneChanged(); } }),
+  width: slider(panel, { label: 'width', min: 1.2, max: 2.5, step: 0.01, value: state.car.width, unit: 'm', onInput: (v) => { state.car.width = v; sceneChanged(); } }),
+  rearOverhang: slider(panel, { label: 'rear overhang', min: 0, max: 1.5, step: 0.01, value: state.car.rearOverhang, unit: 'm', onInput: (v) => { state.car.rearOverhang = v; sceneChanged(); } }),
+  frontOverhang: slider(panel, { label: 'front overhang', min: 0, max: 1.5, step: 0.01, value: state.car.frontOverhang, unit: 'm', onInput: (v) => { state.car.frontOverhang = v; sceneChanged(); } }),
+};
 const steerSlider = slider(panel, { label: 'δM', min: 0.2, max: 0.7, step: 0.001, value: state.car.maxSteer, unit: 'rad', title: 'maximum steering angle: κM = tan δM / l', onInput: (v) => { state.car.maxSteer = v; requestPlan(); } });
 const rateSlider = slider(panel, { label: 'κ̇M', min: 0.2, max: 5, step: 0.01, value: state.car.maxCurvatureRate, unit: '1/m²', title: 'bound on |dκ/ds|', onInput: (v) => { state.car.maxCurvatureRate = v; requestPlan(); } });
 
@@ -258,6 +332,21 @@ const status = document.createElement('p');
 status.className = 'hint';
 status.setAttribute('aria-live', 'polite');
 panel.append(status);
+const progressRow = document.createElement('div');
+progressRow.className = 'progress-row';
+progressRow.hidden = true;
+progressRow.innerHTML = '<progress max="1" value="0" aria-label="search progress" style="width: 70%"></progress> <button type="button">cancel</button>';
+const progressBar = progressRow.querySelector('progress');
+progressRow.querySelector('button').addEventListener('click', () => cancelSearch());
+panel.append(progressRow);
+function showProgress() {
+  const p = planner.progress;
+  progressRow.hidden = !p;
+  if (p) {
+    progressBar.value = p.fraction;
+    status.textContent = `${p.stage}… (${p.evaluations} evaluations)`;
+  }
+}
 const readoutEl = document.createElement('dl');
 readoutEl.className = 'readout';
 panel.append(readoutEl);
@@ -321,12 +410,12 @@ function showResult(ms) {
     'max |κ̇|': `${format(result.dkappaMax)} 1/m² (κ̇M ${format(result.dkappaBound)})`,
     length: `${result.totalLength.toFixed(3)} m`,
     'J (cost)': format(result.cost),
-    clearance: `${result.clearance.toFixed(3)} m`,
+    clearance: result.clearance === null ? 'no obstacles' : `${result.clearance.toFixed(3)} m`,
     duration: `${result.duration.toFixed(2)} s`,
     cusps: result.cusps.map((c) => `(${c.x.toFixed(2)}, ${c.y.toFixed(2)})`).join(' ') || 'none',
     'plan time': `${ms.toFixed(0)} ms (${result.warmStarted ? 'warm' : 'full search'}, ${result.evaluations} evaluations)`,
   });
-  attemptsEl.textContent = 'Tried: ' + result.attempts.map((a) => `${a.sequence} ${a.feasible ? `✓ J = ${format(a.cost)}` : `✗ (${a.reason})`}`).join('; ');
+  attemptsEl.textContent = 'Tried: ' + result.attempts.map((a) => `${a.sequence} ${a.feasible && a.cost !== null ? `✓ J = ${format(a.cost)}` : `✗ (${a.reason})`}`).join('; ');
   updatePlots();
   animator.setDuration(result.duration);
   if (fitOnResult) {
@@ -340,7 +429,12 @@ let fitOnResult = false;
 function loadPreset(id) {
   const p = presets.find((q) => q.id === id);
   if (!p) return;
-  state.presetId = id;
+  applyPreset(p);
+}
+
+function applyPreset(p) {
+  state.presetId = p.id;
+  if (presetSel.value !== p.id && presets.some((q) => q.id === p.id)) presetSel.value = p.id;
   const o = p.options;
   Object.assign(state.car, o.car);
   Object.assign(state.start, o.start);
@@ -356,7 +450,10 @@ function loadPreset(id) {
   weightSliders.forEach((s, i) => s.set(state.weights[i]));
   steerSlider.set(state.car.maxSteer);
   rateSlider.set(state.car.maxCurvatureRate);
-  noteEl.textContent = `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`;
+  for (const [k, s] of Object.entries(carSliders)) s.set(state.car[k]);
+  noteEl.textContent = p.id.startsWith('thesis')
+    ? `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`
+    : `${p.name}. ${p.note}`;
   fitView();
   fitOnResult = true;
   warm = null;
@@ -432,5 +529,7 @@ window.kinolab = {
   polygons: () => state.obstacles.map(worldPolygon),
   addObstacle,
   loadPreset,
+  buildFamilyScene,
+  cancelSearch,
   ...handleHooks(view, handles), // handleClient, toClient(x, y), toWorld
 };

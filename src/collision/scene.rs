@@ -1,27 +1,30 @@
-//! The parking scene: convex obstacle polygons (a non-convex simple polygon is split into
-//! triangles by ear clipping), optional rectangular parking-area bounds, and the separating-
-//! axis test between the car body and an obstacle.
+//! A scene of obstacles: convex obstacle polygons (a non-convex simple polygon is split into
+//! triangles by ear clipping), optional rectangular area bounds, and the separating-axis test
+//! between an oriented rectangle ([`Body`]) and an obstacle.
 
-use super::car::Body;
+use super::body::Body;
 use crate::error::{check, Error, Result};
 use crate::geometry::DVec2;
 
 /// Largest accepted coordinate magnitude (m).
 pub const COORD_LIMIT: f64 = 1e4;
-/// Largest accepted number of obstacles, and of vertices per obstacle.
+/// Largest accepted number of obstacles.
 pub const MAX_OBSTACLES: usize = 200;
+/// Largest accepted number of vertices per obstacle.
 pub const MAX_VERTICES: usize = 200;
 
 /// A convex polygon, counter-clockwise, with its outward unit edge normals.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Convex {
+    /// Vertices, counter-clockwise.
     pub vertices: Vec<DVec2>,
     /// `normals[k]` is the outward unit normal of the edge from vertex k to vertex k + 1.
     pub normals: Vec<DVec2>,
     /// `offsets[k] = normals[k] · vertices[k]` (the polygon's extent along that normal).
     pub offsets: Vec<f64>,
-    /// Bounding circle (broad phase).
+    /// Centre of the bounding circle (broad phase).
     pub center: DVec2,
+    /// Radius of the bounding circle.
     pub radius: f64,
     /// Index of the obstacle (as given by the caller) this piece comes from.
     pub source: usize,
@@ -81,10 +84,12 @@ impl Convex {
     }
 }
 
-/// Axis-aligned parking-area bounds that the whole body must stay inside.
+/// Axis-aligned area bounds that the whole body must stay inside.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Bounds {
+    /// Lower-left corner.
     pub min: DVec2,
+    /// Upper-right corner.
     pub max: DVec2,
 }
 
@@ -98,13 +103,14 @@ impl Bounds {
     }
 }
 
-/// The obstacles and bounds of a parking problem.
+/// The obstacles and bounds of a planning problem.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Scene {
     /// Convex pieces of the obstacles.
     pub pieces: Vec<Convex>,
     /// How many obstacles the caller gave.
     pub obstacle_count: usize,
+    /// Area bounds the body must stay inside, if any.
     pub bounds: Option<Bounds>,
 }
 
@@ -273,17 +279,15 @@ fn ear_clip(v: &[DVec2]) -> Vec<[DVec2; 3]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::parking::car::Car;
 
     #[test]
     fn sat_gap_of_axis_aligned_boxes() {
         let s = Scene::new(&[vec![[5.0, -1.0], [6.0, -1.0], [6.0, 1.0], [5.0, 1.0]]], None).unwrap();
-        let car = Car::default();
         // Body x from -0.6 to 3.05: gap to x = 5 is 1.95.
-        let b = car.body(DVec2::ZERO, DVec2::X);
-        assert!((s.gap(&b, car.reach(), 1e9).0 - 1.95).abs() < 1e-12);
-        let b = car.body(DVec2::new(2.5, 0.0), DVec2::X);
-        assert!((s.gap(&b, car.reach(), 1e9).0 + 0.55).abs() < 1e-12);
+        let b = Body::rect(DVec2::ZERO, DVec2::X, -0.6, 3.05, 0.8);
+        assert!((s.gap(&b, b.radius(), 1e9).0 - 1.95).abs() < 1e-12);
+        let b = Body::rect(DVec2::new(2.5, 0.0), DVec2::X, -0.6, 3.05, 0.8);
+        assert!((s.gap(&b, b.radius(), 1e9).0 + 0.55).abs() < 1e-12);
     }
 
     #[test]
