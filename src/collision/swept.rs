@@ -43,11 +43,12 @@ mod tests {
     #[test]
     fn a_box_sliding_past_a_wall() {
         let s = Scene::new(&[vec![[0.0, 2.0], [1.0, 2.0], [1.0, 3.0], [0.0, 3.0]]], None).unwrap();
-        // A 1 × 1 box moving along y = 0 … 3 in steps of 0.5: its top edge is at y + 0.5.
+        // A 1 × 1 box moving along y = 0 … 3 in steps of 0.5: its top edge is at y + 0.5; at
+        // y = 2.5 it covers the wall exactly (penetration 1), at y = 3 by half.
         let bodies = (0..7).map(|k| Body::rect(DVec2::new(0.5, 0.5 * k as f64), DVec2::X, -0.5, 0.5, 0.5));
         let m = min_gap(&s, bodies.clone(), f64::INFINITY, f64::NEG_INFINITY).unwrap();
-        assert_eq!(m.index, 6);
-        assert!((m.gap + 1.5).abs() < 1e-12, "{m:?}");
+        assert_eq!(m.index, 5);
+        assert!((m.gap + 1.0).abs() < 1e-12, "{m:?}");
         assert_eq!(m.obstacle, Some(0));
         // Early stop at the first overlap (y + 0.5 > 2).
         let m = min_gap(&s, bodies, f64::INFINITY, 0.0).unwrap();
