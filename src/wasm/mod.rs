@@ -26,7 +26,7 @@ pub use agv::agv_inversion;
 pub use bench::bench_core;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
-pub use parking::{parking_presets, plan_parking};
+pub use parking::{parking_presets, parking_scene, plan_parking};
 pub use tracking::simulate_tracking;
 pub use raceline::race_line;
 pub use trailer::plan_trailer;
