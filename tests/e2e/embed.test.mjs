@@ -4,7 +4,7 @@
 // is requested from another origin and no console error appears. Needs dist/ (scripts/build.sh).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -38,6 +38,9 @@ before(async () => {
   mkdirSync(join(site, 'course'));
   cpSync(join(REPO, 'dist'), join(site, 'course', 'kinolab'), { recursive: true });
   writeFileSync(join(site, 'course', 'lesson.html'), LESSON);
+  // The README's lesson page, as its "Embedding in a page" section writes it.
+  const readme = readFileSync(join(REPO, 'README.md'), 'utf8').split('## Embedding in a page')[1].split('\n## ')[0];
+  writeFileSync(join(site, 'course', 'readme.html'), /<<'EOF'\n([\s\S]*?)\nEOF\n/.exec(readme)[1]);
   server = await startStatic(site);
   base = `http://127.0.0.1:${server.address().port}`;
   browser = await chromium.launch({ executablePath: CHROMIUM, headless: true,
@@ -49,7 +52,7 @@ after(async () => {
   if (site) rmSync(site, { recursive: true, force: true });
 });
 
-async function openLesson({ reducedMotion = 'no-preference' } = {}) {
+async function openLesson({ reducedMotion = 'no-preference', file = 'lesson.html' } = {}) {
   const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1, reducedMotion });
   const requests = [];
   const problems = [];
@@ -59,7 +62,8 @@ async function openLesson({ reducedMotion = 'no-preference' } = {}) {
   page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
   page.on('pageerror', (e) => problems.push(`exception: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`request failed: ${r.url()}`));
-  await page.goto(`${base}/course/lesson.html`);
+  page.on('response', (r) => { if (r.status() >= 400 && !r.url().endsWith('/favicon.ico')) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  await page.goto(`${base}/course/${file}`);
   await page.waitForFunction(() => customElements.get('kinolab-demo'));
   await page.evaluate(() => Promise.all([...document.querySelectorAll('kinolab-demo')].map((e) => e.ready)));
   await page.waitForFunction(() => [...document.querySelectorAll('kinolab-demo')].every((e) => e.result));
@@ -160,6 +164,29 @@ test('autoplay respects prefers-reduced-motion', async () => {
   const { context, page, problems } = await openLesson({ reducedMotion: 'reduce' });
   assert.equal(await page.evaluate(() => document.getElementById('b').kinolab.animator.playing), false);
   assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test("the README's lesson page works as written", async () => {
+  const { context, page, problems } = await openLesson({ file: 'readme.html' });
+  const demos = await page.evaluate(() => [...document.querySelectorAll('kinolab-demo')].map((e) => ({
+    demo: e.getAttribute('demo'), weights: e.state.weights, length: e.result.totalLength ?? e.result.length })));
+  assert.deepEqual(demos.map((d) => d.demo), ['parking', 'eta3']);
+  assert.deepEqual(demos[0].weights, [0.2, 0.2, 0.6], 'the state attribute applies on top of the preset');
+  for (const d of demos) assert.ok(d.length > 1, `${d.demo} planned`);
+  for (const id of [0, 1]) {
+    const n = await page.evaluate((i) => {
+      const c = document.querySelectorAll('kinolab-demo')[i].shadowRoot.querySelector('canvas');
+      const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+      let k = 0;
+      for (let j = 0; j < px.length; j += 4) if (px[j + 3] > 0 && px[j] < 200) k++;
+      return k;
+    }, id);
+    assert.ok(n > 500, `canvas ${id} drawn (${n} pixels)`);
+  }
+  // (the page has no favicon: the browser's 404 for /favicon.ico is logged, and is not ours;
+  // any other failed response is listed by openLesson with its URL)
+  assert.deepEqual(problems.filter((p) => p !== 'console: Failed to load resource: the server responded with a status of 404 (Not Found)'), []);
   await context.close();
 });
 

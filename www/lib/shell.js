@@ -18,7 +18,8 @@
 //     samples: (result) => ({ s: result.s, x: result.x }),  // optional: where the CSV columns are
 //                                       // (their arrays of the most common length; default: the result)
 //     async setup(ctx) {
-//       // ctx.state: the state (defaults merged with the permalink / embed state; ctx.restored)
+//       // ctx.state: the state (defaults merged with the permalink / embed state: ctx.restored,
+//       //   ctx.saved is what was given, possibly partial)
 //       // ctx.$(id), ctx.$$(selector): elements of this mount (never document.getElementById)
 //       // ctx.panel, ctx.banner (ErrorBanner), ctx.section(title), ctx.readout(): panel helpers
 //       // ctx.view(worldView): register the main view (its pan/zoom joins the state, PNG/SVG export)
@@ -227,6 +228,7 @@ export async function mount(decl, container, opts = {}) {
   const ctx = {
     decl, state, root, container, embedded, controls, api,
     restored: saved !== null,
+    saved, // the state given to this mount (permalink / embed; may be partial), or null
     $, $$,
     panel,
     banner: errorEl ? new ErrorBanner(errorEl) : null,

@@ -7,7 +7,7 @@ import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
 import { PoseHandle, handleHooks } from '../../lib/handles.js';
 import { slider, buttons, format } from '../../lib/controls.js';
-import { defineDemo, layout } from '../../lib/shell.js';
+import { defineDemo, layout, mergeState } from '../../lib/shell.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt } from '../../lib/anim.js';
 import * as draw from '../../lib/draw.js';
@@ -356,7 +356,8 @@ export default defineDemo({
     let fitOnResult = false;
 
     // ---- presets --------------------------------------------------------------------------------
-    function loadPreset(id) {
+    /** Load a preset scene; `overrides` (a partial state, e.g. an embed's `state`) go on top. */
+    function loadPreset(id, overrides = null) {
       const p = presets.find((q) => q.id === id);
       if (!p) return;
       state.presetId = id;
@@ -367,6 +368,7 @@ export default defineDemo({
       state.goalMode = o.goalMode;
       state.weights = [...o.weights];
       state.maxPaths = o.maxPaths;
+      if (overrides) mergeState(state, overrides);
       setObstacles(o.obstacles.map(fromPolygon));
       handles.start.set(state.start, { silent: true });
       handles.goal.set(state.goal, { silent: true });
@@ -437,7 +439,7 @@ export default defineDemo({
     }
     if (location.hash === '#swept') state.show.swept = true;
     ctx.container.querySelector('[data-show="swept"]').checked = state.show.swept;
-    if (ctx.restored) {
+    if (ctx.restored && ctx.saved.obstacles) {
       // A permalink / embed state: the scene as saved (a full search, as after loading a preset).
       presetSel.value = state.presetId;
       setObstacles(state.obstacles);
@@ -446,7 +448,7 @@ export default defineDemo({
       warm = state.warmStart;
       requestPlan({ cold: !warm });
     } else {
-      loadPreset(state.presetId);
+      loadPreset(state.presetId, ctx.saved);
     }
 
     // Hooks for the end-to-end tests and the curious (window.kinolab in the console).
