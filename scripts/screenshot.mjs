@@ -7,7 +7,7 @@ const [path = '/', out = 'screenshot.png', w = '1400', h = '1000', selector] = p
 const { base, context, close } = await launch({ width: Number(w), height: Number(h) });
 try {
   const { page, problems } = await openPage(context, base + path);
-  await page.waitForFunction(() => document.body.dataset.ready === 'true' || !document.querySelector('script[type=module][src="main.js"]'), null, { timeout: 15000 });
+  await page.waitForFunction(() => document.body.dataset.ready === 'true' || !document.querySelector('script[type=module]'), null, { timeout: 15000 });
   await page.waitForTimeout(400);
   if (selector) await page.locator(selector).first().screenshot({ path: out });
   else await page.screenshot({ path: out, fullPage: true });

@@ -31,6 +31,13 @@ const LESSON = `<!doctype html>
 </html>
 `;
 
+const ALL = `<!doctype html>
+<meta charset="utf-8">
+<title>Every demo</title>
+<script type="module" src="kinolab/embed.js"></script>
+${['eta3', 'velocity', 'agv', 'parking', 'trailer', 'airplane'].map((d) => `<kinolab-demo demo="${d}" controls="none" height="260"></kinolab-demo>`).join('\n')}
+`;
+
 let site, server, base, browser;
 before(async () => {
   assert.ok(existsSync(join(REPO, 'dist', 'embed.js')), 'dist/ is missing: run bash scripts/build.sh');
@@ -38,6 +45,7 @@ before(async () => {
   mkdirSync(join(site, 'course'));
   cpSync(join(REPO, 'dist'), join(site, 'course', 'kinolab'), { recursive: true });
   writeFileSync(join(site, 'course', 'lesson.html'), LESSON);
+  writeFileSync(join(site, 'course', 'all.html'), ALL);
   // The README's lesson page, as its "Embedding in a page" section writes it.
   const readme = readFileSync(join(REPO, 'README.md'), 'utf8').split('## Embedding in a page')[1].split('\n## ')[0];
   writeFileSync(join(site, 'course', 'readme.html'), /<<'EOF'\n([\s\S]*?)\nEOF\n/.exec(readme)[1]);
@@ -52,8 +60,8 @@ after(async () => {
   if (site) rmSync(site, { recursive: true, force: true });
 });
 
-async function openLesson({ reducedMotion = 'no-preference', file = 'lesson.html' } = {}) {
-  const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1, reducedMotion });
+async function openLesson({ reducedMotion = 'no-preference', file = 'lesson.html', hasTouch = false } = {}) {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1, reducedMotion, hasTouch });
   const requests = [];
   const problems = [];
   context.on('request', (r) => requests.push(r.url()));
@@ -163,6 +171,41 @@ test('two embedded demos render, stay independent, round-trip their state, and s
 test('autoplay respects prefers-reduced-motion', async () => {
   const { context, page, problems } = await openLesson({ reducedMotion: 'reduce' });
   assert.equal(await page.evaluate(() => document.getElementById('b').kinolab.animator.playing), false);
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+test('every demo embeds; touch drags; the embed code of a demo reproduces its state', async () => {
+  const { context, page, problems } = await openLesson({ file: 'all.html', hasTouch: true });
+  const els = await page.evaluate(() => [...document.querySelectorAll('kinolab-demo')].map((e) => {
+    const c = e.shadowRoot.querySelector('canvas');
+    const px = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let j = 0; j < px.length; j += 4) if (px[j + 3] > 0 && (px[j] < 200 || px[j + 1] < 200 || px[j + 2] < 200)) n++;
+    return { demo: e.getAttribute('demo'), n, planned: e.result !== null, panel: e.shadowRoot.querySelector('.panel') && getComputedStyle(e.shadowRoot.querySelector('.panel')).display };
+  }));
+  for (const e of els) {
+    assert.ok(e.planned, `${e.demo} planned`);
+    assert.ok(e.n > 200, `${e.demo} drew ${e.n} pixels`);
+    assert.equal(e.panel, 'none', `${e.demo}: controls="none" hides the panel`);
+  }
+  // a touch drag of the η³ end pose (pointer events from a touchscreen)
+  const cdp = await context.newCDPSession(page);
+  const first = page.locator('kinolab-demo').first();
+  const s0 = await first.evaluate((e) => e.state);
+  const [x, y] = await first.evaluate((e) => e.kinolab.handleClient('end', 'pos'));
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x, y }] });
+  for (let k = 1; k <= 6; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x + 8 * k, y: y - 5 * k }] });
+  await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+  const s1 = await first.evaluate((e) => e.state);
+  assert.ok(s1.end.x > s0.end.x + 0.3 && s1.end.y > s0.end.y + 0.2, `touch moved the pose (${s0.end.x}, ${s0.end.y}) → (${s1.end.x}, ${s1.end.y})`);
+  // "copy embed code": a script tag for this embed.js and a tag whose state is this state
+  const code = await first.evaluate((e) => e.kinolab.exports.embed());
+  assert.match(code, new RegExp(`<script type="module" src="${base}/course/kinolab/embed.js"></script>`));
+  const attr = /<kinolab-demo demo="eta3"[^>]* state='([^']*)'><\/kinolab-demo>/.exec(code);
+  assert.ok(attr, code);
+  const decoded = JSON.parse(attr[1].replace(/&#39;/g, "'").replace(/&amp;/g, '&'));
+  assert.deepEqual(decoded, s1);
   assert.deepEqual(problems, []);
   await context.close();
 });
