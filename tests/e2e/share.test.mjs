@@ -1,6 +1,6 @@
 // Permalinks and exports on every demo (issue #15): drag, reload from the URL, same state and
-// result; PNG / SVG / CSV / JSON exports valid; "copy as code" run in Node reproduces the key
-// numbers. Needs pkg/ (scripts/build.sh).
+// result; then PNG / SVG / CSV / JSON exports valid (at device pixel ratio 2) and "copy as code"
+// run in Node reproduces the key numbers. Needs pkg/ (scripts/build.sh).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -65,8 +65,10 @@ const snapshot = (page) => page.evaluate(async () => {
 });
 
 for (const [name, d] of Object.entries(DEMOS)) {
-  test(`${name}: the state survives a reload from the URL`, async () => {
-    const { page, problems } = await openPage(env.context, `${env.base}/demos/${name}/`);
+  test(`${name}: the state survives a reload from the URL; PNG, SVG, CSV, JSON exports valid; copy-as-code reproduces it in Node`, async () => {
+    const context = await env.browser.newContext({ viewport: { width: 1300, height: 950 }, deviceScaleFactor: 2 });
+    await context.route('**/*', (route) => (route.request().url().startsWith(env.base) ? route.continue() : route.abort()));
+    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/`);
     await ready(page, d);
     const s0 = await page.evaluate(() => window.kinolab.state());
     await drag(page, d);
@@ -83,8 +85,9 @@ for (const [name, d] of Object.entries(DEMOS)) {
     const differ = Object.keys(r0).filter((k) => JSON.stringify(r0[k]) !== JSON.stringify(r1[k]));
     assert.deepEqual(differ, [], 'the same result, number for number');
     assert.equal(after.result, before.result);
+    await checkExports(page, name);
     assert.deepEqual(problems, []);
-    await page.close();
+    await context.close();
   });
 }
 
@@ -110,59 +113,52 @@ function decodePng(buf) {
   return { w, h };
 }
 
-for (const [name, d] of Object.entries(DEMOS)) {
-  test(`${name}: PNG, SVG, CSV and JSON exports are valid and copy-as-code reproduces the result in Node`, async () => {
-    const context = await env.browser.newContext({ viewport: { width: 1300, height: 950 }, deviceScaleFactor: 2 });
-    await context.route('**/*', (route) => (route.request().url().startsWith(env.base) ? route.continue() : route.abort()));
-    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/`);
-    await ready(page, d);
-    const out = await page.evaluate(async () => {
-      const k = window.kinolab, ex = await import(new URL('../../lib/export.js', location.href).href);
-      const svg = k.exports.svg();
-      const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
-      const canvas = k.exports.canvas();
-      const samples = k.exports.samples();
-      return {
-        png: await k.exports.png(),
-        canvas: { w: canvas.width, h: canvas.height, cssW: canvas.getBoundingClientRect().width, dpr: devicePixelRatio },
-        svgOk: !doc.querySelector('parsererror') && doc.documentElement.nodeName === 'svg',
-        svgPaths: doc.querySelectorAll('path').length,
-        csv: k.exports.csv(),
-        columns: Object.fromEntries(Object.entries(samples).map(([c, v]) => [c, Array.from(v)])),
-        jsonEqual: JSON.stringify(JSON.parse(k.exports.json())) === JSON.stringify(ex.plain(k.result())),
-        code: k.exports.code(),
-        keys: ex.keyNumbers(k.result(), k.exports.keys()),
-      };
-    });
-    // PNG: decodes, at device pixel ratio
-    const png = decodePng(Buffer.from(out.png.split(',')[1], 'base64'));
-    assert.deepEqual([png.w, png.h], [out.canvas.w, out.canvas.h]);
-    if (name !== 'airplane' && name !== 'velocity') assert.equal(png.w, Math.round(out.canvas.cssW * 2), 'the canvas at devicePixelRatio 2');
-    // SVG: parses, has the drawing
-    assert.ok(out.svgOk, 'the SVG parses');
-    assert.ok(out.svgPaths > 3, `the SVG has paths (${out.svgPaths})`);
-    // CSV: the header and one row per sample, the numbers of the result
-    const lines = out.csv.trim().split('\n');
-    const cols = Object.keys(out.columns);
-    assert.ok(cols.length >= 2);
-    assert.equal(lines[0], cols.join(','));
-    const n = out.columns[cols[0]].length;
-    assert.ok(n > 10, `${n} samples`);
-    assert.equal(lines.length, 1 + n);
-    const row = lines[Math.floor(n / 2) + 1].split(',').map(Number);
-    assert.deepEqual(row, cols.map((c) => out.columns[c][Math.floor(n / 2)]));
-    // JSON equals result()
-    assert.ok(out.jsonEqual, 'JSON export = result()');
-    // copy as code, run in Node
-    const file = join(work, `${name}.mjs`);
-    writeFileSync(file, out.code);
-    const printed = JSON.parse(execFileSync(process.execPath, [file], { cwd: work, encoding: 'utf8' }));
-    assert.ok(Object.keys(out.keys).length >= 2, `key numbers ${JSON.stringify(out.keys)}`);
-    for (const [k, v] of Object.entries(out.keys)) {
-      if (typeof v === 'number') assert.ok(Math.abs(printed[k] - v) <= 1e-9 * Math.max(1, Math.abs(v)), `${k}: Node ${printed[k]} vs page ${v}`);
-      else assert.equal(printed[k], v, k);
-    }
-    assert.deepEqual(problems, []);
-    await context.close();
+/** Every export of the page's current result is a valid file; copy-as-code reproduces it in Node. */
+async function checkExports(page, name) {
+  const out = await page.evaluate(async () => {
+    const k = window.kinolab, ex = await import(new URL('../../lib/export.js', location.href).href);
+    const svg = k.exports.svg();
+    const doc = new DOMParser().parseFromString(svg, 'image/svg+xml');
+    const canvas = k.exports.canvas();
+    const samples = k.exports.samples();
+    return {
+      png: await k.exports.png(),
+      canvas: { w: canvas.width, h: canvas.height, cssW: canvas.getBoundingClientRect().width, dpr: devicePixelRatio },
+      svgOk: !doc.querySelector('parsererror') && doc.documentElement.nodeName === 'svg',
+      svgPaths: doc.querySelectorAll('path').length,
+      csv: k.exports.csv(),
+      columns: Object.fromEntries(Object.entries(samples).map(([c, v]) => [c, Array.from(v)])),
+      jsonEqual: JSON.stringify(JSON.parse(k.exports.json())) === JSON.stringify(ex.plain(k.result())),
+      code: k.exports.code(),
+      keys: ex.keyNumbers(k.result(), k.exports.keys()),
+    };
   });
+  // PNG: decodes, at device pixel ratio
+  const png = decodePng(Buffer.from(out.png.split(',')[1], 'base64'));
+  assert.deepEqual([png.w, png.h], [out.canvas.w, out.canvas.h]);
+  if (name !== 'airplane' && name !== 'velocity') assert.equal(png.w, Math.round(out.canvas.cssW * 2), 'the canvas at devicePixelRatio 2');
+  // SVG: parses, has the drawing
+  assert.ok(out.svgOk, 'the SVG parses');
+  assert.ok(out.svgPaths > 3, `the SVG has paths (${out.svgPaths})`);
+  // CSV: the header and one row per sample, the numbers of the result
+  const lines = out.csv.trim().split('\n');
+  const cols = Object.keys(out.columns);
+  assert.ok(cols.length >= 2);
+  assert.equal(lines[0], cols.join(','));
+  const n = out.columns[cols[0]].length;
+  assert.ok(n > 10, `${n} samples`);
+  assert.equal(lines.length, 1 + n);
+  const row = lines[Math.floor(n / 2) + 1].split(',').map(Number);
+  assert.deepEqual(row, cols.map((c) => out.columns[c][Math.floor(n / 2)]));
+  // JSON equals result()
+  assert.ok(out.jsonEqual, 'JSON export = result()');
+  // copy as code, run in Node
+  const file = join(work, `${name}.mjs`);
+  writeFileSync(file, out.code);
+  const printed = JSON.parse(execFileSync(process.execPath, [file], { cwd: work, encoding: 'utf8' }));
+  assert.ok(Object.keys(out.keys).length >= 2, `key numbers ${JSON.stringify(out.keys)}`);
+  for (const [k, v] of Object.entries(out.keys)) {
+    if (typeof v === 'number') assert.ok(Math.abs(printed[k] - v) <= 1e-9 * Math.max(1, Math.abs(v)), `${k}: Node ${printed[k]} vs page ${v}`);
+    else assert.equal(printed[k], v, k);
+  }
 }

@@ -23,6 +23,8 @@ export class PoseHandle {
     this.selected = false;
     this._offset = [0, 0];
     view.add(this);
+    // (handles of views taken off the page, e.g. a re-mounted embedded demo, are dropped)
+    PoseHandle.all = PoseHandle.all.filter((h) => h.view.canvas.isConnected);
     PoseHandle.all.push(this);
   }
 

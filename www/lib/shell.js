@@ -55,7 +55,8 @@ import * as ex from './export.js';
 /** The root of the playground (the folder holding index.html, lib/, demos/, pkg/). */
 export const ROOT = new URL('../', import.meta.url);
 
-const DEBOUNCE_MS = 250;
+const DEBOUNCE_MS = 250; // the hash / change event follow 250 ms after the last change …
+const MAX_WAIT_MS = 1000; // … and at least once a second during a long drag
 
 /** Declare a demo (checks the declaration; returns it). */
 export function defineDemo(decl) {
@@ -204,8 +205,10 @@ export async function mount(decl, container, opts = {}) {
   // Change detection: after each plan and each user input, compare the serialised state.
   let lastSnapshot = null;
   let timer = null;
+  let waitingSince = 0;
   const check = () => {
     timer = null;
+    waitingSince = 0;
     if (destroyed) return;
     const s = fullState();
     const text = JSON.stringify(s);
@@ -214,8 +217,10 @@ export async function mount(decl, container, opts = {}) {
     onChange?.(s);
   };
   const changed = () => {
+    const now = performance.now();
     if (timer) clearTimeout(timer);
-    timer = setTimeout(check, DEBOUNCE_MS);
+    if (!waitingSince) waitingSince = now;
+    timer = setTimeout(check, now - waitingSince >= MAX_WAIT_MS ? 0 : DEBOUNCE_MS);
   };
   for (const type of ['input', 'change', 'pointerup', 'keyup', 'wheel', 'click']) {
     container.addEventListener(type, changed, { signal: abort.signal, passive: true });
