@@ -8,7 +8,24 @@ cd "$(dirname "$0")/.."
 cargo build --lib --release --target wasm32-unknown-unknown
 wasm-bindgen --target web --out-dir pkg --out-name kinolab \
   "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
-printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes\n' "$(stat -c %s pkg/kinolab_bg.wasm)"
+raw=$(stat -c %s pkg/kinolab_bg.wasm)
+# Optimise with wasm-opt from npm's binaryen (Debian's binaryen corrupts wasm-bindgen output; see
+# ../shared/PITFALLS.md); scripts/setup.sh installs it.
+wasm_opt=node_modules/binaryen/bin/wasm-opt
+if [ ! -f "$wasm_opt" ]; then
+  echo "[build] $wasm_opt is missing: run bash scripts/setup.sh" >&2
+  exit 1
+fi
+# The features rustc enables by default for wasm32-unknown-unknown.
+node "$wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  pkg/kinolab_bg.wasm -o pkg/kinolab_bg.wasm
+size=$(stat -c %s pkg/kinolab_bg.wasm)
+gz=$(gzip -9 -c pkg/kinolab_bg.wasm | wc -c)
+printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes (%s before wasm-opt), %s bytes gzipped\n' "$size" "$raw" "$gz"
+
+# The JS layer above the raw exports (what pages and users import).
+cp js/index.js js/index.d.ts pkg/
 
 # ---- pkg/ as an npm package ---------------------------------------------------------------------
 version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -n 1)
@@ -16,12 +33,11 @@ cat > pkg/node.js <<'EOF'
 // Node entry of the kinolab package: instantiates the wasm from the package's own file (wasm-bindgen's
 // `--target web` init would fetch it, which Node cannot do for a file), then re-exports the API.
 import { readFileSync } from 'node:fs';
-import init from './kinolab.js';
+import { load } from './index.js';
 
-await init({ module_or_path: readFileSync(new URL('./kinolab_bg.wasm', import.meta.url)) });
+await load(readFileSync(new URL('./kinolab_bg.wasm', import.meta.url)));
 
-export * from './kinolab.js';
-export default init;
+export * from './index.js';
 EOF
 cat > pkg/package.json <<EOF
 {
@@ -30,19 +46,19 @@ cat > pkg/package.json <<EOF
   "description": "Optimal motion planning (velocity profiles, η-splines, parking, truck-trailer, AGV, Dubins airplane) in WebAssembly.",
   "type": "module",
   "main": "./node.js",
-  "module": "./kinolab.js",
-  "types": "./kinolab.d.ts",
+  "module": "./index.js",
+  "types": "./index.d.ts",
   "exports": {
     ".": {
-      "types": "./kinolab.d.ts",
+      "types": "./index.d.ts",
       "node": "./node.js",
-      "default": "./kinolab.js"
+      "default": "./index.js"
     },
     "./web": { "types": "./kinolab.d.ts", "default": "./kinolab.js" },
     "./kinolab_bg.wasm": "./kinolab_bg.wasm",
     "./package.json": "./package.json"
   },
-  "files": ["kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
+  "files": ["index.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
   "sideEffects": ["./node.js"]
 }
 EOF
@@ -55,8 +71,7 @@ fi
 rm -rf dist
 mkdir -p dist/pkg dist/vendor/uplot
 cp -r www/. dist/
-cp pkg/kinolab.js pkg/kinolab_bg.wasm pkg/kinolab.d.ts pkg/node.js pkg/package.json dist/pkg/
-[ -f pkg/kinolab_bg.wasm.d.ts ] && cp pkg/kinolab_bg.wasm.d.ts dist/pkg/
+cp pkg/*.js pkg/*.d.ts pkg/kinolab_bg.wasm pkg/package.json dist/pkg/
 [ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
 cp -r node_modules/uplot/dist dist/vendor/uplot/dist
 cp node_modules/uplot/LICENSE dist/vendor/uplot/ 2>/dev/null || true

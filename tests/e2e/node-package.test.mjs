@@ -15,10 +15,10 @@ test('pkg/package.json: exports (a Node entry that instantiates the wasm), types
   const pkg = JSON.parse(readFileSync(join(REPO, 'pkg', 'package.json'), 'utf8'));
   assert.equal(pkg.name, 'kinolab');
   assert.equal(pkg.type, 'module');
-  assert.equal(pkg.types, './kinolab.d.ts');
+  assert.equal(pkg.types, './index.d.ts');
   assert.equal(pkg.exports['.'].node, './node.js');
-  assert.equal(pkg.exports['.'].default, './kinolab.js');
-  assert.equal(pkg.exports['.'].types, './kinolab.d.ts');
+  assert.equal(pkg.exports['.'].default, './index.js');
+  assert.equal(pkg.exports['.'].types, './index.d.ts');
   for (const f of pkg.files.filter((f) => f !== 'README.md' && f !== 'kinolab_bg.wasm.d.ts')) {
     assert.ok(readdirSync(join(REPO, 'pkg')).includes(f), `pkg/${f} exists`);
   }

@@ -327,7 +327,7 @@ export default defineDemo({
 
     function solve() {
       syncOpacity();
-      const o = options();
+      const o = { ...options(), teaching: true }; // the page shows the candidate table
       const r = call('planVelocity', o);
       exactMs = r.ms;
       if (!r.ok) {
