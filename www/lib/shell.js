@@ -185,16 +185,6 @@ export async function mount(decl, container, opts = {}) {
   const ready = new Promise((ok) => { resolveReady = ok; });
   let first = true;
   let destroyed = false;
-  // After the first plan (and whatever fitting the demo does on it), the saved pan / zoom.
-  ready.then(() => {
-    if (savedView && mainView && Array.isArray(savedView.center)) {
-      mainView.cx = savedView.center[0];
-      mainView.cy = savedView.center[1];
-      mainView.scale = savedView.scale;
-      mainView.requestDraw();
-    }
-    lastSnapshot = JSON.stringify(fullState());
-  });
 
   const fullState = () => {
     const s = clone(state);
@@ -225,6 +215,17 @@ export async function mount(decl, container, opts = {}) {
   for (const type of ['input', 'change', 'pointerup', 'keyup', 'wheel', 'click']) {
     container.addEventListener(type, changed, { signal: abort.signal, passive: true });
   }
+
+  // After the first plan (and whatever fitting the demo does on it), the saved pan / zoom.
+  ready.then(() => {
+    if (savedView && mainView && Array.isArray(savedView.center)) {
+      mainView.cx = savedView.center[0];
+      mainView.cy = savedView.center[1];
+      mainView.scale = savedView.scale;
+      mainView.requestDraw();
+    }
+    lastSnapshot = JSON.stringify(fullState());
+  });
 
   const api = {};
   opts.expose?.(api);
