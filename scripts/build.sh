@@ -71,8 +71,7 @@ fi
 rm -rf dist
 mkdir -p dist/pkg dist/vendor/uplot
 cp -r www/. dist/
-cp pkg/index.js pkg/index.d.ts pkg/kinolab.js pkg/kinolab_bg.wasm pkg/kinolab.d.ts pkg/node.js pkg/package.json dist/pkg/
-[ -f pkg/kinolab_bg.wasm.d.ts ] && cp pkg/kinolab_bg.wasm.d.ts dist/pkg/
+cp pkg/*.js pkg/*.d.ts pkg/kinolab_bg.wasm pkg/package.json dist/pkg/
 [ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
 cp -r node_modules/uplot/dist dist/vendor/uplot/dist
 cp node_modules/uplot/LICENSE dist/vendor/uplot/ 2>/dev/null || true

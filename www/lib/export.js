@@ -237,15 +237,15 @@ export function keyNumbers(result, keys) {
 
 /**
  * A standalone ES module that reproduces a result: imports the function from the `kinolab`
- * package (Node: `npm install <dist>/pkg`; in a page, import `<dist>/pkg/kinolab.js` and `await
- * init()` first), calls it with the same options, and prints the key numbers as JSON.
+ * package (Node: `npm install <dist>/pkg`; in a page, import `<dist>/pkg/index.js` and `await
+ * load()` first), calls it with the same options, and prints the key numbers as JSON.
  */
 export function toCode({ fn, options }, keys, { page = '' } = {}) {
   const opts = JSON.stringify(plain(options), null, 2);
   const lines = [
     `// kinolab: ${fn}${page ? ` (from ${page})` : ''}`,
     '// Node: npm install <kinolab dist>/pkg, then run this file as an ES module (node call.mjs).',
-    '// In a page: import init, { ' + fn + " } from '<kinolab dist>/pkg/kinolab.js'; await init();",
+    `// In a page: import { load, ${fn} } from '<kinolab dist>/pkg/index.js'; await load();`,
     `import { ${fn} } from 'kinolab';`,
     '',
     `const result = ${fn}(${opts});`,

@@ -18,7 +18,8 @@
 //     samples: (result) => ({ s: result.s, x: result.x }),  // optional: where the CSV columns are
 //                                       // (their arrays of the most common length; default: the result)
 //     async setup(ctx) {
-//       // ctx.state: the state (defaults merged with the permalink / embed state; ctx.restored)
+//       // ctx.state: the state (defaults merged with the permalink / embed state: ctx.restored,
+//       //   ctx.saved is what was given, possibly partial)
 //       // ctx.$(id), ctx.$$(selector): elements of this mount (never document.getElementById)
 //       // ctx.panel, ctx.banner (ErrorBanner), ctx.section(title), ctx.readout(): panel helpers
 //       // ctx.view(worldView): register the main view (its pan/zoom joins the state, PNG/SVG export)
@@ -54,7 +55,8 @@ import * as ex from './export.js';
 /** The root of the playground (the folder holding index.html, lib/, demos/, pkg/). */
 export const ROOT = new URL('../', import.meta.url);
 
-const DEBOUNCE_MS = 250;
+const DEBOUNCE_MS = 250; // the hash / change event follow 250 ms after the last change …
+const MAX_WAIT_MS = 1000; // … and at least once a second during a long drag
 
 /** Declare a demo (checks the declaration; returns it). */
 export function defineDemo(decl) {
@@ -183,6 +185,37 @@ export async function mount(decl, container, opts = {}) {
   const ready = new Promise((ok) => { resolveReady = ok; });
   let first = true;
   let destroyed = false;
+
+  const fullState = () => {
+    const s = clone(state);
+    if (mainView) s.view = { center: [mainView.cx, mainView.cy], scale: mainView.scale };
+    return s;
+  };
+
+  // Change detection: after each plan and each user input, compare the serialised state.
+  let lastSnapshot = null;
+  let timer = null;
+  let waitingSince = 0;
+  const check = () => {
+    timer = null;
+    waitingSince = 0;
+    if (destroyed) return;
+    const s = fullState();
+    const text = JSON.stringify(s);
+    if (text === lastSnapshot) return;
+    lastSnapshot = text;
+    onChange?.(s);
+  };
+  const changed = () => {
+    const now = performance.now();
+    if (timer) clearTimeout(timer);
+    if (!waitingSince) waitingSince = now;
+    timer = setTimeout(check, now - waitingSince >= MAX_WAIT_MS ? 0 : DEBOUNCE_MS);
+  };
+  for (const type of ['input', 'change', 'pointerup', 'keyup', 'wheel', 'click']) {
+    container.addEventListener(type, changed, { signal: abort.signal, passive: true });
+  }
+
   // After the first plan (and whatever fitting the demo does on it), the saved pan / zoom.
   ready.then(() => {
     if (savedView && mainView && Array.isArray(savedView.center)) {
@@ -194,32 +227,6 @@ export async function mount(decl, container, opts = {}) {
     lastSnapshot = JSON.stringify(fullState());
   });
 
-  const fullState = () => {
-    const s = clone(state);
-    if (mainView) s.view = { center: [mainView.cx, mainView.cy], scale: mainView.scale };
-    return s;
-  };
-
-  // Change detection: after each plan and each user input, compare the serialised state.
-  let lastSnapshot = null;
-  let timer = null;
-  const check = () => {
-    timer = null;
-    if (destroyed) return;
-    const s = fullState();
-    const text = JSON.stringify(s);
-    if (text === lastSnapshot) return;
-    lastSnapshot = text;
-    onChange?.(s);
-  };
-  const changed = () => {
-    if (timer) clearTimeout(timer);
-    timer = setTimeout(check, DEBOUNCE_MS);
-  };
-  for (const type of ['input', 'change', 'pointerup', 'keyup', 'wheel', 'click']) {
-    container.addEventListener(type, changed, { signal: abort.signal, passive: true });
-  }
-
   const api = {};
   opts.expose?.(api);
   const panel = $('panel');
@@ -227,6 +234,7 @@ export async function mount(decl, container, opts = {}) {
   const ctx = {
     decl, state, root, container, embedded, controls, api,
     restored: saved !== null,
+    saved, // the state given to this mount (permalink / embed; may be partial), or null
     $, $$,
     panel,
     banner: errorEl ? new ErrorBanner(errorEl) : null,
