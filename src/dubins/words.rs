@@ -15,7 +15,14 @@ const SNAP: f64 = 1e-10;
 
 /// `a mod 2π` in `[0, 2π)`, snapped to 0 near 2π.
 pub(crate) fn mod2pi(a: f64) -> f64 {
-    let r = a.rem_euclid(TAU);
+    // The common ranges without the remainder (the same values: the remainder is exact there).
+    let r = if (0.0..TAU).contains(&a) {
+        a
+    } else if (-TAU..0.0).contains(&a) {
+        a + TAU
+    } else {
+        a.rem_euclid(TAU)
+    };
     if r >= TAU - SNAP {
         0.0
     } else {
