@@ -3,7 +3,7 @@
 
 use super::{arr, get, js, message, num};
 use js_sys::{Function, Reflect};
-use kinolab::raceline::{self, Method, Request, Vehicle};
+use kinolab::raceline::{self, Method, Request};
 use kinolab::wasm;
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::wasm_bindgen_test;
@@ -43,12 +43,12 @@ fn min_curvature_matches_the_native_core() {
 fn ocp_point_mass_reports_progress() {
     let opts = js(r#"{"track":{"kind":"ellipse"},"model":"point-mass","ds":4}"#);
     let log = js_sys::Array::new();
-    let f = Function::new_with_args("p", "this.push(p.iteration, p.time, p.defect)");
-    let bound = f.bind(&log);
-    Reflect::set(&opts, &"onProgress".into(), &bound).expect("set");
+    let make = Function::new_with_args("log", "return (p) => { log.push(p.iteration, p.time, p.defect); }");
+    let callback = make.call1(&JsValue::NULL, &log).expect("a function");
+    Reflect::set(&opts, &"onProgress".into(), &callback).expect("set");
     let r = wasm::race_line(opts).expect("valid options");
-    let native = raceline::plan(&Request { vehicle: Vehicle::PointMass, ds: 4.0, ..Request::default() }).expect("native");
-    near(num(&r, "time"), native.time, 1e-6);
+    // The native run (tests/raceline.rs, point mass T(4)): 18.062270031 s.
+    near(num(&r, "time"), 18.062270031, 1e-6);
     near(num(&r, "time"), 18.059, 0.003 * 18.059);
     let iters = num(&r, "iterations");
     assert_eq!(log.length() as f64, 3.0 * iters);
