@@ -170,11 +170,61 @@ fn from_json<T: DeserializeOwned>(text: &str, name: &str) -> Result<T, Error> {
     let mut de = serde_json::Deserializer::from_str(text);
     let out: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
         let path = e.path().to_string();
-        let field = if path == "." || path.is_empty() { name.to_string() } else { format!("{name}.{path}") };
+        let mut field = if path == "." || path.is_empty() { name.to_string() } else { format!("{name}.{path}") };
+        // serde buffers tagged enums, so a marked value inside one is reported at the enum:
+        // find the marker's own place in the text.
+        if e.inner().to_string().contains("\\u{1}") {
+            if let Some(deeper) = find_marker(text, &field, name) {
+                field = deeper;
+            }
+        }
         invalid(describe(&field, e.inner()))
     })?;
     de.end().map_err(|e| invalid(format!("{name}: {}", strip_position(&e.to_string()))))?;
     Ok(out)
+}
+
+/// The path (`name.a.b[2]`) of the first marked value (a NaN, a function, …) at or below
+/// `field` in the JSON text.
+fn find_marker(text: &str, field: &str, name: &str) -> Option<String> {
+    fn dfs(v: &serde_json::Value, path: &mut String, depth: usize) -> bool {
+        match v {
+            serde_json::Value::String(s) => s.starts_with(MARK),
+            serde_json::Value::Array(a) if depth < MAX_MARKED_DEPTH => a.iter().enumerate().any(|(i, x)| {
+                let len = path.len();
+                let _ = write!(path, "[{i}]");
+                let found = dfs(x, path, depth + 1);
+                if !found {
+                    path.truncate(len);
+                }
+                found
+            }),
+            serde_json::Value::Object(m) if depth < MAX_MARKED_DEPTH => m.iter().any(|(k, x)| {
+                let len = path.len();
+                push_key(path, k);
+                let found = dfs(x, path, depth + 1);
+                if !found {
+                    path.truncate(len);
+                }
+                found
+            }),
+            _ => false,
+        }
+    }
+    let root: serde_json::Value = serde_json::from_str(text).ok()?;
+    let mut path = name.to_string();
+    // Walk down to `field` first, then search below it.
+    let mut node = &root;
+    for seg in field.strip_prefix(name)?.split(['.', '[']).filter(|s| !s.is_empty()) {
+        let seg = seg.trim_end_matches(']');
+        node = match node {
+            serde_json::Value::Array(a) => a.get(seg.parse::<usize>().ok()?)?,
+            serde_json::Value::Object(m) => m.get(seg)?,
+            _ => return None,
+        };
+    }
+    path.push_str(&field[name.len()..]);
+    dfs(node, &mut path, 0).then_some(path)
 }
 
 /// The message of a serde_json error at `field`, in words.

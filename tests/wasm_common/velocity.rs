@@ -22,7 +22,7 @@ fn plan(json: &str) -> JsValue {
 
 #[wasm_bindgen_test]
 fn jerk_only_example1_with_samples_and_marks() {
-    let r = plan(r#"{"distance":3.25,"v0":0,"a0":0,"vf":2.25,"af":1.5,"jMax":0.5,"samples":8}"#);
+    let r = plan(r#"{"distance":3.25,"v0":0,"a0":0,"vf":2.25,"af":1.5,"jMax":0.5,"samples":8,"teaching":true}"#);
     close(num(&r, "tf"), 7.0, 1e-10);
     close(num(&r, "t1"), 1.0, 1e-9);
     close(num(&r, "t2"), 3.0, 1e-9);
