@@ -10,6 +10,8 @@
 //! | [`eta`] | η³-splines (G³) and η⁴-splines (G⁴): closed form, Bernstein evaluation, arc length |
 //! | [`parking`] | autonomous parking: multi-optimised η³ maneuvers of 1–3 paths with cusps among convex obstacles |
 //! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
+//! | [`tiles`] | hierarchical tile planning: lifted H-history search, effective target sets, MPC local planner (TILEPLAN) on clarabel; presets |
+//! | [`sampling`] | kinodynamic RRT and T-RRT, generic over a system, seeded |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
@@ -24,6 +26,8 @@ pub mod numeric;
 pub mod parking;
 pub mod path;
 pub mod profile;
+pub mod sampling;
+pub mod tiles;
 pub mod trailer;
 pub mod velocity;
 

@@ -1,0 +1,621 @@
+//! # Hierarchical tile planning with an MPC local planner (TILEPLAN)
+//!
+//! Cowlagi & Tsiotras, spec `seed002_mpc_tile_planner.md`. A uniform square grid of cells
+//! ([`grid`]) gives the cell-adjacency graph; a discrete planner searches the **lifted graph** of
+//! H-histories ([`lifted`]), and the cost of a lifted edge (a tile of H + 2 cells) is returned by
+//! **TILEPLAN** ([`tileplan`]): an MPC ([`mpc`], clarabel) that crosses the first cell of the
+//! tile and ends in a convex inner approximation of the **effective target set** ([`target`],
+//! witness search on curvature-bounded paths with the speed and curvature bounds of
+//! [`speed`]), applying each first input to the nonlinear model ([`model`]). The executed
+//! trajectory is the concatenation of the tiles' first-cell pieces.
+//!
+//! The baselines are kinodynamic RRT and T-RRT from [`crate::sampling`], on the same world
+//! ([`rrt_system`]).
+//!
+//! | piece | file | spec |
+//! |---|---|---|
+//! | grid, edges, local frames | `grid.rs` | §1.1, §3.4 |
+//! | lifted search (Dijkstra/A*, state labels, goal truncation) | `lifted.rs` | §1.2, §1.4 |
+//! | speed recursion, curvature (15) | `speed.rs` | §3.5 |
+//! | effective target sets, oracles, inner box | `target.rs` | §3.4, §3.6, §3.7 |
+//! | particle and aircraft models, exact discretisation | `model.rs` | §2.2, §2.3, §3.3 |
+//! | one MPC solve | `mpc.rs` | §3.3, §4.1, §4.4 |
+//! | TILEPLAN closed loop | `tileplan.rs` | §1.3, §3.3 |
+//! | RRT / T-RRT world | `rrt_system.rs` | §5.1 |
+//! | presets | `presets.rs` | §5.3 |
+
+pub mod grid;
+pub mod lifted;
+pub mod model;
+pub mod mpc;
+pub mod presets;
+pub mod rrt_system;
+pub mod speed;
+pub mod target;
+pub mod tileplan;
+
+use crate::error::{check, Error, Result};
+use crate::sampling::{self, TRrt, Variant};
+use grid::{Cell, Grid};
+use lifted::{Budget, SearchStatus, Tile};
+use model::{State, Vehicle};
+use rrt_system::{CostMap, GridSystem};
+use std::collections::HashSet;
+use tileplan::{Counters, Planner as TilePlanner, Settings};
+
+/// Largest H.
+pub const MAX_H: usize = 6;
+/// Largest node budget.
+pub const MAX_NODES: usize = 200_000;
+
+/// How the lifted search prices a tile.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SearchMode {
+    /// Closed-loop TILEPLAN on every lifted edge (the paper; tens of MPC solves per edge).
+    Exact,
+    /// The §7 "fast search" guard (default): the search prices tiles with the kinematic
+    /// surrogate [`tileplan::Planner::estimate`] behind the same feasibility screens, then the
+    /// closed-loop TILEPLAN executes the tiles of the path found; a tile that fails there is
+    /// banned and the search repeated (at most [`MAX_RESEARCH`] times).
+    Fast,
+}
+
+/// Largest number of repeated searches in [`SearchMode::Fast`].
+pub const MAX_RESEARCH: usize = 6;
+
+/// Which planner.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlannerKind {
+    /// The hierarchical tile planner (default).
+    Tiles,
+    /// Kinodynamic RRT.
+    Rrt,
+    /// T-RRT with the "go fast" cost map.
+    TRrt,
+}
+
+/// A planning request. Defaults: H = 4, Δt = 0.25 s (particle) or 2 s (aircraft), δ = 1,
+/// seed 1, node budget 3000 lifted expansions (tiles) or 20 000 tree nodes (RRT).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Request {
+    /// The world.
+    pub grid: Grid,
+    /// Start state (x, y, θ, v); v is ignored for the aircraft (v = v_cr).
+    pub start: State,
+    /// Goal cell.
+    pub goal: Cell,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// Which planner.
+    pub planner: PlannerKind,
+    /// Cells traversed per tile, 1 … 6.
+    pub h: usize,
+    /// MPC step (None: the vehicle's default).
+    pub dt: Option<f64>,
+    /// RRT extension time δ.
+    pub delta: f64,
+    /// RRT seed.
+    pub seed: u64,
+    /// Budget: lifted expansions (tiles) or tree nodes (RRT); None: the default.
+    pub max_nodes: Option<usize>,
+    /// How the search prices tiles (default [`SearchMode::Fast`]).
+    pub search: SearchMode,
+}
+
+impl Request {
+    /// A request with the defaults on a grid.
+    pub fn new(grid: Grid, start: State, goal: Cell) -> Self {
+        Self {
+            grid,
+            start,
+            goal,
+            vehicle: Vehicle::default(),
+            planner: PlannerKind::Tiles,
+            h: 4,
+            dt: None,
+            delta: 1.0,
+            seed: 1,
+            max_nodes: None,
+            search: SearchMode::Fast,
+        }
+    }
+
+    /// The request of a preset.
+    pub fn from_preset(p: &presets::Preset) -> Result<Self> {
+        let grid = Grid::new(p.cols, p.rows, p.cell_size, p.cells.clone())?;
+        let mut r = Self::new(grid, p.start, p.goal);
+        r.vehicle = p.vehicle;
+        r.dt = Some(p.dt);
+        Ok(r)
+    }
+}
+
+/// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ).
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Trajectory {
+    /// Time (s).
+    pub t: Vec<f64>,
+    /// Position.
+    pub x: Vec<f64>,
+    /// Position.
+    pub y: Vec<f64>,
+    /// Heading (continuous).
+    pub theta: Vec<f64>,
+    /// Speed.
+    pub v: Vec<f64>,
+    /// Acceleration input held from this sample.
+    pub a: Vec<f64>,
+    /// Turn-rate input held from this sample.
+    pub omega: Vec<f64>,
+}
+
+impl Trajectory {
+    fn push(&mut self, t: f64, x: &State, u: &[f64; 2]) {
+        self.t.push(t);
+        self.x.push(x[0]);
+        self.y.push(x[1]);
+        self.theta.push(x[2]);
+        self.v.push(x[3]);
+        self.a.push(u[0]);
+        self.omega.push(u[1]);
+    }
+}
+
+/// One executed tile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TileRecord {
+    /// The tile.
+    pub tile: Tile,
+    /// Start and end time on the trajectory.
+    pub t0: f64,
+    /// End time.
+    pub t1: f64,
+    /// Transition cost A.
+    pub cost: f64,
+    /// N_min of the MPC.
+    pub n_min: usize,
+    /// MPC solves.
+    pub solves: usize,
+    /// Largest dynamics residual of the MPC solves (invariant 14).
+    pub residual: f64,
+    /// Largest friction-ellipse value with the frozen speed (invariant 15).
+    pub mpc_ellipse: f64,
+    /// Whether a solve was only AlmostSolved.
+    pub almost: bool,
+    /// The state on leaving j1.
+    pub end: State,
+    /// The inner target box X̂1.
+    pub terminal: mpc::Terminal,
+    /// The MPC predictions (positions) of each step.
+    pub predictions: Vec<Vec<(f64, f64)>>,
+}
+
+/// The RRT tree, for drawing.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct TreeDraw {
+    /// Node positions.
+    pub x: Vec<f64>,
+    /// Node positions.
+    pub y: Vec<f64>,
+    /// Parent index (−1 for the root).
+    pub parent: Vec<i64>,
+}
+
+/// Counters and diagnostics.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Stats {
+    /// Lifted vertices expanded.
+    pub expanded: usize,
+    /// Tiles evaluated during the search.
+    pub evaluated: usize,
+    /// The local planner's counters.
+    pub counters: Counters,
+    /// j1 of every expanded lifted vertex, in order (the search animation).
+    pub order: Vec<Cell>,
+    /// The channel of the single-edge Dijkstra without vehicle constraints (Fig. 5, black).
+    pub geometric_channel: Vec<Cell>,
+    /// Its cost (cell-crossing time d/v_max, or c_j·d/v_cr for the aircraft).
+    pub geometric_cost: f64,
+    /// RRT: tree nodes, iterations, invalid and rejected extensions.
+    pub nodes: usize,
+    /// RRT iterations.
+    pub iterations: usize,
+    /// RRT extensions rejected as invalid.
+    pub invalid: usize,
+    /// T-RRT transition-test rejections.
+    pub rejected: usize,
+}
+
+/// The result of [`plan`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Whether the goal cell was reached.
+    pub success: bool,
+    /// Why not, when not.
+    pub reason: Option<String>,
+    /// Travel time (particle, RRT) or the integrated workspace cost (aircraft).
+    pub cost: f64,
+    /// The cells crossed, start to goal.
+    pub channel: Vec<Cell>,
+    /// The executed trajectory.
+    pub trajectory: Trajectory,
+    /// The executed tiles (tile planner).
+    pub tiles: Vec<TileRecord>,
+    /// Diagnostics.
+    pub stats: Stats,
+    /// The RRT tree (RRT planners).
+    pub tree: Option<TreeDraw>,
+}
+
+fn validate(r: &Request) -> Result<(Settings, usize)> {
+    let g = &r.grid;
+    check::count("H", r.h, 1, MAX_H)?;
+    let names = ["start.x", "start.y", "start.theta", "start.v"];
+    for (n, v) in names.iter().zip(r.start) {
+        check::bounded(n, v, 1e9)?;
+    }
+    let Some(sc) = g.cell_at(r.start[0], r.start[1]) else {
+        return Err(Error::invalid(format!("start ({}, {}) is outside the grid", r.start[0], r.start[1])));
+    };
+    if !g.is_free(sc) {
+        return Err(Error::invalid(format!("start ({}, {}) is in an obstacle (cell {}, {})", r.start[0], r.start[1], sc.col, sc.row)));
+    }
+    if !g.contains(r.goal) {
+        return Err(Error::invalid(format!("goal cell ({}, {}) is outside the {}×{} grid", r.goal.col, r.goal.row, g.cols(), g.rows())));
+    }
+    if !g.is_free(r.goal) {
+        return Err(Error::invalid(format!("goal cell ({}, {}) is an obstacle", r.goal.col, r.goal.row)));
+    }
+    let default_dt = match r.vehicle {
+        Vehicle::Particle(p) => {
+            check::positive("vehicle.fLat", p.f_lat)?;
+            check::bounded("vehicle.fLat", p.f_lat, 1e6)?;
+            check::positive("vehicle.fLon", p.f_lon)?;
+            check::bounded("vehicle.fLon", p.f_lon, 1e6)?;
+            check::positive("vehicle.vMin", p.v_min)?;
+            check::non_negative("vehicle.epsilon", p.eps)?;
+            if p.eps >= 1.0 {
+                return Err(Error::invalid(format!("vehicle.epsilon must be < 1 (got {})", p.eps)));
+            }
+            let vmax = g.value(sc);
+            if r.start[3] < p.v_min || r.start[3] > vmax {
+                return Err(Error::invalid(format!(
+                    "start.v must lie in [vMin, speed limit of the start cell] = [{}, {}] (got {})",
+                    p.v_min, vmax, r.start[3]
+                )));
+            }
+            if p.v_min >= g.max_value() {
+                return Err(Error::invalid(format!("vehicle.vMin ({}) must be below the largest speed limit ({})", p.v_min, g.max_value())));
+            }
+            0.25
+        }
+        Vehicle::Aircraft(a) => {
+            check::positive("vehicle.vCruise", a.v_cr)?;
+            check::bounded("vehicle.vCruise", a.v_cr, 1e4)?;
+            check::positive("vehicle.g", a.g)?;
+            if !(a.phi_min.is_finite() && a.phi_min < 0.0 && a.phi_min > -1.5) {
+                return Err(Error::invalid(format!("vehicle.phiMin must lie in (−1.5, 0) rad (got {})", a.phi_min)));
+            }
+            if !(a.phi_max.is_finite() && a.phi_max > 0.0 && a.phi_max < 1.5) {
+                return Err(Error::invalid(format!("vehicle.phiMax must lie in (0, 1.5) rad (got {})", a.phi_max)));
+            }
+            2.0
+        }
+    };
+    let dt = match r.dt {
+        Some(dt) => {
+            check::positive("dt", dt)?;
+            check::bounded("dt", dt, 1e4)?
+        }
+        None => default_dt,
+    };
+    check::positive("delta", r.delta)?;
+    check::bounded("delta", r.delta, 1e4)?;
+    let default_nodes = if r.planner == PlannerKind::Tiles { 3000 } else { 20_000 };
+    let nodes = check::count("maxNodes", r.max_nodes.unwrap_or(default_nodes), 1, MAX_NODES)?;
+    let settings = Settings { dt, margin: 2, wall_margin: 0.02, resolution: target::Resolution::default(), passes: 2 };
+    Ok((settings, nodes))
+}
+
+/// Plain Dijkstra on the cell graph with the cost of crossing each departed cell
+/// (d / v_max for the particle, c_j·d / v_cr for the aircraft): the "geometric" channel.
+pub fn geometric_channel(grid: &Grid, vehicle: &Vehicle, start: Cell, goal: Cell) -> Option<(Vec<Cell>, f64)> {
+    let d = grid.cell_size();
+    let cost = |c: Cell| match vehicle {
+        Vehicle::Particle(_) => d / grid.value(c),
+        Vehicle::Aircraft(a) => grid.value(c) * d / a.v_cr,
+    };
+    let r = lifted::search(grid, start, goal, 1, (), Budget { max_expansions: usize::MAX, max_evaluations: usize::MAX }, |t, _| Some((cost(t.cells[0]), ())), |_| 0.0);
+    (r.status == SearchStatus::Found).then_some((r.channel, r.cost))
+}
+
+/// An admissible heuristic for the lifted search: the cheapest cell path to the goal when each
+/// cell is crossed over the shortest length a tile can use (πd/4, a quarter turn) at the cell's
+/// speed limit (particle), or at v_cr times the cell's cost (aircraft). Indexed by cell.
+pub fn cost_to_go(grid: &Grid, vehicle: &Vehicle, goal: Cell) -> Vec<f64> {
+    use std::cmp::Reverse;
+    let len = std::f64::consts::FRAC_PI_4 * grid.cell_size();
+    let cross = |c: Cell| match vehicle {
+        Vehicle::Particle(_) => len / grid.value(c),
+        Vehicle::Aircraft(a) => grid.value(c) * len / a.v_cr,
+    };
+    let mut dist = vec![f64::INFINITY; grid.len()];
+    let mut heap = std::collections::BinaryHeap::new();
+    if grid.is_free(goal) {
+        dist[grid.index(goal)] = 0.0;
+        heap.push((Reverse(0u64), grid.index(goal)));
+    }
+    // Non-negative f64 bit patterns order like the numbers.
+    while let Some((Reverse(bits), i)) = heap.pop() {
+        let d = f64::from_bits(bits);
+        if d > dist[i] {
+            continue;
+        }
+        for n in grid.free_neighbors(grid.cell(i)) {
+            let j = grid.index(n);
+            let nd = d + cross(n);
+            if nd < dist[j] {
+                dist[j] = nd;
+                heap.push((Reverse(nd.to_bits()), j));
+            }
+        }
+    }
+    dist
+}
+
+fn failure(reason: String, stats: Stats) -> Plan {
+    Plan {
+        success: false,
+        reason: Some(reason),
+        cost: 0.0,
+        channel: Vec::new(),
+        trajectory: Trajectory::default(),
+        tiles: Vec::new(),
+        stats,
+        tree: None,
+    }
+}
+
+/// Plans from the start state to the goal cell with the requested planner. Bad input is an
+/// error; "no path" is a plan with `success = false` and the reason.
+pub fn plan(r: &Request) -> Result<Plan> {
+    let (settings, nodes) = validate(r)?;
+    let grid = &r.grid;
+    let start_cell = grid.cell_at(r.start[0], r.start[1]).ok_or_else(|| Error::invalid("start is outside the grid"))?;
+    let mut start = r.start;
+    if let Vehicle::Aircraft(a) = r.vehicle {
+        start[3] = a.v_cr;
+    }
+    let mut stats = Stats::default();
+    if let Some((ch, c)) = geometric_channel(grid, &r.vehicle, start_cell, r.goal) {
+        stats.geometric_channel = ch;
+        stats.geometric_cost = c;
+    } else {
+        return Ok(failure("the goal cell cannot be reached from the start cell through free cells".into(), stats));
+    }
+    match r.planner {
+        PlannerKind::Tiles => plan_tiles(r, settings, nodes, start, start_cell, stats),
+        PlannerKind::Rrt | PlannerKind::TRrt => plan_rrt(r, nodes, start, stats),
+    }
+}
+
+fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start_cell: Cell, mut stats: Stats) -> Result<Plan> {
+    let grid = &r.grid;
+    let mut tp = TilePlanner::new(grid, r.vehicle, settings);
+    let to_go = cost_to_go(grid, &r.vehicle, r.goal);
+    let heuristic = |c: Cell| to_go.get(grid.index(c)).copied().unwrap_or(0.0);
+    let budget = Budget { max_expansions: nodes, max_evaluations: nodes.saturating_mul(3) };
+    let mut banned: HashSet<Tile> = HashSet::new();
+    let mut failures: Vec<String> = Vec::new();
+    let mut attempt = 0;
+    let (res, mut traj, records, cost) = loop {
+        let mode = r.search;
+        let res = lifted::search(
+            grid,
+            start_cell,
+            r.goal,
+            r.h,
+            start,
+            budget,
+            |tile, x| {
+                if banned.contains(tile) {
+                    return None;
+                }
+                match mode {
+                    SearchMode::Exact => tp.plan_tile(tile, x, false).ok().map(|o| (o.cost, o.end)),
+                    SearchMode::Fast => tp.estimate(tile, x).ok(),
+                }
+            },
+            heuristic,
+        );
+        stats.expanded += res.expanded;
+        stats.evaluated += res.evaluated;
+        if stats.order.len() < lifted::MAX_ORDER {
+            stats.order.extend(res.order.iter().take(lifted::MAX_ORDER - stats.order.len()));
+        }
+        let why = |s: &str, failures: &[String]| if failures.is_empty() { s.to_string() } else { format!("{s}; tiles failing in execution: {}", failures.join("; ")) };
+        match res.status {
+            SearchStatus::Found => {}
+            SearchStatus::NoPath => {
+                stats.counters = tp.counters;
+                return Ok(failure(
+                    why(&format!(
+                        "no feasible tile sequence to the goal (H = {}: {} lifted vertices expanded, {} tiles evaluated, {} rejected by the speed bounds, {} by empty target sets)",
+                        r.h, stats.expanded, stats.evaluated, tp.counters.speed_rejects, tp.counters.target_rejects
+                    ), &failures),
+                    stats,
+                ));
+            }
+            SearchStatus::BudgetExhausted => {
+                stats.counters = tp.counters;
+                return Ok(failure(
+                    why(&format!("search budget exhausted ({} lifted vertices expanded, {} tiles evaluated; raise maxNodes)", res.expanded, res.evaluated), &failures),
+                    stats,
+                ));
+            }
+        }
+        // Execute the tiles along the path with the closed-loop TILEPLAN, recording.
+        let mut traj = Trajectory::default();
+        let mut records = Vec::new();
+        let mut x = start;
+        let mut t = 0.0;
+        let mut cost = 0.0;
+        let mut failed = None;
+        for (i, tile) in res.tiles.iter().enumerate() {
+            let o = match tp.plan_tile(tile, &x, true) {
+                Ok(o) => o,
+                Err(e) => {
+                    failed = Some((i, e, x));
+                    break;
+                }
+            };
+            if mode == SearchMode::Exact && (o.cost.to_bits() != res.tile_costs[i].to_bits() || o.end != res.labels[i + 1]) {
+                return Err(Error::numerical(format!("tile {i} is not reproducible on re-execution")));
+            }
+            let skip = usize::from(i > 0);
+            for k in skip..o.samples.t.len() {
+                let u = o.samples.u.get(k).copied().unwrap_or([0.0, 0.0]);
+                traj.push(t + o.samples.t[k], &o.samples.x[k], &u);
+            }
+            records.push(TileRecord {
+                tile: tile.clone(),
+                t0: t,
+                t1: t + o.t1,
+                cost: o.cost,
+                n_min: o.n_min,
+                solves: o.solves,
+                residual: o.residual,
+                mpc_ellipse: o.mpc_ellipse,
+                almost: o.almost,
+                end: o.end,
+                terminal: o.terminal,
+                predictions: o.predictions,
+            });
+            t += o.t1;
+            cost += o.cost;
+            x = o.end;
+        }
+        match failed {
+            None => break (res, traj, records, cost),
+            Some((i, e, x)) => {
+                if mode == SearchMode::Exact {
+                    return Err(Error::numerical(format!("tile {i} failed on re-execution: {e}")));
+                }
+                let c = res.tiles[i].cells[0];
+                failures.push(format!("cell ({}, {}) from ({:.3}, {:.3}, {:.3} rad, v {:.3}): {e}", c.col, c.row, x[0], x[1], x[2], x[3]));
+                banned.insert(res.tiles[i].clone());
+                attempt += 1;
+                if attempt > MAX_RESEARCH {
+                    stats.counters = tp.counters;
+                    return Ok(failure(why("the closed-loop TILEPLAN failed on every path found", &failures), stats));
+                }
+            }
+        }
+    };
+    stats.counters = tp.counters;
+    if res.tiles.is_empty() {
+        traj.push(0.0, &start, &[0.0, 0.0]);
+    }
+    verify_trajectory(grid, &r.vehicle, &traj, &res.channel, r.goal)?;
+    Ok(Plan { success: true, reason: None, cost, channel: res.channel, trajectory: traj, tiles: records, stats, tree: None })
+}
+
+/// Invariant 24 on the concatenated trajectory: inside the union of the channel's cells, within
+/// each cell's speed limit, finite, ending on the goal cell's boundary or inside it.
+fn verify_trajectory(grid: &Grid, vehicle: &Vehicle, tr: &Trajectory, channel: &[Cell], goal: Cell) -> Result<()> {
+    let d = grid.cell_size();
+    let tol = 1e-3 * d;
+    let in_box = |c: &Cell, x: f64, y: f64| {
+        let [x0, x1, y0, y1] = grid.cell_box(*c);
+        x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol
+    };
+    for i in 0..tr.t.len() {
+        let (x, y, v) = (tr.x[i], tr.y[i], tr.v[i]);
+        if ![tr.t[i], x, y, tr.theta[i], v, tr.a[i], tr.omega[i]].iter().all(|z| z.is_finite()) {
+            return Err(Error::numerical("the trajectory contains a non-finite value"));
+        }
+        let cells: Vec<&Cell> = channel.iter().filter(|c| in_box(c, x, y)).collect();
+        if cells.is_empty() {
+            return Err(Error::numerical(format!("the trajectory leaves the channel at t = {:.3}", tr.t[i])));
+        }
+        if let Vehicle::Particle(_) = vehicle {
+            let limit = cells.iter().map(|c| grid.value(**c)).fold(0.0, f64::max);
+            if v > limit + 1e-3 {
+                return Err(Error::numerical(format!("speed {v:.4} above the limit {limit} at t = {:.3}", tr.t[i])));
+            }
+        }
+    }
+    if let (Some(&x), Some(&y)) = (tr.x.last(), tr.y.last()) {
+        if !in_box(&goal, x, y) {
+            return Err(Error::numerical("the trajectory does not end at the goal cell"));
+        }
+    }
+    Ok(())
+}
+
+fn plan_rrt(r: &Request, nodes: usize, start: State, mut stats: Stats) -> Result<Plan> {
+    let grid = &r.grid;
+    let sys = GridSystem::new(grid, r.vehicle, r.goal, CostMap::InverseSpeed);
+    if !sys.valid(&start, 0.0) {
+        return Err(Error::invalid("start state is not valid (speed above the start cell's limit)"));
+    }
+    let cfg = sampling::Config {
+        delta: r.delta,
+        seed: r.seed,
+        max_nodes: nodes,
+        max_iterations: nodes.saturating_mul(5),
+        variant: if r.planner == PlannerKind::TRrt { Variant::TRrt(TRrt::default()) } else { Variant::Rrt },
+        ..sampling::Config::default()
+    };
+    let out = sampling::run(&sys, start, &cfg);
+    stats.nodes = out.nodes.len();
+    stats.iterations = out.iterations;
+    stats.invalid = out.invalid;
+    stats.rejected = out.rejected;
+    let tree = TreeDraw {
+        x: out.nodes.iter().map(|n| n.state[0]).collect(),
+        y: out.nodes.iter().map(|n| n.state[1]).collect(),
+        parent: out.nodes.iter().map(|n| n.parent.map_or(-1, |p| p as i64)).collect(),
+    };
+    if out.status != sampling::Status::Reached {
+        let mut p = failure(
+            format!("the tree did not reach the goal cell ({} nodes, {} iterations; raise maxNodes)", out.nodes.len(), out.iterations),
+            stats,
+        );
+        p.tree = Some(tree);
+        return Ok(p);
+    }
+    // Dense re-integration of the path edges, and the channel.
+    let mut traj = Trajectory::default();
+    let mut t = 0.0;
+    traj.push(0.0, &start, &[0.0, 0.0]);
+    let mut channel: Vec<Cell> = Vec::new();
+    let push_cell = |x: f64, y: f64, ch: &mut Vec<Cell>| {
+        if let Some(c) = grid.cell_at(x, y) {
+            if ch.last() != Some(&c) {
+                ch.push(c);
+            }
+        }
+    };
+    push_cell(start[0], start[1], &mut channel);
+    for w in out.path.windows(2) {
+        let (a, b) = (&out.nodes[w[0]], &out.nodes[w[1]]);
+        let u = b.input.unwrap_or([0.0, 0.0]);
+        if let Some(last) = traj.a.last_mut() {
+            *last = u[0];
+        }
+        if let Some(last) = traj.omega.last_mut() {
+            *last = u[1];
+        }
+        let n = sys.sub_steps(r.delta);
+        let steps = ((b.duration / r.delta) * n as f64).round().max(1.0) as usize;
+        let xs = sys.integrate(&a.state, &u, b.duration, steps);
+        let h = b.duration / steps as f64;
+        for (k, x) in xs.iter().enumerate().skip(1) {
+            traj.push(t + k as f64 * h, x, &u);
+            push_cell(x[0], x[1], &mut channel);
+        }
+        t += b.duration;
+    }
+    Ok(Plan { success: true, reason: None, cost: out.cost, channel, trajectory: traj, tiles: Vec::new(), stats, tree: Some(tree) })
+}

@@ -1,0 +1,170 @@
+//! Look-alike worlds of the paper's Fig. 3 and Fig. 5 (spec §5.3; the originals are lost, Q10).
+//!
+//! * `lanes`: 24×24 cells of side 4, horizontal corridors of speed limits 1.25, 2, 2.5 and 3.5
+//!   separated by walls with slow gaps at both ends; the start and the goal lie in the 2.5 lane,
+//!   the fastest lane is the long way round.
+//! * `maze`: 24×24 cells of side 4, a wall splits the map; a one-cell-wide, slow (1.25)
+//!   short-cut crosses it between the start and the goal, and a long, wide, fast (3.5) detour
+//!   goes over the top.
+//! * `aircraft`: 12×12 cells of 2 km (r_min ≈ 2.02 km), a workspace cost field with a cheap
+//!   one-cell staircase from the top-left to the bottom-right corner (flown as a diagonal).
+
+use super::grid::Cell;
+use super::model::{Aircraft, Particle, Vehicle};
+
+/// A ready-made world.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Preset {
+    /// Name: "lanes", "maze", "aircraft".
+    pub name: &'static str,
+    /// Columns.
+    pub cols: usize,
+    /// Rows.
+    pub rows: usize,
+    /// Cell side.
+    pub cell_size: f64,
+    /// Cell values, row-major from the bottom row (0 = obstacle).
+    pub cells: Vec<f64>,
+    /// Start (x, y, θ, v).
+    pub start: [f64; 4],
+    /// Goal cell.
+    pub goal: Cell,
+    /// The vehicle.
+    pub vehicle: Vehicle,
+    /// MPC step Δt.
+    pub dt: f64,
+}
+
+fn border(cols: usize, rows: usize, fill: f64) -> Vec<f64> {
+    let mut c = vec![fill; cols * rows];
+    for r in 0..rows {
+        for k in 0..cols {
+            if r == 0 || r == rows - 1 || k == 0 || k == cols - 1 {
+                c[r * cols + k] = 0.0;
+            }
+        }
+    }
+    c
+}
+
+/// The "lanes" preset.
+pub fn lanes() -> Preset {
+    let (cols, rows) = (24, 24);
+    let mut c = border(cols, rows, 2.5);
+    let set = |c: &mut Vec<f64>, k: usize, r: usize, v: f64| c[r * cols + k] = v;
+    // Lanes (rows): 1–4 at 2, 6–10 at 2.5 (start and goal), 12–16 at 1.25, 18–22 at 3.5.
+    for k in 1..cols - 1 {
+        for r in 1..=4 {
+            set(&mut c, k, r, 2.0);
+        }
+        for r in 12..=16 {
+            set(&mut c, k, r, 1.25);
+        }
+        for r in 18..=22 {
+            set(&mut c, k, r, 3.5);
+        }
+        for r in [5, 11, 17] {
+            let gap = k <= 2 || k >= cols - 3;
+            set(&mut c, k, r, if gap { 1.25 } else { 0.0 });
+        }
+    }
+    Preset {
+        name: "lanes",
+        cols,
+        rows,
+        cell_size: 4.0,
+        cells: c,
+        start: [2.5 * 4.0, 8.5 * 4.0, 0.0, 1.25],
+        goal: Cell::new(21, 8),
+        vehicle: Vehicle::Particle(Particle::default()),
+        dt: 0.25,
+    }
+}
+
+/// The "maze" preset.
+pub fn maze() -> Preset {
+    let (cols, rows) = (24, 24);
+    let mut c = border(cols, rows, 2.0);
+    let set = |c: &mut Vec<f64>, k: usize, r: usize, v: f64| c[r * cols + k] = v;
+    // The dividing wall (col 11–12) from row 1 to row 18, with the short-cut at row 9.
+    for r in 1..=18 {
+        set(&mut c, 11, r, 0.0);
+        set(&mut c, 12, r, 0.0);
+    }
+    // The short-cut: a one-cell corridor at row 9 from col 9 to col 14, speed 1.25.
+    for k in 9..=14 {
+        set(&mut c, k, 9, 1.25);
+        set(&mut c, k, 8, 0.0);
+        set(&mut c, k, 10, 0.0);
+    }
+    // The fast detour: rows 19–22 over the top.
+    for k in 1..cols - 1 {
+        for r in 19..=22 {
+            set(&mut c, k, r, 3.5);
+        }
+    }
+    // Maze-like inner walls on both sides.
+    for r in 3..=15 {
+        if r != 9 {
+            set(&mut c, 5, r, 0.0);
+            set(&mut c, 18, r, 0.0);
+        }
+    }
+    for k in 1..=4 {
+        set(&mut c, k, 15, 0.0);
+    }
+    for k in 19..=22 {
+        set(&mut c, k, 15, 0.0);
+    }
+    Preset {
+        name: "maze",
+        cols,
+        rows,
+        cell_size: 4.0,
+        cells: c,
+        start: [7.5 * 4.0, 9.5 * 4.0, 0.0, 1.0],
+        goal: Cell::new(16, 9),
+        vehicle: Vehicle::Particle(Particle::default()),
+        dt: 0.25,
+    }
+}
+
+/// The "aircraft" preset.
+pub fn aircraft() -> Preset {
+    let (cols, rows) = (12, 12);
+    let mut c = vec![4.0; cols * rows];
+    // A cheap staircase from the top-left to the bottom-right: right, down, right, down, …
+    let (mut k, mut r) = (0usize, rows - 1);
+    c[r * cols + k] = 1.0;
+    while k < cols - 1 || r > 0 {
+        if k < cols - 1 {
+            k += 1;
+            c[r * cols + k] = 1.0;
+        }
+        if r > 0 {
+            r -= 1;
+            c[r * cols + k] = 1.0;
+        }
+    }
+    // A few obstacles (mountains).
+    for (kk, rr) in [(2, 5), (3, 5), (2, 4), (8, 8), (8, 9), (9, 9)] {
+        c[rr * cols + kk] = 0.0;
+    }
+    let d = 2000.0;
+    Preset {
+        name: "aircraft",
+        cols,
+        rows,
+        cell_size: d,
+        cells: c,
+        start: [0.5 * d, (rows as f64 - 0.5) * d, 0.0, 85.0],
+        goal: Cell::new(cols - 1, 0),
+        vehicle: Vehicle::Aircraft(Aircraft::default()),
+        dt: 2.0,
+    }
+}
+
+/// Every preset, by name.
+pub fn all() -> Vec<Preset> {
+    vec![lanes(), maze(), aircraft()]
+}

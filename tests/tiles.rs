@@ -1,0 +1,535 @@
+//! The tile planner (spec seed002): invariants 1–26 of §6 and relations of §5.3, on the
+//! presets and on small grids.
+
+use kinolab::sampling::{self, System};
+use kinolab::tiles::grid::{Cell, Grid, Turn};
+use kinolab::tiles::lifted::{self, Budget, SearchStatus, Tile};
+use kinolab::tiles::model::{self, Aircraft, Particle, Vehicle};
+use kinolab::tiles::rrt_system::{CostMap, GridSystem};
+use kinolab::tiles::target::{self, Resolution, TargetSet};
+use kinolab::tiles::tileplan::{Infeasible, Planner as TilePlanner, Settings};
+use kinolab::tiles::{self, presets, speed, Plan, PlannerKind, Request};
+
+fn plan_preset(p: &presets::Preset, h: usize) -> Plan {
+    let mut r = Request::from_preset(p).unwrap();
+    r.h = h;
+    tiles::plan(&r).unwrap()
+}
+
+/// Invariants 14, 15, 19–22, 24 on an executed plan.
+fn check_plan(p: &presets::Preset, plan: &Plan) {
+    assert!(plan.success, "{}: {:?}", p.name, plan.reason);
+    let g = Grid::new(p.cols, p.rows, p.cell_size, p.cells.clone()).unwrap();
+    let d = p.cell_size;
+    let tol = 1e-3 * d;
+    let tr = &plan.trajectory;
+    // 22: cost = Σ tile costs, t1 > 0, total time = Σ t1.
+    let sum: f64 = plan.tiles.iter().map(|t| t.cost).sum();
+    assert!((plan.cost - sum).abs() <= 1e-9 * sum.max(1.0), "cost {} vs Σ {}", plan.cost, sum);
+    let total: f64 = plan.tiles.iter().map(|t| t.t1 - t.t0).sum();
+    assert!((tr.t.last().unwrap() - total).abs() < 1e-9 * total.max(1.0));
+    let mut last_t1 = 0.0;
+    for (i, t) in plan.tiles.iter().enumerate() {
+        assert!(t.t1 > t.t0 && (t.t0 - last_t1).abs() < 1e-9, "tile {i} times");
+        last_t1 = t.t1;
+        if let Vehicle::Particle(_) = p.vehicle {
+            assert!((t.cost - (t.t1 - t.t0)).abs() < 1e-9, "A = t1");
+        }
+        // 14, 15.
+        assert!(t.residual <= 1e-6, "tile {i}: dynamics residual {}", t.residual);
+        assert!(t.mpc_ellipse <= 1.0 + 1e-6, "tile {i}: MPC ellipse {}", t.mpc_ellipse);
+        // 21: leaves j1 through the planned edge: the end state lies on the edge j1|j2.
+        let j1 = t.tile.cells[0];
+        let j2 = t.tile.cells[1];
+        let e = kinolab::tiles::grid::Edge::between(&g, j1, j2).unwrap();
+        assert!(e.normal_coord(t.end[0], t.end[1]).abs() < 1e-9, "tile {i} ends off the exit line");
+        let s = e.tangential(t.end[0], t.end[1]);
+        assert!(s >= -tol && s <= d + tol, "tile {i} exits outside the edge: s = {s}");
+        assert_eq!(plan.channel[i], j1);
+        assert_eq!(plan.channel[i + 1], j2);
+    }
+    // 19, 24: dense samples (≥ 20 per MPC step) inside the current tile's j1, within its speed
+    // limit; the friction ellipse with the true speed (20).
+    assert_eq!(tr.t.len(), tr.x.len());
+    let mut k = 0;
+    for (i, tile) in plan.tiles.iter().enumerate() {
+        let j1 = tile.tile.cells[0];
+        let [x0, x1, y0, y1] = g.cell_box(j1);
+        let mut n = 0;
+        while k < tr.t.len() && tr.t[k] <= tile.t1 + 1e-12 {
+            let (x, y, v) = (tr.x[k], tr.y[k], tr.v[k]);
+            assert!(x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol, "tile {i} sample {k} ({x}, {y}) outside cell {j1:?}");
+            if let Vehicle::Particle(pp) = p.vehicle {
+                assert!(v <= g.value(j1) + tol && v >= pp.v_min - tol, "speed {v} in cell {j1:?}");
+                let u = [tr.a[k], tr.omega[k]];
+                let e = model::ellipse(&pp, v, &u);
+                assert!(e <= 1.0 + 1e-9, "friction ellipse {e} at sample {k}");
+            }
+            k += 1;
+            n += 1;
+        }
+        assert!(n as f64 >= 20.0 * (tile.t1 - tile.t0) / p.dt - 21.0, "tile {i}: only {n} samples");
+    }
+    assert_eq!(k, tr.t.len());
+    let gx = g.cell_box(p.goal);
+    let (xe, ye) = (*tr.x.last().unwrap(), *tr.y.last().unwrap());
+    assert!(xe >= gx[0] - tol && xe <= gx[1] + tol && ye >= gx[2] - tol && ye <= gx[3] + tol, "ends off the goal cell");
+}
+
+#[test]
+fn presets_plan_and_satisfy_the_closed_loop_invariants() {
+    for p in presets::all() {
+        let plan = plan_preset(&p, 4);
+        check_plan(&p, &plan);
+        assert!(plan.stats.counters.solves > 0);
+    }
+}
+
+#[test]
+fn t1_costs_vary_little_with_h() {
+    for p in [presets::lanes(), presets::maze()] {
+        let costs: Vec<f64> = (4..=6).map(|h| plan_preset(&p, h)).map(|pl| {
+            assert!(pl.success, "{}: {:?}", p.name, pl.reason);
+            pl.cost
+        }).collect();
+        let (lo, hi) = costs.iter().fold((f64::INFINITY, 0.0f64), |(a, b), &c| (a.min(c), b.max(c)));
+        eprintln!("T1 {}: H = 4, 5, 6 → {costs:?}", p.name);
+        assert!(hi <= 1.05 * lo, "{}: costs {costs:?} vary by more than 5 %", p.name);
+    }
+}
+
+#[test]
+fn aircraft_channel_is_reported_with_the_geometric_one() {
+    // T5 (the H-cost channel differs from the geometric one) is not reproduced on this preset:
+    // the staircase is flyable as a diagonal. Check the two channels are consistent instead.
+    let p = presets::aircraft();
+    let plan = plan_preset(&p, 4);
+    assert!(plan.success, "{:?}", plan.reason);
+    let g = &plan.stats.geometric_channel;
+    assert_eq!(g.first(), plan.channel.first());
+    assert_eq!(g.last(), plan.channel.last());
+    assert!(plan.stats.geometric_cost > 0.0);
+}
+
+#[test]
+fn bad_input_is_an_error_and_no_path_is_a_plan() {
+    let p = presets::maze();
+    let mut r = Request::from_preset(&p).unwrap();
+    r.h = 0;
+    assert!(tiles::plan(&r).unwrap_err().message().contains("H must be between 1 and 6 (got 0)"));
+    let mut r = Request::from_preset(&p).unwrap();
+    r.start = [2.0, 2.0, 0.0, 1.0]; // the border wall
+    assert!(tiles::plan(&r).unwrap_err().message().contains("is in an obstacle"));
+    let mut r = Request::from_preset(&p).unwrap();
+    r.start[2] = f64::NAN;
+    assert!(tiles::plan(&r).unwrap_err().message().contains("start.theta must be finite"));
+    assert!(Grid::new(3, 3, 1.0, vec![1.0; 8]).unwrap_err().message().contains("must have cols·rows = 3·3 = 9 values (got 8)"));
+    // A goal walled off: success = false with a reason.
+    let mut cells = vec![1.0; 25];
+    for r in 0..5 {
+        cells[r * 5 + 2] = 0.0;
+    }
+    let g = Grid::new(5, 5, 4.0, cells).unwrap();
+    let plan = tiles::plan(&Request::new(g, [2.0, 2.0, 0.0, 0.5], Cell::new(4, 4))).unwrap();
+    assert!(!plan.success && plan.reason.unwrap().contains("cannot be reached"));
+}
+
+#[test]
+fn invariant_18_exact_discretisation() {
+    let x = [1.0, 2.0, 0.7, 1.3];
+    let u = [0.1, 0.2];
+    let dt = 0.25;
+    let l = model::linearize(&x, &u, dt);
+    // The linearised continuous system ξ̇ = Aξ + B1u + B2 from ξ̂ with constant û: since A² = 0,
+    // ξ(Δt) = ξ̂ + Δt(Aξ̂ + B1û + B2) + Δt²/2 A(B1û) exactly; here Aξ̂ + B1û + B2 = f(ξ̂, û).
+    let f = model::f(&x, &u);
+    let (c, s) = (x[2].cos(), x[2].sin());
+    let ab1u = [-x[3] * s * u[1] + c * u[0], x[3] * c * u[1] + s * u[0], 0.0, 0.0];
+    for i in 0..4 {
+        let want = x[i] + dt * f[i] + dt * dt / 2.0 * ab1u[i];
+        let got: f64 = (0..4).map(|j| l.ad[i][j] * x[j]).sum::<f64>() + l.bd[i][0] * u[0] + l.bd[i][1] * u[1] + l.cd[i];
+        assert!((got - want).abs() < 1e-14, "row {i}: {got} vs {want}");
+    }
+}
+
+// ---- RRT baselines (25, 26) ----
+
+#[test]
+fn invariants_25_26_rrt_tree_and_cost() {
+    let p = presets::maze();
+    let g = Grid::new(p.cols, p.rows, p.cell_size, p.cells.clone()).unwrap();
+    let sys = GridSystem::new(&g, p.vehicle, p.goal, CostMap::InverseSpeed);
+    let cfg = sampling::Config { delta: 1.0, seed: 3, max_nodes: 6000, max_iterations: 60_000, ..sampling::Config::default() };
+    let out = sampling::run(&sys, p.start, &cfg);
+    let again = sampling::run(&sys, p.start, &cfg);
+    assert_eq!(out, again, "RRT must be deterministic given its seed (invariant 5)");
+    for (i, n) in out.nodes.iter().enumerate().skip(1) {
+        let parent = &out.nodes[n.parent.unwrap()];
+        assert!(n.duration > 0.0 && n.duration <= cfg.delta + 1e-12);
+        // Re-integrate the edge densely: valid all along, and the same end state.
+        let u = n.input.unwrap();
+        let xs = sys.integrate(&parent.state, &u, n.duration, 200);
+        for x in &xs[1..] {
+            assert!(sys.valid(x, 1e-6), "node {i}: edge leaves the free space or the speed zone at {x:?}");
+        }
+        let end = xs.last().unwrap();
+        assert!((end[0] - n.state[0]).hypot(end[1] - n.state[1]) < 1e-6, "node {i}: end state mismatch");
+        if let Vehicle::Particle(pp) = p.vehicle {
+            let vmax = parent.state[3].max(n.state[3]);
+            assert!(model::ellipse(&pp, vmax, &u) <= 1.0 + 1e-9, "node {i}: input outside the friction ellipse");
+        }
+    }
+    if out.status == sampling::Status::Reached {
+        let full = out.path.len() - 2;
+        let last = out.nodes[*out.path.last().unwrap()].duration;
+        assert!((out.cost - (full as f64 * cfg.delta + last)).abs() < 1e-9, "cost {} edges {full}", out.cost);
+    }
+    let _ = sys.cost(&p.start);
+}
+
+#[test]
+fn rrt_and_trrt_plans_through_the_api() {
+    let p = presets::lanes();
+    for kind in [PlannerKind::Rrt, PlannerKind::TRrt] {
+        let mut r = Request::from_preset(&p).unwrap();
+        r.planner = kind;
+        r.seed = 5;
+        r.max_nodes = Some(8000);
+        let plan = tiles::plan(&r).unwrap();
+        let tree = plan.tree.as_ref().unwrap();
+        assert_eq!(tree.x.len(), plan.stats.nodes);
+        assert_eq!(tree.parent[0], -1);
+        if plan.success {
+            assert!(plan.cost > 0.0);
+            assert!((plan.trajectory.t.last().unwrap() - plan.cost).abs() < 1e-9);
+            assert_eq!(plan.channel.last(), Some(&p.goal));
+        } else {
+            assert!(plan.reason.is_some());
+        }
+    }
+}
+// ---- Discrete / graph (invariants 1–6) ----
+
+fn open_grid(cols: usize, rows: usize, v: f64) -> Grid {
+    Grid::new(cols, rows, 4.0, vec![v; cols * rows]).unwrap()
+}
+
+/// Plain Dijkstra on cells with vertex costs c_j counted on departure (independent oracle).
+fn dijkstra_vertex_costs(g: &Grid, cost: &[f64], s: Cell, t: Cell) -> Option<f64> {
+    let n = g.len();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut done = vec![false; n];
+    dist[g.index(s)] = 0.0;
+    loop {
+        let mut best = None;
+        for i in 0..n {
+            if !done[i] && dist[i].is_finite() && best.map_or(true, |b: usize| dist[i] < dist[b]) {
+                best = Some(i);
+            }
+        }
+        let i = best?;
+        if i == g.index(t) {
+            return Some(dist[i]);
+        }
+        done[i] = true;
+        for nb in g.free_neighbors(g.cell(i)) {
+            let j = g.index(nb);
+            let d = dist[i] + cost[i];
+            if d < dist[j] {
+                dist[j] = d;
+            }
+        }
+    }
+}
+
+#[test]
+fn invariant_4_h1_reduces_to_dijkstra_on_random_grids() {
+    let mut seed = 7u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 33) as f64 / (1u64 << 31) as f64
+    };
+    let mut checked = 0;
+    for _ in 0..60 {
+        let (cols, rows) = (9, 7);
+        let cells: Vec<f64> = (0..cols * rows).map(|_| if rnd() < 0.25 { 0.0 } else { 0.5 + 3.0 * rnd() }).collect();
+        let g = Grid::new(cols, rows, 1.0, cells.clone()).unwrap();
+        let free: Vec<usize> = (0..g.len()).filter(|&i| cells[i] > 0.0).collect();
+        if free.len() < 2 {
+            continue;
+        }
+        let s = g.cell(free[(rnd() * free.len() as f64) as usize % free.len()]);
+        let t = g.cell(free[(rnd() * free.len() as f64) as usize % free.len()]);
+        let want = dijkstra_vertex_costs(&g, &cells, s, t);
+        let got = lifted::search(&g, s, t, 1, (), Budget::default(), |tile, _| Some((g.value(tile.cells[0]), ())), |_| 0.0);
+        match want {
+            Some(w) => {
+                assert_eq!(got.status, SearchStatus::Found);
+                assert!((got.cost - w).abs() <= 1e-12 * w.max(1.0), "lifted {} vs dijkstra {w}", got.cost);
+                // Invariant 3: cost = Σ tile costs; channel is a 4-connected free path.
+                let sum: f64 = got.tile_costs.iter().sum();
+                assert_eq!(sum, got.cost);
+                assert_eq!(got.channel.first(), Some(&s));
+                assert_eq!(got.channel.last(), Some(&t));
+                for w in got.channel.windows(2) {
+                    assert!(Grid::dir(w[0], w[1]).is_some() && g.is_free(w[1]));
+                }
+                checked += 1;
+            }
+            None => assert_eq!(got.status, SearchStatus::NoPath),
+        }
+    }
+    assert!(checked > 30, "only {checked} connected cases");
+}
+
+#[test]
+fn invariants_1_2_tiles_are_distinct_adjacent_and_overlap() {
+    // H = 3 on an open grid with a state-free cost: check every evaluated tile.
+    let g = open_grid(6, 5, 2.0);
+    let h = 3;
+    let mut seen = Vec::new();
+    let res = lifted::search(
+        &g,
+        Cell::new(0, 0),
+        Cell::new(5, 4),
+        h,
+        (),
+        Budget::default(),
+        |tile, _| {
+            seen.push(tile.clone());
+            Some((1.0 + 0.1 * tile.cells[0].col as f64, ()))
+        },
+        |_| 0.0,
+    );
+    assert_eq!(res.status, SearchStatus::Found);
+    for t in &seen {
+        let mut all: Vec<Cell> = t.entry.into_iter().collect();
+        all.extend(&t.cells);
+        // Length H + 2 (H + 1 for a start tile), shorter only when truncated at the goal.
+        let full = if t.entry.is_some() { h + 2 } else { h + 1 };
+        assert!(all.len() == full || t.cells.last() == Some(&Cell::new(5, 4)), "{t:?}");
+        for i in 0..all.len() {
+            assert!(g.is_free(all[i]));
+            for j in 0..i {
+                assert_ne!(all[i], all[j], "repeated cell in {t:?}");
+            }
+        }
+        for w in all.windows(2) {
+            assert!(Grid::dir(w[0], w[1]).is_some(), "non-adjacent cells in {t:?}");
+        }
+    }
+    // Along the path, consecutive tiles overlap in all but one cell (lifted edges, inv. 2).
+    for w in res.tiles.windows(2) {
+        let (a, b) = (&w[0], &w[1]);
+        assert_eq!(b.entry, Some(a.cells[0]));
+        assert_eq!(&b.cells[..a.cells.len() - 1], &a.cells[1..]);
+    }
+    assert_eq!(res.tiles.len(), res.channel.len() - 1);
+}
+
+#[test]
+fn invariant_5_search_is_deterministic() {
+    let p = presets::maze();
+    let r = Request::from_preset(&p).unwrap();
+    let a = tiles::plan(&r).unwrap();
+    let b = tiles::plan(&r).unwrap();
+    assert!(a.success);
+    assert_eq!(a, b);
+}
+
+#[test]
+fn invariant_6_empty_speed_interval_rejects_without_mpc() {
+    // v_min above the speed limit of a middle cell.
+    let mut cells = vec![2.0; 6];
+    cells[3] = 0.3;
+    let g = Grid::new(6, 1, 4.0, cells).unwrap();
+    let vehicle = Vehicle::Particle(Particle { v_min: 0.5, ..Particle::default() });
+    let settings = Settings { dt: 0.25, margin: 2, wall_margin: 0.02, resolution: Resolution::default(), passes: 2 };
+    let mut tp = TilePlanner::new(&g, vehicle, settings);
+    let tile = Tile { entry: Some(Cell::new(0, 0)), cells: (1..5).map(|c| Cell::new(c, 0)).collect() };
+    let r = tp.plan_tile(&tile, &[4.0, 2.0, 0.0, 1.0], false);
+    assert!(matches!(r, Err(Infeasible::SpeedInterval(_))), "{r:?}");
+    assert_eq!(tp.counters.solves, 0);
+    assert_eq!(tp.counters.speed_rejects, 1);
+}
+
+// ---- Effective target sets (7–13) ----
+
+#[test]
+fn invariant_7_oracles_reproduce_the_spec_tables() {
+    let d = 4.0;
+    for (r, w, want) in [(2.0, 3.5, 41.41), (4.0, 0.5, 82.82), (4.0, 2.0, 60.00), (4.0, 3.5, 28.96), (12.25, 0.5, 53.72), (12.25, 2.0, 37.08), (12.25, 3.5, 16.43)] {
+        let got = target::oracle_type1_hi(d, r, w).to_degrees();
+        assert!((got - want).abs() < 0.01, "type 1 r {r} w {w}: {got} vs {want}");
+    }
+    assert!((target::oracle_type1_hi(d, 2.0, 0.5).to_degrees() - 90.0).abs() < 1e-6);
+    for (r, w, want) in [(2.0, 0.5, -41.41), (4.0, 0.5, -0.45), (4.0, 2.0, -7.42), (4.0, 3.5, -23.13), (6.25, 0.5, 16.02), (6.25, 2.0, 5.60), (6.25, 3.5, -11.69)] {
+        let got = target::oracle_type2_lo(d, r, w).to_degrees();
+        assert!((got - want).abs() < 0.01, "type 2 r {r} w {w}: {got} vs {want}");
+    }
+}
+
+#[test]
+fn invariant_7_witness_sets_lie_inside_the_oracles_within_1_5_degrees() {
+    let d = 4.0;
+    let res = Resolution::default();
+    let full = TargetSet::full(d, res.n_w);
+    for r in [2.0, 4.0, 6.25, 12.25] {
+        let s1 = target::backward(d, 1.0 / r, Turn::Straight, &full, res);
+        let s2 = target::backward(d, 1.0 / r, Turn::Left, &full, res);
+        for i in 0..res.n_w {
+            let w = s1.w(i);
+            let o1 = target::oracle_type1_hi(d, r, w);
+            assert!(s1.has(i), "type 1 r {r} w {w}: empty");
+            let hi = s1.hi[i];
+            assert!(hi <= o1 + 1e-6, "type 1 r {r} w {w}: {} outside oracle {}", hi.to_degrees(), o1.to_degrees());
+            assert!(hi >= o1 - 1.5f64.to_radians(), "type 1 r {r} w {w}: {} vs oracle {}", hi.to_degrees(), o1.to_degrees());
+            let o2 = target::oracle_type2_lo(d, r, w);
+            if o2.is_nan() {
+                assert!(!s2.has(i), "type 2 r {r} w {w}: oracle empty, witness {}", s2.lo[i].to_degrees());
+                continue;
+            }
+            if s2.has(i) {
+                assert!(s2.lo[i] >= o2 - 1e-6, "type 2 r {r} w {w}: {} outside oracle {}", s2.lo[i].to_degrees(), o2.to_degrees());
+                assert!(s2.lo[i] <= o2 + 1.5f64.to_radians(), "type 2 r {r} w {w}: {} vs oracle {}", s2.lo[i].to_degrees(), o2.to_degrees());
+            } else {
+                // Only at the corner w = d (the entry point lies on the exit line: degenerate), or
+                // where the oracle's interval is shorter than the coarse heading step.
+                assert!(w == d || o2 > 80f64.to_radians(), "type 2 r {r} w {w}: empty, oracle {}", o2.to_degrees());
+            }
+        }
+    }
+}
+
+#[test]
+fn invariant_8_every_stored_sample_has_a_witness_path() {
+    let d = 4.0;
+    let res = Resolution::default();
+    let full = TargetSet::full(d, res.n_w);
+    // A two-cell chain: straight then left, r = 4.
+    let k = 0.25;
+    let c2 = target::backward(d, k, Turn::Left, &full, res);
+    let c1 = target::backward(d, k, Turn::Straight, &c2, res);
+    for (set, next, turn) in [(&c2, &full, Turn::Left), (&c1, &c2, Turn::Straight)] {
+        for i in 0..res.n_w {
+            if !set.has(i) {
+                continue;
+            }
+            for a in [set.lo[i], set.hi[i], 0.5 * (set.lo[i] + set.hi[i])] {
+                let wit = target::witness(d, k, turn, next, set.w(i), a);
+                let Some(wit) = wit else { panic!("no witness at w {} α {}", set.w(i), a) };
+                assert!(wit.pieces.iter().all(|p| p.kappa.abs() <= k + 1e-12 && p.length >= 0.0));
+                assert!(next.contains(wit.s_exit, wit.a_exit, 0.0));
+                // Re-simulate densely: stays in the square.
+                let (mut x, mut y, mut h) = (0.0, set.w(i), a);
+                for p in &wit.pieces {
+                    let n = 200;
+                    for _ in 0..n {
+                        let ds = p.length / n as f64;
+                        if p.kappa == 0.0 {
+                            x += ds * h.cos();
+                            y += ds * h.sin();
+                        } else {
+                            let h2 = h + p.kappa * ds;
+                            x += (h2.sin() - h.sin()) / p.kappa;
+                            y -= (h2.cos() - h.cos()) / p.kappa;
+                            h = h2;
+                        }
+                        assert!((-1e-9..=d + 1e-9).contains(&x) && (-1e-9..=d + 1e-9).contains(&y), "witness leaves the cell: ({x}, {y})");
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn invariant_9_monotone_in_radius_and_target() {
+    let d = 4.0;
+    let res = Resolution::default();
+    let full = TargetSet::full(d, res.n_w);
+    for turn in [Turn::Straight, Turn::Left, Turn::Right] {
+        let small = target::backward(d, 1.0 / 3.0, turn, &full, res);
+        let large = target::backward(d, 1.0 / 8.0, turn, &full, res);
+        for i in 0..res.n_w {
+            if large.has(i) {
+                assert!(small.has(i), "{turn:?} w {}: larger radius gives a larger set", large.w(i));
+                assert!(large.lo[i] >= small.lo[i] - 1e-2 && large.hi[i] <= small.hi[i] + 1e-2, "{turn:?} i {i}");
+            }
+        }
+        // Shrinking the next set never enlarges this one.
+        let mut shrunk = full.clone();
+        for i in 0..res.n_w {
+            shrunk.lo[i] = -0.3;
+            shrunk.hi[i] = 0.3;
+        }
+        let a = target::backward(d, 1.0 / 4.0, turn, &full, res);
+        let b = target::backward(d, 1.0 / 4.0, turn, &shrunk, res);
+        for i in 0..res.n_w {
+            if b.has(i) {
+                assert!(a.has(i) && b.lo[i] >= a.lo[i] - 1e-2 && b.hi[i] <= a.hi[i] + 1e-2, "{turn:?} i {i}");
+            }
+        }
+    }
+}
+
+#[test]
+fn invariant_10_mirror_symmetry() {
+    let d = 4.0;
+    let res = Resolution::default();
+    let full = TargetSet::full(d, res.n_w);
+    let s = target::backward(d, 1.0 / 5.0, Turn::Straight, &full, res);
+    let l = target::backward(d, 1.0 / 5.0, Turn::Left, &full, res);
+    let r = target::backward(d, 1.0 / 5.0, Turn::Right, &full, res);
+    let n = res.n_w;
+    let tol = 0.6f64.to_radians();
+    for i in 0..n {
+        let j = n - 1 - i;
+        assert_eq!(s.has(i), s.has(j));
+        if s.has(i) {
+            assert!((s.lo[i] + s.hi[j]).abs() < tol && (s.hi[i] + s.lo[j]).abs() < tol, "straight i {i}");
+        }
+        assert_eq!(l.has(i), r.has(j), "left/right i {i}");
+        if l.has(i) {
+            assert!((l.lo[i] + r.hi[j]).abs() < tol && (l.hi[i] + r.lo[j]).abs() < tol, "left/right i {i}");
+        }
+    }
+}
+
+#[test]
+fn invariant_11_final_set_is_the_whole_edge() {
+    let f = TargetSet::full(4.0, 17);
+    for i in 0..17 {
+        assert!(f.has(i));
+        assert!((f.lo[i] + std::f64::consts::FRAC_PI_2).abs() < 1e-3 && (f.hi[i] - std::f64::consts::FRAC_PI_2).abs() < 1e-3);
+    }
+    assert!(f.contains(0.0, 1.5, 0.0) && f.contains(4.0, -1.5, 0.0) && !f.contains(2.0, 1.6, 0.0));
+}
+
+#[test]
+fn invariants_12_13_speed_and_curvature_bounds() {
+    // Cells c0..c5 with limits; cells c2, c4 crossed straight, c3 a turn.
+    let vmax = [3.5, 3.5, 2.0, 2.5, 3.5, 1.25];
+    let parallel = [false, true, false, true, false];
+    let (f_lat, f_lon, eps, d, vmin) = (1.0, 0.25, 0.1, 4.0, 0.25);
+    let b = speed::speed_bounds(&vmax, &parallel, vmin, f_lat, f_lon, eps, d).unwrap();
+    let f = vmax.len() - 2;
+    for k in 1..=f {
+        assert!(b.upper[k] <= vmax[k].min(vmax[k + 1]) + 1e-12, "edge {k}");
+        assert!(b.lower[k] >= vmin - 1e-12);
+    }
+    for k in 1..f {
+        if !parallel[k] {
+            assert!(b.upper[k] <= b.upper[k + 1] + 1e-12, "adjacent edges {k}");
+        } else {
+            assert!(b.upper[k] <= (b.upper[k + 1].powi(2) + 2.0 * eps * f_lon * d).sqrt() + 1e-12);
+        }
+        let v = b.upper[k].max(b.upper[k + 1]);
+        assert!((b.kappa[k] - f_lat * (1.0 - eps * eps).sqrt() / (v * v)).abs() < 1e-15);
+    }
+    assert!((speed::curvature_bound(2.0, 1.0, 0.0) - 0.25).abs() < 1e-15);
+    let a = Aircraft::default();
+    let k = speed::aircraft_curvature(a.g, a.phi_min, a.phi_max, a.v_cr);
+    assert!((k - 4.9419e-4).abs() < 1e-7, "{k}");
+    assert!((1.0 / k - 2023.5).abs() < 0.5);
+}
