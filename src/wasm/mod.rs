@@ -16,6 +16,7 @@ mod agv;
 mod dubins;
 mod eta;
 mod parking;
+mod tiles;
 mod trailer;
 mod velocity;
 
@@ -23,6 +24,7 @@ pub use agv::agv_inversion;
 pub use dubins::{dubins_airplane, dubins_path};
 pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, plan_parking};
+pub use tiles::plan_tiles;
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 

@@ -8,6 +8,7 @@ use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::wasm_bindgen_test;
 
 mod agv;
+mod tiles;
 mod velocity;
 
 fn js(json: &str) -> JsValue {
