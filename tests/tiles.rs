@@ -533,3 +533,21 @@ fn invariants_12_13_speed_and_curvature_bounds() {
     assert!((k - 4.9419e-4).abs() < 1e-7, "{k}");
     assert!((1.0 / k - 2023.5).abs() < 0.5);
 }
+
+#[test]
+fn corridor_plan_numbers() {
+    // The wasm tests' corridor: six cells in a row, H = 3.
+    let g = Grid::new(6, 1, 4.0, vec![2.0; 6]).unwrap();
+    let mut r = Request::new(g, [2.0, 2.0, 0.0, 1.0], Cell::new(5, 0));
+    r.h = 3;
+    let plan = tiles::plan(&r).unwrap();
+    assert!(plan.success, "{:?}", plan.reason);
+    assert_eq!(plan.tiles.len(), 5);
+    assert_eq!(plan.channel.len(), 6);
+    assert!((plan.trajectory.x.last().unwrap() - 20.0).abs() < 1e-9);
+    assert!(plan.trajectory.y.iter().all(|&y| (0.0..=4.0).contains(&y)));
+    // Lower bound: 18 units from v = 1 at f_lon = 0.25 up to 2: 4 s to accelerate over 6 units,
+    // then 12 units at 2 → 10 s; the MPC is within a few steps of it.
+    eprintln!("corridor cost {}", plan.cost);
+    assert!(plan.cost >= 10.0 - 1e-9 && plan.cost < 14.0, "cost {}", plan.cost);
+}
