@@ -13,6 +13,8 @@
 //! | [`raceline`] | minimum-lap-time race line: forward–backward profile, minimum-curvature QP, full OCP by SCP (point mass, linear and MF bicycle) |
 //! | [`trailer`] | truck and trailer: η⁴ trailer paths, flatness-based steering (forward and backward), the thesis' minimum-steering optimisations, open-loop check |
 //! | [`tracking`] | trajectory tracking by replanning (convex recursive, iterative output with Hermite corrections) against Samson's controller, unicycle and one-trailer |
+//! | [`tiles`] | hierarchical tile planning: lifted H-history search, effective target sets, MPC local planner (TILEPLAN) on clarabel; presets |
+//! | [`sampling`] | kinodynamic RRT and T-RRT, generic over a system, seeded |
 //! | [`velocity`] | minimum-time velocity planning: jerk-only MTVP (corrected), exact jerk/acc/vel-bounded optimum, thesis LP (teaching) |
 //!
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
@@ -29,6 +31,8 @@ pub mod parking;
 pub mod path;
 pub mod profile;
 pub mod raceline;
+pub mod sampling;
+pub mod tiles;
 pub mod trailer;
 pub mod tracking;
 pub mod vehicle;

@@ -19,6 +19,7 @@ mod parking;
 mod parse;
 mod tracking;
 mod raceline;
+mod tiles;
 mod trailer;
 mod velocity;
 
@@ -29,6 +30,7 @@ pub use eta::{eta3_spline, eta4_spline};
 pub use parking::{parking_presets, parking_scene, plan_parking};
 pub use tracking::simulate_tracking;
 pub use raceline::race_line;
+pub use tiles::plan_tiles;
 pub use trailer::plan_trailer;
 pub use velocity::plan_velocity;
 

@@ -9,6 +9,7 @@ use wasm_bindgen_test::wasm_bindgen_test;
 
 mod agv;
 mod raceline;
+mod tiles;
 mod velocity;
 
 fn js(json: &str) -> JsValue {
