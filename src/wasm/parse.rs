@@ -34,6 +34,8 @@ const WALK_DEPTH: usize = 64;
 const WALK_NODES: usize = 20_000;
 /// Values nested deeper than this (as JSON) are not copied a second time with the replacer.
 const MAX_MARKED_DEPTH: usize = 100;
+/// Nor are values longer than this as JSON (bytes).
+const MAX_MARKED_LEN: usize = 1 << 18;
 /// Marks a value that JSON cannot carry (`\u{1}NaN`, `\u{1}a function`, …).
 const MARK: char = '\u{1}';
 
@@ -115,7 +117,9 @@ fn parse_value<T: DeserializeOwned>(value: &JsValue, name: &str) -> Result<T, Er
     // Slow path: the marking copy gives the precise reason (or succeeds, e.g. typed arrays).
     // Deep values skip it: the replacer then runs at a depth where the JS stack may overflow
     // while one of its (wasm) frames is live.
-    if json_depth(&text) > MAX_MARKED_DEPTH {
+    // Deep or large values skip it too: the replacer costs a wasm call per value (a sparse
+    // array of 10⁶ holes would take seconds).
+    if json_depth(&text) > MAX_MARKED_DEPTH || text.len() > MAX_MARKED_LEN {
         return Err(fast_error.unwrap_or_else(|| from_json::<T>(&text, name).err().unwrap_or_else(|| invalid(format!("{name}: could not be read")))));
     }
     let marked = REPLACER.with(|r| JSON::stringify_with_replacer(value, r.as_ref().unchecked_ref()));
