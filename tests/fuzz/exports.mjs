@@ -287,6 +287,7 @@ export function families(api) {
     { name: 'planTrailer', cost: 'expensive', seeds: TRAILER, contract: trailerContract, degenerate: trailerDegenerate },
     // Functions without options: called with a hostile argument, they must ignore it.
     { name: 'parkingPresets', cost: 'cheap', seeds: [{ x: 1 }], contract: presetsContract, call: (fn, arg) => fn(arg) },
+    { name: 'simulateTracking', cost: 'expensive', seeds: TRACKING },
     // benchCore(name, options, iterations): the seed holds its three arguments.
     { name: 'benchCore', cost: 'expensive', seeds: BENCH,
       call: (fn, arg) => fn(safeGet(arg, 'name'), safeGet(arg, 'options'), safeGet(arg, 'iterations')),
@@ -295,6 +296,14 @@ export function families(api) {
       contract: (r) => (typeof r === 'string' && /^\d+\.\d+\.\d+/.test(r) ? null : `version ${r}`) },
   ];
 }
+
+const TRACKING = [
+  { model: 'unicycle', reference: { kind: 'circle', radius: 5, speed: 1 }, method: 'convex', period: 0.1, duration: 5 },
+  { model: 'trailer', reference: { kind: 'circle', radius: 8, speed: 1 }, method: 'iterative', period: 0.1, duration: 5, hitch: 1 },
+  { model: 'unicycle', reference: { kind: 'bspline', points: [[0, 0], [4, 0], [6, 3], [4, 6], [0, 6], [-2, 3]], speed: 1 },
+    method: 'samson', period: 0.05, duration: 4, noise: { kind: 'uniform', amplitude: [0.1, 0.1, 0.05], hold: 0.1, seed: 3 },
+    initialOffset: { x: 0.2, y: -0.1, theta: 0.05 }, samples: 200 },
+];
 
 const BENCH = [
   { name: 'dubinsPath', options: DUBINS[0], iterations: 10 },
