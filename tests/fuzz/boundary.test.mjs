@@ -56,17 +56,18 @@ for (const family of all) {
   });
 }
 
-test('a sparse array of length 2³² − 1 in any export is refused, with a kind, without a hang', () => {
+test('sparse arrays of length 10⁶ and 2³² − 1 in any export: refused or read, without a hang', () => {
   const slow = [];
-  for (const family of all.filter((f) => !f.call)) {
+  for (const [family, length] of all.filter((f) => !f.call).flatMap((f) => [[f, 1e6], [f, 2 ** 32 - 1]])) {
     const options = structuredClone(family.seeds[0]);
     const key = Object.keys(options).find((k) => typeof options[k] === 'number' || Array.isArray(options[k]));
-    options[key] = sparse(2 ** 32 - 1);
+    options[key] = sparse(length);
     const t0 = performance.now();
     let error;
     try { state.api[family.export || family.name](options); } catch (e) { error = e; }
     const ms = performance.now() - t0;
-    if (ms > BUDGET_MS) slow.push(`${family.name}.${key}: ${ms.toFixed(0)} ms`);
+    console.log(`# sparse array of length ${length} as ${family.name}.${key}: ${ms.toFixed(0)} ms, ${error?.kind}: ${String(error?.message).slice(0, 120)}`);
+    if (ms > BUDGET_MS) slow.push(`${family.name}.${key} (length ${length}): ${ms.toFixed(0)} ms`);
     assert.ok(error instanceof Error && KINDS.has(error.kind), `${family.name}.${key}: ${error?.name} ${error?.message}`);
     assert.ok(error.message.length < MAX_MESSAGE, error.message);
   }

@@ -123,9 +123,10 @@ const VALUE_MUTATIONS = [
   ['deep-array', (r) => deep(r.pick([100, 1000, 4000]), 1, true)],
   ['deep-object', (r) => deep(r.pick([100, 1000, 4000]), 1, false)],
   ['long-string', (r) => 'x'.repeat(r.pick([1_000, 100_000, 1_000_000]))],
-  // Length 2³² − 1 costs seconds per call in the reader (JSON.stringify of 4·10⁹ holes): it has
-  // one deterministic test per export (boundary.test.mjs) instead of ~70 random ones per 10⁴.
-  ['sparse-array', (r) => sparse(r.pick([1e5, 1e6]))],
+  // Lengths 10⁶ and 2³² − 1 cost seconds per call in the reader (each hole is a `null` the slow
+  // path visits): they have one deterministic test per export (boundary.test.mjs) instead of
+  // ~70 random ones per 10⁴ inputs.
+  ['sparse-array', () => sparse(1e5)],
   ['cyclic', () => { const o = { x: 1, y: 2, theta: 0 }; o.self = o; return o; }],
   ['cyclic-array', () => { const a = [1, 2]; a.push(a); return a; }],
   ['throwing-valueOf', () => ({ valueOf() { throw new Error('fuzz: valueOf'); }, toString() { throw new Error('fuzz: toString'); } })],
