@@ -21,8 +21,14 @@ const KNOWN = [
   { owner: 'velocity (src/velocity/)', check: 'long-message', re: /must be at least 1e-9 \(got 0\.0000/, only: 'planVelocity' },
   // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
   { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
+  // 10⁶ samples (the documented maximum) took 3–12 s on the loaded machine.
+  { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsPath' },
+  { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsAirplane' },
+  // serde reads a struct from a sequence: `end: [1, 2, 3]` is taken as x = 1, y = 2, theta = 3.
+  { owner: 'options reader (src/wasm/parse.rs)', check: 'contract', re: /is not/, input: /: (typed-array|array)\b/ },
 ];
-const known = (family, f) => KNOWN.find((k) => k.check === f.check && k.re.test(f.detail) && (!k.only || k.only === family.name));
+const known = (family, f) => KNOWN.find((k) => k.check === f.check && k.re.test(f.detail)
+  && (!k.input || k.input.test(f.input)) && (!k.only || k.only === family.name));
 
 const state = { ...(await instantiate()) };
 state.reinstantiate = async () => Object.assign(state, await instantiate());

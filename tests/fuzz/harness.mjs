@@ -330,7 +330,10 @@ export function safeGet(obj, ...keys) {
   }
 }
 
-export const num = (v) => (typeof v === 'number' && Number.isFinite(v) ? v : undefined);
+export const num = (v) => {
+  const x = v instanceof Number ? v.valueOf() : v; // a boxed number is read as its value
+  return typeof x === 'number' && Number.isFinite(x) ? x : undefined;
+};
 export const last = (a) => a[a.length - 1];
 export function angleDiff(a, b) {
   const d = (a - b) % (2 * Math.PI);
