@@ -198,7 +198,7 @@ test('parking page: a scene family built for a custom car plans, and a cold sear
     // A cold search cancelled right away: the worker is replaced and the page keeps working.
     await page.evaluate(() => { window.kinolab.loadPreset('three-point-turn'); window.kinolab.cancelSearch(); });
     await settle(page);
-    const c = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, text: document.querySelector('[aria-live]').textContent }));
+    const c = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, text: document.querySelector('#panel [aria-live]').textContent }));
     assert.equal(c.cancelled, 1);
     assert.equal(c.text, 'search cancelled');
     await page.getByRole('button', { name: 'search all sequences' }).click();

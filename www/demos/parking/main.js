@@ -29,6 +29,8 @@ export default defineDemo({
   samples: (r) => r.timing,
   state: () => ({
     presetId: 'thesis-garage',
+    /** Sizes of the scene-family builder (parkingScene). */
+    family: { family: 'parallel', gap: 7.5, bay: 2.6, width: 2.6, street: 6, startOffset: 0 },
     car: { wheelbase: 2.3, maxSteer: 0.464, maxCurvatureRate: 2.5, rearOverhang: 0.6, frontOverhang: 0.75, width: 1.6 },
     /** Obstacles as a centre, a rotation and vertices relative to the centre. */
     obstacles: [],
@@ -159,7 +161,20 @@ export default defineDemo({
 
     // ---- planning in the worker -----------------------------------------------------------------
     const worker = ctx.worker();
-    const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [] };
+    const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [], progress: null, cancelled: 0 };
+    /** Cancel the running search (the shared worker protocol: a started call is stopped by
+     *  terminating the worker, which respawns on the next plan). */
+    function cancelSearch() {
+      if (!planner.busy) return;
+      worker.cancel();
+      planner.busy = false;
+      planner.queued = null;
+      planner.done = planner.version;
+      planner.cancelled++;
+      planner.progress = null;
+      showProgress();
+      status.textContent = 'search cancelled';
+    }
 
     function options(withWarm) {
       const o = {
@@ -190,10 +205,19 @@ export default defineDemo({
       planner.busy = true;
       status.textContent = cold ? 'searching all sequences…' : 're-planning…';
       const id = planner.version, o = options(!cold);
-      worker.start('planParking', o).then((r) => onPlan(id, o, r));
+      // A cold search shows the progress row (with Cancel) from the start; the worker reports
+      // its stage ('started' once the wasm module is loaded and the call runs).
+      planner.progress = cold ? { stage: 'queued', cold } : null;
+      showProgress();
+      worker.start('planParking', o, {
+        onProgress: (m) => { if (planner.progress) { planner.progress = { ...planner.progress, stage: m.stage }; showProgress(); } },
+      }).then((r) => onPlan(id, o, r));
     }
-    function onPlan(id, o, { ok, value, error, ms }) {
+    function onPlan(id, o, { ok, value, error, ms, cancelled }) {
+      if (cancelled) return; // cancelSearch has already reset the planner
       planner.busy = false;
+      planner.progress = null;
+      showProgress();
       planner.done = id;
       planner.plans++;
       planner.lastMs = ms;
@@ -260,7 +284,58 @@ export default defineDemo({
     mixed.textContent = 'The units are mixed (1/m, 1/m², m): the weights depend on the scene\'s scale.';
     panel.append(mixed);
 
-    h('Car bounds');
+    h('Scene family (builder)');
+    const famRow = document.createElement('label');
+    famRow.className = 'param';
+    famRow.innerHTML = `<span class="param-name">family</span><select aria-label="scene family" style="grid-column: span 3">
+  <option value="parallel">parallel parking</option><option value="perpendicular">perpendicular bay</option>
+  <option value="garage">garage from a street</option><option value="three-point-turn">three-point turn</option></select>`;
+    const famSel = famRow.querySelector('select');
+    famSel.value = state.family.family;
+    panel.append(famRow);
+    const famSliders = {
+      gap: slider(panel, { label: 'gap', min: 4.5, max: 12, step: 0.05, value: state.family.gap, unit: 'm', title: 'parallel: gap between the parked cars', onInput: (v) => { state.family.gap = v; } }),
+      bay: slider(panel, { label: 'bay', min: 2.0, max: 4, step: 0.05, value: state.family.bay, unit: 'm', title: 'perpendicular: bay width', onInput: (v) => { state.family.bay = v; } }),
+      width: slider(panel, { label: 'garage', min: 2.0, max: 4, step: 0.05, value: state.family.width, unit: 'm', title: 'garage: inside width', onInput: (v) => { state.family.width = v; } }),
+      street: slider(panel, { label: 'street', min: 4.5, max: 14, step: 0.1, value: state.family.street, unit: 'm', title: 'garage / three-point turn: street width', onInput: (v) => { state.family.street = v; } }),
+      startOffset: slider(panel, { label: 'start', min: -12, max: 12, step: 0.1, value: state.family.startOffset, unit: 'm', title: 'start offset along the street', onInput: (v) => { state.family.startOffset = v; } }),
+    };
+    famSel.addEventListener('change', () => {
+      state.family.family = famSel.value;
+      const d = { parallel: 0, perpendicular: -6, garage: -6, 'three-point-turn': 0 }[famSel.value];
+      state.family.startOffset = d;
+      famSliders.startOffset.set(d);
+      state.family.street = famSel.value === 'garage' ? 6 : 10;
+      famSliders.street.set(state.family.street);
+    });
+    buttons(panel, { 'build scene': () => buildFamilyScene() });
+
+    /** The parkingScene options of the builder's family and sizes, for the current car. */
+    function familyOptions() {
+      const f = state.family;
+      const o = { family: f.family, car: { ...state.car }, startOffset: f.startOffset };
+      if (f.family === 'parallel') o.gap = f.gap;
+      if (f.family === 'perpendicular') o.bay = f.bay;
+      if (f.family === 'garage') { o.width = f.width; o.street = f.street; }
+      if (f.family === 'three-point-turn') o.street = f.street;
+      return o;
+    }
+    /** Build a scene of the selected family with the panel's sizes and car, and plan it. */
+    function buildFamilyScene() {
+      const r = call('parkingScene', familyOptions());
+      if (!r.ok) { banner.show(r.error.message); return null; }
+      banner.clear();
+      applyPreset(r.value);
+      return r.value;
+    }
+
+    h('Car');
+    const carSliders = {
+      wheelbase: slider(panel, { label: 'wheelbase', min: 1.5, max: 4, step: 0.01, value: state.car.wheelbase, unit: 'm', title: 'l: rear axle to front axle', onInput: (v) => { state.car.wheelbase = v; sceneChanged(); } }),
+      width: slider(panel, { label: 'width', min: 1.2, max: 2.5, step: 0.01, value: state.car.width, unit: 'm', onInput: (v) => { state.car.width = v; sceneChanged(); } }),
+      rearOverhang: slider(panel, { label: 'rear overhang', min: 0, max: 1.5, step: 0.01, value: state.car.rearOverhang, unit: 'm', onInput: (v) => { state.car.rearOverhang = v; sceneChanged(); } }),
+      frontOverhang: slider(panel, { label: 'front overhang', min: 0, max: 1.5, step: 0.01, value: state.car.frontOverhang, unit: 'm', onInput: (v) => { state.car.frontOverhang = v; sceneChanged(); } }),
+    };
     const steerSlider = slider(panel, { label: 'δM', min: 0.2, max: 0.7, step: 0.001, value: state.car.maxSteer, unit: 'rad', title: 'maximum steering angle: κM = tan δM / l', onInput: (v) => { state.car.maxSteer = v; requestPlan(); } });
     const rateSlider = slider(panel, { label: 'κ̇M', min: 0.2, max: 5, step: 0.01, value: state.car.maxCurvatureRate, unit: '1/m²', title: 'bound on |dκ/ds|', onInput: (v) => { state.car.maxCurvatureRate = v; requestPlan(); } });
 
@@ -280,6 +355,16 @@ export default defineDemo({
     status.className = 'hint';
     status.setAttribute('aria-live', 'polite');
     panel.append(status);
+    const progressRow = document.createElement('div');
+    progressRow.className = 'progress-row';
+    progressRow.hidden = true;
+    // Indeterminate: the shared worker protocol (www/lib/worker.js) reports the stage, not a fraction.
+    progressRow.innerHTML = '<progress aria-label="search progress" style="width: 70%"></progress> <button type="button">cancel</button>';
+    progressRow.querySelector('button').addEventListener('click', () => cancelSearch());
+    panel.append(progressRow);
+    function showProgress() {
+      progressRow.hidden = !planner.progress;
+    }
     const readout = ctx.readout();
     const attemptsEl = document.createElement('p');
     attemptsEl.className = 'hint';
@@ -340,12 +425,12 @@ export default defineDemo({
         'max |κ̇|': `${format(result.dkappaMax)} 1/m² (κ̇M ${format(result.dkappaBound)})`,
         length: `${result.totalLength.toFixed(3)} m`,
         'J (cost)': format(result.cost),
-        clearance: `${result.clearance.toFixed(3)} m`,
+        clearance: result.clearance === null ? 'no obstacles' : `${result.clearance.toFixed(3)} m`,
         duration: `${result.duration.toFixed(2)} s`,
         cusps: result.cusps.map((c) => `(${c.x.toFixed(2)}, ${c.y.toFixed(2)})`).join(' ') || 'none',
         'plan time': `${ms.toFixed(0)} ms (${result.warmStarted ? 'warm' : 'full search'}, ${result.evaluations} evaluations)`,
       });
-      attemptsEl.textContent = 'Tried: ' + result.attempts.map((a) => `${a.sequence} ${a.feasible ? `✓ J = ${format(a.cost)}` : `✗ (${a.reason})`}`).join('; ');
+      attemptsEl.textContent = 'Tried: ' + result.attempts.map((a) => `${a.sequence} ${a.feasible && a.cost !== null ? `✓ J = ${format(a.cost)}` : `✗ (${a.reason})`}`).join('; ');
       updatePlots();
       animator.setDuration(result.duration);
       if (fitOnResult) {
@@ -360,7 +445,20 @@ export default defineDemo({
     function loadPreset(id, overrides = null) {
       const p = presets.find((q) => q.id === id);
       if (!p) return;
-      state.presetId = id;
+      applyPreset(p, overrides);
+    }
+
+    /** The note shown over the scene: the thesis scenes say what is placeholder. */
+    function presetNote(p) {
+      return p.id.startsWith('thesis')
+        ? `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`
+        : `${p.name}. ${p.note}`;
+    }
+
+    /** Load a scene (a shipped preset or one built by parkingScene) and plan it from scratch. */
+    function applyPreset(p, overrides = null) {
+      state.presetId = p.id;
+      if (presets.some((q) => q.id === p.id)) presetSel.value = p.id;
       const o = p.options;
       Object.assign(state.car, o.car);
       Object.assign(state.start, o.start);
@@ -377,7 +475,8 @@ export default defineDemo({
       weightSliders.forEach((s, i) => s.set(state.weights[i]));
       steerSlider.set(state.car.maxSteer);
       rateSlider.set(state.car.maxCurvatureRate);
-      noteEl.textContent = `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`;
+      for (const [k, sl] of Object.entries(carSliders)) sl.set(state.car[k]);
+      noteEl.textContent = presetNote(p);
       fitView();
       fitOnResult = true;
       warm = null;
@@ -444,11 +543,17 @@ export default defineDemo({
       presetSel.value = state.presetId;
       setObstacles(state.obstacles);
       const p = presets.find((q) => q.id === state.presetId);
-      if (p) noteEl.textContent = `${p.name}. ${p.note} The thesis gives no obstacle geometry and no car body: both are placeholders (body per spec §5.0).`;
+      if (p) noteEl.textContent = presetNote(p);
       warm = state.warmStart;
       requestPlan({ cold: !warm });
-    } else {
+    } else if (presets.some((q) => q.id === state.presetId)) {
       loadPreset(state.presetId, ctx.saved);
+    } else {
+      // A built scene saved without its obstacles: rebuild it from the family sizes (or fall back
+      // to the first preset).
+      const r = call('parkingScene', familyOptions());
+      if (r.ok && r.value.id === state.presetId) applyPreset(r.value, ctx.saved);
+      else if (presets.length) loadPreset(presets[0].id, ctx.saved);
     }
 
     // Hooks for the end-to-end tests and the curious (window.kinolab in the console).
@@ -462,6 +567,8 @@ export default defineDemo({
       polygons: () => state.obstacles.map(worldPolygon),
       addObstacle,
       loadPreset,
+      buildFamilyScene,
+      cancelSearch,
       ...handleHooks(view, handles), // handleClient, toClient(x, y), toWorld
     };
 
