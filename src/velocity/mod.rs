@@ -231,7 +231,7 @@ impl Problem {
         let af = check::bounded("final acceleration af", r.af, INPUT_LIMIT)?;
         let j_max = positive_in_range("jMax", r.j_max)?;
         if sf < MIN_POSITIVE {
-            return Err(Error::invalid(format!("distance must be at least {MIN_POSITIVE:e} (got {sf})")));
+            return Err(Error::invalid(format!("distance must be at least {MIN_POSITIVE:e} (got {})", crate::error::check::show(sf))));
         }
         let a_max = match r.a_max {
             Some(x) => positive_in_range("aMax", x)?,
@@ -311,7 +311,7 @@ fn positive_in_range(name: &str, x: f64) -> Result<f64> {
     let x = check::positive(name, x)?;
     check::bounded(name, x, INPUT_LIMIT)?;
     if x < MIN_POSITIVE {
-        return Err(Error::invalid(format!("{name} must be at least {MIN_POSITIVE:e} (got {x})")));
+        return Err(Error::invalid(format!("{name} must be at least {MIN_POSITIVE:e} (got {})", crate::error::check::show(x))));
     }
     Ok(x)
 }

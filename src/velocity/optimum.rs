@@ -342,14 +342,11 @@ fn inaccurate(p: &Problem, segs: &[Segment], miss: Kin) -> Error {
     let tf: f64 = segs.iter().map(|g| g.duration).sum();
     let (ts, _, _) = terminal_tolerance(p);
     Error::numerical(format!(
-        "the optimal profile cannot be computed accurately for these data: it lasts {tf:.6e} s and misses the target by \
-         Δs = {:.3e} m, Δv = {:.3e} m/s, Δa = {:.3e} m/s² after exact propagation (tolerance on s: {ts:.1e} m); \
-         the data are badly conditioned (e.g. |af − a0| / jMax = {:.3e} s against a time scale (distance/jMax)^(1/3) = {:.3e} s)",
-        miss.s,
-        miss.v,
-        miss.a,
+        "the optimal profile cannot be computed accurately for these data (badly conditioned: |af − a0| / jMax = {:.2e} s \
+         against a time scale of {:.2e} s): it lasts {tf:.3e} s and misses the target by Δs = {:.2e} m (tolerance {ts:.1e} m)",
         (p.af - p.a0).abs() / p.j_max,
-        p.time_scale()
+        p.time_scale(),
+        miss.s,
     ))
 }
 
