@@ -374,13 +374,13 @@ impl AgvInversion {
 
     /// `n` samples of Γ uniform in its arc length (see [`EtaSpline::sample`]).
     pub fn rear_samples(&self, n: usize) -> Result<EtaSamples> {
-        check::count("samples", n, 2, MAX_SAMPLES)?;
+        check::count("pathSamples", n, 2, MAX_SAMPLES)?;
         self.rear.sample(n)
     }
 
     /// `n` samples of Γf uniform in its arc length.
     pub fn forward_samples(&self, n: usize) -> Result<ForwardSamples> {
-        check::count("samples", n, 2, MAX_SAMPLES)?;
+        check::count("pathSamples", n, 2, MAX_SAMPLES)?;
         let sf = self.forward_length();
         let mut out = ForwardSamples::default();
         let mut hint = 0;

@@ -36,10 +36,27 @@ fn time(mut f: impl FnMut() -> Result<(), Error>, iterations: u32) -> Result<f64
 /// // a full dubinsPath(opts) call minus `core` is the cost of the JS boundary
 /// ```
 #[wasm_bindgen(js_name = benchCore)]
-pub fn bench_core(name: &str, options: JsValue, iterations: u32) -> Result<f64, JsValue> {
-    if !(1..=1_000_000).contains(&iterations) {
-        return Err(Error::invalid(format!("iterations must be between 1 and 1000000 (got {iterations})")).into());
-    }
+pub fn bench_core(
+    #[wasm_bindgen(unchecked_param_type = "string")] name: JsValue,
+    options: JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] iterations: JsValue,
+) -> Result<f64, JsValue> {
+    // Plain JsValues: the generated glue of a `&str` or `u32` parameter would coerce (or
+    // mis-read) whatever a caller passes.
+    let Some(name) = name.as_string() else {
+        return Err(Error::invalid(format!("benchCore: name must be a string (got {})", super::parse::js_type(&name))).into());
+    };
+    let iterations = match iterations.as_f64() {
+        Some(n) if n.fract() == 0.0 && (1.0..=1e6).contains(&n) => n as u32,
+        _ => {
+            return Err(Error::invalid(format!(
+                "benchCore: iterations must be a whole number between 1 and 1000000 (got {})",
+                iterations.as_f64().map_or_else(|| super::parse::js_type(&iterations).to_string(), crate::error::check::show)
+            ))
+            .into())
+        }
+    };
+    let name = name.as_str();
     match name {
         "eta3Spline" => time(eta::core(EtaOrder::Eta3, options)?, iterations),
         "eta4Spline" => time(eta::core(EtaOrder::Eta4, options)?, iterations),

@@ -292,6 +292,9 @@ export function families(api) {
     { name: 'benchCore', cost: 'expensive', seeds: BENCH,
       call: (fn, arg) => fn(safeGet(arg, 'name'), safeGet(arg, 'options'), safeGet(arg, 'iterations')),
       contract: (r) => (typeof r === 'number' && r >= 0 ? null : `benchCore gives ${r}`) },
+    { name: 'raceLine', cost: 'expensive', seeds: RACELINE },
+    { name: 'planTiles', cost: 'expensive', seeds: TILES },
+    { name: 'parkingScene', cost: 'cheap', seeds: PARKING_SCENES },
     { name: 'version', cost: 'cheap', seeds: [{ x: 1 }], call: (fn, arg) => fn(arg),
       contract: (r) => (typeof r === 'string' && /^\d+\.\d+\.\d+/.test(r) ? null : `version ${r}`) },
   ];
@@ -303,6 +306,25 @@ const TRACKING = [
   { model: 'unicycle', reference: { kind: 'bspline', points: [[0, 0], [4, 0], [6, 3], [4, 6], [0, 6], [-2, 3]], speed: 1 },
     method: 'samson', period: 0.05, duration: 4, noise: { kind: 'uniform', amplitude: [0.1, 0.1, 0.05], hold: 0.1, seed: 3 },
     initialOffset: { x: 0.2, y: -0.1, theta: 0.05 }, samples: 200 },
+];
+
+// The cheap race-line methods (the OCP takes seconds a call; its own tests cover it).
+const RACELINE = [
+  { track: { kind: 'ellipse' }, method: 'min-curvature', ds: 4 },
+  { track: { kind: 'flower', width: 8 }, method: 'centerline', ds: 4, model: 'point-mass' },
+];
+
+const TILES = [
+  { grid: { cols: 4, rows: 3, cellSize: 4, cells: Array(12).fill(1) }, start: { x: 2, y: 2, theta: 0, v: 1 },
+    goal: { col: 3, row: 2 }, planner: 'rrt', maxNodes: 300, seed: 1 },
+  { grid: { cols: 4, rows: 3, cellSize: 4, cells: [1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 1, 1] }, start: { x: 2, y: 2, theta: 0, v: 1 },
+    goal: { col: 3, row: 2 }, planner: 't-rrt', maxNodes: 300, seed: 2 },
+];
+
+const PARKING_SCENES = [
+  { family: 'parallel', gap: 7.5 },
+  { family: 'garage', width: 2.6, street: 6 },
+  { family: 'perpendicular', bay: 2.6, startOffset: -6 },
 ];
 
 const BENCH = [
