@@ -16,7 +16,8 @@ test('the benchmark page times every planner, with and without the JS layer', as
       assert.ok(Number.isFinite(r.full) && r.full > 0, `${label}: raw ${r.full}`);
       assert.ok(Number.isFinite(r.layer) && r.layer > 0, `${label}: layer ${r.layer}`);
       if (r.core !== null) {
-        assert.ok(Number.isFinite(r.core) && r.core > 0, `${label}: core ${r.core}`);
+        // ≥ 0: a browser's coarse clock can round a short quick-mode batch down to 0.
+        assert.ok(Number.isFinite(r.core) && r.core >= 0, `${label}: core ${r.core}`);
         // The core work is part of the full call (the figures are rough in quick mode).
         assert.ok(r.core < 5 * r.full, `${label}: core ${r.core} vs full ${r.full}`);
       }
