@@ -49,7 +49,7 @@ impl Family {
 fn size(name: &str, v: f64, lo: f64, hi: f64) -> Result<f64> {
     check::finite(name, v)?;
     if !(lo..=hi).contains(&v) {
-        return Err(Error::invalid(format!("{name} must be between {lo:.2} and {hi:.2} m for this car (got {v})")));
+        return Err(Error::invalid(format!("{name} must be between {lo:.2} and {hi:.2} m for this car (got {})", crate::error::check::show(v))));
     }
     Ok(v)
 }

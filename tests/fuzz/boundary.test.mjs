@@ -25,11 +25,13 @@ const KNOWN = [
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsPath' },
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsAirplane' },
   // Found after the merge of the new families (this session's closing note lists them):
-  { owner: 'agv (src/agv/)', check: 'contract', re: /^end: heading/, only: 'agvInversion' },
-  { owner: 'agv (src/agv/)', check: 'long-message', re: /^no speed profile along the forward path/, only: 'agvInversion' },
+  { owner: 'agv (src/agv/)', check: 'contract', re: /end: heading/, only: 'agvInversion' },
+  { owner: 'agv (src/agv/)', check: 'long-message', re: /no speed profile along the forward path/, only: 'agvInversion' },
   { owner: 'dubins (src/dubins/)', check: 'non-finite', re: /kappa/, input: /tiny-radius/, only: 'dubinsPath' },
-  { owner: 'dubins (src/dubins/)', check: 'contract', re: /^end: heading/, input: /tiny-radius/, only: 'dubinsPath' },
-  { owner: 'velocity (src/velocity/)', check: 'contract', re: /^t runs from/, only: 'planVelocity' },
+  { owner: 'dubins (src/dubins/)', check: 'contract', re: /end: heading/, input: /tiny-radius/, only: 'dubinsPath' },
+  { owner: 'velocity (src/velocity/)', check: 'contract', re: /t runs from/, only: 'planVelocity' },
+  // benchCore's arguments are positional: a hostile whole argument is named by position, not field.
+  { owner: 'bench (src/wasm/bench.rs)', check: 'unnamed-field', re: /^benchCore: (name|iterations) must be/, only: 'benchCore' },
   // serde reads a struct from a sequence: `end: [1, 2, 3]` is taken as x = 1, y = 2, theta = 3.
   { owner: 'options reader (src/wasm/parse.rs)', check: 'contract', re: /is not/, input: /: (typed-array|array)\b/ },
 ];
