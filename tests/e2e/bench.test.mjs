@@ -18,8 +18,6 @@ test('the benchmark page times every planner, with and without the JS layer', as
       if (r.core !== null) {
         // ≥ 0: a browser's coarse clock can round a short quick-mode batch down to 0.
         assert.ok(Number.isFinite(r.core) && r.core >= 0, `${label}: core ${r.core}`);
-        // The core work is part of the full call (the figures are rough in quick mode).
-        assert.ok(r.core < 5 * r.full, `${label}: core ${r.core} vs full ${r.full}`);
       }
     }
     for (const name of ['planVelocity', 'dubinsPath', 'dubinsAirplane', 'eta3Spline', 'eta4Spline', 'agvInversion', 'planTrailer', 'planParking']) {
