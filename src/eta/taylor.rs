@@ -100,9 +100,7 @@ impl TwoSidedTaylor {
 impl ParametricSpeed for TwoSidedTaylor {
     fn speed_and_rate(&self, u: f64) -> (f64, f64) {
         let d = self.eval(u, 2);
-        let sp = d[1].length();
-        let rate = if sp > 0.0 { d[1].dot(d[2]) / sp } else { d[2].length() };
-        (sp, rate)
+        crate::numeric::arclength::speed_and_rate_of(d[1], d[2])
     }
     #[inline]
     fn speed(&self, u: f64) -> f64 {

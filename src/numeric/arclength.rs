@@ -18,6 +18,7 @@
 //! an error. Regular curves need a few dozen panels, a cusp costs about 2·24 more.
 
 use super::quadrature::gauss_legendre_8;
+use crate::geometry::DVec2;
 
 /// What a curve must provide: the first and second derivative at `u`.
 pub trait ParametricSpeed {
@@ -27,6 +28,13 @@ pub trait ParametricSpeed {
     fn speed(&self, u: f64) -> f64 {
         self.speed_and_rate(u).0
     }
+}
+
+/// `(|p′|, ⟨p′, p″⟩ / |p′|)` from the first two derivatives, for [`ParametricSpeed::speed_and_rate`]
+/// (at a singular point, |p″| stands in for the rate).
+pub fn speed_and_rate_of(d1: DVec2, d2: DVec2) -> (f64, f64) {
+    let sp = d1.length();
+    (sp, if sp > 0.0 { d1.dot(d2) / sp } else { d2.length() })
 }
 
 /// Panels of s(u); see the module documentation.
@@ -180,33 +188,26 @@ impl ArcLengthTable {
     /// u(s), with `hint` the panel index of a nearby earlier query (0 if none). Returns
     /// `(u, panel)`; pass the panel back as the next hint when marching forward.
     pub fn u_of_s(&self, s: f64, hint: usize) -> (f64, usize) {
-        let len = self.length();
-        if s <= 0.0 {
-            return (0.0, 0);
-        }
-        if s >= len {
-            return (1.0, self.coef.len() - 1);
-        }
-        let k = self.panel_of_s(s, hint);
-        let c = &self.coef[k];
-        let t = solve_monotone5(c, s, None);
-        let (a, b) = (self.u[k], self.u[k + 1]);
-        (a + t * (b - a), k)
+        self.invert(s, hint, None)
     }
 
     /// As [`u_of_s`](Self::u_of_s), starting Newton's iteration from `guess` (e.g. the previous
     /// sample's u plus Δs / |p′|), which saves most iterations when marching along the curve.
     pub fn u_of_s_near(&self, s: f64, hint: usize, guess: f64) -> (f64, usize) {
-        let len = self.length();
+        self.invert(s, hint, Some(guess))
+    }
+
+    /// u(s) on its panel, Newton's iteration started from `guess` in u when given.
+    fn invert(&self, s: f64, hint: usize, guess: Option<f64>) -> (f64, usize) {
         if s <= 0.0 {
             return (0.0, 0);
         }
-        if s >= len {
+        if s >= self.length() {
             return (1.0, self.coef.len() - 1);
         }
         let k = self.panel_of_s(s, hint);
         let (a, b) = (self.u[k], self.u[k + 1]);
-        let t = solve_monotone5(&self.coef[k], s, Some((guess - a) / (b - a)));
+        let t = solve_monotone5(&self.coef[k], s, guess.map(|g| (g - a) / (b - a)));
         (a + t * (b - a), k)
     }
 }

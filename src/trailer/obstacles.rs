@@ -154,8 +154,8 @@ impl TrailerScene {
         let f0 = DVec2::new(theta0.cos(), theta0.sin());
         let p0 = p1 + self.d1 * f1;
         let w = 0.5 * self.dims.width;
-        let trailer = rect(p1, f1, -self.dims.trailer_rear, self.dims.trailer_front, w);
-        let truck = rect(p0, f0, -self.dims.truck_rear, self.d0 + self.dims.truck_front, w);
+        let trailer = Body::rect(p1, f1, -self.dims.trailer_rear, self.dims.trailer_front, w);
+        let truck = Body::rect(p0, f0, -self.dims.truck_rear, self.d0 + self.dims.truck_front, w);
         (truck, trailer)
     }
 
@@ -219,16 +219,4 @@ impl TrailerScene {
             })
             .unzip()
     }
-}
-
-/// Rectangle at `p` with unit forward axis `f`, from `back` to `front` along it, ±`w` across.
-fn rect(p: DVec2, f: DVec2, back: f64, front: f64, w: f64) -> Body {
-    let left = f.perp();
-    let c = [
-        p + f * back - left * w,
-        p + f * front - left * w,
-        p + f * front + left * w,
-        p + f * back + left * w,
-    ];
-    Body { corners: c, axes: [f, left], center: 0.5 * (c[0] + c[2]) }
 }
