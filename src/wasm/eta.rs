@@ -1,9 +1,10 @@
 //! `eta3Spline`, `eta4Spline`.
 
-use super::{js_error, parse, Obj};
+use super::parse;
+use super::to_js::{to_js, Samples};
 use crate::eta::{EndpointData, EtaOrder, EtaSpline};
 use crate::path::Path;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
@@ -11,35 +12,8 @@ use wasm_bindgen::prelude::*;
 const TS: &'static str = r#"
 /** Options of {@link eta4Spline}: as {@link Eta3Options}, with `eta` = [η1 … η8] (or [η1, η2]). */
 export type Eta4Options = Eta3Options;
-/** A sampled η-spline. Arrays hold `samples` points uniform in arc length from start to end. */
-export interface EtaSplineResult {
-  /** Arc length (m). */
-  length: number;
-  /** Arc length at each sample (m). */
-  s: Float64Array;
-  x: Float64Array; y: Float64Array;
-  /** Tangent angle, continuous, starting at the start heading (rad). */
-  theta: Float64Array;
-  /** Curvature κ (1/m). */
-  kappa: Float64Array;
-  /** dκ/ds (1/m²). */
-  dkappa: Float64Array;
-  /** The curve parameter u ∈ [0, 1] at each sample (its spacing shows the parametric speed). */
-  u: Float64Array;
-  /** Bernstein control points (degree 7 or 9). */
-  control: { x: Float64Array; y: Float64Array };
-  /** max |κ| and max |κ̇| over the samples. */
-  kappaMax: number; dkappaMax: number;
-  /** Smallest parametric speed |p′(u)| met; near 0 means a cusp or loop. */
-  minSpeed: number;
-  /** False when |p′(u)| nearly vanishes somewhere (κ is then unbounded there). */
-  regular: boolean;
-  /** Human-readable warnings (e.g. not regular). */
-  warnings: string[];
-}
-/** As {@link EtaSplineResult}, plus d²κ/ds². */
+/** As {@link EtaSplineResult}, with d²κ/ds². */
 export interface Eta4SplineResult extends EtaSplineResult {
-  /** d²κ/ds² (1/m³). */
   ddkappa: Float64Array;
 }
 "#;
@@ -103,40 +77,79 @@ pub(super) fn core(order: EtaOrder, options: JsValue) -> Result<impl FnMut() -> 
     })
 }
 
+/// Bernstein control points.
+#[derive(Serialize, Tsify)]
+struct EtaControl {
+    x: Samples,
+    y: Samples,
+}
+
+/// A sampled η-spline. Arrays hold `samples` points uniform in arc length from start to end.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct EtaSplineResult {
+    /// Arc length (m).
+    length: f64,
+    /// Arc length at each sample (m).
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    /// Tangent angle, continuous, starting at the start heading (rad).
+    theta: Samples,
+    /// Curvature κ (1/m).
+    kappa: Samples,
+    /// dκ/ds (1/m²).
+    dkappa: Samples,
+    /// d²κ/ds² (1/m³), η⁴ only.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    ddkappa: Option<Samples>,
+    /// The curve parameter u ∈ [0, 1] at each sample (its spacing shows the parametric speed).
+    u: Samples,
+    /// Bernstein control points (degree 7 or 9).
+    control: EtaControl,
+    /// max |κ| over the samples.
+    kappa_max: f64,
+    /// max |κ̇| over the samples.
+    dkappa_max: f64,
+    /// Smallest parametric speed |p′(u)| met; near 0 means a cusp or loop.
+    min_speed: f64,
+    /// False when |p′(u)| nearly vanishes somewhere (κ is then unbounded there).
+    regular: bool,
+    /// Human-readable warnings (e.g. not regular).
+    warnings: Vec<String>,
+}
+
 fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
     let o: EtaOptions = parse(options)?;
-    let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta).map_err(|e| js_error(&e))?;
-    let samples = sp.sample(o.samples).map_err(|e| js_error(&e))?;
-    let p = &samples.path;
+    let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta)?;
+    let samples = sp.sample(o.samples)?;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let ctrl = sp.bezier().control_points();
-    let cx: Vec<f64> = ctrl.iter().map(|c| c.x).collect();
-    let cy: Vec<f64> = ctrl.iter().map(|c| c.y).collect();
     let mut warnings = Vec::new();
     if !sp.is_regular() {
         warnings.push(
             "the curve is not regular: its parametric speed nearly vanishes (a cusp or a loop), so the curvature is unbounded there; change η".to_string(),
         );
     }
-    let mut out = Obj::new()
-        .num("length", sp.length())
-        .f64s("s", &p.s)
-        .f64s("x", &p.x)
-        .f64s("y", &p.y)
-        .f64s("theta", &p.theta)
-        .f64s("kappa", &p.kappa)
-        .f64s("dkappa", &p.dkappa)
-        .f64s("u", &samples.u)
-        .obj("control", Obj::new().f64s("x", &cx).f64s("y", &cy))
-        .num("kappaMax", max_abs(&p.kappa))
-        .num("dkappaMax", max_abs(&p.dkappa))
-        .num("minSpeed", sp.min_speed())
-        .bool("regular", sp.is_regular())
-        .strs("warnings", &warnings);
-    if order == EtaOrder::Eta4 {
-        out = out.f64s("ddkappa", &samples.ddkappa);
-    }
-    Ok(out.build())
+    let p = samples.path;
+    to_js(&EtaSplineResult {
+        length: sp.length(),
+        kappa_max: max_abs(&p.kappa),
+        dkappa_max: max_abs(&p.dkappa),
+        s: p.s.into(),
+        x: p.x.into(),
+        y: p.y.into(),
+        theta: p.theta.into(),
+        kappa: p.kappa.into(),
+        dkappa: p.dkappa.into(),
+        ddkappa: (order == EtaOrder::Eta4).then(|| samples.ddkappa.into()),
+        u: samples.u.into(),
+        control: EtaControl { x: ctrl.iter().map(|c| c.x).collect(), y: ctrl.iter().map(|c| c.y).collect() },
+        min_speed: sp.min_speed(),
+        regular: sp.is_regular(),
+        warnings,
+    })
 }
 
 /// Build an η³-spline (G³, degree 7) between two poses with curvature data and sample it

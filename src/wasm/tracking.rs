@@ -1,11 +1,13 @@
 //! `simulateTracking`: trajectory tracking by replanning (core: [`crate::tracking`]).
 
-use super::{js_error, parse, Obj};
+use super::to_js::{to_js, Samples};
+use super::{js_error, parse};
 use crate::error::Error;
 use crate::tracking::{
-    self, bounds::ConvexBounds, bounds::IterativeBounds, Kick, Method, Model, Noise, Observer, ReferenceSpec, Request,
+    self, bounds::ConvexBounds, Kick, Method, Model, Noise, Observer, ReferenceSpec, Request,
 };
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -60,69 +62,6 @@ export interface TrackingOptions {
   delay?: number;
   /** Number of output samples, 2 … 20001 (default: every step, decimated to about 4001). */
   samples?: number;
-}
-/** Method A's corrected bounds (spec §2.7(c)); `null` where they do not apply. */
-export interface TrackingConvexBounds {
-  /** χ = (83/32) T N_θ, the printed Corollary 1's condition (reference only: its bounds are wrong). */
-  chi: number;
-  /** K N_θ T (K = 3.22524): the bounds hold when < 1 (`valid`). */
-  kNT: number; valid: boolean;
-  /** sup ‖γ_i − γ0‖, ‖γ̇_i − γ̇0‖, ‖γ̈_i − γ̈0‖ bounds (null when not valid). */
-  v1: number | null; v2: number | null; v3: number | null;
-  /** Position error at a replanning instant; tracking-error bound V1 + Ep; heading-error bound. */
-  ep: number | null; tracking: number | null; heading: number | null;
-  /** Input bounds: v ∈ [speedMin, speedMax], |ω| ≤ omega. */
-  speedMin: number | null; speedMax: number | null; omega: number | null;
-  /** V2 ≥ V_m: the planned speed may reach 0. */
-  speedMayVanish: boolean;
-}
-/** Method B's bounds (unicycle, l = 1; spec §3.5). */
-export interface TrackingIterativeBounds {
-  /** A-priori speed bound v̄ (null when 0.9375 N_θ T ≥ 1). */
-  speed: number | null;
-  /** Tracking bound with the a-priori v̄, and with the run's observed max v (method "iterative"). */
-  trackingAPriori: number | null; trackingAPosteriori: number | null;
-  /** Theorem 4's generic (loose) bound. */
-  generic: number | null;
-}
-/** The result of {@link simulateTracking}. Sample arrays share the time base `t`. */
-export interface TrackingResult {
-  t: Float64Array;
-  /** Output position (robot, or trailer-axle midpoint) and heading (θ, or trailer θ1; unwrapped). */
-  x: Float64Array; y: Float64Array; theta: Float64Array;
-  /** Applied inputs. */
-  v: Float64Array; omega: Float64Array;
-  /** The reference y_d(t) and its heading arg(σ ẏ_d). */
-  reference: { x: Float64Array; y: Float64Array; theta: Float64Array };
-  /** ‖(x, y) − y_d‖ (m) and wrap(θ − arg(σ ẏ_d)) (rad). */
-  error: Float64Array; headingError: Float64Array;
-  /** Trailer only: truck heading θ0, trailer heading θ1, hitch (truck axle) position. */
-  theta0?: Float64Array; theta1?: Float64Array; hitchX?: Float64Array; hitchY?: Float64Array;
-  /** Measurement instants kT. */
-  replanTimes: Float64Array;
-  /** The measured poses there (ghosts): x, y and heading (θ or θ1). */
-  ghosts: { x: Float64Array; y: Float64Array; theta: Float64Array };
-  /** The replanned curve of each measurement over its active horizon (2T for convex, T for
-   *  iterative): `points` per replan, concatenated in `x`, `y` (empty for samson / feedforward). */
-  plans: { points: number; x: Float64Array; y: Float64Array };
-  /** Over every step: max and rms ‖e‖, max |e_θ|. */
-  maxError: number; rmsError: number; maxHeadingError: number;
-  /** Largest |u(kT⁺) − u(kT⁻)| at the measurement instants. */
-  maxInputJump: { v: number; omega: number };
-  /** Applied input ranges. */
-  inputRange: { vMin: number; vMax: number; omegaMin: number; omegaMax: number };
-  /** sup of ‖γ_i − γ0‖, ‖γ̇_i − γ̇0‖, ‖γ̈_i − γ̈0‖ (convex) or of y_p − y_d (iterative); 0 otherwise. */
-  planDeviation: { position: number; velocity: number; acceleration: number };
-  /** The bound panel: noise bounds N, N_θ, reference V_m, V_M, A_M; method bounds (unicycle only). */
-  bounds: { n: number; nTheta: number; period: number; vMin: number; vMax: number; aMax: number;
-            convex: TrackingConvexBounds | null; iterative: TrackingIterativeBounds | null };
-  /** Guards of spec §9, in steps: planned speed below 1 % of the reference speed (ω clamped),
-   *  Samson |θ̃| > 1.4 clamped, trailer |θ0 − θ1| > 1.4 (jack-knife), replans not starting at the
-   *  measured state; a non-finite or diverging state stops the run at `stoppedAt`. */
-  guards: { lowSpeed: number; headingClamp: number; jackknife: number; planMismatch: number;
-            nonFinite: boolean; stoppedAt: number | null };
-  /** The smoothness l used; integration steps done. */
-  smoothness: number; steps: number;
 }
 "#;
 
@@ -361,38 +300,199 @@ fn request(o: Options) -> Result<Request, Error> {
     })
 }
 
-/// A number, or `null` where the bound does not apply (the core's `None` or +∞: results never
-/// carry infinities).
-fn or_null(o: Obj, key: &str, v: Option<f64>) -> Obj {
-    match v {
-        Some(x) if x.is_finite() => o.num(key, x),
-        _ => o.val(key, &JsValue::NULL),
+/// Method A's corrected bounds (spec §2.7(c)); `null` where they do not apply.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingConvexBounds {
+    /// χ = (83/32) T N_θ, the printed Corollary 1's condition (reference only: its bounds are wrong).
+    chi: f64,
+    /// K N_θ T (K = 3.22524): the bounds hold when < 1 (`valid`).
+    #[serde(rename = "kNT")]
+    k_nt: f64,
+    valid: bool,
+    /// sup ‖γ_i − γ0‖ bound (null when not valid).
+    v1: Option<f64>,
+    /// sup ‖γ̇_i − γ̇0‖ bound (null when not valid).
+    v2: Option<f64>,
+    /// sup ‖γ̈_i − γ̈0‖ bound (null when not valid).
+    v3: Option<f64>,
+    /// Position error at a replanning instant.
+    ep: Option<f64>,
+    /// Tracking-error bound V1 + Ep.
+    tracking: Option<f64>,
+    /// Heading-error bound.
+    heading: Option<f64>,
+    /// Input bounds: v ∈ [speedMin, speedMax], |ω| ≤ omega.
+    speed_min: Option<f64>,
+    speed_max: Option<f64>,
+    omega: Option<f64>,
+    /// V2 ≥ V_m: the planned speed may reach 0.
+    speed_may_vanish: bool,
+}
+
+impl From<&ConvexBounds> for TrackingConvexBounds {
+    fn from(b: &ConvexBounds) -> Self {
+        TrackingConvexBounds {
+            chi: b.chi,
+            k_nt: b.k_nt,
+            valid: b.valid,
+            v1: Some(b.v1),
+            v2: Some(b.v2),
+            v3: Some(b.v3),
+            ep: Some(b.ep),
+            tracking: Some(b.tracking),
+            heading: b.heading,
+            speed_min: Some(b.speed_range[0]),
+            speed_max: Some(b.speed_range[1]),
+            omega: b.omega,
+            speed_may_vanish: b.speed_may_vanish,
+        }
     }
 }
 
-fn convex_bounds(b: &ConvexBounds) -> Obj {
-    let mut o = Obj::new().num("chi", b.chi).num("kNT", b.k_nt).bool("valid", b.valid).bool("speedMayVanish", b.speed_may_vanish);
-    for (k, v) in [
-        ("v1", Some(b.v1)),
-        ("v2", Some(b.v2)),
-        ("v3", Some(b.v3)),
-        ("ep", Some(b.ep)),
-        ("tracking", Some(b.tracking)),
-        ("heading", b.heading),
-        ("speedMin", Some(b.speed_range[0])),
-        ("speedMax", Some(b.speed_range[1])),
-        ("omega", b.omega),
-    ] {
-        o = or_null(o, k, v);
-    }
-    o
+/// Method B's bounds (unicycle, l = 1; spec §3.5).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingIterativeBounds {
+    /// A-priori speed bound v̄ (null when 0.9375 N_θ T ≥ 1).
+    speed: Option<f64>,
+    /// Tracking bound with the a-priori v̄.
+    tracking_a_priori: Option<f64>,
+    /// Tracking bound with the run's observed max v (method "iterative").
+    tracking_a_posteriori: Option<f64>,
+    /// Theorem 4's generic (loose) bound.
+    generic: Option<f64>,
 }
 
-fn iterative_bounds(b: &IterativeBounds) -> Obj {
-    let o = or_null(Obj::new(), "speed", b.speed_a_priori);
-    let o = or_null(o, "trackingAPriori", b.tracking_a_priori);
-    let o = or_null(o, "trackingAPosteriori", b.tracking_a_posteriori);
-    or_null(o, "generic", b.generic)
+/// The bound panel: noise bounds N, N_θ, reference V_m, V_M, A_M; method bounds (unicycle only).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingBounds {
+    n: f64,
+    n_theta: f64,
+    period: f64,
+    v_min: f64,
+    v_max: f64,
+    a_max: f64,
+    #[tsify(type = "TrackingConvexBounds | null")]
+    convex: Option<TrackingConvexBounds>,
+    #[tsify(type = "TrackingIterativeBounds | null")]
+    iterative: Option<TrackingIterativeBounds>,
+}
+
+/// Guards of spec §9, in steps: planned speed below 1 % of the reference speed (ω clamped),
+/// Samson |θ̃| > 1.4 clamped, trailer |θ0 − θ1| > 1.4 (jack-knife), replans not starting at the
+/// measured state; a non-finite or diverging state stops the run at `stoppedAt`.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingGuards {
+    low_speed: usize,
+    heading_clamp: usize,
+    jackknife: usize,
+    plan_mismatch: usize,
+    non_finite: bool,
+    stopped_at: Option<f64>,
+}
+
+/// x, y and a heading, sampled.
+#[derive(Serialize, Tsify)]
+struct TrackingPoses {
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+}
+
+/// The replanned curves: `points` per replan, concatenated in `x`, `y`.
+#[derive(Serialize, Tsify)]
+struct TrackingPlans {
+    points: usize,
+    x: Samples,
+    y: Samples,
+}
+
+/// Largest |u(kT⁺) − u(kT⁻)|.
+#[derive(Serialize, Tsify)]
+struct TrackingInputJump {
+    v: f64,
+    omega: f64,
+}
+
+/// Applied input ranges.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingInputRange {
+    v_min: f64,
+    v_max: f64,
+    omega_min: f64,
+    omega_max: f64,
+}
+
+/// sup of ‖γ_i − γ0‖, ‖γ̇_i − γ̇0‖, ‖γ̈_i − γ̈0‖ (convex) or of y_p − y_d (iterative); 0 otherwise.
+#[derive(Serialize, Tsify)]
+struct TrackingPlanDeviation {
+    position: f64,
+    velocity: f64,
+    acceleration: f64,
+}
+
+/// The result of {@link simulateTracking}. Sample arrays share the time base `t`.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrackingResult {
+    t: Samples,
+    /// Output position (robot, or trailer-axle midpoint).
+    x: Samples,
+    y: Samples,
+    /// Output heading (θ, or trailer θ1; unwrapped).
+    theta: Samples,
+    /// Applied speed.
+    v: Samples,
+    /// Applied turn rate.
+    omega: Samples,
+    /// The reference y_d(t) and its heading arg(σ ẏ_d).
+    reference: TrackingPoses,
+    /// ‖(x, y) − y_d‖ (m).
+    error: Samples,
+    /// wrap(θ − arg(σ ẏ_d)) (rad).
+    heading_error: Samples,
+    /// Trailer only: truck heading θ0.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    theta0: Option<Samples>,
+    /// Trailer only: trailer heading θ1.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    theta1: Option<Samples>,
+    /// Trailer only: hitch (truck axle) position.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    hitch_x: Option<Samples>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    hitch_y: Option<Samples>,
+    /// Measurement instants kT.
+    replan_times: Samples,
+    /// The measured poses there (ghosts): x, y and heading (θ or θ1).
+    ghosts: TrackingPoses,
+    /// The replanned curve of each measurement over its active horizon (2T for convex, T for
+    /// iterative), empty for samson / feedforward.
+    plans: TrackingPlans,
+    /// Over every step: max ‖e‖.
+    max_error: f64,
+    /// Over every step: rms ‖e‖.
+    rms_error: f64,
+    /// Over every step: max |e_θ|.
+    max_heading_error: f64,
+    /// Largest |u(kT⁺) − u(kT⁻)| at the measurement instants.
+    max_input_jump: TrackingInputJump,
+    input_range: TrackingInputRange,
+    plan_deviation: TrackingPlanDeviation,
+    bounds: TrackingBounds,
+    guards: TrackingGuards,
+    /// The smoothness l used.
+    smoothness: usize,
+    /// Integration steps done.
+    steps: usize,
 }
 
 /// Simulate trajectory tracking by replanning (thesis ch. 4): a unicycle or a truck–trailer
@@ -430,70 +530,64 @@ pub fn simulate_tracking(#[wasm_bindgen(unchecked_param_type = "TrackingOptions"
     let py: Vec<f64> = run.replans.iter().flat_map(|r| r.curve.iter().map(|p| p[1])).collect();
     let st = &run.stats;
     let b = &run.bounds;
-    let mut bounds = Obj::new()
-        .num("n", b.inputs.n)
-        .num("nTheta", b.inputs.n_theta)
-        .num("period", b.inputs.period)
-        .num("vMin", b.inputs.v_min)
-        .num("vMax", b.inputs.v_max)
-        .num("aMax", b.inputs.a_max);
-    bounds = match &b.convex {
-        Some(c) => bounds.obj("convex", convex_bounds(c)),
-        None => bounds.val("convex", &JsValue::NULL),
-    };
-    bounds = match &b.iterative {
-        Some(i) => bounds.obj("iterative", iterative_bounds(i)),
-        None => bounds.val("iterative", &JsValue::NULL),
-    };
     let g = &run.guards;
-    let guards = or_null(
-        Obj::new()
-            .num("lowSpeed", g.low_speed as f64)
-            .num("headingClamp", g.heading_clamp as f64)
-            .num("jackknife", g.jackknife as f64)
-            .num("planMismatch", g.plan_mismatch as f64)
-            .bool("nonFinite", g.non_finite),
-        "stoppedAt",
-        g.stopped_at,
-    );
-    let mut out = Obj::new()
-        .f64s("t", &s.t)
-        .f64s("x", &s.x)
-        .f64s("y", &s.y)
-        .f64s("theta", &s.theta)
-        .f64s("v", &s.v)
-        .f64s("omega", &s.omega)
-        .obj("reference", Obj::new().f64s("x", &s.ref_x).f64s("y", &s.ref_y).f64s("theta", &s.ref_theta))
-        .f64s("error", &s.error)
-        .f64s("headingError", &s.heading_error)
-        .f64s("replanTimes", &times)
-        .obj("ghosts", Obj::new().f64s("x", &gx).f64s("y", &gy).f64s("theta", &gt))
-        .obj("plans", Obj::new().num("points", points as f64).f64s("x", &px).f64s("y", &py))
-        .num("maxError", st.max_error)
-        .num("rmsError", st.rms_error)
-        .num("maxHeadingError", st.max_heading_error)
-        .obj("maxInputJump", Obj::new().num("v", st.max_input_jump[0]).num("omega", st.max_input_jump[1]))
-        .obj(
-            "inputRange",
-            Obj::new()
-                .num("vMin", st.speed_range[0])
-                .num("vMax", st.speed_range[1])
-                .num("omegaMin", st.omega_range[0])
-                .num("omegaMax", st.omega_range[1]),
-        )
-        .obj(
-            "planDeviation",
-            Obj::new()
-                .num("position", st.plan_deviation[0])
-                .num("velocity", st.plan_deviation[1])
-                .num("acceleration", st.plan_deviation[2]),
-        )
-        .obj("bounds", bounds)
-        .obj("guards", guards)
-        .num("smoothness", run.smoothness as f64)
-        .num("steps", st.steps as f64);
-    if let Some(tr) = &s.trailer {
-        out = out.f64s("theta0", &tr.theta0).f64s("theta1", &tr.theta1).f64s("hitchX", &tr.hitch_x).f64s("hitchY", &tr.hitch_y);
-    }
-    Ok(out.build())
+    let tr = s.trailer.as_ref();
+    to_js(&TrackingResult {
+        t: s.t.as_slice().into(),
+        x: s.x.as_slice().into(),
+        y: s.y.as_slice().into(),
+        theta: s.theta.as_slice().into(),
+        v: s.v.as_slice().into(),
+        omega: s.omega.as_slice().into(),
+        reference: TrackingPoses { x: s.ref_x.as_slice().into(), y: s.ref_y.as_slice().into(), theta: s.ref_theta.as_slice().into() },
+        error: s.error.as_slice().into(),
+        heading_error: s.heading_error.as_slice().into(),
+        theta0: tr.map(|t| t.theta0.as_slice().into()),
+        theta1: tr.map(|t| t.theta1.as_slice().into()),
+        hitch_x: tr.map(|t| t.hitch_x.as_slice().into()),
+        hitch_y: tr.map(|t| t.hitch_y.as_slice().into()),
+        replan_times: times.into(),
+        ghosts: TrackingPoses { x: gx.into(), y: gy.into(), theta: gt.into() },
+        plans: TrackingPlans { points, x: px.into(), y: py.into() },
+        max_error: st.max_error,
+        rms_error: st.rms_error,
+        max_heading_error: st.max_heading_error,
+        max_input_jump: TrackingInputJump { v: st.max_input_jump[0], omega: st.max_input_jump[1] },
+        input_range: TrackingInputRange {
+            v_min: st.speed_range[0],
+            v_max: st.speed_range[1],
+            omega_min: st.omega_range[0],
+            omega_max: st.omega_range[1],
+        },
+        plan_deviation: TrackingPlanDeviation {
+            position: st.plan_deviation[0],
+            velocity: st.plan_deviation[1],
+            acceleration: st.plan_deviation[2],
+        },
+        bounds: TrackingBounds {
+            n: b.inputs.n,
+            n_theta: b.inputs.n_theta,
+            period: b.inputs.period,
+            v_min: b.inputs.v_min,
+            v_max: b.inputs.v_max,
+            a_max: b.inputs.a_max,
+            convex: b.convex.as_ref().map(TrackingConvexBounds::from),
+            iterative: b.iterative.as_ref().map(|i| TrackingIterativeBounds {
+                speed: i.speed_a_priori,
+                tracking_a_priori: i.tracking_a_priori,
+                tracking_a_posteriori: i.tracking_a_posteriori,
+                generic: i.generic,
+            }),
+        },
+        guards: TrackingGuards {
+            low_speed: g.low_speed,
+            heading_clamp: g.heading_clamp,
+            jackknife: g.jackknife,
+            plan_mismatch: g.plan_mismatch,
+            non_finite: g.non_finite,
+            stopped_at: g.stopped_at,
+        },
+        smoothness: run.smoothness,
+        steps: st.steps,
+    })
 }

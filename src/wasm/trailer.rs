@@ -1,59 +1,12 @@
 //! `planTrailer`.
 
-use super::{js_error, parse, Obj};
+use super::to_js::{to_js, Flags, Samples};
+use super::{js_error, parse};
 use crate::trailer::request::{plan_request, BodyOverrides, Outcome, Request, SceneSpec};
 use crate::trailer::{Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem, Truck};
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** A planned trailer path and its flat-output inversion, sampled uniformly in arc length. */
-export interface TrailerResult {
-  /** max |δ(s)| (rad), on a fine grid with refined maxima. */
-  deltaMax: number;
-  /** Trailer path length s_f (m). */
-  length: number;
-  /** J = λ1 δ_max + λ2 s_f. */
-  cost: number;
-  /** Where |δ| is largest: arc length (m). */
-  sAtMax: number;
-  /** δ_max ≤ maxSteer (true without a limit). */
-  withinLimit: boolean;
-  /** The parameters used (optimised or given); eta has 8 entries. */
-  params: { ddkappaA: number; ddkappaB: number; eta: Float64Array };
-  /** Arc length along the trailer path (m). */
-  s: Float64Array;
-  /** Trailer-axle midpoint and trailer heading θ1 (rad, continuous). */
-  x: Float64Array; y: Float64Array; theta1: Float64Array;
-  /** Truck rear-axle midpoint (the hitch) and truck heading θ0. */
-  x0: Float64Array; y0: Float64Array; theta0: Float64Array;
-  /** Steering angle δ (rad), hitch angle φ = θ0 − θ1, dδ/ds (rad/m), truck speed per unit trailer speed (signed). */
-  delta: Float64Array; phi: Float64Array; ddelta: Float64Array; speedRatio: Float64Array;
-  /** Trailer-path curvature κ, dκ/ds, d²κ/ds² in the direction of travel. */
-  kappa: Float64Array; dkappa: Float64Array; ddkappa: Float64Array;
-  /** The path's end data computed from the configurations (κ, κ̇ from φ and δ; κ̈ = the parameter). */
-  ends: { start: TrailerEnd; goal: TrailerEnd };
-  /** Present when `optimize` was true. */
-  optimizer?: { evaluations: number; runs: number; converged: boolean; startCost: number; cost: number };
-  /** Present when `simulate` was true: drift of the open-loop simulation from the plan (m), and the simulated trailer path
-   *  (RK4, steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f). */
-  simulation?: { maxDrift: number; finalDrift: number; maxHeadingDrift: number; duration: number; x: Float64Array; y: Float64Array };
-  /** Smallest signed gap (m) between the truck or trailer body and an obstacle along the path, checked on ≥ 4001
-   *  samples ≤ 2 cm apart (on paths up to 2 km); negative: the deepest overlap. `null` without obstacles (nothing to be clear of). */
-  clearance: number | null;
-  /** A body overlaps an obstacle somewhere along the path (then `collision` says where, and `warnings` too). */
-  collides: boolean;
-  /** The first overlap along the path: obstacle number (from 1), trailer arc length s (m) and which body. */
-  collision?: { obstacle: number; s: number; body: "truck" | "trailer" };
-  /** Present with obstacles: per result sample, 1 where the truck / trailer body overlaps an obstacle. */
-  hits?: { truck: Uint8Array; trailer: Uint8Array };
-  warnings: string[];
-}
-/** Path data at one end. */
-export interface TrailerEnd { theta: number; kappa: number; dkappa: number; ddkappa: number; }
-"#;
 
 /// The vehicle of {@link planTrailer}: truck wheelbase `d0` and hitch-to-trailer-axle distance
 /// `d1` (m; the hitch is at the truck's rear-axle midpoint), optional steering limit (rad).
@@ -245,72 +198,200 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
         scene: SceneSpec { obstacles: o.obstacles, body, margin: o.margin },
         simulate: o.simulate,
     };
-    Ok(result(&plan_request(&req)?))
+    result(&plan_request(&req)?)
 }
 
-fn result(r: &Outcome) -> JsValue {
+/// Path data at one end.
+#[derive(Serialize, Tsify)]
+struct TrailerEnd {
+    theta: f64,
+    kappa: f64,
+    dkappa: f64,
+    ddkappa: f64,
+}
+
+impl From<&crate::eta::EndpointData> for TrailerEnd {
+    fn from(d: &crate::eta::EndpointData) -> Self {
+        TrailerEnd { theta: d.theta, kappa: d.kappa, dkappa: d.dkappa, ddkappa: d.ddkappa }
+    }
+}
+
+/// The path's end data.
+#[derive(Serialize, Tsify)]
+struct TrailerEnds {
+    start: TrailerEnd,
+    goal: TrailerEnd,
+}
+
+/// The parameters used (optimised or given); eta has 8 entries.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrailerParamsUsed {
+    ddkappa_a: f64,
+    ddkappa_b: f64,
+    eta: Samples,
+}
+
+/// The optimiser's report.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrailerOptimizerReport {
+    evaluations: usize,
+    runs: usize,
+    converged: bool,
+    start_cost: f64,
+    cost: f64,
+}
+
+/// Drift of the open-loop simulation from the plan (m), and the simulated trailer path (RK4,
+/// steps of 0.01 s, at most 20 000 steps; trailer speed 6 s_f τ(1 − τ)/T over T = 1.5 s/m × s_f).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrailerSimulation {
+    max_drift: f64,
+    final_drift: f64,
+    max_heading_drift: f64,
+    duration: f64,
+    x: Samples,
+    y: Samples,
+}
+
+/// The first overlap along the path: obstacle number (from 1), trailer arc length s (m) and
+/// which body.
+#[derive(Serialize, Tsify)]
+struct TrailerCollision {
+    obstacle: usize,
+    s: f64,
+    #[tsify(type = "\"truck\" | \"trailer\"")]
+    body: &'static str,
+}
+
+/// Per result sample, 1 where the truck / trailer body overlaps an obstacle.
+#[derive(Serialize, Tsify)]
+struct TrailerHits {
+    truck: Flags,
+    trailer: Flags,
+}
+
+/// A planned trailer path and its flat-output inversion, sampled uniformly in arc length.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TrailerResult {
+    /// max |δ(s)| (rad), on a fine grid with refined maxima.
+    delta_max: f64,
+    /// Trailer path length s_f (m).
+    length: f64,
+    /// J = λ1 δ_max + λ2 s_f.
+    cost: f64,
+    /// Where |δ| is largest: arc length (m).
+    s_at_max: f64,
+    /// δ_max ≤ maxSteer (true without a limit).
+    within_limit: bool,
+    params: TrailerParamsUsed,
+    /// Arc length along the trailer path (m).
+    s: Samples,
+    /// Trailer-axle midpoint.
+    x: Samples,
+    y: Samples,
+    /// Trailer heading θ1 (rad, continuous).
+    theta1: Samples,
+    /// Truck rear-axle midpoint (the hitch).
+    x0: Samples,
+    y0: Samples,
+    /// Truck heading θ0 (rad, continuous).
+    theta0: Samples,
+    /// Steering angle δ (rad).
+    delta: Samples,
+    /// Hitch angle φ = θ0 − θ1 (rad).
+    phi: Samples,
+    /// dδ/ds (rad/m).
+    ddelta: Samples,
+    /// Truck speed per unit trailer speed (signed).
+    speed_ratio: Samples,
+    /// Trailer-path curvature κ in the direction of travel (1/m).
+    kappa: Samples,
+    /// dκ/ds (1/m²).
+    dkappa: Samples,
+    /// d²κ/ds² (1/m³).
+    ddkappa: Samples,
+    /// The path's end data computed from the configurations (κ, κ̇ from φ and δ; κ̈ = the parameter).
+    ends: TrailerEnds,
+    /// Present when `optimize` was true.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    optimizer: Option<TrailerOptimizerReport>,
+    /// Present when `simulate` was true.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    simulation: Option<TrailerSimulation>,
+    /// Smallest signed gap (m) between the truck or trailer body and an obstacle along the path,
+    /// checked on ≥ 4001 samples ≤ 2 cm apart (on paths up to 2 km); negative: the deepest
+    /// overlap. `null` without obstacles (nothing to be clear of).
+    clearance: Option<f64>,
+    /// A body overlaps an obstacle somewhere along the path (then `collision` says where, and
+    /// `warnings` too).
+    collides: bool,
+    /// The first overlap along the path.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    collision: Option<TrailerCollision>,
+    /// Present with obstacles.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    hits: Option<TrailerHits>,
+    warnings: Vec<String>,
+}
+
+fn result(r: &Outcome) -> Result<JsValue, JsValue> {
     let (plan, e, sm) = (&r.plan, &r.plan.evaluation, &r.plan.samples);
-    let end = |d: &crate::eta::EndpointData| {
-        Obj::new().num("theta", d.theta).num("kappa", d.kappa).num("dkappa", d.dkappa).num("ddkappa", d.ddkappa)
-    };
-    let mut out = Obj::new()
-        .num("deltaMax", e.delta_max)
-        .num("length", e.length)
-        .num("cost", e.cost)
-        .num("sAtMax", r.s_at_max)
-        .bool("withinLimit", e.within_limit)
-        .obj(
-            "params",
-            Obj::new().num("ddkappaA", plan.params.ddkappa_a).num("ddkappaB", plan.params.ddkappa_b).f64s("eta", &plan.params.eta),
-        )
-        .f64s("s", &sm.s)
-        .f64s("x", &sm.x)
-        .f64s("y", &sm.y)
-        .f64s("theta1", &sm.theta1)
-        .f64s("x0", &sm.x0)
-        .f64s("y0", &sm.y0)
-        .f64s("theta0", &sm.theta0)
-        .f64s("delta", &sm.delta)
-        .f64s("phi", &sm.phi)
-        .f64s("ddelta", &sm.ddelta_ds)
-        .f64s("speedRatio", &sm.speed_ratio)
-        .f64s("kappa", &sm.kappa)
-        .f64s("dkappa", &sm.dkappa)
-        .f64s("ddkappa", &sm.ddkappa)
-        .obj("ends", Obj::new().obj("start", end(&plan.start)).obj("goal", end(&plan.end)));
-    if let Some(rep) = &plan.report {
-        out = out.obj(
-            "optimizer",
-            Obj::new()
-                .num("evaluations", rep.evaluations as f64)
-                .num("runs", rep.runs as f64)
-                .bool("converged", rep.converged)
-                .num("startCost", rep.start_cost)
-                .num("cost", rep.cost),
-        );
-    }
-    if let Some(sim) = &r.simulation {
-        out = out.obj(
-            "simulation",
-            Obj::new()
-                .num("maxDrift", sim.max_drift)
-                .num("finalDrift", sim.final_drift)
-                .num("maxHeadingDrift", sim.max_heading_drift)
-                .num("duration", sim.duration)
-                .f64s("x", &sim.x)
-                .f64s("y", &sim.y),
-        );
-    }
-    match (&plan.clearance, &r.hits) {
-        (Some(c), Some((truck, trailer))) => {
-            out = out.num("clearance", c.clearance).bool("collides", c.collides);
-            if let Some((s, k, body)) = c.first_hit {
-                out = out.obj("collision", Obj::new().num("obstacle", (k + 1) as f64).num("s", s).str("body", body.name()));
-            }
-            let bytes = |f: &[bool]| js_sys::Uint8Array::from(f.iter().map(|&b| u8::from(b)).collect::<Vec<u8>>().as_slice());
-            out = out.obj("hits", Obj::new().val("truck", &bytes(truck).into()).val("trailer", &bytes(trailer).into()));
-        }
-        _ => out = out.val("clearance", &JsValue::NULL).bool("collides", false),
-    }
-    out.strs("warnings", &r.warnings).build()
+    let checked = plan.clearance.as_ref().zip(r.hits.as_ref());
+    to_js(&TrailerResult {
+        delta_max: e.delta_max,
+        length: e.length,
+        cost: e.cost,
+        s_at_max: r.s_at_max,
+        within_limit: e.within_limit,
+        params: TrailerParamsUsed {
+            ddkappa_a: plan.params.ddkappa_a,
+            ddkappa_b: plan.params.ddkappa_b,
+            eta: plan.params.eta.as_slice().into(),
+        },
+        s: sm.s.as_slice().into(),
+        x: sm.x.as_slice().into(),
+        y: sm.y.as_slice().into(),
+        theta1: sm.theta1.as_slice().into(),
+        x0: sm.x0.as_slice().into(),
+        y0: sm.y0.as_slice().into(),
+        theta0: sm.theta0.as_slice().into(),
+        delta: sm.delta.as_slice().into(),
+        phi: sm.phi.as_slice().into(),
+        ddelta: sm.ddelta_ds.as_slice().into(),
+        speed_ratio: sm.speed_ratio.as_slice().into(),
+        kappa: sm.kappa.as_slice().into(),
+        dkappa: sm.dkappa.as_slice().into(),
+        ddkappa: sm.ddkappa.as_slice().into(),
+        ends: TrailerEnds { start: (&plan.start).into(), goal: (&plan.end).into() },
+        optimizer: plan.report.as_ref().map(|rep| TrailerOptimizerReport {
+            evaluations: rep.evaluations,
+            runs: rep.runs,
+            converged: rep.converged,
+            start_cost: rep.start_cost,
+            cost: rep.cost,
+        }),
+        simulation: r.simulation.as_ref().map(|sim| TrailerSimulation {
+            max_drift: sim.max_drift,
+            final_drift: sim.final_drift,
+            max_heading_drift: sim.max_heading_drift,
+            duration: sim.duration,
+            x: sim.x.as_slice().into(),
+            y: sim.y.as_slice().into(),
+        }),
+        clearance: checked.map(|(c, _)| c.clearance),
+        collides: checked.is_some_and(|(c, _)| c.collides),
+        collision: checked
+            .and_then(|(c, _)| c.first_hit)
+            .map(|(s, k, body)| TrailerCollision { obstacle: k + 1, s, body: body.name() }),
+        hits: checked.map(|(_, (truck, trailer))| TrailerHits { truck: truck.as_slice().into(), trailer: trailer.as_slice().into() }),
+        warnings: r.warnings.clone(),
+    })
 }

@@ -126,3 +126,48 @@ mod trailer;
 mod parking;
 mod boundary;
 mod tracking;
+
+/// Results are built by one serializer (src/wasm/to_js.rs): samples are `Float64Array`s, flags
+/// `Uint8Array`s, optional parts are absent (not `undefined` keys), "no value" is `null`.
+#[wasm_bindgen_test]
+fn results_are_plain_objects_with_typed_arrays() {
+    let has = |o: &JsValue, k: &str| Reflect::has(o, &k.into()).expect("an object");
+    let r3 = wasm::eta3_spline(js(G1)).expect("valid");
+    assert!(!has(&r3, "ddkappa"), "η³ has no d²κ/ds²");
+    assert_eq!(arr(&get(&r3, "control"), "x").len(), 8);
+    assert!(get(&r3, "warnings").is_array());
+    assert_eq!(get(&r3, "regular").as_bool(), Some(true));
+    let r4 = wasm::eta4_spline(js(r#"{"start":{"x":18,"y":3,"theta":2.356,"kappa":-0.25},
+      "end":{"x":0,"y":0,"theta":3.141592653589793},"eta":[30.33,17.31],"samples":50}"#))
+    .expect("valid");
+    assert_eq!(arr(&r4, "ddkappa").len(), 50);
+    assert_eq!(arr(&get(&r4, "control"), "y").len(), 10);
+
+    let t = wasm::simulate_tracking(js(r#"{"model":"unicycle","method":"feedforward","period":1,"duration":2,
+      "reference":{"kind":"circle","radius":5,"speed":1}}"#))
+    .expect("valid");
+    assert!(!has(&t, "theta0") && !has(&t, "hitchX"), "trailer-only samples are absent");
+    assert!(get(&get(&t, "guards"), "stoppedAt").is_null());
+    assert_eq!(get(&get(&t, "bounds"), "iterative").is_null(), get(&get(&t, "bounds"), "convex").is_null());
+    assert_eq!(arr(&t, "t").len(), arr(&get(&t, "reference"), "theta").len());
+    assert!(num(&t, "steps") >= 400.0);
+
+    let obstacles = r#"{"truck":{"d0":3,"d1":4},"start":{"x":0,"y":0,"theta0":0,"theta1":0},
+      "goal":{"x":20,"y":4,"theta0":0,"theta1":0},"samples":60,
+      "obstacles":[[[9.5,1.5],[10.5,1.5],[10.5,2.5],[9.5,2.5]]]}"#;
+    let free = wasm::plan_trailer(js(r#"{"truck":{"d0":3,"d1":4},"start":{"x":0,"y":0,"theta0":0,"theta1":0},
+      "goal":{"x":20,"y":4,"theta0":0,"theta1":0},"samples":60}"#))
+    .expect("valid");
+    assert!(get(&free, "clearance").is_null() && !has(&free, "hits") && !has(&free, "optimizer"));
+    assert_eq!(get(&free, "collides").as_bool(), Some(false));
+    let hit = wasm::plan_trailer(js(obstacles)).expect("valid");
+    let truck = get(&get(&hit, "hits"), "truck").dyn_into::<js_sys::Uint8Array>().expect("a Uint8Array").to_vec();
+    assert_eq!(truck.len(), 60);
+    assert!(truck.iter().all(|&b| b <= 1));
+    // A flagged sample is an overlap, which the dense check reports too.
+    if truck.contains(&1) {
+        assert_eq!(get(&hit, "collides").as_bool(), Some(true));
+        assert!(num(&get(&hit, "collision"), "obstacle") == 1.0);
+    }
+    assert!(num(&hit, "clearance").is_finite());
+}
