@@ -3,7 +3,8 @@
 //   <script type="module" src="https://example.org/course/kinolab/embed.js"></script>
 //   <kinolab-demo demo="parking" controls="minimal" height="420" state='{"weights":[0.5,0.2,0.3]}'></kinolab-demo>
 //
-// Attributes: demo (eta3, velocity, agv, parking, trailer, airplane, or any folder of demos/),
+// Attributes: demo (eta3, velocity, agv, parking, trailer, airplane, tracking, raceline, tiles:
+// any folder of demos/),
 // state (JSON or the base64url of a permalink's #state=…; missing keys keep their defaults),
 // controls = full (panel, plots, export bar) | minimal (view and animation bar) | none (the view),
 // height (CSS px of the main view, default 420), autoplay (play the animation once planned, unless

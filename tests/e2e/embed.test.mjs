@@ -35,7 +35,20 @@ const ALL = `<!doctype html>
 <meta charset="utf-8">
 <title>Every demo</title>
 <script type="module" src="kinolab/embed.js"></script>
-${['eta3', 'velocity', 'agv', 'parking', 'trailer', 'airplane'].map((d) => `<kinolab-demo demo="${d}" controls="none" height="260"></kinolab-demo>`).join('\n')}
+${['eta3', 'velocity', 'agv', 'parking', 'trailer', 'airplane', 'tracking', 'raceline', 'tiles'].map((d) => `<kinolab-demo demo="${d}" controls="none" height="260"></kinolab-demo>`).join('\n')}
+`;
+
+// The three newer demos side by side (their planners run in workers).
+const NEWER = `<!doctype html>
+<meta charset="utf-8">
+<title>Tracking, race lines and tiles</title>
+<script type="module" src="kinolab/embed.js"></script>
+<h1>Tracking by replanning</h1>
+<kinolab-demo id="t" demo="tracking" height="320"></kinolab-demo>
+<h1>A race line</h1>
+<kinolab-demo id="r" demo="raceline" controls="minimal" height="320"></kinolab-demo>
+<h1>Tiles</h1>
+<kinolab-demo id="m" demo="tiles" height="320"></kinolab-demo>
 `;
 
 let site, server, base, browser;
@@ -46,6 +59,7 @@ before(async () => {
   cpSync(join(REPO, 'dist'), join(site, 'course', 'kinolab'), { recursive: true });
   writeFileSync(join(site, 'course', 'lesson.html'), LESSON);
   writeFileSync(join(site, 'course', 'all.html'), ALL);
+  writeFileSync(join(site, 'course', 'newer.html'), NEWER);
   // The README's lesson page, as its "Embedding in a page" section writes it.
   const readme = readFileSync(join(REPO, 'README.md'), 'utf8').split('## Embedding in a page')[1].split('\n## ')[0];
   writeFileSync(join(site, 'course', 'readme.html'), /<<'EOF'\n([\s\S]*?)\nEOF\n/.exec(readme)[1]);
@@ -248,6 +262,107 @@ test('the copied dist/ gallery and a demo page work under the sub-path', async (
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30000 });
   assert.match(page.url(), /\/course\/kinolab\/demos\/parking\//);
   assert.ok(await page.evaluate(() => window.kinolab.result().totalLength > 0));
+  assert.deepEqual(problems, []);
+  await context.close();
+});
+
+/** What must stay put in an element that was not touched: its state and its result's key numbers. */
+const fingerprint = (page, id) => page.evaluate((i) => {
+  const e = document.getElementById(i), k = e.kinolab;
+  return { state: e.state, keys: k.exports.keys().map((key) => key.split('.').reduce((o, p) => o?.[p], e.result)) };
+}, id);
+
+test('tracking, race line and tiles embed: independent, round-trip element.state, exports work inside the element', async () => {
+  const { context, page, requests, problems } = await openLesson({ file: 'newer.html' });
+  for (const id of ['t', 'r', 'm']) {
+    const ink = await inked(page, id);
+    assert.ok(ink.w > 300 && ink.h > 200, `${id}: canvas ${ink.w}×${ink.h}`);
+    assert.ok(ink.n > 500, `${id}: ${ink.n} drawn pixels`);
+  }
+  const settled = (id) => page.waitForFunction((i) => document.getElementById(i).kinolab?.settled, id, { timeout: 60000 });
+  for (const id of ['t', 'r', 'm']) await settled(id);
+  const before = { t: await fingerprint(page, 't'), r: await fingerprint(page, 'r'), m: await fingerprint(page, 'm') };
+
+  // drag a control point of t's reference: t re-simulates, r and m do not change
+  await page.evaluate(() => document.getElementById('t').scrollIntoView({ block: 'center' }));
+  const v0 = await page.evaluate(() => document.getElementById('t').kinolab.version);
+  const [px, py] = await page.evaluate(() => document.getElementById('t').kinolab.pointClient(3));
+  await page.mouse.move(px, py);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(px + 6 * k, py - 4 * k);
+  await page.mouse.up();
+  await page.waitForFunction((v) => { const k = document.getElementById('t').kinolab; return k.version > v && k.settled; }, v0, { timeout: 30000 });
+  const t1 = await fingerprint(page, 't');
+  assert.ok(t1.state.points[3][0] > before.t.state.points[3][0] + 0.3, `t's point moved: ${JSON.stringify(t1.state.points[3])}`);
+  assert.notDeepEqual(t1.keys, before.t.keys, "t's result changed");
+  assert.deepEqual(await fingerprint(page, 'r'), before.r, 'r did not change');
+  assert.deepEqual(await fingerprint(page, 'm'), before.m, 'm did not change');
+
+  // paint an obstacle stroke on m's map: m re-plans, t and r do not change
+  await page.evaluate(() => document.getElementById('m').scrollIntoView({ block: 'center' }));
+  const n0 = await page.evaluate(() => document.getElementById('m').kinolab.plans);
+  const cells0 = before.m.state.grid.cells;
+  const [cx, cy] = await page.evaluate(() => document.getElementById('m').kinolab.cellClient(20, 2));
+  await page.mouse.move(cx, cy);
+  await page.mouse.down();
+  for (let k = 1; k <= 6; k++) await page.mouse.move(cx - 8 * k, cy);
+  await page.mouse.up();
+  await page.waitForFunction((n) => { const k = document.getElementById('m').kinolab; return k.plans > n && k.settled; }, n0, { timeout: 30000 });
+  const m1 = await fingerprint(page, 'm');
+  const painted = m1.state.grid.cells.filter((c, i) => c !== cells0[i]).length;
+  assert.ok(painted >= 2, `${painted} cells painted`);
+  assert.deepEqual(await fingerprint(page, 't'), t1, 't did not change');
+  assert.deepEqual(await fingerprint(page, 'r'), before.r, 'r did not change');
+
+  // element.state round-trips: set a changed state, read it back at once and after the re-plan
+  const wanted = {
+    t: { ...t1.state, seed: 7, period: 0.5 },
+    r: { ...before.r.state, width: 12 },
+    m: { ...m1.state, planner: 'rrt', seed: 3 },
+  };
+  for (const [id, s] of Object.entries(wanted)) {
+    await page.evaluate(([i, st]) => { document.getElementById(i).state = st; }, [id, s]);
+    assert.deepEqual(await page.evaluate((i) => document.getElementById(i).state, id), s, `${id}: the set state reads back at once`);
+  }
+  for (const id of Object.keys(wanted)) await page.evaluate((i) => document.getElementById(i).ready, id);
+  for (const id of Object.keys(wanted)) await settled(id);
+  for (const [id, s] of Object.entries(wanted)) {
+    assert.deepEqual(await page.evaluate((i) => document.getElementById(i).state, id), s, `${id}: and after the re-plan`);
+  }
+  // the results follow the set states
+  const follow = await page.evaluate(() => {
+    const [t, r, m] = ['t', 'r', 'm'].map((i) => document.getElementById(i));
+    return {
+      tPeriod: t.kinolab.call.options.period, tSeed: t.kinolab.call.options.noise.seed, tReplans: t.result.replanTimes.length,
+      rWidth: r.kinolab.call.options.track.width, rMaxN: Math.max(...Array.from(r.result.n, Math.abs)),
+      mPlanner: m.kinolab.call.options.planner, mTree: m.result.tree !== null, mNodes: m.result.stats.nodes,
+    };
+  });
+  assert.equal(follow.tPeriod, 0.5);
+  assert.equal(follow.tSeed, 7);
+  assert.ok(follow.tReplans >= 79, `T = 0.5 s over 40 s: ${follow.tReplans} measurements`);
+  assert.equal(follow.rWidth, 12);
+  assert.ok(follow.rMaxN <= 6 + 1e-6, `|n| ≤ w/2 = 6 (${follow.rMaxN})`);
+  assert.equal(follow.mPlanner, 'rrt');
+  assert.ok(follow.mTree && follow.mNodes > 1, 'an RRT tree');
+
+  // the exports work inside the shadow root too
+  const ex = await page.evaluate(async () => Promise.all(['t', 'r', 'm'].map(async (i) => {
+    const k = document.getElementById(i).kinolab;
+    const svg = new DOMParser().parseFromString(k.exports.svg(), 'image/svg+xml');
+    return { png: (await k.exports.png()).length, svg: !svg.querySelector('parsererror') && svg.querySelectorAll('path').length,
+      csv: k.exports.csv().trim().split('\n').length, json: JSON.parse(k.exports.json()) !== null, code: k.exports.code() };
+  })));
+  for (const [i, e] of ex.entries()) {
+    assert.ok(e.png > 1000, `PNG ${i}: ${e.png} chars`);
+    assert.ok(e.svg > 3, `SVG ${i}: ${e.svg} paths`);
+    assert.ok(e.csv > 10, `CSV ${i}: ${e.csv} lines`);
+    assert.ok(e.json);
+    assert.match(e.code, /import \{ (simulateTracking|raceLine|planTiles) \} from 'kinolab';/);
+  }
+
+  const origin = new URL(base).origin;
+  assert.deepEqual(requests.filter((u) => new URL(u).origin !== origin), []);
   assert.deepEqual(problems, []);
   await context.close();
 });

@@ -35,22 +35,31 @@ const DEMOS = {
   airplane: { handle: ['goal', 'pos'], by: [-50, 30] },
   // velocity: the LP search (in a worker) must finish before a reload, or its wasm request is cut off
   velocity: { handle: ['v', 'v0'], by: [0, -30], idle: () => window.kinolab.lp !== null || window.kinolab.lpError !== null },
+  // The newer demos drag their own things: a control point of the reference, a centre-line point
+  // (the OCP re-solves in the worker), a stroke of obstacle paint across the map (the plan follows).
+  tracking: { from: () => window.kinolab.pointClient(3), by: [40, -25], settle: true },
+  raceline: { from: () => window.kinolab.pointClient(4), by: [0, -20], settle: true },
+  tiles: { from: () => window.kinolab.cellClient(20, 2), by: [-60, 0], settle: true },
 };
 
 async function ready(page, d) {
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
-  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
 }
+
+/** Client coordinates of what the test drags: a pose handle, or the demo's own point. */
+const grabPoint = (page, d) => (d.from ? page.evaluate(d.from) : page.evaluate((h) => window.kinolab.handleClient(...h), d.handle));
 
 async function drag(page, d) {
   // Bring the handle into the viewport first.
-  await page.evaluate((h) => { const [, y] = window.kinolab.handleClient(...h); if (y > innerHeight - 80 || y < 40) scrollBy(0, y - innerHeight / 2); }, d.handle);
-  const [hx, hy] = await page.evaluate((h) => window.kinolab.handleClient(...h), d.handle);
+  const [, y0] = await grabPoint(page, d);
+  await page.evaluate((y) => { if (y > innerHeight - 80 || y < 40) scrollBy(0, y - innerHeight / 2); }, y0);
+  const [hx, hy] = await grabPoint(page, d);
   await page.mouse.move(hx, hy);
   await page.mouse.down();
   for (let k = 1; k <= 6; k++) await page.mouse.move(hx + (d.by[0] * k) / 6, hy + (d.by[1] * k) / 6);
   await page.mouse.up();
-  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
 }
 
 /** The hash holds exactly the current state (after the debounce). */

@@ -23,14 +23,17 @@ async function planned(page, n) {
 // until the planner solves these scenes.
 test('painting an obstacle on the path re-routes the trajectory around it', { todo: 'issue #13: the page plan fails on the empty and lanes presets' }, async () => {
   const { page, problems } = await openPage(env.context, `${env.base}/demos/tiles/`);
-  await page.waitForFunction(() => window.kinolab?.ready === true);
+  // The page plans its default world on load (window.kinolab.ready resolves after that plan).
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 25000 });
+  const n0 = await page.evaluate(() => window.kinolab.plans);
   await page.evaluate(() => { window.kinolab.setPreset('empty'); window.kinolab.plan(); });
-  const first = await planned(page, 1);
+  const first = await planned(page, n0 + 1);
   assert.ok(first.success, first.reason);
   // Paint the channel's middle cell as an obstacle.
   const [col, row] = first.channel[Math.floor(first.channel.length / 2)];
+  const n1 = await page.evaluate(() => window.kinolab.plans);
   await page.evaluate(([c, r]) => { window.kinolab.paint(c, r, 0); window.kinolab.plan(); }, [col, row]);
-  const second = await planned(page, 2);
+  const second = await planned(page, n1 + 1);
   assert.ok(second.success, second.reason);
   const d = 4;
   for (let i = 0; i < second.x.length; i++) {

@@ -7,33 +7,67 @@
 //   { type: 'cancel', id }               skip a call that has not started (a running call is stopped
 //                                        by terminating the worker: wasm calls are synchronous)
 // worker → page:
-//   { type: 'progress', id, stage }      'started' when the call begins
+//   { type: 'progress', id, stage: 'started' }   when the call begins
+//   { type: 'progress', id, stage: 'running', progress }   the planner's own progress report, for
+//                                        the planners that take a callback (PROGRESS below:
+//                                        planParking's { fraction, evaluations, stage },
+//                                        raceLine's { iteration, time, defect }), at most every 40 ms
+//                                        and always the last one before the result
 //   { type: 'result', id, ok, value | error: { message, kind }, ms }
 //
 // Page side:
 //   const w = new PlanWorker();
 //   const r = await w.start('planParking', options, { onProgress });  // { ok, value | error, ms, cancelled? }
+//   // onProgress(m): m.stage 'started', then 'running' with m.progress (the planner's report)
 //   w.cancel();   // a pending start() resolves with { ok: false, cancelled: true }
 //   w.busy;       // true while a call runs
 //   w.terminate();
 
 const IN_WORKER = typeof window === 'undefined' && typeof self !== 'undefined' && typeof self.postMessage === 'function';
 
+/**
+ * How each planner that reports progress takes its callback: as a second argument
+ * (planParking(options, onProgress)) or as the option `onProgress` (raceLine), and the least time
+ * between two forwarded reports (planParking reports every 256 evaluations: at most 25 messages a
+ * second; raceLine once per SCP iteration: every one).
+ */
+export const PROGRESS = { planParking: { how: 'argument', everyMs: 40 }, raceLine: { how: 'option', everyMs: 0 } };
+
 if (IN_WORKER) {
   const lib = import('./kinolab.js');
   const cancelled = new Set();
+  /** Call `fn(options)` as kinolab.js `call` does, forwarding the planner's progress reports. */
+  const run = ({ call, wasm }, m) => {
+    const p = PROGRESS[m.fn];
+    if (!p) return call(m.fn, m.options);
+    let last = -Infinity, held = null;
+    const send = (q) => self.postMessage({ type: 'progress', id: m.id, stage: 'running', progress: q });
+    const report = (r) => {
+      const copy = { ...r };
+      const now = performance.now();
+      if (now - last >= p.everyMs) { last = now; held = null; send(copy); } else held = copy;
+    };
+    const t0 = performance.now();
+    try {
+      const value = p.how === 'argument' ? wasm[m.fn](m.options, report) : wasm[m.fn]({ ...m.options, onProgress: report });
+      if (held) send(held);
+      return { ok: true, value, ms: performance.now() - t0 };
+    } catch (error) {
+      return { ok: false, error: error instanceof Error ? error : new Error(String(error)), ms: performance.now() - t0 };
+    }
+  };
   self.onmessage = async (e) => {
     const m = e.data;
     if (m.type === 'cancel') { cancelled.add(m.id); return; }
     if (m.type !== 'start') return;
-    const { ready, call } = await lib;
-    await ready;
+    const k = await lib;
+    await k.ready;
     if (cancelled.delete(m.id)) {
       self.postMessage({ type: 'result', id: m.id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
       return;
     }
     self.postMessage({ type: 'progress', id: m.id, stage: 'started' });
-    const r = call(m.fn, m.options);
+    const r = run(k, m);
     const msg = r.ok
       ? { type: 'result', id: m.id, ok: true, value: r.value, ms: r.ms }
       : { type: 'result', id: m.id, ok: false, error: { message: r.error.message, kind: r.error.kind ?? 'unknown' }, ms: r.ms };

@@ -161,7 +161,7 @@ export default defineDemo({
 
     // ---- planning in the worker -----------------------------------------------------------------
     const worker = ctx.worker();
-    const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [], progress: null, cancelled: 0 };
+    const planner = { busy: false, queued: null, version: 0, done: -1, plans: 0, lastMs: 0, warmMs: [], progress: null, progressLog: [], cancelled: 0 };
     /** Cancel the running search (the shared worker protocol: a started call is stopped by
      *  terminating the worker, which respawns on the next plan). */
     function cancelSearch() {
@@ -206,11 +206,18 @@ export default defineDemo({
       status.textContent = cold ? 'searching all sequences…' : 're-planning…';
       const id = planner.version, o = options(!cold);
       // A cold search shows the progress row (with Cancel) from the start; the worker reports
-      // its stage ('started' once the wasm module is loaded and the call runs).
-      planner.progress = cold ? { stage: 'queued', cold } : null;
+      // its stage ('started' once the wasm module is loaded and the call runs), then the
+      // search's own reports (fraction of the evaluation budget, evaluations, search stage).
+      planner.progress = cold ? { stage: 'queued', cold, fraction: null, evaluations: 0 } : null;
+      if (cold) planner.progressLog = [];
       showProgress();
       worker.start('planParking', o, {
-        onProgress: (m) => { if (planner.progress) { planner.progress = { ...planner.progress, stage: m.stage }; showProgress(); } },
+        onProgress: (m) => {
+          if (!planner.progress) return;
+          planner.progress = { ...planner.progress, stage: m.stage, ...(m.progress ? { fraction: m.progress.fraction, evaluations: m.progress.evaluations, search: m.progress.stage } : {}) };
+          if (m.progress) planner.progressLog.push(m.progress.fraction);
+          showProgress();
+        },
       }).then((r) => onPlan(id, o, r));
     }
     function onPlan(id, o, { ok, value, error, ms, cancelled }) {
@@ -358,12 +365,24 @@ export default defineDemo({
     const progressRow = document.createElement('div');
     progressRow.className = 'progress-row';
     progressRow.hidden = true;
-    // Indeterminate: the shared worker protocol (www/lib/worker.js) reports the stage, not a fraction.
-    progressRow.innerHTML = '<progress aria-label="search progress" style="width: 70%"></progress> <button type="button">cancel</button>';
+    // Indeterminate until the search reports (the shared worker protocol forwards planParking's
+    // progress callback: the fraction of the evaluation budget spent).
+    progressRow.innerHTML = '<progress aria-label="search progress" max="1" style="width: 55%"></progress> <span class="progress-text"></span> <button type="button">cancel</button>';
     progressRow.querySelector('button').addEventListener('click', () => cancelSearch());
     panel.append(progressRow);
+    const progressBar = progressRow.querySelector('progress');
+    const progressText = progressRow.querySelector('.progress-text');
     function showProgress() {
-      progressRow.hidden = !planner.progress;
+      const p = planner.progress;
+      progressRow.hidden = !p;
+      if (!p) return;
+      if (p.fraction === null || p.fraction === undefined) {
+        progressBar.removeAttribute('value');
+        progressText.textContent = p.stage === 'queued' ? 'loading…' : 'searching…';
+      } else {
+        progressBar.value = p.fraction;
+        progressText.textContent = `${Math.round(100 * p.fraction)} %${p.search ? ` (${p.search})` : ''}`;
+      }
     }
     const readout = ctx.readout();
     const attemptsEl = document.createElement('p');
