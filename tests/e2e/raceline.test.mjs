@@ -58,5 +58,20 @@ test('race-line page: solve the ellipse, drag a centre-line point, re-solve', as
   assert.ok(Number.isFinite(b.ocp) && b.ocp !== a.ocp, `re-solved: ${b.ocp}`);
   assert.ok(b.ocp <= b.minCurvature && b.minCurvature <= b.centerline, JSON.stringify(b));
   assert.equal(await page.locator('#error').isHidden(), true);
+
+  // Cancel a solve once it has reported an SCP iteration: the worker stops, the page says so;
+  // the next solve (in a respawned worker) gives the same line.
+  const count = await page.evaluate(() => window.kinolab.solveCount);
+  await page.evaluate(() => window.kinolab.solveOcp());
+  await page.waitForFunction(() => window.kinolab.progressLog.length >= 1, null, { timeout: 60000 });
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.evaluate(() => window.kinolab.busy), false);
+  assert.equal(await page.locator('#solveStatus').textContent(), 'cancelled');
+  assert.equal(await page.evaluate(() => window.kinolab.solveCount), count, 'a cancelled solve is not counted');
+  await page.evaluate(() => window.kinolab.solveOcp());
+  await solved(page, count + 1);
+  const c = await snapshot(page);
+  assert.equal(c.ocp, b.ocp, 'the same optimum after the cancel');
+  assert.deepEqual(c.log, Array.from({ length: c.ocpIterations }, (_, i) => i + 1));
   assert.deepEqual(problems, []);
 });

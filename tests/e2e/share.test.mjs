@@ -100,6 +100,34 @@ for (const [name, d] of Object.entries(DEMOS)) {
   });
 }
 
+test('parking: the cold search shows its progress through the worker protocol; cancel stops it and planning goes on', async () => {
+  const { page, problems } = await openPage(env.context, `${env.base}/demos/parking/`);
+  await ready(page, DEMOS.parking);
+  const search = async () => {
+    await page.getByRole('button', { name: 'search all sequences' }).click();
+    await page.waitForFunction(() => window.kinolab.planner.progressLog.length >= 2, null, { timeout: 30000 });
+  };
+  await search();
+  const shown = await page.locator('.progress-row .progress-text').textContent();
+  assert.match(shown, /^\d+ %/, `the progress row shows a percentage (${shown})`);
+  await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
+  const log = await page.evaluate(() => window.kinolab.planner.progressLog);
+  assert.ok(log.every((f) => f >= 0 && f <= 1), JSON.stringify(log));
+  assert.ok(log.every((f, i) => i === 0 || f >= log[i - 1]), `the fraction never goes back: ${JSON.stringify(log)}`);
+  assert.ok(await page.locator('.progress-row').isHidden(), 'the row goes when the search ends');
+  // cancel a second search midway; the next plan runs in a respawned worker
+  await search();
+  const before = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, plans: window.kinolab.planner.plans }));
+  await page.locator('.progress-row button').click();
+  const after = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, plans: window.kinolab.planner.plans, busy: window.kinolab.planner.busy }));
+  assert.deepEqual(after, { cancelled: before.cancelled + 1, plans: before.plans, busy: false });
+  assert.ok(await page.locator('.progress-row').isHidden());
+  await drag(page, DEMOS.parking);
+  const r = await page.evaluate(() => ({ plans: window.kinolab.planner.plans, length: window.kinolab.result()?.totalLength }));
+  assert.ok(r.plans > before.plans && r.length > 0, JSON.stringify(r));
+  assert.deepEqual(problems, []);
+});
+
 /** Width, height of a PNG, after checking its chunks' CRCs and inflating its image data. */
 function decodePng(buf) {
   assert.deepEqual([...buf.subarray(0, 8)], [137, 80, 78, 71, 13, 10, 26, 10], 'PNG signature');
