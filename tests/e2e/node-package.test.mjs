@@ -35,7 +35,7 @@ test('the Node entry instantiates the wasm itself: the planners run at once, and
 
 test('one example script per family, each prints its summary', () => {
   const files = readdirSync(join(REPO, 'examples', 'node')).filter((f) => f.endsWith('.mjs')).sort();
-  assert.deepEqual(files, ['agv.mjs', 'dubins.mjs', 'eta.mjs', 'parking.mjs', 'trailer.mjs', 'velocity.mjs']);
+  assert.deepEqual(files, ['agv.mjs', 'dubins.mjs', 'eta.mjs', 'parking.mjs', 'raceline.mjs', 'tiles.mjs', 'tracking.mjs', 'trailer.mjs', 'velocity.mjs']);
   assert.match(run('velocity.mjs'), /^planVelocity: tf = 7\.000000 s, family \w+, \d+ samples, v\(tf\) = 2\.250000 m\/s$/m);
   assert.match(run('agv.mjs'), /^agvInversion: tf = 10\.650285 s, front path 19\.1175 m/m); // spec ch3 §4.5 (README)
   const eta = run('eta.mjs');
@@ -46,4 +46,17 @@ test('one example script per family, each prints its summary', () => {
   const dubins = run('dubins.mjs');
   assert.match(dubins, /^dubinsPath: [LRS]{3}, length \d+\.\d{4} m$/m);
   assert.match(dubins, /^dubinsAirplane: (low|medium|medium-gap|high) altitude, duration \d+\.\d{4} s/m);
+  // Tracking at the thesis parameters (spec ch4 §6.4): Method A's inputs are continuous at kT, Samson's jump.
+  const tracking = run('tracking.mjs');
+  const jumps = [...tracking.matchAll(/^simulateTracking \((convex|samson)\): max ‖e‖ = (\d+\.\d{4}) m, .*jump of ω at kT (\d+\.\d{4}) rad\/s$/gm)];
+  assert.deepEqual(jumps.map((m) => m[1]), ['convex', 'samson'], tracking);
+  assert.equal(Number(jumps[0][3]), 0);
+  assert.ok(Number(jumps[1][3]) > 1e-3);
+  // The race line on the thesis ellipse (seed001 §4.4: 453.963 m; 18.058 s at ds 1, ds 2 within 0.2 %).
+  const race = /^raceLine: track 453\.963 m; minimum curvature (\d+\.\d{3}) s, optimal (\d+\.\d{3}) s \(converged after (\d+) SCP iterations\)/m.exec(run('raceline.mjs'));
+  assert.ok(race, 'raceline summary');
+  assert.ok(Math.abs(Number(race[2]) - 18.058) / 18.058 < 2e-3 && Number(race[2]) < Number(race[1]), race[0]);
+  const tiles = run('tiles.mjs');
+  assert.match(tiles, /^planTiles \(tiles\): travel time \d+\.\d{3} s through \d+ cells, \d+ samples$/m);
+  assert.match(tiles, /^planTiles \(rrt\): travel time \d+\.\d{3} s through \d+ cells, \d+ samples$/m);
 });
