@@ -38,7 +38,8 @@ const DEMOS = {
   // The newer demos drag their own things: a control point of the reference, a centre-line point
   // (the OCP re-solves in the worker), a stroke of obstacle paint across the map (the plan follows).
   tracking: { from: () => window.kinolab.pointClient(3), by: [40, -25], settle: true },
-  raceline: { from: () => window.kinolab.pointClient(4), by: [0, -20], settle: true },
+  // (opened from a permalink with a partial state: the coarser grid ds = 4 m solves in a third of the time)
+  raceline: { from: () => window.kinolab.pointClient(4), by: [0, -20], settle: true, start: { ds: 4 } },
   tiles: { from: () => window.kinolab.cellClient(20, 2), by: [-60, 0], settle: true },
 };
 
@@ -77,9 +78,10 @@ for (const [name, d] of Object.entries(DEMOS)) {
   test(`${name}: the state survives a reload from the URL; PNG, SVG, CSV, JSON exports valid; copy-as-code reproduces it in Node`, async () => {
     const context = await env.browser.newContext({ viewport: { width: 1300, height: 950 }, deviceScaleFactor: 2 });
     await context.route('**/*', (route) => (route.request().url().startsWith(env.base) ? route.continue() : route.abort()));
-    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/`);
+    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/${d.start ? `#state=${encodeURIComponent(JSON.stringify(d.start))}` : ''}`);
     await ready(page, d);
     const s0 = await page.evaluate(() => window.kinolab.state());
+    for (const [k, v] of Object.entries(d.start ?? {})) assert.deepEqual(s0[k], v, `the permalink's ${k}`);
     await drag(page, d);
     await hashIsState(page);
     const before = await snapshot(page);
