@@ -6,11 +6,12 @@ import { launch, openPage } from '../tests/e2e/harness.mjs';
 const { base, context, close } = await launch();
 try {
   const { page, problems } = await openPage(context, `${base}/demos/tiles/`);
-  await page.waitForFunction(() => window.kinolab?.ready === true);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 30000 });
   const results = await page.evaluate(async () => {
     const k = await import('/pkg/kinolab.js');
     await k.default();
     window.kinolab.setPreset('maze');
+    window.kinolab.cancel(); // the page's own plan of the preset (in its worker) is not timed
     const maze = { ...window.kinolab.world(), H: 4 };
     const corridor = { grid: { cols: 3, rows: 1, cellSize: 4, cells: [2, 2, 2] }, start: { x: 2, y: 2, theta: 0, v: 1 }, goal: { col: 2, row: 0 }, H: 1 };
     const out = [];

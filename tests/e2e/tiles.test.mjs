@@ -44,3 +44,40 @@ test('painting an obstacle on the path re-routes the trajectory around it', { to
   assert.ok(!second.channel.some(([c, r]) => c === col && r === row));
   assert.deepEqual(problems, []);
 });
+
+test('the page plans the maze on load, then RRT on the same map, then the aircraft map; the view fits the map', async () => {
+  const { page, problems } = await openPage(env.context, `${env.base}/demos/tiles/`);
+  await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 25000 });
+  const result = () => page.evaluate(() => {
+    const r = window.kinolab.result();
+    return { success: r.success, cost: r.cost, tree: r.tree ? r.tree.x.length : null, end: [r.x.at(-1), r.y.at(-1)], goal: window.kinolab.state().goal };
+  });
+  const settle = (n) => page.waitForFunction((m) => window.kinolab.plans > m && window.kinolab.settled, n, { timeout: 25000 });
+  // The maze (the same numbers as examples/node/tiles.mjs): TILEPLAN H = 4 through the slow door.
+  const a = await result();
+  assert.ok(a.success);
+  assert.ok(Math.abs(a.cost - 29.5) < 1e-3, `tiles cost ${a.cost}`);
+  assert.equal(a.tree, null);
+  const inGoal = (r) => Math.floor(r.end[0] / 4) === r.goal.col && Math.floor(r.end[1] / 4) === r.goal.row;
+  assert.ok(inGoal(a), `ends in the goal cell: ${a.end}`);
+  // The planner choice: a seeded RRT on the same map (slower than the tiles' plan, with its tree).
+  let n = await page.evaluate(() => window.kinolab.plans);
+  await page.selectOption('select[aria-label="planner"]', 'rrt');
+  await settle(n);
+  const b = await result();
+  assert.ok(b.success && b.tree > 10, JSON.stringify(b));
+  assert.ok(b.cost > a.cost, `RRT ${b.cost} vs tiles ${a.cost}`);
+  assert.ok(inGoal(b));
+  // The aircraft map (2 km cells, cost rates) with the tile planner; the view zooms out to fit it.
+  n = await page.evaluate(() => window.kinolab.plans);
+  await page.selectOption('select[aria-label="planner"]', 'tiles');
+  await settle(n);
+  n = await page.evaluate(() => window.kinolab.plans);
+  await page.selectOption('select[aria-label="preset"]', 'aircraft');
+  await settle(n);
+  const c = await result();
+  assert.ok(c.success && c.cost > 100, JSON.stringify(c));
+  const fit = await page.evaluate(() => { const v = window.kinolab.view; return [v.toScreen(0, 0), v.toScreen(24000, 24000), v.width, v.height]; });
+  assert.ok(fit[0][0] >= 0 && fit[1][0] <= fit[2] && fit[1][1] >= 0 && fit[0][1] <= fit[3], `the map fits the view: ${JSON.stringify(fit)}`);
+  assert.deepEqual(problems, []);
+});

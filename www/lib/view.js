@@ -46,7 +46,8 @@ export class WorldView {
 
   zoomAt(sx, sy, factor) {
     const [wx, wy] = this.toWorld(sx, sy);
-    this.scale = Math.min(2000, Math.max(0.5, this.scale * factor));
+    // From 0.5 mm to 2 km per pixel (the tile planner's aircraft map is 24 km wide).
+    this.scale = Math.min(2000, Math.max(5e-4, this.scale * factor));
     const [nx, ny] = this.toWorld(sx, sy);
     this.cx += wx - nx;
     this.cy += wy - ny;
