@@ -164,6 +164,7 @@ export default defineDemo({
       clearTimeout(debounce);
       debounce = setTimeout(solveOcp, 350);
     }
+    shell.onDestroy(() => clearTimeout(debounce));
     solveBtn.addEventListener('click', solveOcp);
     cancelBtn.addEventListener('click', () => cancel());
 
