@@ -367,7 +367,7 @@ export default defineDemo({
     progressRow.hidden = true;
     // Indeterminate until the search reports (the shared worker protocol forwards planParking's
     // progress callback: the fraction of the evaluation budget spent).
-    progressRow.innerHTML = '<progress aria-label="search progress" max="1" style="width: 55%"></progress> <span class="progress-text"></span> <button type="button">cancel</button>';
+    progressRow.innerHTML = '<progress aria-label="search progress" max="1" style="width: 40%"></progress> <span class="progress-text"></span> <button type="button">cancel</button>';
     progressRow.querySelector('button').addEventListener('click', () => cancelSearch());
     panel.append(progressRow);
     const progressBar = progressRow.querySelector('progress');
