@@ -25,6 +25,15 @@ const snapshot = (page) => page.evaluate(() => {
 test('race-line page: solve the ellipse, drag a centre-line point, re-solve', async () => {
   const { page, problems } = await openPage(env.context, `${env.base}/demos/raceline/`);
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
+  // The first solve starts on load; cancel it once it has reported an SCP iteration (the worker
+  // stops, the page says so, nothing is counted), then solve again with the button.
+  await page.waitForFunction(() => window.kinolab.progressLog.length >= 1, null, { timeout: 60000 });
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.evaluate(() => window.kinolab.busy), false);
+  assert.equal(await page.locator('#solveStatus').textContent(), 'cancelled');
+  assert.equal(await page.evaluate(() => window.kinolab.solveCount), 0, 'a cancelled solve is not counted');
+  assert.equal(await page.evaluate(() => window.kinolab.results.ocp), null, 'no optimal line yet');
+  await page.getByRole('button', { name: 'Solve OCP' }).click();
   // Progress is shown while the worker iterates.
   await page.waitForFunction(() => window.kinolab.progressLog.length >= 2 || window.kinolab.solveCount >= 1, null, { timeout: 60000 });
   await solved(page, 1);
@@ -59,19 +68,5 @@ test('race-line page: solve the ellipse, drag a centre-line point, re-solve', as
   assert.ok(b.ocp <= b.minCurvature && b.minCurvature <= b.centerline, JSON.stringify(b));
   assert.equal(await page.locator('#error').isHidden(), true);
 
-  // Cancel a solve once it has reported an SCP iteration: the worker stops, the page says so;
-  // the next solve (in a respawned worker) gives the same line.
-  const count = await page.evaluate(() => window.kinolab.solveCount);
-  await page.evaluate(() => window.kinolab.solveOcp());
-  await page.waitForFunction(() => window.kinolab.progressLog.length >= 1, null, { timeout: 60000 });
-  await page.getByRole('button', { name: 'Cancel' }).click();
-  assert.equal(await page.evaluate(() => window.kinolab.busy), false);
-  assert.equal(await page.locator('#solveStatus').textContent(), 'cancelled');
-  assert.equal(await page.evaluate(() => window.kinolab.solveCount), count, 'a cancelled solve is not counted');
-  await page.evaluate(() => window.kinolab.solveOcp());
-  await solved(page, count + 1);
-  const c = await snapshot(page);
-  assert.equal(c.ocp, b.ocp, 'the same optimum after the cancel');
-  assert.deepEqual(c.log, Array.from({ length: c.ocpIterations }, (_, i) => i + 1));
   assert.deepEqual(problems, []);
 });
