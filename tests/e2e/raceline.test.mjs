@@ -25,6 +25,15 @@ const snapshot = (page) => page.evaluate(() => {
 test('race-line page: solve the ellipse, drag a centre-line point, re-solve', async () => {
   const { page, problems } = await openPage(env.context, `${env.base}/demos/raceline/`);
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
+  // The first solve starts on load; cancel it once it has reported an SCP iteration (the worker
+  // stops, the page says so, nothing is counted), then solve again with the button.
+  await page.waitForFunction(() => window.kinolab.progressLog.length >= 1, null, { timeout: 60000 });
+  await page.getByRole('button', { name: 'Cancel' }).click();
+  assert.equal(await page.evaluate(() => window.kinolab.busy), false);
+  assert.equal(await page.locator('#solveStatus').textContent(), 'cancelled');
+  assert.equal(await page.evaluate(() => window.kinolab.solveCount), 0, 'a cancelled solve is not counted');
+  assert.equal(await page.evaluate(() => window.kinolab.results.ocp), null, 'no optimal line yet');
+  await page.getByRole('button', { name: 'Solve OCP' }).click();
   // Progress is shown while the worker iterates.
   await page.waitForFunction(() => window.kinolab.progressLog.length >= 2 || window.kinolab.solveCount >= 1, null, { timeout: 60000 });
   await solved(page, 1);
@@ -58,5 +67,6 @@ test('race-line page: solve the ellipse, drag a centre-line point, re-solve', as
   assert.ok(Number.isFinite(b.ocp) && b.ocp !== a.ocp, `re-solved: ${b.ocp}`);
   assert.ok(b.ocp <= b.minCurvature && b.minCurvature <= b.centerline, JSON.stringify(b));
   assert.equal(await page.locator('#error').isHidden(), true);
+
   assert.deepEqual(problems, []);
 });

@@ -35,22 +35,32 @@ const DEMOS = {
   airplane: { handle: ['goal', 'pos'], by: [-50, 30] },
   // velocity: the LP search (in a worker) must finish before a reload, or its wasm request is cut off
   velocity: { handle: ['v', 'v0'], by: [0, -30], idle: () => window.kinolab.lp !== null || window.kinolab.lpError !== null },
+  // The newer demos drag their own things: a control point of the reference, a centre-line point
+  // (the OCP re-solves in the worker), a stroke of obstacle paint across the map (the plan follows).
+  tracking: { from: () => window.kinolab.pointClient(3), by: [40, -25], settle: true },
+  // (opened from a permalink with a partial state: the coarser grid ds = 4 m solves in a third of the time)
+  raceline: { from: () => window.kinolab.pointClient(4), by: [0, -20], settle: true, start: { ds: 4 } },
+  tiles: { from: () => window.kinolab.cellClient(20, 2), by: [-60, 0], settle: true },
 };
 
 async function ready(page, d) {
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 20000 });
-  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
 }
+
+/** Client coordinates of what the test drags: a pose handle, or the demo's own point. */
+const grabPoint = (page, d) => (d.from ? page.evaluate(d.from) : page.evaluate((h) => window.kinolab.handleClient(...h), d.handle));
 
 async function drag(page, d) {
   // Bring the handle into the viewport first.
-  await page.evaluate((h) => { const [, y] = window.kinolab.handleClient(...h); if (y > innerHeight - 80 || y < 40) scrollBy(0, y - innerHeight / 2); }, d.handle);
-  const [hx, hy] = await page.evaluate((h) => window.kinolab.handleClient(...h), d.handle);
+  const [, y0] = await grabPoint(page, d);
+  await page.evaluate((y) => { if (y > innerHeight - 80 || y < 40) scrollBy(0, y - innerHeight / 2); }, y0);
+  const [hx, hy] = await grabPoint(page, d);
   await page.mouse.move(hx, hy);
   await page.mouse.down();
   for (let k = 1; k <= 6; k++) await page.mouse.move(hx + (d.by[0] * k) / 6, hy + (d.by[1] * k) / 6);
   await page.mouse.up();
-  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 30000 });
+  if (d.settle) await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
 }
 
 /** The hash holds exactly the current state (after the debounce). */
@@ -68,9 +78,10 @@ for (const [name, d] of Object.entries(DEMOS)) {
   test(`${name}: the state survives a reload from the URL; PNG, SVG, CSV, JSON exports valid; copy-as-code reproduces it in Node`, async () => {
     const context = await env.browser.newContext({ viewport: { width: 1300, height: 950 }, deviceScaleFactor: 2 });
     await context.route('**/*', (route) => (route.request().url().startsWith(env.base) ? route.continue() : route.abort()));
-    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/`);
+    const { page, problems } = await openPage(context, `${env.base}/demos/${name}/${d.start ? `#state=${encodeURIComponent(JSON.stringify(d.start))}` : ''}`);
     await ready(page, d);
     const s0 = await page.evaluate(() => window.kinolab.state());
+    for (const [k, v] of Object.entries(d.start ?? {})) assert.deepEqual(s0[k], v, `the permalink's ${k}`);
     await drag(page, d);
     await hashIsState(page);
     const before = await snapshot(page);
@@ -90,6 +101,34 @@ for (const [name, d] of Object.entries(DEMOS)) {
     await context.close();
   });
 }
+
+test('parking: the cold search shows its progress through the worker protocol; cancel stops it and planning goes on', async () => {
+  const { page, problems } = await openPage(env.context, `${env.base}/demos/parking/`);
+  await ready(page, DEMOS.parking);
+  const search = async () => {
+    await page.getByRole('button', { name: 'search all sequences' }).click();
+    await page.waitForFunction(() => window.kinolab.planner.progressLog.length >= 2, null, { timeout: 30000 });
+  };
+  await search();
+  const shown = await page.locator('.progress-row .progress-text').textContent();
+  assert.match(shown, /^\d+ %/, `the progress row shows a percentage (${shown})`);
+  await page.waitForFunction(() => window.kinolab.settled, null, { timeout: 60000 });
+  const log = await page.evaluate(() => window.kinolab.planner.progressLog);
+  assert.ok(log.every((f) => f >= 0 && f <= 1), JSON.stringify(log));
+  assert.ok(log.every((f, i) => i === 0 || f >= log[i - 1]), `the fraction never goes back: ${JSON.stringify(log)}`);
+  assert.ok(await page.locator('.progress-row').isHidden(), 'the row goes when the search ends');
+  // cancel a second search midway; the next plan runs in a respawned worker
+  await search();
+  const before = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, plans: window.kinolab.planner.plans }));
+  await page.locator('.progress-row button').click();
+  const after = await page.evaluate(() => ({ cancelled: window.kinolab.planner.cancelled, plans: window.kinolab.planner.plans, busy: window.kinolab.planner.busy }));
+  assert.deepEqual(after, { cancelled: before.cancelled + 1, plans: before.plans, busy: false });
+  assert.ok(await page.locator('.progress-row').isHidden());
+  await drag(page, DEMOS.parking);
+  const r = await page.evaluate(() => ({ plans: window.kinolab.planner.plans, length: window.kinolab.result()?.totalLength }));
+  assert.ok(r.plans > before.plans && r.length > 0, JSON.stringify(r));
+  assert.deepEqual(problems, []);
+});
 
 /** Width, height of a PNG, after checking its chunks' CRCs and inflating its image data. */
 function decodePng(buf) {
