@@ -218,8 +218,11 @@ fn ocp_linear_ellipse_three_laps_long() {
     }
     let p = raceline::plan(&req(ellipse(), 3, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
     invariants(&p);
+    eprintln!("ellipse 3 laps: T = {} laps {:?} in {} iterations, defect {:e}, {:?}", p.time, p.lap_times, p.iterations, p.defect, p.status);
+    assert_eq!(p.status, raceline::Status::Converged);
     rel(p.time, 52.464, 2e-3);
     let two = raceline::plan(&req(ellipse(), 2, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
+    eprintln!("ellipse 2 laps: T = {}; T(3) − T(2) = {}", two.time, p.time - two.time);
     assert!((p.time - two.time - 17.20).abs() < 0.05, "I7");
 }
 
@@ -231,16 +234,17 @@ fn bicycle_grid_convergence_long() {
     }
     let a = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 1.0)).unwrap();
     let b = raceline::plan(&req(ellipse(), 1, Vehicle::linear_bicycle(), Method::Ocp, 0.5)).unwrap();
+    eprintln!("I9: T(1) = {}, T(0.5) = {}", a.time, b.time);
     rel(a.time, b.time, 1e-3);
 }
 
 /// The experimental MF car runs on the ellipse (spec §4.4: 18.255 s, ds 1; 18.256 s, ds 2) and
-/// satisfies its own limits: slip bounds, the friction-ellipse ax range (I3, I4). The default
-/// run is coarse (ds 4, 20 MF iterations after the linear warm start); the long one runs ds 2
-/// and the flower, where the thesis found no optimum (spec: 42.806 s).
+/// satisfies its own limits: slip bounds, |Fy| ≤ D, D ≥ 0, (Fx/Fxmax)² ≤ 1, the
+/// friction-ellipse ax range (I3, I4). The default run is coarse (ds 4, 100 iterations in all);
+/// the long one runs ds 2 and the flower, where the thesis found no optimum (spec: 42.806 s).
 #[test]
 fn mf_bicycle_runs() {
-    let mut cases = vec![(ellipse(), if long() { 2.0 } else { 4.0 }, if long() { 160 } else { 80 }, 18.256)];
+    let mut cases = vec![(ellipse(), if long() { 2.0 } else { 4.0 }, if long() { 160 } else { 100 }, 18.256)];
     if long() {
         cases.push((Shape::Flower, 4.0, 160, 42.806));
     }
@@ -248,11 +252,24 @@ fn mf_bicycle_runs() {
         let r = Request { max_iterations: Some(budget), ..req(shape, 1, Vehicle::mf_bicycle(), Method::Ocp, ds) };
         let p = raceline::plan(&r).unwrap();
         invariants(&p);
-        eprintln!("MF: T = {} in {} iterations, defect {:e}, {:?}", p.time, p.iterations, p.defect, p.status);
+        eprintln!("MF: T = {} in {} iterations, defect {:e}, {:?}: {}", p.time, p.iterations, p.defect, p.status, p.reason);
+        // It stops with a stated reason and a valid lap (the plan's own check: defect ≤ 1e−3).
+        assert!(!p.reason.is_empty());
+        assert!(p.defect <= 1e-3);
         assert_eq!(p.v0, 15.0);
         assert!(p.iterations <= budget);
         assert!(p.alpha_f.iter().chain(&p.alpha_r).all(|a| a.abs() <= 0.175 + 1e-4));
         assert!(p.ax.iter().all(|a| (-9.579..=8.347).contains(a)));
+        let (mf, chassis) = (raceline::MagicFormula::default(), raceline::Chassis::default());
+        for i in 0..p.s.len() {
+            let x = [p.n[i], p.xi[i], p.v[i], p.vy[i], p.r[i]];
+            let f = p.vehicle.forces(&x, &[p.ax[i], p.delta[i]]);
+            let l = mf.loads(&chassis, p.ax[i]);
+            for k in 0..2 {
+                assert!(l.d[k] >= 0.0 && l.usage[k] <= 1.0, "I3 at {i}");
+                assert!(f[k].abs() <= l.d[k] * (1.0 + 1e-12), "I3 at {i}: |Fy| = {} > D = {}", f[k].abs(), l.d[k]);
+            }
+        }
         // A local optimum near the spec's IPOPT time (the prototype SCP without the Lagrangian
         // Hessian stalled 1.1 % above it; allow 2 %).
         assert!(p.time > spec * 0.99 && p.time < spec * 1.02, "{}", p.time);
@@ -320,4 +337,24 @@ fn timing_report() {
         let p = raceline::plan(&r).unwrap();
         eprintln!("{name}: {:.3} s wall, T = {:.4}, {} iterations, {:?}", t0.elapsed().as_secs_f64(), p.time, p.iterations, p.status);
     }
+}
+
+/// Not a test (like `timing_report`): with `KINOLAB_DIAG=mf-ellipse|mf-flower|flower|ellipse`,
+/// print the SCP's per-iteration history of that case (time, defect, trust radius, accepted).
+#[test]
+fn diag_history() {
+    let Ok(which) = std::env::var("KINOLAB_DIAG") else { return };
+    let (shape, ds, veh, budget) = match which.as_str() {
+        "mf-ellipse" => (ellipse(), 4.0, Vehicle::mf_bicycle(), 160),
+        "mf-flower" => (Shape::Flower, 4.0, Vehicle::mf_bicycle(), 160),
+        "flower" => (Shape::Flower, 2.0, Vehicle::linear_bicycle(), 60),
+        _ => (ellipse(), 2.0, Vehicle::linear_bicycle(), 60),
+    };
+    let t0 = std::time::Instant::now();
+    let r = Request { max_iterations: Some(budget), ..req(shape, 1, veh, Method::Ocp, ds) };
+    let p = raceline::plan(&r).unwrap();
+    for h in &p.history {
+        eprintln!("{:4} T {:.6} d {:.2e} Δ {:.2e} {}", h.iteration, h.time, h.defect, h.trust_radius, h.accepted);
+    }
+    eprintln!("{which}: {:.2} s, T = {}, {} it, {:?}", t0.elapsed().as_secs_f64(), p.time, p.iterations, p.status);
 }

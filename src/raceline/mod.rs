@@ -141,6 +141,8 @@ pub struct Plan {
     pub method: Method,
     /// Why the solver stopped (FB methods: always converged).
     pub status: Status,
+    /// The stopping test, in words (see [`scp`]'s convergence test).
+    pub reason: String,
     /// Total time Σ Δt_i (s).
     pub time: f64,
     /// Time of each lap (s).
@@ -301,6 +303,10 @@ impl Context {
         Ok(Plan {
             method,
             status: Status::Converged,
+            reason: match method {
+                Method::Centerline => "the forward–backward profile is exact on a given line".into(),
+                _ => "the QP was solved; the forward–backward profile is exact on its line".into(),
+            },
             time: prof.time(),
             lap_times: self.lap_times(&t),
             s: (0..nn).map(|i| i as f64 * self.h).collect(),
@@ -333,8 +339,8 @@ impl Context {
 
     /// The SCP initial guess along the line `n` (spec §5.3): FB at 0.95 aMax, heading error
     /// from the line, r = v κ, δ = L κ + Kus ay, ax = Δ(v²)/(2Δs).
-    fn guess(&self, vehicle: &Vehicle, n: &[f64]) -> Result<Iterate> {
-        let (x, y, prof) = self.line(n, 0.95 * self.a_max)?;
+    fn guess(&self, vehicle: &Vehicle, n: &[f64], a_max: f64) -> Result<Iterate> {
+        let (x, y, prof) = self.line(n, 0.95 * a_max)?;
         let psi = line_heading(&x, &y, self.nodes[0].psi);
         let nn = self.intervals();
         let kus = vehicle.understeer_gradient();
@@ -363,7 +369,7 @@ impl Context {
         Ok(Iterate { x: xs, u: us })
     }
 
-    fn problem(&self, vehicle: Vehicle, guess: &Iterate, smoothing: f64) -> Result<Problem> {
+    fn problem(&self, vehicle: Vehicle, guess: &Iterate, smoothing: f64, circle: f64) -> Result<Problem> {
         let nn = self.intervals();
         // Stiffness guard (I10): substeps from the lowest speed of the guess and v0.
         let v_low = guess.x.iter().map(|x| x[V]).fold(self.v0, f64::min).max(0.5) * 0.9;
@@ -374,10 +380,10 @@ impl Context {
         let mut x0 = [0.0; 5];
         x0[V] = self.v0;
         let (x_lb, x_ub) = scp::state_bounds(self.track.half_width(), self.v_max);
-        let (u_lb, u_ub) = scp::input_bounds(&vehicle, self.a_max);
+        let (u_lb, u_ub) = scp::input_bounds(&vehicle, circle);
         let (a_max, alpha_max) = match vehicle {
             Vehicle::Bicycle { tyres: Tyres::MagicFormula(mf), .. } => (None, Some(mf.alpha_max)),
-            _ => (Some(self.a_max), None),
+            _ => (Some(circle), None),
         };
         Ok(Problem {
             vehicle,
@@ -409,22 +415,24 @@ impl Context {
         let total = budget(if mf { 160 } else { 60 })?;
         let mut history = Vec::new();
         let mut iterations = 0;
-        let guess = if mf {
-            // Warm start (spec §5.4): the linear bicycle's optimum, then the MF refinement.
-            let Vehicle::Bicycle { chassis, .. } = self.vehicle else {
-                return Err(Error::numerical("internal: the MF car is a bicycle"));
-            };
-            let lin_vehicle = Vehicle::Bicycle { chassis, tyres: Tyres::Linear(LinearTyres::default()) };
-            let g = self.guess(&lin_vehicle, &n0)?;
-            let p = self.problem(lin_vehicle, &g, 0.0)?;
+        let guess = if let Vehicle::Bicycle { chassis, tyres: Tyres::MagicFormula(m) } = self.vehicle {
+            // Warm start (spec §5.4): a linear bicycle's optimum, then the MF refinement. The
+            // linear car has the MF tyres' slip stiffness at α = 0 (BCD) and a friction circle
+            // of radius min(aMax, the MF car's largest ax) — inside the MF friction ellipse —
+            // so that the MF dynamics start nearly consistent (the thesis car's optimum, on a
+            // 10 m/s² circle, has a defect of about 40 under MF tyres and the SCP then crawls).
+            let lin_vehicle = Vehicle::Bicycle { chassis, tyres: Tyres::Linear(LinearTyres { cf: m.bcd_f, cr: m.bcd_r }) };
+            let circle = m.ax_range(&chassis).1.min(self.a_max);
+            let g = self.guess(&lin_vehicle, &n0, circle)?;
+            let p = self.problem(lin_vehicle, &g, 0.0, circle)?;
             let sol = scp::solve(&p, g, (total / 2).clamp(1, 60), progress)?;
             iterations += sol.iterations;
             history.extend(sol.history.iter().copied());
             sol.iterate
         } else {
-            self.guess(&self.vehicle, &n0)?
+            self.guess(&self.vehicle, &n0, self.a_max)?
         };
-        let p = self.problem(self.vehicle, &guess, smoothing)?;
+        let p = self.problem(self.vehicle, &guess, smoothing, self.a_max)?;
         let offset = iterations;
         let mut report = |pr: &Progress| progress(&Progress { iteration: pr.iteration + offset, ..*pr });
         let sol = scp::solve(&p, guess, total.saturating_sub(offset).max(1), &mut report)?;
@@ -456,6 +464,7 @@ impl Context {
         let mut plan = Plan {
             method: Method::Ocp,
             status: sol.status,
+            reason: sol.reason.to_string(),
             time,
             lap_times: self.lap_times(&t),
             s: (0..=nn).map(|i| i as f64 * self.h).collect(),

@@ -23,10 +23,19 @@
 //! ρ = actual / predicted reduction: accept if ρ > 0, double Δ (cap 4) if ρ > 0.25, halve it if
 //! ρ ≤ 0 (λ = 5, Δ₀ = 1, ε = 1e−4, as the spec's prototype).
 //!
-//! **Convergence test**: after an accepted step, converged when the defect
-//! `Σ ‖x_{i+1} − Φ_i‖₁ ≤ 1e−6` and either the largest scaled step is below `1e−4` or the
-//! relative cost change is below `1e−9`. Stalled when Δ falls below 1e−6. Every accepted
-//! subproblem must be clarabel `Solved`/`AlmostSolved` (I21).
+//! **Convergence test** (the plan reports which one stopped it, [`Solution::reason`]):
+//! converged when the defect `Σ ‖x_{i+1} − Φ_i‖₁ ≤ 1e−6` and one of
+//! * the largest scaled step of an accepted iteration is below `1e−4` ([`STEP_TOL`]);
+//! * an accepted step changed the merit by less than `1e−7` (relative, [`COST_RTOL`]);
+//! * the merit improved by less than `1e−7` (relative) over the last 5 iterations;
+//! * the convex model predicts no decrease, or the trust radius Δ fell below 1e−6.
+//!
+//! Stalled (the last accepted iterate is returned, and it is a valid lap if its defect passes
+//! the plan's check, at most 1e−3) when Δ fell below 1e−6 with a larger defect, or when the
+//! merit improved by less than `1e−5` (relative) over the last 20 iterations ([`STALL_WINDOW`]):
+//! the SCP, a first-order method with a trust region, creeps where few constraints are active
+//! (the MF car, spec §5.4). Otherwise the budget stops it ([`Status::MaxIterations`]). Every
+//! accepted subproblem must be clarabel `Solved`/`AlmostSolved` (I21).
 
 // Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
 #![allow(clippy::needless_range_loop)]
@@ -40,12 +49,29 @@ use clarabel::solver::{NonnegativeConeT, SecondOrderConeT, SupportedConeT, ZeroC
 pub const PENALTY: f64 = 5.0;
 /// Proximal weight ε on the scaled step.
 pub const PROX: f64 = 1e-4;
+/// Proximal weight of the MF car's subproblems: `max(ε, MF_PROX/Δ)`.
+pub const MF_PROX: f64 = 0.1;
 /// Converged defect.
 pub const DEFECT_TOL: f64 = 1e-6;
 /// Below this defect the subproblem imposes the linearised dynamics exactly.
 pub const HARD_DEFECT: f64 = 1e-4;
 /// Converged scaled step.
 pub const STEP_TOL: f64 = 1e-4;
+/// Converged (with the defect below [`DEFECT_TOL`]) when the merit improved by at most
+/// [`CONVERGED_RTOL`] (relative) over the last [`CONVERGED_WINDOW`] iterations.
+pub const CONVERGED_WINDOW: usize = 5;
+/// See [`CONVERGED_WINDOW`].
+pub const CONVERGED_RTOL: f64 = 1e-7;
+/// Converged (with the defect below [`DEFECT_TOL`]) when an accepted step changed the merit by
+/// less than this (relative): about 4 µs on a 40 s lap. (A tighter 1e−9 let the flower run 37
+/// iterations where the lap time had settled to 1e−9 after 9.)
+pub const COST_RTOL: f64 = 1e-7;
+/// Stalled when the merit improved by at most [`STALL_RTOL`] (relative) over the last
+/// [`STALL_WINDOW`] iterations: the last accepted iterate is returned (a valid lap if its
+/// defect passes the plan's check).
+pub const STALL_WINDOW: usize = 20;
+/// See [`STALL_WINDOW`].
+pub const STALL_RTOL: f64 = 1e-5;
 
 /// Why the SCP stopped.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -82,6 +108,8 @@ pub struct Progress {
     pub trust_radius: f64,
     /// Whether this iteration's step was accepted.
     pub accepted: bool,
+    /// Interior-point iterations of this iteration's subproblem.
+    pub solver_iterations: u32,
 }
 
 /// The discretised problem.
@@ -137,6 +165,8 @@ pub struct Solution {
     pub iterations: usize,
     /// Why it stopped.
     pub status: Status,
+    /// The test that stopped it, in words.
+    pub reason: &'static str,
     /// Every iteration's report.
     pub history: Vec<Progress>,
 }
@@ -313,14 +343,18 @@ struct Triplets {
 }
 
 impl Triplets {
+    /// Store an entry, zero or not: the pattern must not depend on the values, so that the
+    /// cached clarabel solver can be refilled (see [`super::conic::Cache`]).
     fn push(&mut self, r: usize, c: usize, v: f64) {
-        if v != 0.0 {
-            self.r.push(r);
-            self.c.push(c);
-            self.v.push(v);
-        }
+        self.r.push(r);
+        self.c.push(c);
+        self.v.push(v);
     }
 }
+
+/// The first state column a soft row (ay, slip angles) depends on: neither ay nor the slip
+/// angles depend on n or ξ, so those columns are left out of the pattern.
+const SOFT_FIRST: usize = 2;
 
 /// Run the SCP from `guess` (which must start at `x0` and lie within the bounds).
 pub fn solve(
@@ -342,6 +376,8 @@ pub fn solve(
     let mut delta = 1.0;
     let mut history = Vec::new();
     let mut status = Status::MaxIterations;
+    let mut reason = "";
+    let mut merits: Vec<f64> = vec![phi_cur];
     let mut failures = 0;
     let mut iterations = 0;
     let blk = nx + nu;
@@ -358,6 +394,7 @@ pub fn solve(
     let mut force_soft = false;
     let mut lins: Option<Vec<Lin>> = None;
     let mut softs: Vec<([f64; 2], [[f64; 7]; 2])> = Vec::new();
+    let mut cache = super::conic::Cache::default();
     while iterations < max_iterations {
         if lins.is_none() {
             let mut v = Vec::with_capacity(nn);
@@ -386,7 +423,11 @@ pub fn solve(
         let col_sig = |k: usize| nw + 2 * nd + k;
         // ---- the convex subproblem ----
         let mut q = vec![0.0; nvar];
-        let mut pdiag = vec![PROX; nw];
+        // MF car: a proximal weight that grows as the trust region shrinks, so that the step
+        // follows the (scaled) gradient instead of jumping to a corner of the box in every
+        // variable (the LP's bang-bang step, which the MF dynamics' curvature rejects).
+        let prox = if slip { PROX.max(MF_PROX / delta) } else { PROX };
+        let mut pdiag = vec![prox; nw];
         let mut poff: Vec<(usize, usize, f64)> = Vec::new();
         for i in 0..nn {
             for j in 0..nx {
@@ -480,7 +521,7 @@ pub fn solve(
                 for a in 0..2 {
                     for sgn in [1.0, -1.0] {
                         // sgn (val + g·w) ≤ am + σ
-                        for j in 0..nx {
+                        for j in SOFT_FIRST..nx {
                             at.push(row, xcol(k, j), sgn * g[a][j]);
                         }
                         for j in 0..nu {
@@ -516,7 +557,7 @@ pub fn solve(
                 // s2 = ay
                 if circle_soft {
                     let (val, g) = &softs[k];
-                    for j in 0..nx {
+                    for j in SOFT_FIRST..nx {
                         at.push(row, xcol(k, j), -g[0][j]);
                     }
                     for j in 0..nu {
@@ -534,8 +575,8 @@ pub fn solve(
         let a = CscMatrix::new_from_triplets(row, nvar, at.r, at.c, at.v);
         let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_zero), NonnegativeConeT(n_nonneg)];
         cones.extend((0..n_soc).map(|_| SecondOrderConeT(3)));
-        let sol = super::conic::solve(&pm, &q, &a, &b, &cones, "the SCP subproblem")?;
-        let solved = super::conic::solved(&sol);
+        let sol = cache.solve(u64::from(soft), &pm, q, &a, b, &cones, "the SCP subproblem")?;
+        let solved = super::conic::solved(sol);
         let mut accepted = false;
         if !solved && !soft {
             force_soft = true; // the exact linearised dynamics do not fit the trust region
@@ -592,23 +633,38 @@ pub fn solve(
                     d_cur = d_new;
                     lins = None;
                     force_soft = false;
-                    if rho > 0.25 {
+                    // (MF: expand only on a very good ratio; its proximal weight falls as Δ
+                    // grows, and expanding on every fair step alternated accept and reject.)
+                    if rho > if slip { 0.75 } else { 0.25 } {
                         delta = (2.0 * delta).min(4.0);
                     }
-                    if d_cur <= DEFECT_TOL && (step < STEP_TOL || dphi < 1e-9 * phi_cur) {
+                    if d_cur <= DEFECT_TOL && step < STEP_TOL {
                         status = Status::Converged;
+                        reason = "defect ≤ 1e-6 and the largest scaled step < 1e-4";
+                    } else if d_cur <= DEFECT_TOL && dphi < COST_RTOL * phi_cur {
+                        status = Status::Converged;
+                        reason = "defect ≤ 1e-6 and the accepted step changed the merit by < 1e-7 (relative)";
                     }
                 }
                 _ => {
                     if pred <= 1e-12 * phi_cur.abs().max(1.0) && d_cur <= DEFECT_TOL {
-                        status = Status::Converged; // no model decrease left
+                        status = Status::Converged;
+                        reason = "defect ≤ 1e-6 and the convex model predicts no further decrease";
                     }
                     delta *= 0.5;
                 }
             }
         }
-        let report = Progress { iteration: iterations, time: t_cur, defect: d_cur, trust_radius: delta, accepted };
+        let report = Progress {
+            iteration: iterations,
+            time: t_cur,
+            defect: d_cur,
+            trust_radius: delta,
+            accepted,
+            solver_iterations: cache.last_iterations,
+        };
         history.push(report);
+        merits.push(phi_cur);
         if !progress(&report) {
             return Err(Error::invalid("the solve was cancelled by the progress callback"));
         }
@@ -617,13 +673,35 @@ pub fn solve(
         }
         if delta < 1e-6 {
             status = if d_cur <= DEFECT_TOL { Status::Converged } else { Status::Stalled };
+            reason = if d_cur <= DEFECT_TOL {
+                "defect ≤ 1e-6 and the trust region collapsed (no better point nearby)"
+            } else {
+                "the trust region collapsed with the defect above 1e-6"
+            };
             break;
         }
+        // Cost-change tests over a window of iterations (the merit never increases).
+        if merits.len() > CONVERGED_WINDOW
+            && d_cur <= DEFECT_TOL
+            && merits[merits.len() - 1 - CONVERGED_WINDOW] - phi_cur <= CONVERGED_RTOL * phi_cur
+        {
+            status = Status::Converged;
+            reason = "defect ≤ 1e-6 and the merit improved by < 1e-7 (relative) over 5 iterations";
+            break;
+        }
+        if merits.len() > STALL_WINDOW && merits[merits.len() - 1 - STALL_WINDOW] - phi_cur <= STALL_RTOL * phi_cur {
+            status = Status::Stalled;
+            reason = "the merit improved by < 1e-5 (relative) over 20 iterations";
+            break;
+        }
+    }
+    if status == Status::MaxIterations {
+        reason = "the iteration budget ran out";
     }
     let Some((_, defect, _, dt)) = p.evaluate(&cur) else {
         return Err(Error::numerical("the final iterate leaves the model's domain"));
     };
-    Ok(Solution { iterate: cur, dt, defect, iterations, status, history })
+    Ok(Solution { iterate: cur, dt, defect, iterations, status, reason, history })
 }
 
 /// Keep an iterate inside the bounds (removes the solver's tolerance-level excursions).

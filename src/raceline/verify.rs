@@ -86,7 +86,13 @@ pub fn check_plan(p: &Plan, track: &Track) -> Result<()> {
         return fail("the lap times do not add up to the total time".into());
     }
     if p.defect > MAX_DEFECT {
-        return fail(format!("the dynamics defect {:.2e} is above {MAX_DEFECT:e}", p.defect));
+        return fail(format!(
+            "the dynamics defect {:.2e} is above {MAX_DEFECT:e} after {} SCP iterations ({}: {}); raise maxIterations or use a larger ds",
+            p.defect,
+            p.iterations,
+            p.status.as_str(),
+            p.reason
+        ));
     }
     Ok(())
 }

@@ -83,6 +83,9 @@ export interface RaceLineResult {
   status: "converged" | "max-iterations" | "stalled";
   /** Length of one lap of the centre line (m). */
   trackLength: number;
+  /** The stopping test that ended the solve, in words (e.g. "defect ≤ 1e-6 and the accepted
+   *  step changed the merit by < 1e-7 (relative)"; "the iteration budget ran out"). */
+  reason: string;
 }
 "#;
 
@@ -254,5 +257,6 @@ pub fn race_line(#[wasm_bindgen(unchecked_param_type = "RaceLineOptions")] optio
         .num("defect", p.defect)
         .str("status", p.status.as_str())
         .num("trackLength", p.track_length)
+        .str("reason", &p.reason)
         .build())
 }

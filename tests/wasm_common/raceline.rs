@@ -13,8 +13,8 @@ fn near(got: f64, want: f64, tol: f64) {
     assert!((got - want).abs() <= tol, "got {got}, want {want} (tol {tol:e})");
 }
 
-const KEYS: [&str; 16] = [
-    "time", "lapTimes", "s", "t", "x", "y", "n", "v", "ax", "ay", "delta", "psi", "iterations", "defect", "status", "trackLength",
+const KEYS: [&str; 17] = [
+    "time", "lapTimes", "s", "t", "x", "y", "n", "v", "ax", "ay", "delta", "psi", "iterations", "defect", "status", "trackLength", "reason",
 ];
 
 #[wasm_bindgen_test]
