@@ -9,10 +9,15 @@
 //! | [`Method::MinCurvature`] | minimum-curvature line (clarabel QP) + forward–backward profile | §5.2 |
 //! | [`Method::Ocp`] | the full OCP by sequential convex programming on clarabel | §5.3, §5.4 |
 //!
-//! The MF car ([`Vehicle::mf_bicycle`]) is **experimental**: it is warm-started from the linear
-//! bicycle's optimum and refined by the same SCP with slip bounds instead of the g-g circle
-//! (spec §5.4 without the Lagrangian Hessian), so it may stop at the iteration budget with
-//! status [`Status::MaxIterations`].
+//! The MF car ([`Vehicle::mf_bicycle`]) is **experimental**: it is warm-started from the optimum
+//! of a linear bicycle with the MF tyres' slip stiffness and a friction circle inside the MF
+//! friction ellipse, then refined by the same SCP with slip bounds instead of the g-g circle and a
+//! gradient-following proximal term (spec §5.4 without the Lagrangian Hessian). Being first
+//! order where few constraints are active, it creeps (as the spec's prototype did): it stops
+//! at the budget ([`Status::MaxIterations`]) or on the stall test ([`Status::Stalled`]) with a
+//! valid lap (defect ≤ [`verify::MAX_DEFECT`], slip and friction-ellipse bounds held) and the
+//! reason in [`Plan::reason`]; the ellipse at ds 4 reaches 18.28 s in 100–160 iterations
+//! (IPOPT, ds 2: 18.256 s).
 //!
 //! Pieces: [`track`] (centre lines by arc length), [`spline`] (closed spline through points),
 //! [`model`] (Frenet dynamics, tyres), [`fb`] (speed profile), [`mincurv`] (QP), [`scp`]
