@@ -265,9 +265,9 @@ fn mf_bicycle_runs() {
             let x = [p.n[i], p.xi[i], p.v[i], p.vy[i], p.r[i]];
             let f = p.vehicle.forces(&x, &[p.ax[i], p.delta[i]]);
             let l = mf.loads(&chassis, p.ax[i]);
-            for k in 0..2 {
-                assert!(l.d[k] >= 0.0 && l.usage[k] <= 1.0, "I3 at {i}");
-                assert!(f[k].abs() <= l.d[k] * (1.0 + 1e-12), "I3 at {i}: |Fy| = {} > D = {}", f[k].abs(), l.d[k]);
+            for ((fy, d), usage) in f.iter().zip(l.d).zip(l.usage) {
+                assert!(d >= 0.0 && usage <= 1.0, "I3 at {i}");
+                assert!(fy.abs() <= d * (1.0 + 1e-12), "I3 at {i}: |Fy| = {} > D = {d}", fy.abs());
             }
         }
         // A local optimum near the spec's IPOPT time (the prototype SCP without the Lagrangian
