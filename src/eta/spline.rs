@@ -131,7 +131,7 @@ impl EtaSpline {
         let b = end.derivative_vectors(m, [e[1], e[3], e[5], e[7]]);
         let curve = Bezier::hermite(&a[..=m], &b[..=m]);
         let scale = curve.polygon_length();
-        if !(scale <= MAX_SIZE) || curve.control_points().iter().any(|p| !p.is_finite()) {
+        if scale.is_nan() || scale > MAX_SIZE || curve.control_points().iter().any(|p| !p.is_finite()) {
             return Err(Error::invalid(format!(
                 "the spline is too large to represent in floating point (its control polygon is {scale:.3e} m long, the limit is {MAX_SIZE:e} m): reduce η, the curvature data or the coordinates",
             )));
@@ -171,7 +171,7 @@ impl EtaSpline {
                 ("d²κ/ds²", (p.ddkappa - d.ddkappa).abs() / scale_ddk, 1e-5, self.order == EtaOrder::Eta4),
             ];
             for (what, err, tol, applies) in checks {
-                if applies && !(err <= tol) {
+                if applies && (err.is_nan() || err > tol) {
                     let i = if u == 0.0 { 1 } else { 2 };
                     return Err(Error::numerical(format!(
                         "the {} spline cannot reproduce its {which} {what} in floating point (off by {err:.2e}): η{i} = {eta:e} is too extreme for this geometry; change η",

@@ -372,7 +372,7 @@ macro_rules! refuse {
     };
 }
 
-impl<'a> ser::Serializer for &'a mut Collect {
+impl ser::Serializer for &mut Collect {
     type Ok = ();
     type Error = SerError;
     type SerializeSeq = Self;
@@ -457,7 +457,7 @@ impl<'a> ser::Serializer for &'a mut Collect {
     }
 }
 
-impl<'a> ser::SerializeSeq for &'a mut Collect {
+impl ser::SerializeSeq for &mut Collect {
     type Ok = ();
     type Error = SerError;
     fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
