@@ -261,7 +261,7 @@ fn invariant_4_h1_reduces_to_dijkstra_on_random_grids() {
         let s = g.cell(free[(rnd() * free.len() as f64) as usize % free.len()]);
         let t = g.cell(free[(rnd() * free.len() as f64) as usize % free.len()]);
         let want = dijkstra_vertex_costs(&g, &cells, s, t);
-        let got = lifted::search(&g, s, t, 1, (), Budget::default(), |tile, _| Some((g.value(tile.cells[0]), ())), |_| 0.0);
+        let got = lifted::search(&g, s, t, 1, (), Budget::default(), |tile, _| Some((g.value(tile.cells[0]), ())), |_, _| 0.0);
         match want {
             Some(w) => {
                 assert_eq!(got.status, SearchStatus::Found);
@@ -299,7 +299,7 @@ fn invariants_1_2_tiles_are_distinct_adjacent_and_overlap() {
             seen.push(tile.clone());
             Some((1.0 + 0.1 * tile.cells[0].col as f64, ()))
         },
-        |_| 0.0,
+        |_, _| 0.0,
     );
     assert_eq!(res.status, SearchStatus::Found);
     for t in &seen {

@@ -10,8 +10,9 @@
 //!   a tile depends on it. Relaxation overwrites cost-to-come and label together, as in Dijkstra
 //!   (a label-setting heuristic when costs depend on the state, spec §8 Q3; exact when they do
 //!   not, which is what invariant 4 checks with H = 1).
-//! * A* with a caller-supplied heuristic on the cell `j1`; the search ends when a vertex whose
-//!   `j1` is the goal is popped. Budgets on expansions and on tile evaluations bound the work.
+//! * A* with a caller-supplied heuristic on the history `j1 … j_H` of a vertex (so that vertices
+//!   sharing `j1` but heading elsewhere are ordered by where they go); the search ends when a
+//!   vertex whose `j1` is the goal is popped. Budgets on expansions and on tile evaluations bound the work.
 
 use super::grid::{Cell, Grid};
 use std::cmp::Ordering;
@@ -93,14 +94,16 @@ struct Vertex<L> {
 #[derive(PartialEq)]
 struct Entry {
     f: f64,
+    g: f64,
     seq: usize,
     id: usize,
 }
 impl Eq for Entry {}
 impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
-        // Min-heap on f, ties by insertion order (deterministic).
-        o.f.total_cmp(&self.f).then_with(|| o.seq.cmp(&self.seq))
+        // Min-heap on f; ties go to the larger cost-to-come (deeper along one of many equally
+        // good channels, as on an open grid), then to the later insertion (deterministic).
+        o.f.total_cmp(&self.f).then_with(|| self.g.total_cmp(&o.g)).then_with(|| self.seq.cmp(&o.seq))
     }
 }
 impl PartialOrd for Entry {
@@ -114,11 +117,17 @@ fn tile_of(grid: &Grid, key: &[u32]) -> Tile {
     Tile { entry, cells: key.iter().skip(1).map(|&j| grid.cell(j as usize)).collect() }
 }
 
+/// The cell j0 (`None` for ⊥) and the cells j1 … j_H of a vertex key.
+fn history(grid: &Grid, key: &[u32]) -> (Option<Cell>, Vec<Cell>) {
+    let entry = key.first().filter(|&&j| j != BOTTOM).map(|&j| grid.cell(j as usize));
+    (entry, key.iter().skip(1).map(|&j| grid.cell(j as usize)).collect())
+}
+
 /// Searches the lifted graph of H-histories from the start cell to the goal cell.
 ///
 /// `cost(tile, label)` is the local planner: `Some((A, label′))` for a feasible tile, `None` for
-/// A = ∞. `heuristic(j1)` is an admissible lower bound of the cost still to go from the entry of
-/// `j1` (0 for Dijkstra). `h` ≥ 1 is the number of cells traversed per tile.
+/// A = ∞. `heuristic(j0, &[j1, …, j_H])` is a lower bound of the cost still to go from the
+/// entry of `j1` along that history (0 for Dijkstra; j0 is `None` at the start). `h` ≥ 1 is the number of cells traversed per tile.
 #[allow(clippy::too_many_arguments)]
 pub fn search<L: Clone>(
     grid: &Grid,
@@ -128,7 +137,7 @@ pub fn search<L: Clone>(
     start_label: L,
     budget: Budget,
     mut cost: impl FnMut(&Tile, &L) -> Option<(f64, L)>,
-    heuristic: impl Fn(Cell) -> f64,
+    heuristic: impl Fn(Option<Cell>, &[Cell]) -> f64,
 ) -> SearchResult<L> {
     let mut out = SearchResult {
         status: SearchStatus::NoPath,
@@ -164,8 +173,10 @@ pub fn search<L: Clone>(
         if k.len() == h + 1 || last == gi {
             let id = verts.len();
             index.insert(k.clone(), id);
+            let (e, hist) = history(grid, &k);
+            let f = heuristic(e, &hist);
             verts.push(Vertex { key: k, g: 0.0, label: start_label.clone(), parent: None, tile_cost: 0.0, closed: false });
-            heap.push(Entry { f: heuristic(start), seq, id });
+            heap.push(Entry { f, g: 0.0, seq, id });
             seq += 1;
             continue;
         }
@@ -234,7 +245,7 @@ pub fn search<L: Clone>(
                 continue;
             }
             let g = verts[id].g + a;
-            let sj1 = grid.cell(skey[1] as usize);
+            let (e, hist) = history(grid, &skey);
             let sid = match index.get(&skey) {
                 Some(&sid) => {
                     if g >= verts[sid].g {
@@ -253,7 +264,7 @@ pub fn search<L: Clone>(
                     sid
                 }
             };
-            heap.push(Entry { f: g + heuristic(sj1), seq, id: sid });
+            heap.push(Entry { f: g + heuristic(e, &hist), g, seq, id: sid });
             seq += 1;
         }
         if out.status == SearchStatus::BudgetExhausted {

@@ -49,19 +49,42 @@ pub const MAX_H: usize = 6;
 pub const MAX_NODES: usize = 200_000;
 
 /// How the lifted search prices a tile.
+///
+/// The paper prices every H-history with TILEPLAN itself (§1.4, [`SearchMode::Exact`]). One
+/// closed-loop TILEPLAN takes 10–40 MPC solves, so a search that evaluates hundreds to thousands
+/// of tiles needs 10⁴–10⁵ solves: tens of seconds natively, far beyond the work guard. The
+/// default is therefore the cheap [`SearchMode::Fast`] pricing (spec §7 "performance guards"),
+/// with the closed-loop TILEPLAN run on the tiles of the path found, so every executed
+/// trajectory is still the MPC's and is checked; the exact mode stays available.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SearchMode {
-    /// Closed-loop TILEPLAN on every lifted edge (the paper; tens of MPC solves per edge).
+    /// Closed-loop TILEPLAN on every lifted edge (the paper, §1.4: "the transition cost of an
+    /// H-history is assigned by solving" TILEPLAN). The state labels of the search are the
+    /// executed states, so the path found is executed exactly as priced. Capped by
+    /// [`MAX_SOLVES`]; practical on small grids only.
     Exact,
-    /// The §7 "fast search" guard (default): the search prices tiles with the kinematic
-    /// surrogate [`tileplan::Planner::estimate`] behind the same feasibility screens, then the
-    /// closed-loop TILEPLAN executes the tiles of the path found; a tile that fails there is
-    /// banned and the search repeated (at most [`MAX_RESEARCH`] times).
+    /// The §7 "fast search" guard: the search prices tiles with a single open-loop MPC
+    /// ([`tileplan::Planner::plan_tile_open_loop`]: t1 where the N_min prediction crosses the
+    /// exit line), then the closed-loop TILEPLAN executes the tiles of the path found; a tile
+    /// that fails there is banned and the search repeated (at most [`MAX_RESEARCH`] times).
+    OpenLoop,
+    /// Like [`SearchMode::OpenLoop`] with the kinematic surrogate
+    /// [`tileplan::Planner::estimate`] in place of the MPC (no solves during the search; the
+    /// default).
     Fast,
 }
 
+/// Largest number of MPC solves of one tile-planner request (the work guard: about 2 s
+/// natively). Running out is reported like an exhausted search budget.
+pub const MAX_SOLVES: usize = 12_000;
+
+/// Weight of the heuristic (weighted A*): the path found costs at most this factor more than
+/// the cheapest one under the search's pricing. An open grid has very many channels of nearly
+/// equal cost (and 3^(H−1) histories per cell pair), which plain A* would all expand.
+pub const HEURISTIC_WEIGHT: f64 = 1.25;
+
 /// Largest number of repeated searches in [`SearchMode::Fast`].
-pub const MAX_RESEARCH: usize = 6;
+pub const MAX_RESEARCH: usize = 10;
 
 /// Which planner.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -75,7 +98,7 @@ pub enum PlannerKind {
 }
 
 /// A planning request. Defaults: H = 4, Δt = 0.25 s (particle) or 2 s (aircraft), δ = 1,
-/// seed 1, node budget 3000 lifted expansions (tiles) or 20 000 tree nodes (RRT).
+/// seed 1, node budget 3000 lifted expansions (tiles) or 20 000 tree nodes (RRT), fast search.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Request {
     /// The world.
@@ -312,8 +335,9 @@ fn validate(r: &Request) -> Result<(Settings, usize)> {
     check::positive("delta", r.delta)?;
     check::bounded("delta", r.delta, 1e4)?;
     let default_nodes = if r.planner == PlannerKind::Tiles { 3000 } else { 20_000 };
+    let margin = if matches!(r.vehicle, Vehicle::Aircraft(_)) { 2 } else { 1 };
     let nodes = check::count("maxNodes", r.max_nodes.unwrap_or(default_nodes), 1, MAX_NODES)?;
-    let settings = Settings { dt, margin: 2, wall_margin: 0.02, resolution: target::Resolution::default(), passes: 2 };
+    let settings = Settings { dt, margin, wall_margin: 0.02, resolution: target::Resolution::default(), passes: 2 };
     Ok((settings, nodes))
 }
 
@@ -325,42 +349,72 @@ pub fn geometric_channel(grid: &Grid, vehicle: &Vehicle, start: Cell, goal: Cell
         Vehicle::Particle(_) => d / grid.value(c),
         Vehicle::Aircraft(a) => grid.value(c) * d / a.v_cr,
     };
-    let r = lifted::search(grid, start, goal, 1, (), Budget { max_expansions: usize::MAX, max_evaluations: usize::MAX }, |t, _| Some((cost(t.cells[0]), ())), |_| 0.0);
+    let r = lifted::search(grid, start, goal, 1, (), Budget { max_expansions: usize::MAX, max_evaluations: usize::MAX }, |t, _| Some((cost(t.cells[0]), ())), |_, _: &[Cell]| 0.0);
     (r.status == SearchStatus::Found).then_some((r.channel, r.cost))
 }
 
-/// An admissible heuristic for the lifted search: the cheapest cell path to the goal when each
-/// cell is crossed over the shortest length a tile can use (πd/4, a quarter turn) at the cell's
-/// speed limit (particle), or at v_cr times the cell's cost (aircraft). Indexed by cell.
+/// The heuristic of the lifted search, direction-aware: `to_go[4·cell + dir]` is the cheapest
+/// cost from entering `cell` travelling along `dir` to the goal, when each cell is crossed as
+/// fast as [`tileplan::Planner::estimate`] could (see [`cell_crossing`]), turns included.
 pub fn cost_to_go(grid: &Grid, vehicle: &Vehicle, goal: Cell) -> Vec<f64> {
+    use grid::Dir;
     use std::cmp::Reverse;
-    let len = std::f64::consts::FRAC_PI_4 * grid.cell_size();
-    let cross = |c: Cell| match vehicle {
-        Vehicle::Particle(_) => len / grid.value(c),
-        Vehicle::Aircraft(a) => grid.value(c) * len / a.v_cr,
-    };
-    let mut dist = vec![f64::INFINITY; grid.len()];
+    let cross = cell_crossing(grid, vehicle);
+    let dir_index = |d: Dir| Dir::ALL.iter().position(|&x| x == d).unwrap_or(0);
+    let mut dist = vec![f64::INFINITY; 4 * grid.len()];
     let mut heap = std::collections::BinaryHeap::new();
     if grid.is_free(goal) {
-        dist[grid.index(goal)] = 0.0;
-        heap.push((Reverse(0u64), grid.index(goal)));
+        for a in 0..4 {
+            dist[4 * grid.index(goal) + a] = 0.0;
+            heap.push((Reverse(0u64), 4 * grid.index(goal) + a));
+        }
     }
-    // Non-negative f64 bit patterns order like the numbers.
-    while let Some((Reverse(bits), i)) = heap.pop() {
-        let d = f64::from_bits(bits);
-        if d > dist[i] {
+    // Non-negative f64 bit patterns order like the numbers. State (n, b): entering n along b;
+    // its predecessors are (c, a) with n = c + b, a not opposite to b.
+    while let Some((Reverse(bits), s)) = heap.pop() {
+        let dn = f64::from_bits(bits);
+        if dn > dist[s] {
             continue;
         }
-        for n in grid.free_neighbors(grid.cell(i)) {
-            let j = grid.index(n);
-            let nd = d + cross(n);
-            if nd < dist[j] {
-                dist[j] = nd;
-                heap.push((Reverse(nd.to_bits()), j));
+        let (n, b) = (grid.cell(s / 4), Dir::ALL[s % 4]);
+        let Some(c) = grid.step(n, b.left().left()) else { continue };
+        if !grid.is_free(c) || c == goal {
+            continue;
+        }
+        for a in Dir::ALL {
+            if a == b.left().left() {
+                continue;
+            }
+            let i = 4 * grid.index(c) + dir_index(a);
+            let nd = dn + cross(c, Some(a), b);
+            if nd < dist[i] {
+                dist[i] = nd;
+                heap.push((Reverse(nd.to_bits()), i));
             }
         }
     }
     dist
+}
+
+/// The lower bound of [`cost_to_go`] for crossing one cell entered along `a` (`None`: the start
+/// cell, free) and left along `b`: straight across (length d) at the cell's speed limit, or a
+/// quarter turn (length πd/4) at the speed limit capped by the turn speed √(f_lat·d/2) of the
+/// kinematic estimate (particle); the same lengths at v_cr weighted by the cell cost (aircraft).
+pub fn cell_crossing<'a>(grid: &'a Grid, vehicle: &'a Vehicle) -> impl Fn(Cell, Option<grid::Dir>, grid::Dir) -> f64 + 'a {
+    let d = grid.cell_size();
+    let quarter = std::f64::consts::FRAC_PI_4 * d;
+    move |c: Cell, a: Option<grid::Dir>, b: grid::Dir| {
+        let Some(a) = a else { return 0.0 };
+        let turn = a != b;
+        let len = if turn { quarter } else { d };
+        match vehicle {
+            Vehicle::Particle(p) => {
+                let v = grid.value(c);
+                len / if turn { v.min((p.f_lat * d / 2.0).sqrt()) } else { v }
+            }
+            Vehicle::Aircraft(ac) => grid.value(c) * len / ac.v_cr,
+        }
+    }
 }
 
 fn failure(reason: String, stats: Stats) -> Plan {
@@ -403,7 +457,31 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
     let grid = &r.grid;
     let mut tp = TilePlanner::new(grid, r.vehicle, settings);
     let to_go = cost_to_go(grid, &r.vehicle, r.goal);
-    let heuristic = |c: Cell| to_go.get(grid.index(c)).copied().unwrap_or(0.0);
+    // Along the history j0, j1 … j_L: the cells j1 … j_{L−1} crossed (turns known), then the
+    // cost to go from entering j_L.
+    let cross = cell_crossing(grid, &r.vehicle);
+    let dir_index = |d: grid::Dir| grid::Dir::ALL.iter().position(|&x| x == d).unwrap_or(0);
+    let heuristic = |e: Option<Cell>, h: &[Cell]| {
+        let Some(&last) = h.last() else { return 0.0 };
+        let n = h.len() - 1;
+        let mut sum = 0.0;
+        for i in 0..n {
+            let prev = if i == 0 { e } else { Some(h[i - 1]) };
+            let a = prev.and_then(|p| Grid::dir(p, h[i]));
+            let Some(b) = Grid::dir(h[i], h[i + 1]) else { return 0.0 };
+            sum += cross(h[i], a, b);
+        }
+        let prev = if n == 0 { e } else { Some(h[n - 1]) };
+        let to = match prev.and_then(|p| Grid::dir(p, last)) {
+            Some(a) => to_go.get(4 * grid.index(last) + dir_index(a)).copied().unwrap_or(0.0),
+            None => (0..4).filter_map(|a| to_go.get(4 * grid.index(last) + a)).copied().fold(f64::INFINITY, f64::min),
+        };
+        HEURISTIC_WEIGHT * if to.is_finite() {
+            sum + to
+        } else {
+            sum
+        }
+    };
     let budget = Budget { max_expansions: nodes, max_evaluations: nodes.saturating_mul(3) };
     let mut banned: HashSet<Tile> = HashSet::new();
     let mut failures: Vec<String> = Vec::new();
@@ -418,11 +496,12 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
             start,
             budget,
             |tile, x| {
-                if banned.contains(tile) {
+                if banned.contains(tile) || tp.counters.solves >= MAX_SOLVES {
                     return None;
                 }
                 match mode {
                     SearchMode::Exact => tp.plan_tile(tile, x, false).ok().map(|o| (o.cost, o.end)),
+                    SearchMode::OpenLoop => tp.plan_tile_open_loop(tile, x).ok().map(|o| (o.cost, o.end)),
                     SearchMode::Fast => tp.estimate(tile, x).ok(),
                 }
             },
@@ -436,6 +515,13 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
         let why = |s: &str, failures: &[String]| if failures.is_empty() { s.to_string() } else { format!("{s}; tiles failing in execution: {}", failures.join("; ")) };
         match res.status {
             SearchStatus::Found => {}
+            SearchStatus::NoPath if tp.counters.solves >= MAX_SOLVES => {
+                stats.counters = tp.counters;
+                return Ok(failure(
+                    why(&format!("work budget exhausted ({MAX_SOLVES} MPC solves, {} lifted vertices expanded, {} tiles evaluated)", stats.expanded, stats.evaluated), &failures),
+                    stats,
+                ));
+            }
             SearchStatus::NoPath => {
                 stats.counters = tp.counters;
                 return Ok(failure(

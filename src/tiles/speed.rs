@@ -10,6 +10,11 @@
 //!   v_k = max(v_min, √max(0, v_{k+1}² − 2εf_lon d));
 //! * across adjacent edges (no speed change guaranteed): v̄_k = min(v^max_{c_k}, v^max_{c_{k+1}}, v̄_{k+1}),
 //!   v_k = max(v_min, v_{k+1});
+//! * [DESIGN] a cell crossed between adjacent edges (a quarter turn) also caps v̄ on both its
+//!   edges at the turn speed v_turn = √(f_lat √(1 − ε²) · d/2), the speed whose radius (15) is
+//!   d/2: a corner can then be taken from anywhere on its entry edge instead of only from a
+//!   thin, pre-aligned sliver of states (with v̄ = 2.5, d = 4 the radius would be 6.25 > d), which
+//!   the linearised MPC rarely hits. This only shrinks the speed intervals (still inner sets);
 //! * an empty interval v_k > v̄_k makes the tile infeasible (A = ∞, without any MPC);
 //! * curvature of cell c_{k+1}, k = 1 … F−1: κ_k = f_lat √(1 − ε²) / max(v̄_k, v̄_{k+1})² (15).
 
@@ -48,8 +53,15 @@ pub fn speed_bounds(
     if lower[f] > upper[f] {
         return Err(f);
     }
+    let v_turn = turn_speed(f_lat, eps, d);
     for k in (1..f).rev() {
         let cells = vmax[k].min(vmax[k + 1]);
+        if !parallel.get(k).copied().unwrap_or(false) {
+            upper[k + 1] = upper[k + 1].min(v_turn);
+            if lower[k + 1] > upper[k + 1] {
+                return Err(k + 1);
+            }
+        }
         if parallel.get(k).copied().unwrap_or(false) {
             upper[k] = cells.min((upper[k + 1] * upper[k + 1] + gain).sqrt());
             lower[k] = v_min.max((lower[k + 1] * lower[k + 1] - gain).max(0.0).sqrt());
@@ -72,6 +84,11 @@ pub fn speed_bounds(
         kappa[k] = lat / (v * v);
     }
     Ok(SpeedBounds { upper, lower, kappa })
+}
+
+/// The turn speed √(f_lat √(1 − ε²) · d/2): radius d/2 under (15).
+pub fn turn_speed(f_lat: f64, eps: f64, d: f64) -> f64 {
+    (f_lat * (1.0 - eps * eps).max(0.0).sqrt() * d / 2.0).sqrt()
 }
 
 /// Curvature bound (15) for a speed bound v̄: f_lat √(1 − ε²) / v̄².

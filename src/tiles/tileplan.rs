@@ -29,6 +29,8 @@ pub const SUB_STEPS: usize = 20;
 pub const SLACK_TOL: f64 = 1e-6;
 /// Largest horizon (steps).
 pub const MAX_HORIZON: usize = 120;
+/// The horizons tried when searching N_min, as steps above the lower bound N_lb.
+pub const HORIZON_STEPS: [usize; 9] = [0, 1, 2, 3, 5, 7, 10, 14, 19];
 
 /// Settings of the local planner.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -128,9 +130,28 @@ pub struct Counters {
     pub iterations: u64,
     /// Target sets computed (cache misses).
     pub target_sets: usize,
+    /// TILEPLAN calls answered from the memo.
+    pub memo_hits: usize,
 }
 
 type Key = (Vec<Turn>, Vec<u64>);
+
+/// What one TILEPLAN call depends on: j0, j1, j2, the content of Ĉ_1, the speed range on edge
+/// 1, the initial state (bits) and the mode. Siblings in the lifted graph (same j0 … j_H, other
+/// j_{H+1}) usually share Ĉ_1, so their MPC runs are shared.
+type MemoKey = (Option<Cell>, Cell, Cell, u64, [u64; 2], [u64; 4], bool);
+
+/// Largest number of memoised TILEPLAN outcomes.
+pub const MAX_MEMO: usize = 200_000;
+
+fn set_hash(s: &TargetSet) -> u64 {
+    use std::hash::{Hash, Hasher};
+    let mut h = std::collections::hash_map::DefaultHasher::new();
+    for v in s.lo.iter().chain(&s.hi) {
+        v.to_bits().hash(&mut h);
+    }
+    h.finish()
+}
 
 /// The local planner with its caches.
 pub struct Planner<'g> {
@@ -138,6 +159,7 @@ pub struct Planner<'g> {
     vehicle: Vehicle,
     settings: Settings,
     cache: HashMap<Key, Rc<TargetSet>>,
+    memo: HashMap<MemoKey, std::result::Result<Outcome, Infeasible>>,
     /// Counters.
     pub counters: Counters,
 }
@@ -149,7 +171,7 @@ fn unwrap_near(a: f64, near: f64) -> f64 {
 impl<'g> Planner<'g> {
     /// A planner for a grid and vehicle.
     pub fn new(grid: &'g Grid, vehicle: Vehicle, settings: Settings) -> Self {
-        Self { grid, vehicle, settings, cache: HashMap::new(), counters: Counters::default() }
+        Self { grid, vehicle, settings, cache: HashMap::new(), memo: HashMap::new(), counters: Counters::default() }
     }
 
     /// The speed limit (particle) or the constant speed (aircraft) in a cell.
@@ -241,8 +263,20 @@ impl<'g> Planner<'g> {
     }
 
     /// TILEPLAN from the state `x0` (on the entry edge, or anywhere in j1 for a start tile).
-    /// `record` keeps the dense samples and the MPC predictions.
+    /// `record` keeps the dense samples and the MPC predictions. Deterministic; outcomes without
+    /// recording are memoised (a recorded run reproduces the memoised one bit for bit).
     pub fn plan_tile(&mut self, tile: &Tile, x0: &State, record: bool) -> std::result::Result<Outcome, Infeasible> {
+        self.run(tile, x0, record, false)
+    }
+
+    /// The open-loop variant of the §7 "fast search" guard: the cost of a tile from the single
+    /// MPC solve that finds N_min (t1 and ξ1 where the predicted trajectory crosses the exit
+    /// line), behind the same screens; the closed loop is then run on the final path only.
+    pub fn plan_tile_open_loop(&mut self, tile: &Tile, x0: &State) -> std::result::Result<Outcome, Infeasible> {
+        self.run(tile, x0, false, true)
+    }
+
+    fn run(&mut self, tile: &Tile, x0: &State, record: bool, open_loop: bool) -> std::result::Result<Outcome, Infeasible> {
         self.counters.tiles += 1;
         let (sb, edges) = match self.bounds(tile) {
             Ok(v) => v,
@@ -260,6 +294,39 @@ impl<'g> Planner<'g> {
                 return Err(e);
             }
         };
+        let key: MemoKey = (
+            tile.entry,
+            tile.cells[0],
+            tile.cells[1],
+            set_hash(&sets[1]),
+            [sb.lower[1].to_bits(), sb.upper[1].to_bits()],
+            x0.map(f64::to_bits),
+            open_loop,
+        );
+        if !record {
+            if let Some(o) = self.memo.get(&key) {
+                self.counters.memo_hits += 1;
+                return o.clone();
+            }
+        }
+        let out = self.solve_tile(tile, x0, &sb, &edges, &sets, record, open_loop);
+        if !record && self.memo.len() < MAX_MEMO {
+            self.memo.insert(key, out.clone());
+        }
+        out
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn solve_tile(
+        &mut self,
+        tile: &Tile,
+        x0: &State,
+        sb: &SpeedBounds,
+        edges: &[Edge],
+        sets: &[Rc<TargetSet>],
+        record: bool,
+        open_loop: bool,
+    ) -> std::result::Result<Outcome, Infeasible> {
         let grid = self.grid;
         let d = grid.cell_size();
         let j1 = tile.cells[0];
@@ -395,21 +462,25 @@ impl<'g> Planner<'g> {
         let mut n_min = None;
         'boxes: for bx in &boxes {
             slot.set(to_terminal(bx));
-            let n_hi = (n_lb + 24).min(MAX_HORIZON);
-            let mut n = n_lb.min(MAX_HORIZON);
-            while n <= n_hi {
+            for extra in HORIZON_STEPS {
+                let n = n_lb + extra;
+                if n > MAX_HORIZON {
+                    break;
+                }
                 if let Some(s) = scp(&x, n, &mut out, &mut self.counters) {
                     if s.slack <= SLACK_TOL {
-                        n_min = Some(n);
+                        n_min = Some((n, s));
                         break 'boxes;
                     }
                 }
-                n += if n < n_lb + 4 { 1 } else { 2 };
             }
         }
-        let n_min = n_min.ok_or(Infeasible::NoHorizon)?;
+        let (n_min, first) = n_min.ok_or(Infeasible::NoHorizon)?;
         out.terminal = slot.get();
         out.n_min = n_min;
+        if open_loop {
+            return open_loop_outcome(out, &first, &exit, c1, sb, vehicle, grid.value(j1), dt, d);
+        }
         // Closed loop.
         let mut hp = n_min + self.settings.margin;
         let mut t = 0.0;
@@ -428,10 +499,23 @@ impl<'g> Planner<'g> {
             let u = if hp > 0 {
                 let try_lin = plan.as_ref().map(|p| shift(p, hp));
                 let mut sol = None;
+                // The least-slack solve so far (soft terminal set, spec §4.1): when no horizon
+                // reaches X̂1 exactly, its first input is applied all the same, and the exit
+                // check below decides (ξ1 must lie in Ĉ_1 itself).
+                let mut best: Option<(usize, mpc::Solution)> = None;
+                let keep = |c: usize, s: mpc::Solution, best: &mut Option<(usize, mpc::Solution)>| {
+                    if best.as_ref().map_or(true, |(_, b)| s.slack < b.slack) {
+                        *best = Some((c, s));
+                    }
+                };
                 if let Some(lin) = try_lin {
                     let s = solve(&x, &lin, &mut out, &mut self.counters);
-                    if s.status != MpcStatus::Failed && s.slack <= 1e-4 {
-                        sol = Some(s);
+                    if s.status != MpcStatus::Failed {
+                        if s.slack <= 1e-4 {
+                            sol = Some(s);
+                        } else {
+                            keep(hp, s, &mut best);
+                        }
                     }
                 }
                 if sol.is_none() {
@@ -445,11 +529,18 @@ impl<'g> Planner<'g> {
                                 sol = Some(s);
                                 break;
                             }
+                            keep(c as usize, s, &mut best);
                         }
                     }
                 }
+                if sol.is_none() {
+                    if let Some((c, s)) = best {
+                        hp = c;
+                        sol = Some(s);
+                    }
+                }
                 let Some(s) = sol else {
-                    return Err(Infeasible::ClosedLoop(format!("no feasible MPC solve at step {step}")));
+                    return Err(Infeasible::ClosedLoop(format!("no MPC solve succeeded at step {step}")));
                 };
                 out.residual = out.residual.max(s.residual);
                 out.mpc_ellipse = out.mpc_ellipse.max(s.ellipse);
@@ -621,6 +712,40 @@ impl<'g> Planner<'g> {
                         (t_acc + (len - s_acc) / cap, cap)
                     }
                 };
+                // Look ahead along the tile: leave j1 slowly enough to brake at f_lon over the
+                // straight cells before each later turn (to its turn speed) and each slower cell.
+                let mut v_ahead = f64::INFINITY;
+                let cells = &tile.cells;
+                for m in 1..cells.len() {
+                    let straight_before = (m - 1) as f64 * d;
+                    let mut limit = self.grid.value(cells[m]);
+                    if let (Some(a), Some(b)) = (Grid::dir(cells[m - 1], cells[m]), cells.get(m + 1).and_then(|&n| Grid::dir(cells[m], n))) {
+                        if a != b {
+                            limit = limit.min((p.f_lat * d / 2.0).sqrt());
+                        }
+                    }
+                    v_ahead = v_ahead.min((limit * limit + 2.0 * acc * straight_before).sqrt());
+                    if let (Some(a), Some(b)) = (Grid::dir(cells[m - 1], cells[m]), cells.get(m + 1).and_then(|&n| Grid::dir(cells[m], n))) {
+                        if a != b {
+                            break;
+                        }
+                    }
+                }
+                let (t, v_out) = if v_out > v_ahead {
+                    // Brake at the end of j1 from the cruise speed to v_ahead (still ≥ what it
+                    // takes: the time of the straight-line profile below the cap).
+                    let v_peak = v_out;
+                    let s_brake = (v_peak * v_peak - v_ahead * v_ahead) / (2.0 * acc);
+                    if s_brake > len {
+                        let v_max_in = (v_ahead * v_ahead + 2.0 * acc * len).sqrt();
+                        if v_in > v_max_in + 1e-9 {
+                            return Err(Infeasible::Check("cannot slow down for the turn ahead".into()));
+                        }
+                    }
+                    (t + (v_peak - v_ahead) / acc - s_brake / v_peak.max(1e-9), v_ahead)
+                } else {
+                    (t, v_out)
+                };
                 let v_out = v_out.max(sb.lower[1]);
                 if !(t.is_finite() && t > 0.0) {
                     return Err(Infeasible::Check("no crossing time".into()));
@@ -629,4 +754,57 @@ impl<'g> Planner<'g> {
             }
         }
     }
+}
+
+/// The outcome of the open-loop variant: t1 and ξ1 where the predicted trajectory of the N_min
+/// solve crosses the exit line (linear interpolation within the crossing step), checked against
+/// Ĉ_1 and the speed bounds like the closed loop.
+#[allow(clippy::too_many_arguments)]
+fn open_loop_outcome(
+    mut out: Outcome,
+    s: &mpc::Solution,
+    exit: &Edge,
+    c1: &TargetSet,
+    sb: &SpeedBounds,
+    vehicle: Vehicle,
+    cell_value: f64,
+    dt: f64,
+    d: f64,
+) -> std::result::Result<Outcome, Infeasible> {
+    let nc = |p: &State| exit.normal_coord(p[0], p[1]);
+    let k = (1..s.xs.len()).find(|&k| nc(&s.xs[k]) >= 0.0).ok_or_else(|| Infeasible::Check("the prediction does not reach the exit line".into()))?;
+    let (a, b) = (s.xs[k - 1], s.xs[k]);
+    let (na, nb) = (nc(&a), nc(&b));
+    let f = if nb - na > 0.0 { (-na / (nb - na)).clamp(0.0, 1.0) } else { 1.0 };
+    let mut x: State = [0.0; 4];
+    for i in 0..4 {
+        x[i] = a[i] + f * (b[i] - a[i]);
+    }
+    let n = nc(&x);
+    let (nx, ny) = exit.dir.unit();
+    x[0] -= n * nx;
+    x[1] -= n * ny;
+    let t = (k as f64 - 1.0 + f) * dt;
+    let tol = 1e-3 * d;
+    let sv = exit.tangential(x[0], x[1]);
+    let alpha = x[2] - unwrap_near(exit.dir.heading(), x[2]);
+    if !(sv >= -tol && sv <= d + tol && c1.contains(sv, alpha, 2e-3)) {
+        return Err(Infeasible::Check("the predicted exit state lies outside the effective target set".into()));
+    }
+    if let Vehicle::Particle(_) = vehicle {
+        x[3] = x[3].clamp(sb.lower[1], sb.upper[1]);
+    }
+    if !(t.is_finite() && t > 0.0) {
+        return Err(Infeasible::Check("zero crossing time".into()));
+    }
+    out.residual = s.residual;
+    out.mpc_ellipse = s.ellipse;
+    out.almost = s.status == MpcStatus::AlmostSolved;
+    out.t1 = t;
+    out.end = x;
+    out.cost = match vehicle {
+        Vehicle::Particle(_) => t,
+        Vehicle::Aircraft(_) => cell_value * t,
+    };
+    Ok(out)
 }
