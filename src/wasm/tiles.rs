@@ -65,6 +65,8 @@ export interface TilesResult {
   stats: {
     expanded: number; evaluated: number; solves: number; iterations: number; targetSets: number;
     speedRejects: number; targetRejects: number;
+    /** TILEPLAN calls answered from the outcome memo. */
+    memoHits: number;
     /** j1 of every expanded lifted vertex, flat [col, row, col, row, …] (the search animation). */
     order: Float64Array;
     /** The single-edge Dijkstra channel without vehicle constraints, and its cost. */
@@ -257,6 +259,7 @@ pub fn plan_tiles(#[wasm_bindgen(unchecked_param_type = "TilesOptions")] options
         .num("targetSets", s.counters.target_sets as f64)
         .num("speedRejects", s.counters.speed_rejects as f64)
         .num("targetRejects", s.counters.target_rejects as f64)
+        .num("memoHits", s.counters.memo_hits as f64)
         .f64s("order", &order)
         .val("geometricChannel", &cells(&s.geometric_channel))
         .num("geometricCost", s.geometric_cost)
