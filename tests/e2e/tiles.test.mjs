@@ -17,11 +17,7 @@ async function planned(page, n) {
   });
 }
 
-// Known open (issue #13): in the page the first plan on the empty preset finds no feasible tile
-// sequence (the closed-loop MPC fails in two tiles and the re-search gives up), and on "lanes" the
-// search budget runs out. The test stays as the acceptance check; `todo` keeps the suite green
-// until the planner solves these scenes.
-test('painting an obstacle on the path re-routes the trajectory around it', { todo: 'issue #13: the page plan fails on the empty and lanes presets' }, async () => {
+test('painting an obstacle on the path re-routes the trajectory around it', async () => {
   const { page, problems } = await openPage(env.context, `${env.base}/demos/tiles/`);
   await page.waitForFunction(() => window.kinolab?.ready === true);
   await page.evaluate(() => { window.kinolab.setPreset('empty'); window.kinolab.plan(); });
