@@ -249,7 +249,7 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     assert!(lo >= tiles_plan.cost - 0.25 * tiles_plan.channel.len() as f64, "an RRT run at {lo}");
     // T4: the runs that miss the short-cut form a second, higher cluster. On this preset the
     // short-cut lies on the straight line from the start to the goal, so few runs miss it (the
-    // spec's ≥ 20 % is not reached; see the report): 1 of 18 in the default set (δ = 1.5, seed 2).
+    // spec's ≥ 20 % is not reached): 1 of the 17 successful runs of the default set (δ = 1.5, seed 2).
     let miss: Vec<f64> = ok.iter().filter(|r| !r.shortcut).map(|r| r.cost).collect();
     let take: Vec<f64> = ok.iter().filter(|r| r.shortcut).map(|r| r.cost).collect();
     eprintln!("T4 maze: {} of {} runs miss the short-cut, costs {miss:.2?}; the others' mean {:.2}", miss.len(), ok.len(), mean(&take));

@@ -9,6 +9,13 @@
 //! [`speed`]), applying each first input to the nonlinear model ([`model`]). The executed
 //! trajectory is the concatenation of the tiles' first-cell pieces.
 //!
+//! The search is a weighted A* ([`HEURISTIC_WEIGHT`]) with a direction-aware heuristic on the
+//! whole history ([`cost_to_go`]). By default it prices tiles with a kinematic estimate behind the
+//! exact feasibility screens (speed recursion, effective target sets), and the closed-loop
+//! TILEPLAN then executes the tiles of the path found, banning a tile that fails and searching
+//! again; the paper's pricing of every tile by TILEPLAN is [`SearchMode::Exact`] (see
+//! [`SearchMode`] for why it is not the default).
+//!
 //! The baselines are kinodynamic RRT and T-RRT from [`crate::sampling`], on the same world
 //! ([`rrt_system`]).
 //!
