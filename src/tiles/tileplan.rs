@@ -435,7 +435,24 @@ impl<'g> Planner<'g> {
             counters.iterations += s.iterations as u64;
             s
         };
-        let lti = |xs: &State, n: usize| -> Vec<(State, Input)> { vec![(*xs, [0.0, 0.0]); n] };
+        // The first linearisation: about the current state (LTI), or, when the vehicle heads more
+        // than 60° away from the exit normal (a start pose facing away), about a heading that
+        // turns uniformly towards the exit normal over the horizon, so that the first convex pass
+        // is not linearised 90°–180° away from where the plan goes.
+        let lti = |xs: &State, n: usize| -> Vec<(State, Input)> {
+            let err = unwrap_near(hn, xs[2]) - xs[2];
+            if err.abs() <= std::f64::consts::FRAC_PI_3 || n == 0 {
+                return vec![(*xs, [0.0, 0.0]); n];
+            }
+            let w = err / (n as f64 * dt);
+            (0..n)
+                .map(|k| {
+                    let mut s = *xs;
+                    s[2] += err * k as f64 / n as f64;
+                    (s, [0.0, w])
+                })
+                .collect()
+        };
         let shift = |s: &mpc::Solution, n: usize| -> Vec<(State, Input)> {
             (0..n)
                 .map(|k| {
