@@ -171,3 +171,34 @@ fn fast_isolation_edge_cases() {
     assert!(poly::fujiwara_bound(&c) >= 100.0 && poly::fujiwara_bound(&c) < poly::cauchy_bound(&c), "{}", poly::fujiwara_bound(&c));
     assert_eq!(fast(&c, 0.0, poly::fujiwara_bound(&c)).len(), 3);
 }
+
+#[test]
+fn exclusion_test_never_hides_a_root() {
+    // `poly::excludes` may only say "no root" where the isolation finds none (touching roots
+    // included), on random and on root-built polynomials of degree 2..4 and random intervals;
+    // and it does rule out the easy cases (it is a shortcut, not a no-op).
+    let mut rng = SmallRng::seed_from_u64(0xe8c1);
+    let mut excluded = 0;
+    for i in 0..100_000 {
+        let r = |rng: &mut SmallRng| rng.gen_range(-5.0..5.0);
+        let c: Vec<f64> = match i % 3 {
+            0 => (0..rng.gen_range(3..=5)).map(|_| r(&mut rng)).collect(),
+            1 => from_roots(rng.gen_range(0.1..10.0), &[r(&mut rng), r(&mut rng)], &[(r(&mut rng), 10f64.powf(rng.gen_range(-7.0..0.5)))]),
+            _ => {
+                let x0 = r(&mut rng);
+                from_roots(-1.0, &[x0, x0 + 10f64.powf(rng.gen_range(-9.0..-1.0)), r(&mut rng)], &[])
+            }
+        };
+        let (a, b) = (r(&mut rng), r(&mut rng));
+        let (lo, hi) = (a.min(b), a.max(b));
+        if poly::excludes(&c, lo, hi) {
+            excluded += 1;
+            assert!(fast(&c, lo, hi).is_empty(), "{c:?} on [{lo}, {hi}]: {:?}", fast(&c, lo, hi));
+            assert!(poly::real_roots_reference(&c, lo, hi).is_empty(), "{c:?} on [{lo}, {hi}]");
+        }
+    }
+    assert!(excluded > 20_000, "{excluded}");
+    // A root at an end of the interval is never excluded; a root just outside can be.
+    assert!(!poly::excludes(&[-1.0, 0.0, 1.0], 1.0, 2.0) && !poly::excludes(&[-1.0, 0.0, 1.0], -3.0, -1.0));
+    assert!(poly::excludes(&[-1.0, 0.0, 1.0], 1.001, 2.0) && poly::excludes(&[-1.0, 0.0, 1.0], -0.999, 0.999));
+}

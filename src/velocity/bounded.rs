@@ -61,9 +61,20 @@ pub(crate) fn verify(n: &Problem, segs: &[Segment]) -> Option<f64> {
     if !(tf.is_finite() && tf > 0.0) || segs.iter().any(|g| !(g.duration >= 0.0) || g.jerk.abs() > n.j_max * (1.0 + 1e-12)) {
         return None;
     }
+    let k = within(n, segs, TOL_BOUNDS)?;
+    if residual(n, k, tf) <= TOL_RESIDUAL {
+        Some(tf)
+    } else {
+        None
+    }
+}
+
+/// The end state of `segs` if the profile stays within the bounds up to `rel` relative
+/// (checked at the knots and at the interior velocity extrema), else `None`.
+pub(crate) fn within(n: &Problem, segs: &[Segment], rel: f64) -> Option<super::Kin> {
     let vscale = [n.v_max, n.v_min, n.v0, n.vf].iter().filter(|x| x.is_finite()).fold(0.0_f64, |m, x| m.max(x.abs())).max(1e-300);
-    let vtol = TOL_BOUNDS * vscale;
-    let atol = TOL_BOUNDS * n.a_max.min(1e300);
+    let vtol = rel * vscale;
+    let atol = rel * n.a_max.min(1e300);
     let ok_v = |v: f64| v <= n.v_max + vtol && v >= n.v_min - vtol;
     let ok_a = |a: f64| a.abs() <= n.a_max + atol;
     let mut k = n.start();
@@ -80,11 +91,7 @@ pub(crate) fn verify(n: &Problem, segs: &[Segment]) -> Option<f64> {
             return None;
         }
     }
-    if residual(n, k, tf) <= TOL_RESIDUAL {
-        Some(tf)
-    } else {
-        None
-    }
+    Some(k)
 }
 
 /// Necessary conditions, in physical units, each with its own message.

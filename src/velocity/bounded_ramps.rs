@@ -133,6 +133,9 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
             fx.is_finite() && (poly::eval(&c, x).0 - fx).abs() <= 1e-9 * (scale + 1e-12)
         });
         if fit_ok {
+            if poly::excludes(&c, -1.0, 1.0) {
+                return (out, 0);
+            }
             let (xr, n) = poly::real_roots4(&c, -1.0, 1.0);
             let n = n.min(MAX_ROOTS);
             for i in 0..n {
@@ -216,7 +219,7 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
             let qb = f1 - f0 - qa;
             let coeffs = [f0, qb, qa];
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
-            let (xs, nx) = poly::real_roots4(&coeffs, 0.0, bound);
+            let (xs, nx) = if poly::excludes(&coeffs, 0.0, bound) { ([0.0; 8], 0) } else { poly::real_roots4(&coeffs, 0.0, bound) };
             for &x in &xs[..nx.min(xs.len())] {
                 if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
                     f(Family::PlateauBoth, &s);

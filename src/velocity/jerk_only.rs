@@ -243,37 +243,61 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
 }
 
 /// The minimum-time valid candidate, decided on the stack: the same candidates and the same
-/// tie rule as [`best_index`] over [`candidates`] (so the same numbers), without building the
-/// table. `None` only on a numerical failure.
+/// tie rule as [`best_index`] over [`candidates`], without building the table, and with the
+/// search cut short: the `−` quartic is searched only below the best time found so far (plus
+/// the tie margin), and skipped when [`poly::excludes`] proves it has no root there. `None`
+/// only on a numerical failure.
 pub(crate) fn best(p: &Problem) -> Option<Cand> {
-    let mut best: Option<(Cand, usize)> = None;
-    visit(p, |c| {
+    let pick = std::cell::RefCell::new(Pick(None));
+    // A root above the best time (with a margin over the tie rule and the polish) cannot win.
+    let cutoff = || pick.borrow().0.as_ref().map_or(f64::INFINITY, |(b, _)| b.tf * (1.0 + 1e-8));
+    bangs(p, &mut |c: &Cand| pick.borrow_mut().consider(c));
+    let search = Search { hi: f64::INFINITY, cutoff: &cutoff, polish: &|_| true };
+    two_switch(p, 1.0, &search, &mut |c: &Cand| pick.borrow_mut().consider(c));
+    let search = Search { hi: cutoff(), ..search };
+    two_switch(p, -1.0, &search, &mut |c: &Cand| pick.borrow_mut().consider(c));
+    pick.into_inner().0.map(|(c, _)| c)
+}
+
+/// The best valid candidate so far and its number of canonical pieces.
+struct Pick(Option<(Cand, usize)>);
+
+impl Pick {
+    /// The tie rule of [`best_index`]: faster by more than 1e-9 relative, or as fast with
+    /// fewer canonical pieces.
+    fn consider(&mut self, c: &Cand) {
         if !c.valid() {
             return;
         }
-        match &best {
-            None => best = Some((*c, canonical_len(c.segments()))),
+        let n = canonical_len(c.segments());
+        let better = match &self.0 {
+            None => true,
             Some((b, bn)) => {
                 let tie = (c.tf - b.tf).abs() <= 1e-9 * b.tf.max(1e-300);
-                if (!tie && c.tf < b.tf) || (tie && canonical_len(c.segments()) < *bn) {
-                    best = Some((*c, canonical_len(c.segments())));
-                }
+                (!tie && c.tf < b.tf) || (tie && n < *bn)
             }
+        };
+        if better {
+            self.0 = Some((*c, n));
         }
-    });
-    best.map(|(c, _)| c)
+    }
 }
 
 /// Calls `f` on every candidate of `p` (its own units) in thesis order: the single bangs
 /// (PJDS, NJDS) where their duration is positive, then every positive real root of the `+`
 /// and the `−` quartic (PJS, NJS), each verified by exact propagation.
 pub(crate) fn visit(p: &Problem, mut f: impl FnMut(&Cand)) {
+    bangs(p, &mut f);
+    for sigma in [1.0, -1.0] {
+        two_switch(p, sigma, &Search::ALL, &mut f);
+    }
+}
+
+/// The degenerate single bangs (PJDS, NJDS) where their duration is positive.
+pub(crate) fn bangs(p: &Problem, f: &mut impl FnMut(&Cand)) {
     let da = p.af - p.a0;
-    let dv = p.vf - p.v0;
     let start = p.start();
-    let target = p.target();
     let none = Segment { duration: 0.0, jerk: 0.0 };
-    // Degenerate single bangs.
     for (sigma, case) in [(1.0, JerkCase::Pjds), (-1.0, JerkCase::Njds)] {
         let u = sigma * p.j_max;
         let tau = da / u;
@@ -284,69 +308,97 @@ pub(crate) fn visit(p: &Problem, mut f: impl FnMut(&Cand)) {
             f(&Cand { case, tf: tau, t1: 0.0, t2: 0.0, residual: r, verdict, segs, n: 1 });
         }
     }
-    // Two-switch extremals.
-    for (sigma, case) in [(1.0, JerkCase::Pjs), (-1.0, JerkCase::Njs)] {
-        let u = sigma * p.j_max;
-        let q = quartic(p, u);
-        // Both are valid root bounds (same root set); Fujiwara's is much tighter here and keeps
-        // the outer isolating interval short.
-        let bound = poly::cauchy_bound(&q).min(poly::fujiwara_bound(&q));
-        let (roots, nr) = poly::real_roots4(&q, 0.0, bound);
-        for &tau in &roots[..nr.min(roots.len())] {
-            if !(tau > 0.0) {
-                continue;
-            }
-            let d = u * tau - da;
-            let mut cand = Cand {
-                case,
-                tf: tau,
-                t1: f64::NAN,
-                t2: f64::NAN,
-                residual: f64::INFINITY,
-                verdict: Verdict::Spurious,
-                segs: [none; 3],
-                n: 0,
-            };
-            if d.abs() <= 1e-12 * (u.abs() * tau + da.abs() + 1.0) {
-                f(&cand);
-                continue;
-            }
-            let mut t2 = (0.75 * u * tau * tau - 0.5 * (3.0 * p.af - p.a0) * tau + da * da / (4.0 * u) + dv) / d;
-            let mut t1 = t2 - tau / 2.0 + da / (2.0 * u);
-            cand.t1 = t1;
-            cand.t2 = t2;
-            let eps = 1e-9 * tau.max(1.0);
-            if !(t1 >= -eps && t1 <= t2 + eps && t2 <= tau + eps) {
-                cand.verdict = Verdict::OutOfOrder(t1, t2);
-                f(&cand);
-                continue;
-            }
-            t1 = t1.clamp(0.0, tau);
-            t2 = t2.clamp(t1, tau);
-            let mut segs = [
-                Segment { duration: t1, jerk: u },
-                Segment { duration: t2 - t1, jerk: -u },
-                Segment { duration: tau - t2, jerk: u },
-            ];
-            let mut r = residual(p, propagate(start, &segs), tau);
-            if let Some(better) = polish(start, target, &segs) {
-                let tb: f64 = better.iter().map(|g| g.duration).sum();
-                let rb = residual(p, propagate(start, &better), tb);
-                if rb < r {
-                    segs = better;
-                    r = rb;
-                }
-            }
-            cand.tf = segs.iter().map(|g| g.duration).sum();
-            cand.t1 = segs[0].duration;
-            cand.t2 = segs[0].duration + segs[1].duration;
-            cand.residual = r;
-            cand.verdict = if r <= TOL_RESIDUAL { Verdict::Valid } else { Verdict::Miss(r) };
-            cand.segs = segs;
-            cand.n = 3;
-            f(&cand);
+}
+
+/// How far a search of the two-switch extremals goes (the hot paths cut it short).
+pub(crate) struct Search<'a> {
+    /// Roots above this time are not isolated (infinite: all of them).
+    pub hi: f64,
+    /// Roots above this time (read before each root, in ascending order) end the search.
+    pub cutoff: &'a dyn Fn() -> f64,
+    /// Whether an ordered candidate is worth its Newton polish (unpolished it is still
+    /// reported with its residual, so that its time counts).
+    pub polish: &'a dyn Fn(&[Segment; 3]) -> bool,
+}
+
+impl Search<'static> {
+    /// Every root, every candidate polished: the teaching table.
+    pub const ALL: Search<'static> = Search { hi: f64::INFINITY, cutoff: &|| f64::INFINITY, polish: &|_| true };
+}
+
+/// Calls `f` on the two-switch extremals of jerk sign `sigma` (PJS for `+1`, NJS for `−1`):
+/// the positive real roots of the quartic, ascending, as far as `search` allows. A quartic
+/// whose roots [`poly::excludes`] rules out on `[0, hi]` is not isolated at all.
+pub(crate) fn two_switch(p: &Problem, sigma: f64, search: &Search, f: &mut impl FnMut(&Cand)) {
+    let case = if sigma > 0.0 { JerkCase::Pjs } else { JerkCase::Njs };
+    let u = sigma * p.j_max;
+    let q = quartic(p, u);
+    // Both are valid root bounds (same root set); Fujiwara's is much tighter here and keeps
+    // the outer isolating interval short.
+    let bound = poly::cauchy_bound(&q).min(poly::fujiwara_bound(&q)).min(search.hi);
+    if poly::excludes(&q, 0.0, bound) {
+        return;
+    }
+    let (roots, nr) = poly::real_roots4(&q, 0.0, bound);
+    for &tau in &roots[..nr.min(roots.len())] {
+        if tau > (search.cutoff)() {
+            break;
+        }
+        if tau > 0.0 {
+            f(&extremal(p, case, u, tau, search.polish));
         }
     }
+}
+
+/// The two-switch candidate of the quartic root `tau` (erratum E6: the spurious root
+/// `D = 0` is reported, not built), polished by Newton steps when `polish` says it is worth
+/// it (kept when they reduce the residual: long profiles need them).
+fn extremal(p: &Problem, case: JerkCase, u: f64, tau: f64, polish_if: &dyn Fn(&[Segment; 3]) -> bool) -> Cand {
+    let da = p.af - p.a0;
+    let dv = p.vf - p.v0;
+    let start = p.start();
+    let none = Segment { duration: 0.0, jerk: 0.0 };
+    let d = u * tau - da;
+    let mut cand =
+        Cand { case, tf: tau, t1: f64::NAN, t2: f64::NAN, residual: f64::INFINITY, verdict: Verdict::Spurious, segs: [none; 3], n: 0 };
+    if d.abs() <= 1e-12 * (u.abs() * tau + da.abs() + 1.0) {
+        return cand;
+    }
+    let mut t2 = (0.75 * u * tau * tau - 0.5 * (3.0 * p.af - p.a0) * tau + da * da / (4.0 * u) + dv) / d;
+    let mut t1 = t2 - tau / 2.0 + da / (2.0 * u);
+    cand.t1 = t1;
+    cand.t2 = t2;
+    let eps = 1e-9 * tau.max(1.0);
+    if !(t1 >= -eps && t1 <= t2 + eps && t2 <= tau + eps) {
+        cand.verdict = Verdict::OutOfOrder(t1, t2);
+        return cand;
+    }
+    t1 = t1.clamp(0.0, tau);
+    t2 = t2.clamp(t1, tau);
+    let mut segs = [
+        Segment { duration: t1, jerk: u },
+        Segment { duration: t2 - t1, jerk: -u },
+        Segment { duration: tau - t2, jerk: u },
+    ];
+    let mut r = residual(p, propagate(start, &segs), tau);
+    if r > TOL_RESIDUAL || polish_if(&segs) {
+        if let Some(better) = polish(start, p.target(), &segs) {
+            let tb: f64 = better.iter().map(|g| g.duration).sum();
+            let rb = residual(p, propagate(start, &better), tb);
+            if rb < r {
+                segs = better;
+                r = rb;
+            }
+        }
+    }
+    cand.tf = segs.iter().map(|g| g.duration).sum();
+    cand.t1 = segs[0].duration;
+    cand.t2 = segs[0].duration + segs[1].duration;
+    cand.residual = r;
+    cand.verdict = if r <= TOL_RESIDUAL { Verdict::Valid } else { Verdict::Miss(r) };
+    cand.segs = segs;
+    cand.n = 3;
+    cand
 }
 
 /// Up to three Newton steps on the three durations of a three-piece profile so that the end

@@ -275,8 +275,12 @@ impl Problem {
 
     /// The same problem in normalised units (`sf = 1`, `jMax = 1`).
     pub fn normalized(&self) -> Problem {
+        self.normalized_at(self.time_scale())
+    }
+
+    /// [`Problem::normalized`] with the time scale `t` computed once by the caller.
+    pub(crate) fn normalized_at(&self, t: f64) -> Problem {
         let l = self.sf;
-        let t = self.time_scale();
         let vs = t / l;
         let as_ = t * t / l;
         Problem {
@@ -373,10 +377,14 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
     match req.method {
         Method::Exact => {
             if p.is_jerk_only() {
+                // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
+                // bit); the teaching table is built beside it.
+                let o = optimum::solve(&p)?;
                 let jp = jerk_only::solve_problem(&p)?;
-                let profile = VelocityProfile::new(p.start(), jp.segments.clone());
-                let family = case_name(jp.case).to_string();
-                Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
+                let segments = o.segments().to_vec();
+                let profile = VelocityProfile::new(p.start(), segments.clone());
+                let family = o.family.as_str().to_string();
+                Ok(VelocityPlan { tf: o.tf, segments, profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
             } else {
                 let o = optimum::solve(&p)?;
                 let segments = o.segments().to_vec();

@@ -10,11 +10,16 @@
 //!    closed form (accelerate to a peak velocity `vp` — with an acceleration plateau when
 //!    `vp > aMax²/jMax` — cruise at `vMax` if the distance allows, mirror). It is verified like
 //!    any candidate and falls through to step 3 if the check fails.
-//! 3. **bounds inactive**: the jerk-only optimum is a lower bound on the bounded minimum time
-//!    (the bounded feasible set is a subset); if it respects the bounds it is the optimum.
-//! 4. otherwise every bounded family ([`super::bounded_ramps`], [`super::bounded_cruise`]),
-//!    the jerk-only extremals of step 3 reused, each candidate verified as it is produced and
-//!    only the best kept.
+//! 3. **cruises first** (closed forms, [`super::bounded_cruise`]): the fastest verified cruise
+//!    bounds the rest of the search.
+//! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots are
+//!    isolated only up to it, not at all when [`super::poly::excludes`] rules them out, and an
+//!    extremal is polished only when it respects the bounds). The jerk-only optimum is a lower
+//!    bound on the bounded minimum time (the bounded feasible set is a subset): if the best
+//!    verified profile takes that time, it is the optimum.
+//! 5. otherwise the plateau families ([`super::bounded_ramps`]), each sub-interval skipped when
+//!    its least possible duration exceeds the best so far, each candidate verified as it is
+//!    produced and only the best kept.
 //!
 //! Every returned profile is checked once more in physical units ([`check_terminal`]): its
 //! end state, by exact propagation, must be the target to within a tolerance relative to the
@@ -154,41 +159,50 @@ pub fn optimum(req: &VelocityRequest) -> Result<Optimum> {
 
 /// [`optimum`] for validated data.
 pub fn solve(p: &Problem) -> Result<Optimum> {
-    let n = p.normalized();
+    let ts = p.time_scale();
+    let n = p.normalized_at(ts);
     if p.is_jerk_only() {
         let Some(c) = jerk_only::best(&n) else { return Err(no_jerk_candidate(&n)) };
-        return finish(p, Family::of_case(c.case), c.segments(), (c.t1, c.t2), Some(c.tf));
+        return finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2), Some(c.tf));
     }
     bounded::check_boundary(p)?;
     if n.v0 == 0.0 && n.a0 == 0.0 && n.vf == 0.0 && n.af == 0.0 {
         if let Some((family, segs)) = rest_to_rest(&n) {
             if verify(&n, &segs).is_some() {
-                return finish(p, family, &segs, NO_SWITCHES, None);
+                return finish(p, ts, family, &segs, NO_SWITCHES, None);
             }
         }
     }
-    // The jerk-only extremals, kept for step 4; the best of them first (step 3).
-    let mut jo = [None::<Cand>; 24];
-    let mut njo = 0;
-    jerk_only::visit(&n, |c| {
-        if c.valid() && njo < jo.len() {
-            jo[njo] = Some(*c);
-            njo += 1;
-        }
-    });
+    // The cruises first (closed forms, cheap): their time bounds the search of the others.
     let mut best = Best::default();
-    for c in jo[..njo].iter().flatten() {
-        best.consider(&n, Family::ThreeRamps, c.segments());
-    }
+    bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
+    // The jerk-only extremals (three ramps) below that time (with a margin over the tie rule
+    // and the polish): a verified cruise is feasible, so the jerk-only optimum, a lower bound
+    // of every bounded profile, is among them.
+    let hi = best.cutoff() * (1.0 + 1e-8);
+    let mut lower = f64::INFINITY;
+    let best = std::cell::RefCell::new(best);
+    let mut ramp = |c: &Cand| {
+        if c.valid() {
+            lower = lower.min(c.tf);
+            best.borrow_mut().consider(&n, Family::ThreeRamps, c.segments());
+        }
+    };
+    jerk_only::bangs(&n, &mut ramp);
+    // Only a candidate within the bounds (with a wide margin: the polish moves the durations
+    // by rounding amounts) can win; the others count by their time alone.
+    let within = |s: &[Segment; 3]| bounded::within(&n, s, 1e-6).is_some();
+    let cut = || best.borrow().cutoff() * (1.0 + 1e-8);
+    let search = jerk_only::Search { hi, cutoff: &cut, polish: &within };
+    jerk_only::two_switch(&n, 1.0, &search, &mut ramp);
+    jerk_only::two_switch(&n, -1.0, &search, &mut ramp);
+    let mut best = best.into_inner();
+    // Step 3: the best verified profile takes the least time of all extremals: nothing is faster.
     if let Some((tf, _, _)) = best.0 {
-        // The least time of all extremals is verified within bounds: nothing is faster.
-        let lower = jo[..njo].iter().flatten().map(|c| c.tf).fold(f64::INFINITY, f64::min);
-        if tf <= lower * (1.0 + 1e-12) {
-            return best.finish(p);
+        if lower.is_finite() && tf <= lower * (1.0 + 1e-12) {
+            return best.finish(p, ts);
         }
     }
-    // The cruises first (closed forms, cheap): their time prunes the plateau families.
-    bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
     let cutoff = std::cell::Cell::new(best.cutoff());
     bounded_ramps::visit_plateaus(&n, &|| cutoff.get(), &mut |family, segs| {
         best.consider(&n, family, segs);
@@ -197,7 +211,7 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     if best.0.is_none() {
         return Err(bounded::diagnose(p));
     }
-    best.finish(p)
+    best.finish(p, ts)
 }
 
 const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
@@ -238,9 +252,9 @@ impl Best {
     fn cutoff(&self) -> f64 {
         self.0.as_ref().map_or(f64::INFINITY, |(t, _, _)| t * (1.0 + 1e-12))
     }
-    fn finish(&self, p: &Problem) -> Result<Optimum> {
+    fn finish(&self, p: &Problem, ts: f64) -> Result<Optimum> {
         match &self.0 {
-            Some((_, family, pieces)) => finish(p, *family, pieces.as_slice(), NO_SWITCHES, None),
+            Some((_, family, pieces)) => finish(p, ts, *family, pieces.as_slice(), NO_SWITCHES, None),
             None => Err(bounded::diagnose(p)),
         }
     }
@@ -278,8 +292,7 @@ fn rest_to_rest(n: &Problem) -> Option<(Family, [Segment; 7])> {
 /// Denormalises the canonical pieces, checks the end state in physical units (refining once
 /// if needed) and packs the result. `tf_n`: the candidate's own normalised duration (jerk
 /// only, as the candidate table reports it); otherwise the sum of the physical pieces.
-fn finish(p: &Problem, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64), tf_n: Option<f64>) -> Result<Optimum> {
-    let ts = p.time_scale();
+fn finish(p: &Problem, ts: f64, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64), tf_n: Option<f64>) -> Result<Optimum> {
     let mut phys = Pieces::EMPTY;
     for g in segs_n {
         if phys.n < MAX_PIECES {
@@ -292,9 +305,9 @@ fn finish(p: &Problem, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64),
         Some(t) => t * ts,
         None => pieces.as_slice().iter().map(|g| g.duration).sum(),
     };
-    if let Err(miss) = check_terminal(p, pieces.as_slice()) {
+    if let Err(miss) = check_terminal_at(p, ts, pieces.as_slice()) {
         match refine(p, pieces.as_slice()) {
-            Some(r) if check_terminal(p, r.as_slice()).is_ok() => {
+            Some(r) if check_terminal_at(p, ts, r.as_slice()).is_ok() => {
                 pieces = r;
                 tf = pieces.as_slice().iter().map(|g| g.duration).sum();
             }
@@ -308,7 +321,11 @@ fn finish(p: &Problem, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64),
 /// the data (distance, boundary velocities and accelerations over the time scale
 /// `(distance/jMax)^(1/3)`).
 pub fn terminal_tolerance(p: &Problem) -> (f64, f64, f64) {
-    let t = p.time_scale();
+    terminal_tolerance_at(p, p.time_scale())
+}
+
+/// [`terminal_tolerance`] with the time scale `t` computed once by the caller.
+fn terminal_tolerance_at(p: &Problem, t: f64) -> (f64, f64, f64) {
     let vs = p.v0.abs() + p.vf.abs();
     let as_ = p.a0.abs() + p.af.abs();
     let ss = p.sf + vs * t + as_ * t * t;
@@ -320,9 +337,14 @@ pub fn terminal_tolerance(p: &Problem) -> (f64, f64, f64) {
 /// The end-state miss `(Δs, Δv, Δa)` of `segs` (physical units) when it exceeds the tolerance
 /// of [`terminal_tolerance`] (or is not finite).
 pub fn check_terminal(p: &Problem, segs: &[Segment]) -> std::result::Result<(), Kin> {
+    check_terminal_at(p, p.time_scale(), segs)
+}
+
+/// [`check_terminal`] with the time scale `t` computed once by the caller.
+fn check_terminal_at(p: &Problem, t: f64, segs: &[Segment]) -> std::result::Result<(), Kin> {
     let e = propagate(p.start(), segs);
     let miss = Kin::new(e.s - p.sf, e.v - p.vf, e.a - p.af);
-    let (ts, tv, ta) = terminal_tolerance(p);
+    let (ts, tv, ta) = terminal_tolerance_at(p, t);
     if miss.s.abs() <= ts && miss.v.abs() <= tv && miss.a.abs() <= ta {
         Ok(())
     } else {

@@ -354,6 +354,59 @@ fn refine(c: &[f64], mut x: f64, dp: f64) -> f64 {
     x
 }
 
+/// `true` when `p` (ascending coefficients, degree <= 4) certainly has **no root in `[lo, hi]`,
+/// not even a touching one** in the sense of [`real_roots4`] (`|p(x)| <= 1e-13 Σ|c_i||x|^i` at a
+/// critical point): a cheap test (about 30 flops) that lets callers skip the isolation.
+///
+/// Descartes' rule of signs after the Möbius map `x = lo + (hi − lo)/(1 + y)`, `y ∈ [0, ∞)`:
+/// `R(y) = (1 + y)^n p(lo + (hi − lo)/(1 + y))`. If every coefficient of `R` exceeds `tol` times
+/// the same coefficient of the transform of `|c|` with the shift `|lo|` (which has no
+/// cancellation, bounds the rounding error of `R`, and dominates `Σ|c_i||x|^i` on the interval),
+/// then `p(x) > tol·Σ|c_i||x|^i > 0` on `[lo, hi]` (likewise with all signs negative). `false`
+/// means "maybe": the caller isolates as usual, so the answer never changes.
+pub fn excludes(c: &[f64], lo: f64, hi: f64) -> bool {
+    const TOL: f64 = 1e-12;
+    let n = c.len();
+    if !((1..=5).contains(&n) && lo <= hi && lo.is_finite() && hi.is_finite()) {
+        return false;
+    }
+    // Degree 4 throughout (zero leading coefficients only make the test more conservative:
+    // they multiply `R` by powers of `1 + y`).
+    let mut r = [0.0; 5];
+    r[..n].copy_from_slice(c);
+    let mut m = r.map(f64::abs);
+    taylor_shift(&mut r, lo);
+    taylor_shift(&mut m, lo.abs());
+    let w = hi - lo;
+    let mut s = 1.0;
+    for i in 0..5 {
+        r[i] *= s;
+        m[i] *= s;
+        s *= w;
+    }
+    r.reverse();
+    m.reverse();
+    taylor_shift(&mut r, 1.0);
+    taylor_shift(&mut m, 1.0);
+    let mut pos = true;
+    let mut neg = true;
+    for k in 0..5 {
+        pos &= r[k] > TOL * m[k];
+        neg &= r[k] < -TOL * m[k];
+    }
+    (pos || neg) && m.iter().all(|x| x.is_finite())
+}
+
+/// Coefficients of `p(x + s)` from those of `p(x)` (degree 4, in place).
+#[inline(always)]
+fn taylor_shift(a: &mut [f64; 5], s: f64) {
+    for i in 0..4 {
+        for j in (i..4).rev() {
+            a[j] += s * a[j + 1];
+        }
+    }
+}
+
 /// Fujiwara's bound: every complex root satisfies
 /// `|x| <= 2 max(|c_{n-1}/c_n|, |c_{n-2}/c_n|^{1/2}, ..., |c_0/(2 c_n)|^{1/n})`;
 /// much tighter than [`cauchy_bound`] when the coefficients are large.
