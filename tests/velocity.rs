@@ -834,3 +834,57 @@ fn issue10_lp_steps_are_limited_and_budgeted() {
     assert!(rep.warnings.iter().all(|w| !w.contains("budget")), "{:?}", rep.warnings);
     assert!((r.tf - 5.376923).abs() < 1e-4 * 5.376923, "{}", r.tf);
 }
+
+#[test]
+fn issue10_samples_span_exactly_zero_to_tf() {
+    // The fuzz contract of planVelocity: `t` starts at exactly 0 and ends at exactly tf, even
+    // when a piece boundary lies within rounding distance of an end (a first piece of 1e-15 s
+    // once made the samples start at its boundary).
+    for segs in [
+        vec![Segment { duration: 1e-15, jerk: 1.0 }, Segment { duration: 1.0, jerk: -1.0 }, Segment { duration: 2.0, jerk: 1.0 }],
+        vec![Segment { duration: 1.0, jerk: 1.0 }, Segment { duration: 2.0, jerk: -1.0 }, Segment { duration: 1e-15, jerk: 1.0 }],
+        vec![Segment { duration: 0.5, jerk: 1.0 }, Segment { duration: 0.5, jerk: -1.0 }],
+    ] {
+        let prof = velocity::VelocityProfile::new(Kin::new(0.0, 0.3, -0.2), segs.clone());
+        let tf: f64 = segs.iter().map(|g| g.duration).sum();
+        for n in [2, 3, 7, 500] {
+            let smp = prof.sample_with_knots(n);
+            assert_eq!(smp.t[0], 0.0, "{segs:?} n = {n}");
+            assert_eq!(*smp.t.last().unwrap(), tf, "{segs:?} n = {n}");
+            assert!(smp.t.windows(2).all(|w| w[0] <= w[1]));
+            // The last sample is the propagated end state, bit for bit.
+            let e = prof.end();
+            assert_eq!((*smp.s.last().unwrap(), *smp.v.last().unwrap(), *smp.a.last().unwrap()), (e.s, e.v, e.a));
+        }
+    }
+}
+
+#[test]
+fn issue10_returned_profiles_end_on_target_in_user_units() {
+    // A profile that reverses (or not) either reaches (distance, vf, af) to within
+    // `optimum::user_tolerance` (1e-7 of max(1, distance, tf, |v0|, |vf|)) or is a `numerical`
+    // error: the fuzz contract, natively, on badly scaled data.
+    let mut rng = SmallRng::seed_from_u64(0x10_5);
+    let wide = |rng: &mut SmallRng| -> f64 { let m = 10f64.powf(rng.gen_range(-5.0..5.0)); if rng.gen_bool(0.5) { m } else { -m } };
+    let (mut ok, mut numerical) = (0, 0);
+    for _ in 0..3000 {
+        let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
+        match velocity::plan(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)) {
+            Ok(p) => {
+                let smp = p.profile.sample_with_knots(50);
+                let scale = 1f64.max(sf).max(p.tf).max(v0.abs()).max(vf.abs());
+                let (s, v, a) = (*smp.s.last().unwrap(), *smp.v.last().unwrap(), *smp.a.last().unwrap());
+                assert!((s - sf).abs() <= 1e-7 * scale, "s {s} vs {sf} for {:?}", (sf, v0, a0, vf, af, jm));
+                assert!((v - vf).abs() <= 1e-7 * scale.max(vf.abs()) && (a - af).abs() <= 1e-7 * scale.max(af.abs()), "{:?}", (sf, v0, a0, vf, af, jm));
+                assert_eq!(*smp.t.last().unwrap(), p.tf);
+                ok += 1;
+            }
+            Err(e) => {
+                assert_eq!(e.kind(), ErrorKind::Numerical, "{e}");
+                assert!(e.message().len() < 300 && e.message().contains("badly conditioned"), "{e}");
+                numerical += 1;
+            }
+        }
+    }
+    assert!(ok > 2000, "{ok} solved, {numerical} numerical errors");
+}

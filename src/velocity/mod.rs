@@ -150,7 +150,10 @@ impl SpeedProfile for VelocityProfile {
         let idx = self.knots.partition_point(|(t0, _)| *t0 <= t).saturating_sub(1);
         let (t0, k0) = self.knots[idx];
         let g = self.segments[idx];
-        let k = k0.step((t - t0).clamp(0.0, g.duration), g.jerk);
+        // At the end, the whole last piece (not `tf − t0`, which rounds): the final state is
+        // exactly the propagated end state the planner verified.
+        let dt = if t >= self.duration && idx + 1 == self.segments.len() { g.duration } else { (t - t0).clamp(0.0, g.duration) };
+        let k = k0.step(dt, g.jerk);
         MotionState { t, s: k.s, v: k.v, a: k.a, j: g.jerk }
     }
 }
@@ -397,7 +400,8 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
-            Ok(VelocityPlan { tf: rep.tf, segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
+            // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
+            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
         }
     }
 }

@@ -163,13 +163,13 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     let n = p.normalized_at(ts);
     if p.is_jerk_only() {
         let Some(c) = jerk_only::best(&n) else { return Err(no_jerk_candidate(&n)) };
-        return finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2), Some(c.tf));
+        return finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2));
     }
     bounded::check_boundary(p)?;
     if n.v0 == 0.0 && n.a0 == 0.0 && n.vf == 0.0 && n.af == 0.0 {
         if let Some((family, segs)) = rest_to_rest(&n) {
             if verify(&n, &segs).is_some() {
-                return finish(p, ts, family, &segs, NO_SWITCHES, None);
+                return finish(p, ts, family, &segs, NO_SWITCHES);
             }
         }
     }
@@ -254,7 +254,7 @@ impl Best {
     }
     fn finish(&self, p: &Problem, ts: f64) -> Result<Optimum> {
         match &self.0 {
-            Some((_, family, pieces)) => finish(p, ts, *family, pieces.as_slice(), NO_SWITCHES, None),
+            Some((_, family, pieces)) => finish(p, ts, *family, pieces.as_slice(), NO_SWITCHES),
             None => Err(bounded::diagnose(p)),
         }
     }
@@ -290,9 +290,9 @@ fn rest_to_rest(n: &Problem) -> Option<(Family, [Segment; 7])> {
 }
 
 /// Denormalises the canonical pieces, checks the end state in physical units (refining once
-/// if needed) and packs the result. `tf_n`: the candidate's own normalised duration (jerk
-/// only, as the candidate table reports it); otherwise the sum of the physical pieces.
-fn finish(p: &Problem, ts: f64, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64), tf_n: Option<f64>) -> Result<Optimum> {
+/// if needed) and packs the result. The duration is the sum of the physical pieces, so that it
+/// is bit for bit the duration of the profile built from them (its samples end at `tf`).
+fn finish(p: &Problem, ts: f64, family: Family, segs_n: &[Segment], (t1, t2): (f64, f64)) -> Result<Optimum> {
     let mut phys = Pieces::EMPTY;
     for g in segs_n {
         if phys.n < MAX_PIECES {
@@ -301,10 +301,7 @@ fn finish(p: &Problem, ts: f64, family: Family, segs_n: &[Segment], (t1, t2): (f
         }
     }
     let mut pieces = Pieces::canonical(phys.as_slice());
-    let mut tf = match tf_n {
-        Some(t) => t * ts,
-        None => pieces.as_slice().iter().map(|g| g.duration).sum(),
-    };
+    let mut tf: f64 = pieces.as_slice().iter().map(|g| g.duration).sum();
     if let Err(miss) = check_terminal_at(p, ts, pieces.as_slice()) {
         match refine(p, pieces.as_slice()) {
             Some(r) if check_terminal_at(p, ts, r.as_slice()).is_ok() => {
@@ -335,9 +332,22 @@ fn terminal_tolerance_at(p: &Problem, t: f64) -> (f64, f64, f64) {
 }
 
 /// The end-state miss `(Δs, Δv, Δa)` of `segs` (physical units) when it exceeds the tolerance
-/// of [`terminal_tolerance`] (or is not finite).
+/// of [`terminal_tolerance`] or of [`user_tolerance`] (or is not finite).
 pub fn check_terminal(p: &Problem, segs: &[Segment]) -> std::result::Result<(), Kin> {
     check_terminal_at(p, p.time_scale(), segs)
+}
+
+/// Relative tolerance of the end state in the units the user reads (see [`user_tolerance`]).
+pub const TOL_USER: f64 = 1e-7;
+
+/// The end-state tolerance in the user's units, whatever the conditioning of the data:
+/// [`TOL_USER`] times `max(1, distance, tf, |v0|, |vf|)` (and the target component itself).
+/// The data-scale tolerance of [`terminal_tolerance`] grows with `|a0| + |af|`; this one keeps
+/// a profile of badly conditioned data from ending visibly off its target (issue #10: a
+/// reversing profile that misses `distance` is an error, not a result with a warning).
+pub fn user_tolerance(p: &Problem, tf: f64) -> (f64, f64, f64) {
+    let user = 1f64.max(p.sf).max(tf).max(p.v0.abs()).max(p.vf.abs());
+    (TOL_USER * user, TOL_USER * user.max(p.vf.abs()), TOL_USER * user.max(p.af.abs()))
 }
 
 /// [`check_terminal`] with the time scale `t` computed once by the caller.
@@ -345,6 +355,8 @@ fn check_terminal_at(p: &Problem, t: f64, segs: &[Segment]) -> std::result::Resu
     let e = propagate(p.start(), segs);
     let miss = Kin::new(e.s - p.sf, e.v - p.vf, e.a - p.af);
     let (ts, tv, ta) = terminal_tolerance_at(p, t);
+    let (us, uv, ua) = user_tolerance(p, segs.iter().map(|g| g.duration).sum());
+    let (ts, tv, ta) = (ts.min(us), tv.min(uv), ta.min(ua));
     if miss.s.abs() <= ts && miss.v.abs() <= tv && miss.a.abs() <= ta {
         Ok(())
     } else {
@@ -362,7 +374,7 @@ fn refine(p: &Problem, segs: &[Segment]) -> Option<Pieces> {
 
 fn inaccurate(p: &Problem, segs: &[Segment], miss: Kin) -> Error {
     let tf: f64 = segs.iter().map(|g| g.duration).sum();
-    let (ts, _, _) = terminal_tolerance(p);
+    let ts = terminal_tolerance(p).0.min(user_tolerance(p, tf).0);
     Error::numerical(format!(
         "the optimal profile cannot be computed accurately for these data (badly conditioned: |af − a0| / jMax = {:.2e} s \
          against a time scale of {:.2e} s): it lasts {tf:.3e} s and misses the target by Δs = {:.2e} m (tolerance {ts:.1e} m)",

@@ -10,7 +10,9 @@ impl VelocityProfile {
     /// `n >= 2` samples uniform in time, merged with every boundary between two pieces. Each
     /// interior boundary appears twice, first with the jerk of the piece before it, then with
     /// the jerk after it, so that `j` plots as a staircase and the corners of `a` are exact.
-    /// `t` is non-decreasing; uniform times closer than `1e-12·tf` to a boundary are dropped.
+    /// `t` is non-decreasing, starts at exactly 0 and ends at exactly `tf`; boundaries closer
+    /// than `1e-12·tf` to either end are not repeated, and uniform times that close to a
+    /// boundary are dropped.
     pub fn sample_with_knots(&self, n: usize) -> ProfileSamples {
         let n = n.max(2);
         let tf = self.duration();
@@ -21,7 +23,7 @@ impl VelocityProfile {
         let segs = self.segments();
         for (i, g) in segs.iter().enumerate() {
             t += g.duration;
-            if g.duration > 0.0 && i + 1 < segs.len() && t < tf - eps {
+            if g.duration > 0.0 && i + 1 < segs.len() && t > eps && t < tf - eps {
                 knots.push((t, g.jerk));
             }
         }
@@ -37,7 +39,8 @@ impl VelocityProfile {
                 k += 1;
             }
             let near = |tk: f64| (tk - ti).abs() <= eps;
-            if (k > 0 && near(knots[k - 1].0)) || (k < knots.len() && near(knots[k].0)) {
+            let end = i == 0 || i + 1 == n;
+            if !end && ((k > 0 && near(knots[k - 1].0)) || (k < knots.len() && near(knots[k].0))) {
                 continue;
             }
             out.push(self.state_at(ti));

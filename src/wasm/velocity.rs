@@ -88,7 +88,8 @@ export interface VelocityPlanResult {
   family: string;
   /** Constant-jerk pieces; for "lp" the N sampling steps. */
   segments: VelocitySegment[];
-  /** Samples (see `samples`); `t` is non-decreasing. */
+  /** Samples (see `samples`); `t` is non-decreasing, from exactly 0 to exactly `tf`, and the last
+   *  sample is the end state: (distance, vf, af) to within 1e-7 of max(1, distance, tf, |v0|, |vf|). */
   t: Float64Array; s: Float64Array; v: Float64Array; a: Float64Array; j: Float64Array;
   /** Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp"). */
   switches: Float64Array;
