@@ -864,7 +864,7 @@ fn issue10_returned_profiles_end_on_target_in_user_units() {
     // A profile that reverses (or not) either reaches (distance, vf, af) to within
     // `optimum::user_tolerance` (1e-7 of max(1, distance, tf, |v0|, |vf|)) or is a `numerical`
     // error: the fuzz contract, natively, on badly scaled data.
-    let mut rng = SmallRng::seed_from_u64(0x10_5);
+    let mut rng = SmallRng::seed_from_u64(0x105);
     let wide = |rng: &mut SmallRng| -> f64 { let m = 10f64.powf(rng.gen_range(-5.0..5.0)); if rng.gen_bool(0.5) { m } else { -m } };
     let (mut ok, mut numerical) = (0, 0);
     for _ in 0..3000 {
