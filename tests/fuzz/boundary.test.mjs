@@ -17,8 +17,6 @@ const COUNTS = { cheap: 10_000, expensive: 100 };
  */
 const KNOWN = [
   { owner: 'options reader (src/wasm/parse.rs)', check: 'unnamed-field', re: /^options: could not be read \((RangeError: Invalid string length|Error: fuzz: \w+ trap)\)/ },
-  { owner: 'velocity (src/velocity/)', check: 'contract', re: /^distance: profile reaches .* the vehicle reverses/, only: 'planVelocity' },
-  { owner: 'velocity (src/velocity/)', check: 'long-message', re: /must be at least 1e-9 \(got 0\.0000/, only: 'planVelocity' },
   // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
   { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
   // 10⁶ samples (the documented maximum) took 3–12 s on the loaded machine.
@@ -29,7 +27,6 @@ const KNOWN = [
   { owner: 'agv (src/agv/)', check: 'long-message', re: /no speed profile along the forward path/, only: 'agvInversion' },
   { owner: 'dubins (src/dubins/)', check: 'non-finite', re: /kappa/, input: /tiny-radius/, only: 'dubinsPath' },
   { owner: 'dubins (src/dubins/)', check: 'contract', re: /end: heading/, input: /tiny-radius/, only: 'dubinsPath' },
-  { owner: 'velocity (src/velocity/)', check: 'contract', re: /t runs from/, only: 'planVelocity' },
   // benchCore's arguments are positional: a hostile whole argument is named by position, not field.
   { owner: 'bench (src/wasm/bench.rs)', check: 'unnamed-field', re: /^benchCore: (name|iterations) must be/, only: 'benchCore' },
   // serde reads a struct from a sequence: `end: [1, 2, 3]` is taken as x = 1, y = 2, theta = 3.
