@@ -150,7 +150,10 @@ impl SpeedProfile for VelocityProfile {
         let idx = self.knots.partition_point(|(t0, _)| *t0 <= t).saturating_sub(1);
         let (t0, k0) = self.knots[idx];
         let g = self.segments[idx];
-        let k = k0.step((t - t0).clamp(0.0, g.duration), g.jerk);
+        // At the end, the whole last piece (not `tf − t0`, which rounds): the final state is
+        // exactly the propagated end state the planner verified.
+        let dt = if t >= self.duration && idx + 1 == self.segments.len() { g.duration } else { (t - t0).clamp(0.0, g.duration) };
+        let k = k0.step(dt, g.jerk);
         MotionState { t, s: k.s, v: k.v, a: k.a, j: g.jerk }
     }
 }
@@ -275,8 +278,12 @@ impl Problem {
 
     /// The same problem in normalised units (`sf = 1`, `jMax = 1`).
     pub fn normalized(&self) -> Problem {
+        self.normalized_at(self.time_scale())
+    }
+
+    /// [`Problem::normalized`] with the time scale `t` computed once by the caller.
+    pub(crate) fn normalized_at(&self, t: f64) -> Problem {
         let l = self.sf;
-        let t = self.time_scale();
         let vs = t / l;
         let as_ = t * t / l;
         Problem {
@@ -373,10 +380,14 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
     match req.method {
         Method::Exact => {
             if p.is_jerk_only() {
+                // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
+                // bit); the teaching table is built beside it.
+                let o = optimum::solve(&p)?;
                 let jp = jerk_only::solve_problem(&p)?;
-                let profile = VelocityProfile::new(p.start(), jp.segments.clone());
-                let family = case_name(jp.case).to_string();
-                Ok(VelocityPlan { tf: jp.tf, segments: jp.segments.clone(), profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
+                let segments = o.segments().to_vec();
+                let profile = VelocityProfile::new(p.start(), segments.clone());
+                let family = o.family.as_str().to_string();
+                Ok(VelocityPlan { tf: o.tf, segments, profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
             } else {
                 let o = optimum::solve(&p)?;
                 let segments = o.segments().to_vec();
@@ -389,7 +400,8 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
-            Ok(VelocityPlan { tf: rep.tf, segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
+            // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
+            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
         }
     }
 }
