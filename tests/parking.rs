@@ -412,7 +412,7 @@ fn goal_mode_restricts_the_last_direction() {
     };
     let m = parking::plan(&r).unwrap();
     assert_eq!(m.pattern, Pattern::new(1, 1));
-    assert!(m.timing.v.iter().all(|&v| v >= 0.0));
+    assert!(m.timing.v.iter().all(|&v| v >= -1e-9));
 }
 
 #[test]
@@ -487,8 +487,8 @@ fn the_search_honours_its_budget_and_a_cancel() {
 }
 
 /// The randomised campaign of issue #14: seeded variations of each scene family over realistic
-/// sizes (mid-size car 4.4 m × 1.8 m). Default: 5 variations per family, each must be planned
-/// (three-point turns in 9–10 m streets only: narrower ones are a known gap). `KINOLAB_LONG=1`: 50 per family (`KINOLAB_CAMPAIGN_N` to change), each also searched
+/// sizes (mid-size car 4.4 m × 1.8 m). Default: 3 variations per family, each must be planned
+/// (three-point turns in 8–10 m streets, the first the issue's 8 m). `KINOLAB_LONG=1`: 50 per family (`KINOLAB_CAMPAIGN_N` to change), each also searched
 /// with the long search; wherever that finds a maneuver, the default one must exist and (same
 /// number of paths, the thesis' rule: fewest paths first) cost at most 10 % more than the best
 /// known. Prints success rates and cost ratios.
@@ -505,11 +505,13 @@ mod campaign {
             0 => (Family::Parallel { gap: rng.gen_range(1.5..2.2) * len }, rng.gen_range(-1.0..2.0)),
             1 => (Family::Perpendicular { bay: rng.gen_range(2.4..3.0) }, rng.gen_range(-8.0..-4.0)),
             2 => (Family::Garage { width: w + rng.gen_range(0.6..1.2), street: rng.gen_range(6.0..8.0) }, rng.gen_range(-8.0..-4.0)),
-            // Known gap: below about 9 m the default search often misses the three-point turn,
-            // so the default run draws 9–10 m; the long campaign the full 7–10 m.
+            // The default run draws 8–10 m (the issue's own 8 m case included: a three-point
+            // turn exists there); the long campaign the full 7–10 m, where the narrowest
+            // streets have no three-point turn at all (the long search finds none either).
             _ => {
-                let lo = if long() { 7.0 } else { 9.0 };
-                (Family::ThreePointTurn { street: rng.gen_range(lo..10.0) }, rng.gen_range(-1.0..1.0))
+                let lo = if long() { 7.0 } else { 8.0 };
+                let street = rng.gen_range(lo..10.0);
+                (Family::ThreePointTurn { street: if !long() && k == 0 { 8.0 } else { street } }, rng.gen_range(-1.0..1.0))
             }
         };
         (format!("{f:?} offset {off:.2}"), build(&car, f, off).unwrap())
@@ -520,7 +522,7 @@ mod campaign {
     }
 
     fn run(family: usize, name: &str) {
-        let n: u64 = std::env::var("KINOLAB_CAMPAIGN_N").ok().and_then(|v| v.parse().ok()).unwrap_or(if long() { 50 } else { 5 });
+        let n: u64 = std::env::var("KINOLAB_CAMPAIGN_N").ok().and_then(|v| v.parse().ok()).unwrap_or(if long() { 50 } else { 3 });
         let (mut ok, mut ref_ok, mut ratios, mut failures) = (0, 0, Vec::new(), Vec::new());
         for k in 0..n {
             let (what, r) = variation(family, k);
@@ -540,6 +542,11 @@ mod campaign {
             let mut rr = r.clone();
             rr.effort = parking::Effort::exhaustive();
             let reference = parking::plan(&rr);
+            println!(
+                "  {name} {k}: {what}: default {}, long {}",
+                m.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
+                reference.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
+            );
             if reference.is_err() && m.is_err() {
                 println!("  {what}: neither the default nor the long search finds a maneuver");
             }

@@ -163,10 +163,25 @@ pub struct Verification {
     pub failure: Option<String>,
 }
 
+/// Work units of one body placement against `scene` (the deterministic meter of the search's
+/// budget): its obstacle pieces plus 4 for the pose itself (the spline evaluation and the
+/// body, measured at about four separating-axis tests).
+pub fn placement_work(scene: &Scene) -> u64 {
+    scene.pieces.len() as u64 + 4
+}
+
 /// Verify the paths on a grid at least `factor` times denser than the optimiser's, with the
 /// exact (two-sided Taylor) evaluation of the η-spline: κ, κ̇ bounds, regularity and a
 /// certified gap (≥ ε/2 at every sample).
 pub fn verify(car: &Car, scene: &Scene, paths: &[PathData], opt: &Sampling, factor: usize, eps: f64) -> Verification {
+    verify_within(car, scene, paths, opt, factor, eps, u64::MAX).0
+}
+
+/// As [`verify`], spending at most `max_work` work units ([`placement_work`] per sample): when
+/// they run out the verification stops and fails ("the budget ran out"). Returns the work used.
+pub fn verify_within(car: &Car, scene: &Scene, paths: &[PathData], opt: &Sampling, factor: usize, eps: f64, max_work: u64) -> (Verification, u64) {
+    let per = placement_work(scene);
+    let mut used = 0u64;
     let mut v = Verification {
         splines: Vec::new(),
         kappa_max: 0.0,
@@ -185,7 +200,7 @@ pub fn verify(car: &Car, scene: &Scene, paths: &[PathData], opt: &Sampling, fact
             Ok(s) => s,
             Err(e) => {
                 v.failure = Some(format!("path {} is not a valid η³-spline: {}", i + 1, e.message()));
-                return v;
+                return (v, used);
             }
         };
         let bez = sp.bezier();
@@ -202,6 +217,11 @@ pub fn verify(car: &Car, scene: &Scene, paths: &[PathData], opt: &Sampling, fact
         v.length += sp.length();
         let mut f_prev = DVec2::X;
         for j in 0..n {
+            used += per;
+            if used > max_work {
+                v.failure = Some("the search's budget ran out during its verification".to_string());
+                return (v, used);
+            }
             let u = j as f64 / (n - 1) as f64;
             let p = sp.at_u(u);
             v.kappa_max = v.kappa_max.max(p.kappa.abs());
@@ -235,5 +255,5 @@ pub fn verify(car: &Car, scene: &Scene, paths: &[PathData], opt: &Sampling, fact
             v.failure = Some(format!("max |κ̇| = {:.4} 1/m² exceeds κ̇M = {:.4}", v.dkappa_max, dkm));
         }
     }
-    v
+    (v, used)
 }

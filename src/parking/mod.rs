@@ -137,6 +137,8 @@ pub struct Maneuver {
     /// Largest body-point step of the verification grid (m).
     pub verify_eps: f64,
     pub evaluations: usize,
+    /// Work units spent (see [`Effort::max_work`]); never more than the cap.
+    pub work: u64,
     pub warm_started: bool,
     pub attempts: Vec<Attempt>,
     pub timing: Timing,
@@ -240,6 +242,7 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
         verify_eps: v.eps,
         splines: v.splines,
         evaluations: ctx.evaluations,
+        work: ctx.work,
         warm_started: warm,
         attempts,
         timing,
@@ -270,6 +273,7 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
     let sampling = Sampling { eps: r.eps, min_n: 16, max_n: 400, buffer: 0.5 * r.verify_eps };
     let mut ctx = Context::new(car, &scene, r.start, r.goal, r.weights, sampling);
     ctx.limit = r.effort.max_evaluations;
+    ctx.work_limit = r.effort.max_work;
     ctx.progress = progress;
     let mut attempts = Vec::new();
 
@@ -333,7 +337,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
+            let before = seeder.work.get();
+            seeder.work_limit = before.saturating_add(ctx.work_left());
             seeded.push((*p, seeder.search(p)));
+            ctx.charge(seeder.work.get() - before);
         }
         for (p, seeds) in &seeded {
             done += 1;

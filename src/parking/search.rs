@@ -13,7 +13,7 @@
 //! strict verification.
 
 use super::car::Car;
-use super::evaluate::{evaluate, verify, Metrics, Sampling, Verification};
+use super::evaluate::{evaluate, placement_work, verify_within, Metrics, Sampling, Verification};
 use super::maneuver::{path_data, Config, PathData, Pattern};
 use super::seed::{Seed, SeedSettings};
 use crate::numeric::optim;
@@ -50,6 +50,11 @@ pub struct Context<'a, 'p> {
     pub evaluations: usize,
     /// Evaluation cap of the whole search.
     pub limit: usize,
+    /// Work units spent so far (body placements × ([`placement_work`]): seed search,
+    /// optimisation and verification together).
+    pub work: u64,
+    /// Work cap of the whole search: the hard, deterministic bound of its run time.
+    pub work_limit: u64,
     /// Set when the budget is spent or the progress callback asked to stop.
     pub stopped: bool,
     /// Progress callback, called every 256 evaluations.
@@ -77,6 +82,11 @@ pub struct Effort {
     pub warm_evals: usize,
     /// Objective evaluations of the whole search, at most (the budget option).
     pub max_evaluations: usize,
+    /// Work units of the whole search, at most: body placements × (obstacle pieces + 4), over
+    /// the seed search, the optimisation and the verification. A hard bound, counted, not
+    /// timed, so the same request stops at the same point everywhere; the default,
+    /// [`MAX_WORK`], is about 2 s of native work on one core (25 ns a unit).
+    pub max_work: u64,
     /// The geometric seed search.
     pub seed: SeedSettings,
     /// Also rank the local heuristic guesses of §4.6 item 5 with the seeds (h ≤ 2).
@@ -94,6 +104,7 @@ impl Default for Effort {
             polish_evals: 2500,
             warm_evals: 400,
             max_evaluations: 40_000,
+            max_work: MAX_WORK,
             seed: SeedSettings::default(),
             heuristic_guesses: true,
         }
@@ -111,11 +122,18 @@ impl Effort {
             polish_evals: 8000,
             warm_evals: 400,
             max_evaluations: 200_000,
+            max_work: u64::MAX,
             seed: SeedSettings { cell: 0.35, headings: 96, step: 0.7, max_expansions: 20_000, max_seeds: 8, greed: 1.2, ..SeedSettings::default() },
             heuristic_guesses: true,
         }
     }
 }
+
+/// Default and largest [`Effort::max_work`] of a default-effort search (work units).
+pub const MAX_WORK: u64 = 80_000_000;
+
+/// Work units between two progress reports.
+const REPORT_WORK: u64 = 1 << 22;
 
 /// A candidate after optimisation.
 #[derive(Debug, Clone)]
@@ -144,6 +162,8 @@ impl<'a, 'p> Context<'a, 'p> {
             mu: 100.0 * (1.0 + j_ref),
             evaluations: 0,
             limit: usize::MAX,
+            work: 0,
+            work_limit: u64::MAX,
             stopped: false,
             progress: None,
             stage: (0.0, 1.0),
@@ -185,7 +205,25 @@ impl<'a, 'p> Context<'a, 'p> {
         self.weights[0] * kappa_max + self.weights[1] * dkappa_max + self.weights[2] * length
     }
 
-    /// The kernel's metrics of z (counts one evaluation).
+    /// Count `units` of work; stops the search when the work cap is reached, and reports
+    /// progress every 2²² units (a long evaluation-free stretch still reports).
+    pub fn charge(&mut self, units: u64) {
+        let before = self.work;
+        self.work = self.work.saturating_add(units);
+        if self.work / REPORT_WORK != before / REPORT_WORK && self.progress.is_some() {
+            self.report();
+        }
+        if self.work >= self.work_limit {
+            self.stopped = true;
+        }
+    }
+
+    /// Work units left before the cap.
+    pub fn work_left(&self) -> u64 {
+        self.work_limit.saturating_sub(self.work)
+    }
+
+    /// The kernel's metrics of z (counts one evaluation and its work).
     pub fn metrics(&mut self, p: &Pattern, z: &[f64]) -> Metrics {
         self.evaluations += 1;
         if self.evaluations % 256 == 0 && self.progress.is_some() {
@@ -194,7 +232,9 @@ impl<'a, 'p> Context<'a, 'p> {
         if self.evaluations >= self.limit {
             self.stopped = true;
         }
-        evaluate(self.car, self.scene, &self.paths(p, z), &self.sampling)
+        let m = evaluate(self.car, self.scene, &self.paths(p, z), &self.sampling);
+        self.charge(m.samples as u64 * placement_work(self.scene));
+        m
     }
 
     /// Penalised objective of z (`f64::MAX` once the search is stopped).
@@ -353,16 +393,23 @@ impl<'a, 'p> Context<'a, 'p> {
     }
 
     /// The z of a geometric seed (§4.6 item 5 with the seed's cusps): Θ from the car heading
-    /// at each cusp (+π after a backward path), K = 0, κ̇ = 0, and η of each path its seed
-    /// length (`by_length`) or its chord (the thesis' heuristic), at least 0.3 car lengths.
-    pub fn seed_z(&self, p: &Pattern, seed: &Seed, by_length: bool) -> Vec<f64> {
+    /// at each cusp (+π after a backward path), κ̇ = 0, K = 0 or (`seed_curvature`) the
+    /// steering the seed holds at the cusp (the mean of the primitives arriving and leaving,
+    /// K = σ·tan δ / l), and η of each path its seed length (`by_length`) or its chord (the
+    /// thesis' heuristic), at least 0.3 car lengths.
+    pub fn seed_z(&self, p: &Pattern, seed: &Seed, by_length: bool, seed_curvature: bool) -> Vec<f64> {
         let mut z = vec![0.0; p.dim()];
         let mut pts = vec![DVec2::new(self.start.x, self.start.y)];
+        let km = self.car.max_curvature();
         for (c, (pos, heading)) in seed.cusps.iter().enumerate().take(p.h - 1) {
             let k = p.cusp_pos(c);
             z[k] = pos.x;
             z[k + 1] = pos.y;
             z[p.cusp_theta(c)] = heading + if p.direction(c) < 0.0 { PI } else { 0.0 };
+            if seed_curvature {
+                let (arrive, leave) = seed.cusp_curvatures.get(c).copied().unwrap_or((0.0, 0.0));
+                z[p.cusp_kappa(c)] = (p.direction(c) * 0.5 * (arrive + leave)).clamp(-0.95 * km, 0.95 * km);
+            }
             pts.push(*pos);
         }
         pts.push(DVec2::new(self.goal.x, self.goal.y));
@@ -381,8 +428,10 @@ impl<'a, 'p> Context<'a, 'p> {
     pub fn search_seeded(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort) -> Vec<Candidate> {
         let mut guesses: Vec<Vec<f64>> = Vec::new();
         for s in seeds {
-            guesses.push(self.seed_z(p, s, true));
-            guesses.push(self.seed_z(p, s, false));
+            for k in [false, true] {
+                guesses.push(self.seed_z(p, s, true, k));
+                guesses.push(self.seed_z(p, s, false, k));
+            }
         }
         if effort.heuristic_guesses && p.h <= 2 {
             guesses.extend(self.guesses(p));
@@ -431,8 +480,10 @@ impl<'a, 'p> Context<'a, 'p> {
         polished
     }
 
-    /// Dense verification of a candidate.
-    pub fn verify(&self, c: &Candidate, factor: usize, eps: f64) -> Verification {
-        verify(self.car, self.scene, &self.paths(&c.pattern, &c.z), &self.sampling, factor, eps)
+    /// Dense verification of a candidate, within the work left (it fails when that runs out).
+    pub fn verify(&mut self, c: &Candidate, factor: usize, eps: f64) -> Verification {
+        let (v, used) = verify_within(self.car, self.scene, &self.paths(&c.pattern, &c.z), &self.sampling, factor, eps, self.work_left());
+        self.charge(used);
+        v
     }
 }

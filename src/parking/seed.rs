@@ -62,6 +62,10 @@ pub struct SeedSettings {
     pub margin: f64,
     /// Cost of a cusp, in metres of path.
     pub cusp_penalty: f64,
+    /// Cost of a steering change between consecutive primitives, in metres per κₐ of
+    /// curvature change: seeds of few constant-curvature pieces are what one η³ path per
+    /// seed path fits best.
+    pub steer_penalty: f64,
     /// Heuristic weight (≥ 1).
     pub greed: f64,
     /// Largest number of node expansions per pattern.
@@ -79,8 +83,9 @@ impl Default for SeedSettings {
             curvature_fraction: 0.95,
             margin: 0.06,
             cusp_penalty: 2.0,
+            steer_penalty: 0.3,
             greed: 1.4,
-            max_expansions: 4_000,
+            max_expansions: 12_000,
             max_seeds: 4,
         }
     }
@@ -93,6 +98,9 @@ pub struct Seed {
     pub cusps: Vec<(DVec2, f64)>,
     /// Length of each path of the geometric maneuver (m).
     pub lengths: Vec<f64>,
+    /// At each cusp, the steering curvature (heading change per signed metre, tan δ / l) of
+    /// the primitive arriving there and of the one leaving it.
+    pub cusp_curvatures: Vec<(f64, f64)>,
     /// Search cost (length with the curvature surcharge, plus cusp penalties).
     pub cost: f64,
 }
@@ -108,6 +116,8 @@ struct Node {
     seg_len: f64,
     /// This node is a cusp (the first node of path `seg`).
     cusp: bool,
+    /// Steering curvature of the primitive that reached this node (a cusp keeps its parent's).
+    c: f64,
 }
 
 /// The geometric search of one request.
@@ -124,6 +134,10 @@ pub struct SeedSearch<'a> {
     kappa: f64,
     /// Node expansions used so far (all patterns).
     pub expansions: usize,
+    /// Work units used so far (body placements × (obstacle pieces + 4), as the search's meter).
+    pub work: std::cell::Cell<u64>,
+    /// The search stops when `work` reaches this.
+    pub work_limit: u64,
 }
 
 impl<'a> SeedSearch<'a> {
@@ -138,7 +152,19 @@ impl<'a> SeedSearch<'a> {
             lo = lo.max(bd.min);
             hi = hi.min(bd.max);
         }
-        Self { car, scene, start, goal, s, lo, hi, kappa: s.curvature_fraction * car.max_curvature(), expansions: 0 }
+        Self {
+            car,
+            scene,
+            start,
+            goal,
+            s,
+            lo,
+            hi,
+            kappa: s.curvature_fraction * car.max_curvature(),
+            expansions: 0,
+            work: std::cell::Cell::new(0),
+            work_limit: u64::MAX,
+        }
     }
 
     fn key(&self, n: &Node) -> u64 {
@@ -151,6 +177,7 @@ impl<'a> SeedSearch<'a> {
 
     /// Is the body clear (gap ≥ margin) at this pose?
     fn clear(&self, p: DVec2, heading: f64) -> bool {
+        self.work.set(self.work.get() + super::evaluate::placement_work(self.scene));
         let b = self.car.body(p, unit(heading));
         self.scene.gap(&b, b.radius(), self.s.margin + 0.05).0 >= self.s.margin
     }
@@ -200,7 +227,21 @@ impl<'a> SeedSearch<'a> {
         let g = DVec2::new(self.goal.x, self.goal.y);
         let rest = (pattern.h - 1 - seg) as f64 * self.s.cusp_penalty;
         let turn = crate::geometry::wrap_angle(heading - self.goal.theta).abs() / self.kappa;
-        p.distance(g).max(turn) + rest
+        let mut h = p.distance(g).max(turn);
+        if seg + 1 == pattern.h {
+            // On the last path the rest is driven in one direction: the Dubins length (radius
+            // 1/κₐ, of the reversed car on a backward path) is a lower bound without obstacles.
+            let back = if pattern.last() < 0.0 { PI } else { 0.0 };
+            let d = dubins::shortest_length(
+                Pose::new(p.x, p.y, heading + back),
+                Pose::new(self.goal.x, self.goal.y, self.goal.theta + back),
+                1.0 / self.kappa,
+            );
+            if d.is_finite() {
+                h = h.max(d);
+            }
+        }
+        h + rest
     }
 
     /// Seeds for one pattern, best first (empty: no geometric maneuver found within the
@@ -223,6 +264,9 @@ impl<'a> SeedSearch<'a> {
             .map(|s| Seed {
                 cusps: s.cusps.into_iter().rev().collect(),
                 lengths: s.lengths.into_iter().rev().collect(),
+                // Driven backwards in time, a primitive's steering curvature is unchanged (the
+                // heading change per signed metre), arriving and leaving swap.
+                cusp_curvatures: s.cusp_curvatures.into_iter().rev().map(|(a, l)| (l, a)).collect(),
                 cost: s.cost,
             })
             .collect()
@@ -243,6 +287,7 @@ impl<'a> SeedSearch<'a> {
             parent: u32::MAX,
             seg_len: 0.0,
             cusp: false,
+            c: 0.0,
         };
         nodes.push(root);
         open.push((Reverse(0), 0));
@@ -252,7 +297,7 @@ impl<'a> SeedSearch<'a> {
         let mut limit = s.max_expansions;
         let mut closed: HashMap<u64, ()> = HashMap::new();
         while let Some((_, idx)) = open.pop() {
-            if used >= limit || seeds.len() >= s.max_seeds {
+            if used >= limit || seeds.len() >= s.max_seeds || self.work.get() >= self.work_limit {
                 break;
             }
             let n = nodes[idx as usize];
@@ -304,8 +349,8 @@ impl<'a> SeedSearch<'a> {
                 if p.x < self.lo.x || p.y < self.lo.y || p.x > self.hi.x || p.y > self.hi.y {
                     continue;
                 }
-                let cost = s.step * (1.0 + 0.2 * c.abs() / self.kappa);
-                let m = Node { pos: p, heading: h, seg: n.seg, g: n.g + cost, parent: idx, seg_len: n.seg_len + s.step, cusp: false };
+                let cost = s.step * (1.0 + 0.2 * c.abs() / self.kappa) + s.steer_penalty * (c - n.c).abs() / self.kappa;
+                let m = Node { pos: p, heading: h, seg: n.seg, g: n.g + cost, parent: idx, seg_len: n.seg_len + s.step, cusp: false, c };
                 self.push(&mut nodes, &mut best_g, &mut open, m, pattern);
             }
             if nodes.len() > 4_000_000 {
@@ -330,15 +375,21 @@ impl<'a> SeedSearch<'a> {
 
     fn reconstruct(&self, nodes: &[Node], idx: u32, last_len: f64, pattern: &Pattern) -> Seed {
         let mut cusps = Vec::new();
+        let mut curvatures = Vec::new();
         let mut lengths = vec![0.0; pattern.h];
         let mut i = idx;
         let total = nodes[idx as usize].g + last_len;
         lengths[pattern.h - 1] += last_len;
+        // The steering curvature leaving the node visited before (its child on the path); the
+        // last path ends on the Dubins connection, whose first arc is not recorded: 0.
+        let mut leaving = 0.0;
         while i != u32::MAX {
             let n = nodes[i as usize];
             if n.cusp {
                 cusps.push((n.pos, n.heading));
+                curvatures.push((n.c, leaving));
             }
+            leaving = n.c;
             if n.parent != u32::MAX {
                 let p = nodes[n.parent as usize];
                 if !n.cusp {
@@ -348,6 +399,7 @@ impl<'a> SeedSearch<'a> {
             i = n.parent;
         }
         cusps.reverse();
-        Seed { cusps, lengths, cost: total }
+        curvatures.reverse();
+        Seed { cusps, lengths, cusp_curvatures: curvatures, cost: total }
     }
 }
