@@ -1,6 +1,6 @@
 // Browser timings of the parking planner in Chromium (main thread, release wasm):
 // `node scripts/bench-browser-parking.mjs` after `bash scripts/build.sh`.
-// Cold search per preset, and a warm-started re-plan after a 0.2 m drag of the start pose.
+// Cold search per preset (and the issue's three-point turn between kerbs 8 m apart), and a warm-started re-plan after a 0.2 m drag of the start pose.
 import { launch, openPage } from '../tests/e2e/harness.mjs';
 
 const { base, context, close } = await launch();
@@ -11,7 +11,8 @@ try {
     const { ready, wasm } = await import('/lib/kinolab.js');
     await ready;
     const out = [];
-    for (const p of wasm.parkingPresets()) {
+    const cases = [...wasm.parkingPresets(), { ...wasm.parkingScene({ family: 'three-point-turn', street: 8 }), id: 'three-point-turn-8m' }];
+    for (const p of cases) {
       let t0 = performance.now();
       const cold = wasm.planParking(p.options);
       const coldMs = performance.now() - t0;

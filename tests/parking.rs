@@ -486,6 +486,34 @@ fn the_search_honours_its_budget_and_a_cancel() {
     }
 }
 
+#[test]
+fn the_work_budget_is_a_hard_deterministic_bound() {
+    // A verification grid 200 times denser than the default (verifyEps 1e-4: 200 000 body
+    // placements a path) and 60 far obstacles: each candidate's verification alone costs
+    // millions of work units. The search stops inside it at the cap, and the same request stops
+    // at the same point (the meter counts work, it does not time it).
+    let mut r = presets::thesis_garage().request;
+    r.verify_eps = 1e-4;
+    for k in 0..60 {
+        let x = 40.0 + 2.0 * k as f64;
+        r.obstacles.push(presets::rect(x, x + 1.0, 40.0, 41.0));
+    }
+    r.effort.max_work = 3_000_000;
+    let a = parking::plan(&r);
+    match &a {
+        Ok(m) => assert!(m.work <= r.effort.max_work, "work {}", m.work),
+        Err(e) => {
+            assert_eq!(e.kind(), ErrorKind::Infeasible);
+            assert!(e.message().starts_with("the search was stopped (its budget spent"), "{e}");
+        }
+    }
+    let b = parking::plan(&r);
+    assert_eq!(a.map(|m| m.z).map_err(|e| e.message().to_string()), b.map(|m| m.z).map_err(|e| e.message().to_string()));
+    // A default search stays within the default cap and reports what it spent.
+    let (_, m) = &solved()["thesis-garage"];
+    assert!(m.work > 0 && m.work <= parking::search::MAX_WORK, "work {}", m.work);
+}
+
 /// The randomised campaign of issue #14: seeded variations of each scene family over realistic
 /// sizes (mid-size car 4.4 m × 1.8 m). Default: 3 variations per family, each must be planned
 /// (three-point turns in 8–10 m streets, the first the issue's 8 m). `KINOLAB_LONG=1`: 50 per family (`KINOLAB_CAMPAIGN_N` to change), each also searched

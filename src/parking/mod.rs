@@ -258,7 +258,8 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
 }
 
 /// As [`plan`], reporting progress of the cold search to `progress` every 256 objective
-/// evaluations (and at each stage); the search stops when it returns `false`.
+/// evaluations and every 2²² work units (and at each stage); the search stops when it returns
+/// `false`. Whatever the callback does, the search stops at `effort.max_work` work units.
 pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'p>>) -> Result<Maneuver> {
     let scene = validate(r)?;
     let car = &r.car;
@@ -416,7 +417,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };
     if ctx.stopped {
         return Err(Error::infeasible(format!(
-            "the search was stopped (evaluation budget spent or cancelled) before a collision-free maneuver with {paths} was found"
+            "the search was stopped (its budget spent or cancelled) before a collision-free maneuver with {paths} was found"
         )));
     }
     if last_reason.is_empty() {

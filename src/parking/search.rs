@@ -57,7 +57,7 @@ pub struct Context<'a, 'p> {
     pub work_limit: u64,
     /// Set when the budget is spent or the progress callback asked to stop.
     pub stopped: bool,
-    /// Progress callback, called every 256 evaluations.
+    /// Progress callback, called every 256 evaluations and every 2²² work units.
     pub progress: Option<&'p mut ProgressFn<'p>>,
     /// Share of the search done before the current stage, and the stage's share.
     pub stage: (f64, f64),

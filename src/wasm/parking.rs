@@ -41,8 +41,11 @@ export interface ParkingOptions {
   /** Body-point step of the optimiser's sampling (m, default 0.2) and of the verification (default 0.02). */
   eps?: number; verifyEps?: number;
   /** Budget of the cold search: objective evaluations (default 40000, 100 … 1000000) and/or
-   *  wall-clock milliseconds (checked every 256 evaluations). When it is spent the best verified
-   *  maneuver so far is returned, or an "infeasible" error if there is none. */
+   *  wall-clock milliseconds (checked every 256 evaluations and every 2²² work units). Whatever
+   *  the budget, the whole search (seed search, optimisation, verification) also stops at a
+   *  fixed amount of counted work (8·10⁷ body placements × (obstacle pieces + 4), about 2 s
+   *  natively), so the same options stop at the same point on every machine. When it is spent
+   *  the best verified maneuver so far is returned, or an "infeasible" error if there is none. */
   budget?: { evaluations?: number; timeMs?: number };
 }
 /** What {@link planParking}'s progress callback receives (every 256 evaluations and at each
