@@ -19,8 +19,6 @@ const KNOWN = [
   { owner: 'options reader (src/wasm/parse.rs)', check: 'unnamed-field', re: /^options: could not be read \((RangeError: Invalid string length|Error: fuzz: \w+ trap)\)/ },
   { owner: 'velocity (src/velocity/)', check: 'contract', re: /^distance: profile reaches .* the vehicle reverses/, only: 'planVelocity' },
   { owner: 'velocity (src/velocity/)', check: 'long-message', re: /must be at least 1e-9 \(got 0\.0000/, only: 'planVelocity' },
-  // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
-  { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
   // 10⁶ samples (the documented maximum) took 3–12 s on the loaded machine.
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsPath' },
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsAirplane' },
