@@ -137,6 +137,8 @@ pub struct Maneuver {
     /// Largest body-point step of the verification grid (m).
     pub verify_eps: f64,
     pub evaluations: usize,
+    /// Work units spent (see [`Effort::max_work`]); never more than the cap.
+    pub work: u64,
     pub warm_started: bool,
     pub attempts: Vec<Attempt>,
     pub timing: Timing,
@@ -240,6 +242,7 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
         verify_eps: v.eps,
         splines: v.splines,
         evaluations: ctx.evaluations,
+        work: ctx.work,
         warm_started: warm,
         attempts,
         timing,
@@ -255,7 +258,8 @@ pub fn plan(r: &Request) -> Result<Maneuver> {
 }
 
 /// As [`plan`], reporting progress of the cold search to `progress` every 256 objective
-/// evaluations (and at each stage); the search stops when it returns `false`.
+/// evaluations and every 2²² work units (and at each stage); the search stops when it returns
+/// `false`. Whatever the callback does, the search stops at `effort.max_work` work units.
 pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'p>>) -> Result<Maneuver> {
     let scene = validate(r)?;
     let car = &r.car;
@@ -270,6 +274,7 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
     let sampling = Sampling { eps: r.eps, min_n: 16, max_n: 400, buffer: 0.5 * r.verify_eps };
     let mut ctx = Context::new(car, &scene, r.start, r.goal, r.weights, sampling);
     ctx.limit = r.effort.max_evaluations;
+    ctx.work_limit = r.effort.max_work;
     ctx.progress = progress;
     let mut attempts = Vec::new();
 
@@ -333,7 +338,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
+            let before = seeder.work.get();
+            seeder.work_limit = before.saturating_add(ctx.work_left());
             seeded.push((*p, seeder.search(p)));
+            ctx.charge(seeder.work.get() - before);
         }
         for (p, seeds) in &seeded {
             done += 1;
@@ -409,7 +417,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };
     if ctx.stopped {
         return Err(Error::infeasible(format!(
-            "the search was stopped (evaluation budget spent or cancelled) before a collision-free maneuver with {paths} was found"
+            "the search was stopped (its budget spent or cancelled) before a collision-free maneuver with {paths} was found"
         )));
     }
     if last_reason.is_empty() {

@@ -17,8 +17,6 @@ const COUNTS = { cheap: 10_000, expensive: 100 };
  */
 const KNOWN = [
   { owner: 'options reader (src/wasm/parse.rs)', check: 'unnamed-field', re: /^options: could not be read \((RangeError: Invalid string length|Error: fuzz: \w+ trap)\)/ },
-  // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
-  { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
   // 10⁶ samples (the documented maximum) took 3–12 s on the loaded machine.
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsPath' },
   { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsAirplane' },
