@@ -371,7 +371,54 @@ fn infeasible_speed_plan_is_explained() {
     };
     let e = agv::invert(&req).expect_err("too short to reach 2 m/s");
     assert_eq!(e.kind(), ErrorKind::Infeasible);
-    assert!(e.message().starts_with("no speed profile along the forward path (length 1.0000 m): "), "{}", e.message());
+    assert!(e.message().starts_with("no speed profile along the forward path (length sf = 1.0000 m): "), "{}", e.message());
+    // The speed planner's names are this problem's: its vf is end.v.
+    assert!(e.message().contains("end.v") || e.message().contains("start.v"), "{}", e.message());
+    assert!(!e.message().contains("vf") && !e.message().contains("v0"), "{}", e.message());
+    assert!(e.message().chars().count() < 300, "{}", e.message());
+}
+
+/// Issue #10 (fuzz): a huge steering rate at one end made the rear path swing wildly, and the
+/// last sample missed the end heading by up to 0.2 rad (the speed plan ends at sf to 1e-10 of
+/// 1e8 m, and κ changes fast there); it was returned anyway. Now every inversion is verified
+/// (end poses to 1e-8 rad, speeds) and its last sample is the end state.
+#[test]
+fn extreme_steering_rates_end_at_the_requested_state_or_fail() {
+    let mut ok = 0;
+    for which in [0, 1] {
+        for rate in [1e3, 1e4, 1e5, 1e6, 1e7, -1e5, 1e9] {
+            let mut req = AgvRequest::thesis_example();
+            if which == 0 {
+                req.start.delta_rate = rate;
+            } else {
+                req.end.delta_rate = rate;
+            }
+            match agv::invert(&req) {
+                Ok(inv) => {
+                    ok += 1;
+                    inv.verify().expect("verified");
+                    let s = inv.sample(50).unwrap();
+                    let n = s.t.len() - 1;
+                    assert!(wrap(s.theta[n] - req.end.theta).abs() <= 1e-8, "rate {rate}: end heading {}", s.theta[n]);
+                    assert!((s.x[n] - req.end.x).hypot(s.y[n] - req.end.y) <= 1e-9 * inv.forward_length().max(20.0), "rate {rate}");
+                    assert!((s.v[n] - req.end.v).abs() <= 1e-6 * req.v_max, "rate {rate}");
+                    assert!((s.s[n] - inv.forward_length()).abs() <= 1e-9 * inv.forward_length(), "rate {rate}");
+                    assert!(s.s.windows(2).all(|w| w[1] >= w[0]), "rate {rate}: s decreases");
+                }
+                Err(e) => {
+                    assert!(matches!(e.kind(), ErrorKind::InvalidInput | ErrorKind::Numerical | ErrorKind::Infeasible));
+                    assert!(e.message().chars().count() < 300, "{}", e.message());
+                    let m = e.message();
+                    assert!(["deltaRate", "sf", "heading", "η"].iter().any(|w| m.contains(w)), "{m}");
+                }
+            }
+        }
+    }
+    assert!(ok >= 8, "most of these are feasible ({ok})");
+}
+
+fn wrap(a: f64) -> f64 {
+    kinolab::geometry::wrap_angle(a)
 }
 
 #[test]

@@ -922,3 +922,36 @@ fn issue10_tiny_airspeed_and_speed_are_rejected() {
     q2.speed = 5e-324;
     assert_eq!(err_msg(plan_airplane(&q2)).1, "speed must be at least 1e-9 m/s (got 5e-324)");
 }
+
+#[test]
+fn issue10_tiny_radii_are_rejected_and_small_ones_are_exact() {
+    // A radius of 5e-324 between equal or near points gave κ = ±Infinity samples and missed the
+    // goal heading (the arc lengths t·ρ were denormal); it was returned anyway.
+    let start = Pose::new(0.0, 0.0, 0.0);
+    for goal in [Pose::new(0.0, 0.0, 2.0), Pose::new(1e-13, 0.0, -1.0), start] {
+        for r in [5e-324, 1e-300, 1e-12, 9.99e-7] {
+            let (kind, msg) = err_msg(shortest(start, goal, r));
+            assert_eq!(kind, ErrorKind::InvalidInput);
+            assert!(msg.starts_with("radius must be at least 1e-6 m (got "), "{msg}");
+            assert_eq!(err_msg(all_words(start, goal, r)).0, ErrorKind::InvalidInput);
+            let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(goal.x, goal.y, 0.0, goal.theta), r, 1.0, 1.0);
+            assert!(err_msg(plan_airplane(&q)).1.starts_with("radius must be at least"));
+        }
+        // The smallest accepted radius: the goal is met, every sample is finite.
+        let p = shortest(start, goal, dubins::MIN_RADIUS).unwrap();
+        verify_dubins(&p, goal).unwrap();
+        let s = p.sample_uniform(50);
+        assert!(s.kappa.iter().chain(&s.theta).chain(&s.x).all(|v| v.is_finite()));
+        assert!(wrap_angle(s.theta[49] - goal.theta).abs() <= 1e-9, "{}", s.theta[49]);
+        assert!(s.kappa.iter().all(|k| k.abs() <= 1e6 * (1.0 + 1e-12)));
+    }
+}
+
+#[test]
+fn issue10_sample_counts_are_capped() {
+    // 10⁶ samples took 3–12 s in wasm on a loaded machine: the cap is 10⁵.
+    assert_eq!(dubins::MAX_SAMPLES, 100_000);
+    let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(400.0, 300.0, 250.0, PI), 80.0, 20.0, 2.0);
+    let p = plan_airplane(&q).unwrap();
+    assert_eq!(p.sample(10_000_000).t.len(), dubins::MAX_SAMPLES);
+}

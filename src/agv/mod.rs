@@ -174,11 +174,72 @@ pub fn invert(req: &AgvRequest) -> Result<AgvInversion> {
         return Err(Error::numerical("the length of the forward path could not be computed accurately"));
     }
 
+    if !(sf <= INPUT_LIMIT) {
+        return Err(Error::invalid(format!(
+            "the forward path is too long (sf = {} m, the limit is {INPUT_LIMIT:e} m): the steering data (delta, deltaRate) or eta make the rear path loop; reduce them",
+            show(sf)
+        )));
+    }
+
     let vreq = VelocityRequest::bounded(sf, req.start.v, req.start.a, req.end.v, req.end.a, req.j_max, req.a_max, req.v_max, 0.0);
-    let plan = velocity::plan(&vreq).map_err(|e| {
-        Error::new(e.kind(), format!("no speed profile along the forward path (length {sf:.4} m): {}", e.message()))
-    })?;
-    Ok(AgvInversion { request: req.clone(), rear, forward, plan })
+    let plan = velocity::plan(&vreq).map_err(|e| speed_error(&e, sf))?;
+    // The plan ends at s(tf) = sf to the velocity solver's tolerance; the samples map s(t) onto
+    // [0, sf] exactly (a factor 1 ± 1e-9), so that the last sample is the end pose at u = 1.
+    let s_end = plan.profile.state_at(plan.tf).s;
+    if !(s_end > 0.0 && (s_end - sf).abs() <= END_TOL * sf) {
+        return Err(Error::numerical(format!(
+            "the speed profile ends at s = {} m, not at the forward length sf = {} m",
+            show(s_end),
+            show(sf)
+        )));
+    }
+    let inv = AgvInversion { request: req.clone(), rear, forward, plan, s_scale: sf / s_end };
+    inv.verify()?;
+    Ok(inv)
+}
+
+/// Relative tolerance of the end of the speed profile (its distance) against sf.
+const END_TOL: f64 = 1e-8;
+/// Tolerances of [`AgvInversion::verify`]: the end poses (position relative to the size of the
+/// problem, heading in rad) and speeds (relative to vMax).
+pub const POSITION_TOL: f64 = 1e-9;
+pub const HEADING_TOL: f64 = 1e-8;
+pub const SPEED_TOL: f64 = 1e-6;
+
+/// An error of the speed planner, in the words of this problem: its `distance` is the forward
+/// length sf, its `v0`, `a0`, `vf`, `af` are `start.v`, `start.a`, `end.v`, `end.a`. At most
+/// 300 characters.
+fn speed_error(e: &Error, sf: f64) -> Error {
+    let mut words = String::new();
+    let msg = e.message();
+    let mut rest = msg;
+    while let Some(c) = rest.chars().next() {
+        let word_len = rest.find(|ch: char| !(ch.is_alphanumeric() || ch == '_')).unwrap_or(rest.len());
+        if word_len == 0 {
+            words.push(c);
+            rest = &rest[c.len_utf8()..];
+            continue;
+        }
+        let word = &rest[..word_len];
+        words.push_str(match word {
+            "distance" => "the forward length sf",
+            "v0" => "start.v",
+            "a0" => "start.a",
+            "vf" => "end.v",
+            "af" => "end.a",
+            w => w,
+        });
+        rest = &rest[word_len..];
+    }
+    let len = if (1e-3..1e6).contains(&sf) { format!("{sf:.4}") } else { show(sf) };
+    let head = format!("no speed profile along the forward path (length sf = {len} m): ");
+    let room = 299usize.saturating_sub(head.chars().count());
+    let mut body: String = words.chars().take(room).collect();
+    if words.chars().count() > room {
+        body.pop();
+        body.push('…');
+    }
+    Error::new(e.kind(), head + &body)
 }
 
 /// Everything at one instant of the inverted trajectory.
@@ -288,9 +349,55 @@ pub struct AgvInversion {
     rear: EtaSpline,
     forward: ForwardPath,
     plan: VelocityPlan,
+    /// sf / s(tf): maps the plan's distance onto [0, sf] (1 to the solver's tolerance).
+    s_scale: f64,
 }
 
 impl AgvInversion {
+    /// The checks every returned inversion passes: the trajectory starts and ends at the
+    /// requested poses (position to [`POSITION_TOL`] times the size of the problem, heading to
+    /// [`HEADING_TOL`] rad) and speeds (to [`SPEED_TOL`]·vMax), with 0 ≤ v ≤ vMax on the
+    /// speed plan's pieces. A failure is a `numerical` error.
+    pub fn verify(&self) -> Result<()> {
+        let r = &self.request;
+        let scale = [r.start.x, r.start.y, r.end.x, r.end.y, self.forward_length(), 1.0]
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        let v_tol = SPEED_TOL * r.v_max.max(1e-300);
+        for (which, t, want) in [("start", 0.0, &r.start), ("end", self.tf(), &r.end)] {
+            let p = self.state_at(t);
+            let perr = (p.x - want.x).hypot(p.y - want.y);
+            let herr = wrap_angle(p.theta - want.theta).abs();
+            let verr = (p.v - want.v).abs();
+            if !(perr <= POSITION_TOL * scale) {
+                return Err(Error::numerical(format!("the trajectory misses the {which} position by {} m", show(perr))));
+            }
+            if !(herr <= HEADING_TOL) {
+                return Err(Error::numerical(format!(
+                    "the trajectory misses the {which} heading by {} rad (the steering data are too extreme for this path)",
+                    show(herr)
+                )));
+            }
+            if !(verr <= v_tol) {
+                return Err(Error::numerical(format!("the speed profile misses the {which} speed by {} m/s", show(verr))));
+            }
+        }
+        let mut k: Kin = self.plan.profile.start();
+        for g in self.plan.profile.segments() {
+            let end = k.step(g.duration, g.jerk);
+            // v is extreme at the piece's ends or where a + j τ = 0.
+            let tau = if g.jerk != 0.0 { -k.a / g.jerk } else { -1.0 };
+            let mid = if tau > 0.0 && tau < g.duration { k.step(tau, g.jerk).v } else { end.v };
+            for v in [end.v, mid] {
+                if !(v >= -v_tol && v <= r.v_max + v_tol) {
+                    return Err(Error::numerical(format!("the speed profile leaves [0, vMax] (v = {} m/s)", show(v))));
+                }
+            }
+            k = end;
+        }
+        Ok(())
+    }
+
     /// The request as given.
     pub fn request(&self) -> &AgvRequest {
         &self.request
@@ -333,13 +440,15 @@ impl AgvInversion {
     fn state_hint(&self, t: f64, hint: &mut usize) -> AgvSample {
         let l = self.request.wheelbase;
         let m = self.plan.state_at(t);
-        let (u, k) = self.forward.u_at(m.s, *hint);
+        let sf = self.forward_length();
+        let s = if m.t >= self.tf() { sf } else { (m.s * self.s_scale).clamp(0.0, sf) };
+        let (u, k) = self.forward.u_at(s, *hint);
         *hint = k;
         let p = self.rear.at_u(u);
         let delta = model::steering_of_curvature(p.kappa, l);
         AgvSample {
             t: m.t,
-            s: m.s,
+            s,
             v: m.v,
             a: m.a,
             j: m.j,
@@ -447,7 +556,7 @@ impl AgvInversion {
         let (mut lo, mut hi) = (0.0, self.tf());
         for _ in 0..200 {
             let mid = 0.5 * (lo + hi);
-            if self.plan.state_at(mid).s < s {
+            if self.plan.state_at(mid).s * self.s_scale < s {
                 lo = mid;
             } else {
                 hi = mid;

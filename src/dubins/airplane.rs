@@ -78,7 +78,7 @@ pub enum MediumMode {
 pub struct AirplaneRequest {
     pub start: Pose3,
     pub goal: Pose3,
-    /// Minimum horizontal turning radius ρ (m), > 0.
+    /// Minimum horizontal turning radius ρ (m), at least 1e-6.
     pub radius: f64,
     /// Horizontal speed v (m/s), > 0.
     pub speed: f64,
@@ -257,9 +257,9 @@ impl AirplanePath {
         Pose3::new(p.x, p.y, z, p.theta)
     }
 
-    /// `n ≥ 2` samples uniform in time from 0 to `duration` (inclusive).
+    /// `n` samples (clamped to 2 … [`super::MAX_SAMPLES`]) uniform in time from 0 to `duration` (inclusive).
     pub fn sample(&self, n: usize) -> AirplaneSamples {
-        let n = n.clamp(2, 1_000_000);
+        let n = n.clamp(2, super::MAX_SAMPLES);
         let mut out = AirplaneSamples {
             t: Vec::with_capacity(n),
             x: Vec::with_capacity(n),

@@ -220,10 +220,26 @@ pub(crate) fn check_pose(name: &str, p: &Pose) -> Result<()> {
     check_coordinate(name, "theta", p.theta, MAX_HEADING)
 }
 
+/// Smallest accepted turning radius (m). The words are computed at radius 1 and scaled, so a
+/// segment's length is `t·ρ` and its turn `t·ρ/ρ`: below about 1e-300 these products lose
+/// their precision (and 1/ρ overflows at 5e-324), and any radius much below a micrometre is
+/// lost in the rounding of the coordinates anyway.
+pub const MIN_RADIUS: f64 = 1e-6;
+
+/// Largest number of samples of a path in one call (the sampling costs ~1 µs per sample in
+/// wasm on a loaded machine; 10⁵ samples stay well under a second).
+pub const MAX_SAMPLES: usize = 100_000;
+
 /// Validate a turning radius.
 pub(crate) fn check_radius(radius: f64) -> Result<()> {
     check::positive("radius", radius)?;
     check::bounded("radius", radius, MAX_MAGNITUDE)?;
+    if !(radius >= MIN_RADIUS) {
+        return Err(crate::Error::invalid(format!(
+            "radius must be at least {MIN_RADIUS:e} m (got {}): a smaller turning radius cannot be represented accurately",
+            check::show(radius)
+        )));
+    }
     Ok(())
 }
 
@@ -246,12 +262,15 @@ pub(crate) fn check_planar(start: &Pose, goal: &Pose, radius: f64) -> Result<()>
 /// Ties between words are broken in the order of [`Word::ALL`]. Coincident poses give a path
 /// of length 0 (word LSL with three empty segments).
 ///
-/// Errors: non-finite or huge coordinates, `radius <= 0`, or a distance of more than
-/// [`MAX_RELATIVE_SIZE`] radii.
+/// Errors: non-finite or huge coordinates, `radius` below [`MIN_RADIUS`], or a distance of
+/// more than [`MAX_RELATIVE_SIZE`] radii. The path is verified ([`verify_dubins`]) before it is
+/// returned: one that misses the goal is a `numerical` error.
 pub fn shortest(start: Pose, goal: Pose, radius: f64) -> Result<DubinsPath> {
     check_planar(&start, &goal, radius)?;
     let (word, tpq) = words::shortest_unchecked(start, goal, radius);
-    Ok(word_path(start, radius, word, tpq))
+    let path = word_path(start, radius, word, tpq);
+    verify_dubins(&path, goal)?;
+    Ok(path)
 }
 
 /// Every feasible word from `start` to `goal` (standard formulas, long middle arc for CCC), in

@@ -44,13 +44,17 @@ pub fn bench_core(
     // Plain JsValues: the generated glue of a `&str` or `u32` parameter would coerce (or
     // mis-read) whatever a caller passes.
     let Some(name) = name.as_string() else {
-        return Err(Error::invalid(format!("benchCore: name must be a string (got {})", super::parse::js_type(&name))).into());
+        return Err(Error::invalid(format!(
+            "benchCore(name, options, iterations): name (the first argument) must be a string such as \"dubinsPath\" (got {})",
+            super::parse::js_type(&name)
+        ))
+        .into());
     };
     let iterations = match iterations.as_f64() {
         Some(n) if n.fract() == 0.0 && (1.0..=1e6).contains(&n) => n as u32,
         _ => {
             return Err(Error::invalid(format!(
-                "benchCore: iterations must be a whole number between 1 and 1000000 (got {})",
+                "benchCore(name, options, iterations): iterations (the third argument) must be a whole number between 1 and 1000000 (got {})",
                 iterations.as_f64().map_or_else(|| super::parse::js_type(&iterations).to_string(), crate::error::check::show)
             ))
             .into())

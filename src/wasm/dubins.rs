@@ -104,9 +104,9 @@ pub struct DubinsPathOptions {
     start: Pose,
     #[tsify(type = "Pose2")]
     goal: Pose,
-    /// Minimum turning radius ρ (m), > 0.
+    /// Minimum turning radius ρ (m), at least 1e-6.
     radius: f64,
-    /// Number of samples, uniform in arc length, 2 … 1e6 (default 200).
+    /// Number of samples, uniform in arc length, 2 … 1e5 (default 200).
     #[serde(default = "default_path_samples")]
     #[tsify(optional)]
     samples: usize,
@@ -124,7 +124,7 @@ pub struct DubinsAirplaneOptions {
     start: Pose3,
     #[tsify(type = "Pose3")]
     goal: Pose3,
-    /// Minimum horizontal turning radius ρ (m), > 0.
+    /// Minimum horizontal turning radius ρ (m), at least 1e-6.
     radius: f64,
     /// Horizontal speed v (m/s), > 0.
     speed: f64,
@@ -158,7 +158,7 @@ pub struct DubinsAirplaneOptions {
     #[serde(default)]
     #[tsify(optional)]
     airspeed: Option<f64>,
-    /// Number of samples, uniform in time, 2 … 1e6 (default 400).
+    /// Number of samples, uniform in time, 2 … 1e5 (default 400).
     #[serde(default = "default_airplane_samples")]
     #[tsify(optional)]
     samples: usize,
@@ -168,7 +168,7 @@ fn default_airplane_samples() -> usize {
     400
 }
 
-const MAX_SAMPLES: usize = 1_000_000;
+use dubins::MAX_SAMPLES;
 
 fn segments_js(segs: &[Segment]) -> JsValue {
     let arr: Array = segs

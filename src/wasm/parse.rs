@@ -32,6 +32,9 @@ const MAX_JSON: usize = 64 << 20;
 /// How deep and how many values the walk that locates a throwing field visits.
 const WALK_DEPTH: usize = 64;
 const WALK_NODES: usize = 20_000;
+/// Arrays longer than this are named by the walk when the copy fails (`JSON.stringify` gives
+/// up on a sparse array of length 2³² − 1 with "Invalid string length").
+const MAX_ARRAY_LENGTH: f64 = 1e7;
 /// Values nested deeper than this (as JSON) are not copied a second time with the replacer.
 const MAX_MARKED_DEPTH: usize = 100;
 /// Nor are values longer than this as JSON (bytes).
@@ -167,12 +170,16 @@ fn from_json<T: DeserializeOwned>(text: &str, name: &str) -> Result<T, Error> {
             MAX_JSON >> 20
         )));
     }
-    // Plain serde_json first; the path-tracking pass runs only to explain a failure.
-    if let Ok(v) = serde_json::from_str::<T>(text) {
-        return Ok(v);
+    // Plain serde_json first (through [`strict::Strict`], which refuses a struct written as
+    // an array); the path-tracking pass runs only to explain a failure.
+    let mut de = serde_json::Deserializer::from_str(text);
+    if let Ok(v) = T::deserialize(strict::Strict(&mut de)) {
+        if de.end().is_ok() {
+            return Ok(v);
+        }
     }
     let mut de = serde_json::Deserializer::from_str(text);
-    let out: T = serde_path_to_error::deserialize(&mut de).map_err(|e| {
+    let out: T = serde_path_to_error::deserialize(strict::Strict(&mut de)).map_err(|e| {
         let path = e.path().to_string();
         let mut field = if path == "." || path.is_empty() { name.to_string() } else { format!("{name}.{path}") };
         // serde buffers tagged enums, so a marked value inside one is reported at the enum:
@@ -424,6 +431,10 @@ fn locate_exception(value: &JsValue, name: &str, exception: &JsValue) -> String 
             }
             format!("{path}: {reason}")
         }
+        None if exception_words(exception).starts_with("RangeError") => format!(
+            "{name}: too large to copy ({}): an array or a string in it is far too long",
+            exception_words(exception)
+        ),
         None => format!("{name}: could not be read ({})", exception_words(exception)),
     }
 }
@@ -457,9 +468,23 @@ fn walk(v: &JsValue, path: &mut String, depth: usize, budget: &mut usize, seen: 
         Ok(k) => k,
         Err(e) => return Some(format!("reading it threw ({})", exception_words(&e))),
     };
+    // `own_keys` did not throw, so `v` is no revoked Proxy and `Array.isArray` cannot throw.
+    if Array::is_array(v) {
+        let length = Reflect::get(v, &JsValue::from_str("length")).ok().and_then(|l| l.as_f64()).unwrap_or(0.0);
+        if length > MAX_ARRAY_LENGTH {
+            return Some(format!("an array of length {length} is too long to read (the limit is {MAX_ARRAY_LENGTH:e} elements)"));
+        }
+    }
     seen.push(v.clone());
+    let object: &js_sys::Object = v.unchecked_ref();
     for key in keys.iter() {
         let Some(k) = key.as_string() else { continue };
+        // `JSON.stringify` reads each key's descriptor (a Proxy's `getOwnPropertyDescriptor`
+        // trap), then its value.
+        if let Err(e) = Reflect::get_own_property_descriptor(object, &key) {
+            push_key(path, &k);
+            return Some(format!("reading it threw ({})", exception_words(&e)));
+        }
         let child = match Reflect::get(v, &key) {
             Ok(c) => c,
             Err(e) => {
@@ -511,4 +536,209 @@ pub(crate) fn clip(s: &str, max: usize) -> String {
     let mut out: String = s.chars().take(max.saturating_sub(1)).collect();
     out.push('…');
     out
+}
+
+/// A deserializer wrapper that refuses to read a struct from a sequence.
+///
+/// serde's derived `Deserialize` of a struct accepts both a map and a sequence (the fields in
+/// declaration order), so `end: [1, 2, 3]` would silently become `{x: 1, y: 2, theta: 3}`.
+/// [`Strict`] wraps a deserializer and every nested one (through the visitors, sequence and map
+/// accessors and seeds it hands out) and answers a sequence given to a struct's visitor with
+/// serde's "invalid type: sequence, expected struct …" error. Arrays where the type is a
+/// sequence, a tuple or a fixed-size array (`[f64; 2]` points, `Vec<f64>` η, polygons) are read
+/// as before. Values that serde buffers first (internally tagged and untagged enums) are
+/// re-read by serde's own buffer, past this wrapper: there a struct may still come from a
+/// sequence.
+mod strict {
+    use serde::de::{self, DeserializeSeed, Deserializer, EnumAccess, MapAccess, SeqAccess, Unexpected, VariantAccess, Visitor};
+    use std::fmt;
+
+    /// The wrapped deserializer.
+    pub(super) struct Strict<D>(pub(super) D);
+    /// A wrapped visitor (`W<V>`), sequence or map accessor, enum or variant accessor, or seed.
+    pub(super) struct W<T>(T);
+    /// A struct's visitor: a sequence is an error. `fields` are the struct's keys (as serde
+    /// names them, after `rename_all`), for the message.
+    struct StructOnly<V> {
+        visitor: V,
+        fields: &'static [&'static str],
+    }
+
+    /// "an object {x, y, theta}" (or "an object" for a struct with many fields).
+    fn object_words(f: &mut fmt::Formatter<'_>, fields: &[&str]) -> fmt::Result {
+        let list = fields.join(", ");
+        if fields.is_empty() || list.len() > 60 {
+            f.write_str("an object")
+        } else {
+            write!(f, "an object {{{list}}}")
+        }
+    }
+
+    macro_rules! forward_deserialize {
+        ($($method:ident),*) => {$(
+            fn $method<V: Visitor<'de>>(self, visitor: V) -> Result<V::Value, Self::Error> {
+                self.0.$method(W(visitor))
+            }
+        )*};
+    }
+
+    impl<'de, D: Deserializer<'de>> Deserializer<'de> for Strict<D> {
+        type Error = D::Error;
+        forward_deserialize!(
+            deserialize_any, deserialize_bool, deserialize_i8, deserialize_i16, deserialize_i32, deserialize_i64,
+            deserialize_i128, deserialize_u8, deserialize_u16, deserialize_u32, deserialize_u64, deserialize_u128,
+            deserialize_f32, deserialize_f64, deserialize_char, deserialize_str, deserialize_string, deserialize_bytes,
+            deserialize_byte_buf, deserialize_option, deserialize_unit, deserialize_seq, deserialize_map,
+            deserialize_identifier, deserialize_ignored_any
+        );
+        fn deserialize_unit_struct<V: Visitor<'de>>(self, name: &'static str, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_unit_struct(name, W(visitor))
+        }
+        fn deserialize_newtype_struct<V: Visitor<'de>>(self, name: &'static str, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_newtype_struct(name, W(visitor))
+        }
+        fn deserialize_tuple<V: Visitor<'de>>(self, len: usize, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_tuple(len, W(visitor))
+        }
+        fn deserialize_tuple_struct<V: Visitor<'de>>(self, name: &'static str, len: usize, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_tuple_struct(name, len, W(visitor))
+        }
+        fn deserialize_struct<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            fields: &'static [&'static str],
+            visitor: V,
+        ) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_struct(name, fields, StructOnly { visitor: W(visitor), fields })
+        }
+        fn deserialize_enum<V: Visitor<'de>>(
+            self,
+            name: &'static str,
+            variants: &'static [&'static str],
+            visitor: V,
+        ) -> Result<V::Value, Self::Error> {
+            self.0.deserialize_enum(name, variants, W(visitor))
+        }
+        fn is_human_readable(&self) -> bool {
+            self.0.is_human_readable()
+        }
+    }
+
+    macro_rules! forward_visit {
+        ($($method:ident($ty:ty)),*) => {$(
+            fn $method<E: de::Error>(self, v: $ty) -> Result<Self::Value, E> {
+                self.0.$method(v)
+            }
+        )*};
+    }
+
+    impl<'de, V: Visitor<'de>> Visitor<'de> for W<V> {
+        type Value = V::Value;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            self.0.expecting(f)
+        }
+        forward_visit!(
+            visit_bool(bool), visit_i8(i8), visit_i16(i16), visit_i32(i32), visit_i64(i64), visit_i128(i128),
+            visit_u8(u8), visit_u16(u16), visit_u32(u32), visit_u64(u64), visit_u128(u128), visit_f32(f32),
+            visit_f64(f64), visit_char(char), visit_str(&str), visit_borrowed_str(&'de str), visit_string(String),
+            visit_bytes(&[u8]), visit_borrowed_bytes(&'de [u8]), visit_byte_buf(Vec<u8>)
+        );
+        fn visit_none<E: de::Error>(self) -> Result<Self::Value, E> {
+            self.0.visit_none()
+        }
+        fn visit_unit<E: de::Error>(self) -> Result<Self::Value, E> {
+            self.0.visit_unit()
+        }
+        fn visit_some<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+            self.0.visit_some(Strict(d))
+        }
+        fn visit_newtype_struct<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+            self.0.visit_newtype_struct(Strict(d))
+        }
+        fn visit_seq<A: SeqAccess<'de>>(self, seq: A) -> Result<Self::Value, A::Error> {
+            self.0.visit_seq(W(seq))
+        }
+        fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
+            self.0.visit_map(W(map))
+        }
+        fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Self::Value, A::Error> {
+            self.0.visit_enum(W(data))
+        }
+    }
+
+    /// serde_json reports a wrong type at a struct (a number, a string, null) with this
+    /// visitor's `expecting`, and hands it a sequence or a map.
+    impl<'de, V: Visitor<'de>> Visitor<'de> for StructOnly<V> {
+        type Value = V::Value;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            object_words(f, self.fields)
+        }
+        /// The one refusal: a struct is an object, never an array.
+        fn visit_seq<A: SeqAccess<'de>>(self, _seq: A) -> Result<Self::Value, A::Error> {
+            Err(de::Error::invalid_type(Unexpected::Seq, &self))
+        }
+        fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<Self::Value, A::Error> {
+            self.visitor.visit_map(map)
+        }
+        fn visit_enum<A: EnumAccess<'de>>(self, data: A) -> Result<Self::Value, A::Error> {
+            self.visitor.visit_enum(data)
+        }
+        fn visit_newtype_struct<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+            self.visitor.visit_newtype_struct(d)
+        }
+    }
+
+    impl<'de, A: SeqAccess<'de>> SeqAccess<'de> for W<A> {
+        type Error = A::Error;
+        fn next_element_seed<T: DeserializeSeed<'de>>(&mut self, seed: T) -> Result<Option<T::Value>, Self::Error> {
+            self.0.next_element_seed(W(seed))
+        }
+        fn size_hint(&self) -> Option<usize> {
+            self.0.size_hint()
+        }
+    }
+
+    impl<'de, A: MapAccess<'de>> MapAccess<'de> for W<A> {
+        type Error = A::Error;
+        fn next_key_seed<K: DeserializeSeed<'de>>(&mut self, seed: K) -> Result<Option<K::Value>, Self::Error> {
+            self.0.next_key_seed(W(seed))
+        }
+        fn next_value_seed<V: DeserializeSeed<'de>>(&mut self, seed: V) -> Result<V::Value, Self::Error> {
+            self.0.next_value_seed(W(seed))
+        }
+        fn size_hint(&self) -> Option<usize> {
+            self.0.size_hint()
+        }
+    }
+
+    impl<'de, A: EnumAccess<'de>> EnumAccess<'de> for W<A> {
+        type Error = A::Error;
+        type Variant = W<A::Variant>;
+        fn variant_seed<S: DeserializeSeed<'de>>(self, seed: S) -> Result<(S::Value, Self::Variant), Self::Error> {
+            self.0.variant_seed(W(seed)).map(|(v, variant)| (v, W(variant)))
+        }
+    }
+
+    impl<'de, A: VariantAccess<'de>> VariantAccess<'de> for W<A> {
+        type Error = A::Error;
+        fn unit_variant(self) -> Result<(), Self::Error> {
+            self.0.unit_variant()
+        }
+        fn newtype_variant_seed<S: DeserializeSeed<'de>>(self, seed: S) -> Result<S::Value, Self::Error> {
+            self.0.newtype_variant_seed(W(seed))
+        }
+        fn tuple_variant<V: Visitor<'de>>(self, len: usize, visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.tuple_variant(len, W(visitor))
+        }
+        fn struct_variant<V: Visitor<'de>>(self, fields: &'static [&'static str], visitor: V) -> Result<V::Value, Self::Error> {
+            self.0.struct_variant(fields, StructOnly { visitor: W(visitor), fields })
+        }
+    }
+
+    impl<'de, S: DeserializeSeed<'de>> DeserializeSeed<'de> for W<S> {
+        type Value = S::Value;
+        fn deserialize<D: Deserializer<'de>>(self, d: D) -> Result<Self::Value, D::Error> {
+            self.0.deserialize(Strict(d))
+        }
+    }
 }

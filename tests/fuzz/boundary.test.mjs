@@ -16,24 +16,11 @@ const COUNTS = { cheap: 10_000, expensive: 100 };
  * failing the run. Remove an entry when its fix lands: the campaign then guards it.
  */
 const KNOWN = [
-  { owner: 'options reader (src/wasm/parse.rs)', check: 'unnamed-field', re: /^options: could not be read \((RangeError: Invalid string length|Error: fuzz: \w+ trap)\)/ },
   { owner: 'velocity (src/velocity/)', check: 'contract', re: /^distance: profile reaches .* the vehicle reverses/, only: 'planVelocity' },
   { owner: 'velocity (src/velocity/)', check: 'long-message', re: /must be at least 1e-9 \(got 0\.0000/, only: 'planVelocity' },
   // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
   { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
-  // 10⁶ samples (the documented maximum) took 3–12 s on the loaded machine.
-  { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsPath' },
-  { owner: 'dubins (src/dubins/)', check: 'budget', re: /ms/, input: /samples=1000000/, only: 'dubinsAirplane' },
-  // Found after the merge of the new families (this session's closing note lists them):
-  { owner: 'agv (src/agv/)', check: 'contract', re: /end: heading/, only: 'agvInversion' },
-  { owner: 'agv (src/agv/)', check: 'long-message', re: /no speed profile along the forward path/, only: 'agvInversion' },
-  { owner: 'dubins (src/dubins/)', check: 'non-finite', re: /kappa/, input: /tiny-radius/, only: 'dubinsPath' },
-  { owner: 'dubins (src/dubins/)', check: 'contract', re: /end: heading/, input: /tiny-radius/, only: 'dubinsPath' },
   { owner: 'velocity (src/velocity/)', check: 'contract', re: /t runs from/, only: 'planVelocity' },
-  // benchCore's arguments are positional: a hostile whole argument is named by position, not field.
-  { owner: 'bench (src/wasm/bench.rs)', check: 'unnamed-field', re: /^benchCore: (name|iterations) must be/, only: 'benchCore' },
-  // serde reads a struct from a sequence: `end: [1, 2, 3]` is taken as x = 1, y = 2, theta = 3.
-  { owner: 'options reader (src/wasm/parse.rs)', check: 'contract', re: /is not/, input: /: (typed-array|array)\b/ },
 ];
 const known = (family, f) => KNOWN.find((k) => k.check === f.check && k.re.test(f.detail)
   && (!k.input || k.input.test(f.input)) && (!k.only || k.only === family.name));
@@ -86,9 +73,10 @@ for (const family of all) {
   });
 }
 
-// todo until the options reader bounds an array's length before copying it (11–20 s per call
-// on a loaded 2-core machine, every null visited by the slow path).
-test('sparse arrays of length 10⁶ and 2³² − 1 in any export: refused or read, without a hang', { todo: 'options reader' }, () => {
+// Length 2³² − 1 makes JSON.stringify throw at once (the reader then names the array and its
+// length); 10⁶ holes are 5 MB of JSON that the reader refuses at the first null (0.5–1 s on the
+// loaded 2-core machine).
+test('sparse arrays of length 10⁶ and 2³² − 1 in any export: refused or read, without a hang', () => {
   const slow = [];
   for (const [family, length] of all.filter((f) => !f.call).flatMap((f) => [[f, 1e6], [f, 2 ** 32 - 1]])) {
     const options = structuredClone(family.seeds[0]);

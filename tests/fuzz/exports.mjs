@@ -288,8 +288,10 @@ export function families(api) {
     // Functions without options: called with a hostile argument, they must ignore it.
     { name: 'parkingPresets', cost: 'cheap', seeds: [{ x: 1 }], contract: presetsContract, call: (fn, arg) => fn(arg) },
     { name: 'simulateTracking', cost: 'expensive', seeds: TRACKING },
-    // benchCore(name, options, iterations): the seed holds its three arguments.
-    { name: 'benchCore', cost: 'expensive', seeds: BENCH,
+    // benchCore(name, options, iterations): the seed holds its three arguments; a hostile
+    // whole seed makes each of them unusable, and the message names the first one it checks
+    // ("benchCore(name, options, iterations): name (the first argument) must be a string …").
+    { name: 'benchCore', cost: 'expensive', seeds: BENCH, rootNames: ['name', 'iterations'],
       call: (fn, arg) => fn(safeGet(arg, 'name'), safeGet(arg, 'options'), safeGet(arg, 'iterations')),
       contract: (r) => (typeof r === 'number' && r >= 0 ? null : `benchCore gives ${r}`) },
     { name: 'raceLine', cost: 'expensive', seeds: RACELINE },

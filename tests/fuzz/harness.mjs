@@ -297,13 +297,15 @@ export function nonFinite(v, path = 'result', seen = new Set()) {
 }
 
 /** Does `message` name one of the mutated fields? */
-export function namesField(message, mutations) {
+export function namesField(message, mutations, rootNames = []) {
   const words = new Set();
   // With a mutation that is valid in type (a finite number, a degenerate geometry) the error may
   // be about that one, whose field the message need not name ("the spline is too large").
   if (mutations.some((x) => !x.fieldSpecific)) return true;
   for (const m of mutations) {
-    if (m.path.length === 0) words.add('options');
+    // A hostile whole argument: the message may name the options or (for a function of
+    // positional arguments) the argument it could not use.
+    if (m.path.length === 0) for (const w of ['options', ...rootNames]) words.add(w);
     for (const p of m.path) {
       if (typeof p === 'number') words.add(`[${p}]`).add(`η${p + 1}`);
       else if (p.length > 0 && p.length <= 40) words.add(p);
@@ -401,7 +403,7 @@ export async function campaign(family, count, state) {
       } else {
         fig.errors[e.kind] += 1;
         if (e.message.length >= MAX_MESSAGE) finding('long-message', i, input, `${e.message.length} chars: ${e.message.slice(0, 120)}…`);
-        if (e.kind === 'invalid-input' && !namesField(e.message, input.mutations)) finding('unnamed-field', i, input, e.message);
+        if (e.kind === 'invalid-input' && !namesField(e.message, input.mutations, family.rootNames)) finding('unnamed-field', i, input, e.message);
         if (/JsValue\(|expected (f64|usize|u32|struct|a sequence|tuple)|invalid type: /.test(e.message)) finding('rust-message', i, input, e.message);
       }
     } else {

@@ -137,3 +137,75 @@ fn typed_arrays_are_accepted_where_arrays_of_numbers_are_expected() {
     let r = wasm::dubins_path(o).expect("undefined samples");
     assert_eq!(get(&r, "x").unchecked_into::<js_sys::Float64Array>().length(), 200);
 }
+
+/// `JSON.parse(json)` with `key` of the object at `path` replaced by `value` (a JS expression).
+fn with_value(json: &str, path: &[&str], expr: &str) -> JsValue {
+    let o = js(json);
+    let mut holder = o.clone();
+    for k in &path[..path.len() - 1] {
+        holder = get(&holder, k);
+    }
+    let v = Function::new_no_args(&format!("return {expr};")).call0(&JsValue::UNDEFINED).expect(expr);
+    Reflect::set(&holder, &path[path.len() - 1].into(), &v).expect("set");
+    o
+}
+
+#[wasm_bindgen_test]
+fn a_struct_is_never_read_from_an_array() {
+    // serde reads a struct from a sequence: `goal: [4, 4, 1.57]` was taken as x = 4, y = 4,
+    // theta = 1.57 (fuzz finding of issue #10). Arrays and typed arrays where an object is
+    // expected are now an error that names the field and lists the keys.
+    for expr in ["[4, 4, 1.5707963267948966]", "new Float64Array([4, 4, 1.5707963267948966])", "[]", "[[1, 2]]"] {
+        let e = wasm::dubins_path(with_value(PATH, &["goal"], expr)).expect_err(expr);
+        assert_eq!(kind(&e), "invalid-input", "{expr}");
+        assert_eq!(message(e), "options.goal: expected an object {x, y, theta}, got an array", "{expr}");
+    }
+    let eta = r#"{"start":{"x":0,"y":0,"theta":0},"end":{"x":10,"y":4,"theta":0.5},"eta":[11,11]}"#;
+    let m = message(wasm::eta3_spline(with_value(eta, &["end"], "new Float32Array([1, 2, 3, 4, 5, 6])")).expect_err("typed array"));
+    assert!(m.starts_with("options.end: expected an object {x, y, theta, "), "{m}");
+    assert!(m.ends_with("got an array"), "{m}");
+    let agv = r#"{"start":{"x":0,"y":0,"theta":0,"v":1,"a":-1},"end":{"x":16,"y":8,"theta":0,"v":3},"wheelbase":1.1,"vMax":3,"aMax":1,"jMax":0.5}"#;
+    let m = message(wasm::agv_inversion(with_value(agv, &["start"], "[0, 0, 0, 1, -1]")).expect_err("array"));
+    assert!(m.starts_with("options.start: expected an object {x, y, theta, v, a, delta, deltaRate}"), "{m}");
+    // A wrong type at a struct names its keys too.
+    let m = message(wasm::dubins_path(with_value(PATH, &["start"], "'origin'")).expect_err("string"));
+    assert_eq!(m, "options.start: expected an object {x, y, theta}, got a string");
+    // Fields that take arrays still do: η as an array or a typed array (the polygons, points
+    // and grids of the other exports are read by their own tests in this suite).
+    assert!(wasm::eta3_spline(with_value(eta, &["eta"], "new Float64Array([11, 11])")).is_ok());
+    assert!(wasm::eta3_spline(js(eta)).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn every_proxy_trap_that_the_copy_meets_is_named() {
+    // A `getOwnPropertyDescriptor` trap (JSON.stringify reads each key's descriptor) was not
+    // located: "options: could not be read (Error: …)".
+    for trap in ["get", "ownKeys", "getOwnPropertyDescriptor"] {
+        let handler = Object::new();
+        Reflect::set(&handler, &trap.into(), &Function::new_no_args("throw new Error('fuzz trap')")).expect("set");
+        let proxy = Proxy::new(&js(r#"{"x":4,"y":4,"theta":0}"#), &handler);
+        let o = js(PATH);
+        Reflect::set(&o, &"goal".into(), &proxy).expect("set");
+        let e = wasm::dubins_path(o).expect_err(trap);
+        assert_eq!(kind(&e), "invalid-input");
+        let m = message(e);
+        assert!(m.starts_with("options.goal"), "{trap}: {m}");
+        assert!(m.contains("fuzz trap"), "{trap}: {m}");
+    }
+    assert!(wasm::dubins_path(js(PATH)).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn dubins_sample_counts_stop_at_the_documented_maximum() {
+    // 10⁶ samples (the former maximum) took 3–12 s per call; the maximum is now 10⁵.
+    let e = wasm::dubins_path(with_value(PATH, &["samples"], "1e6")).expect_err("1e6 samples");
+    assert_eq!(message(e), "samples must be between 2 and 100000 (got 1000000)");
+    let r = wasm::dubins_path(with_value(PATH, &["samples"], "1e5")).expect("1e5 samples");
+    assert_eq!(get(&r, "x").unchecked_into::<js_sys::Float64Array>().length(), 100_000);
+    let plane = r#"{"start":{"x":0,"y":0,"z":0,"theta":0},"goal":{"x":400,"y":300,"z":250,"theta":3.14159},"radius":80,"speed":20,"climbRate":2,"samples":1000000}"#;
+    assert_eq!(message(wasm::dubins_airplane(js(plane)).expect_err("1e6")), "samples must be between 2 and 100000 (got 1000000)");
+    // A radius too small to represent, between equal points, is refused by name.
+    let tiny = with_value(r#"{"start":{"x":1,"y":1,"theta":0},"goal":{"x":1,"y":1,"theta":2},"radius":1}"#, &["radius"], "5e-324");
+    let m = message(wasm::dubins_path(tiny).expect_err("tiny radius"));
+    assert!(m.starts_with("radius must be at least 1e-6 m (got 5e-324)"), "{m}");
+}
