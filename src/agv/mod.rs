@@ -12,7 +12,12 @@
 //! 4. the minimum-time speed profile of the front wheel along Γf ([`crate::velocity::plan`],
 //!    exact solver, `vMin = 0`);
 //! 5. the steering at every time, `δ(t) = atan(l κ(u(t)))` and `δ̇(t) = l v cos³ δ κ′`, with
-//!    `u(t)` from `S_f(u) = s(t)`, plus the rear speed `v cos δ` and the pose `(p(u), arg p′(u))`.
+//!    `u(t)` from `S_f(u) = s(t)`, plus the rear speed `v cos δ` and the pose `(p(u), arg p′(u))`;
+//! 6. the result is verified ([`AgvInversion::verify`]: end poses and speeds, 0 ≤ v ≤ vMax)
+//!    before it is returned; a failure is a `numerical` error, never a wrong trajectory. The
+//!    speed plan reaches sf only to the solver's tolerance (1e-10 relative), which on a path of
+//!    10⁸ m swinging fast at its end was a visible heading error; s(t) is therefore mapped onto
+//!    [0, sf] exactly (a factor 1 ± 1e-8 at most), so the last sample is the end state.
 //!
 //! The thesis example (§4.5) is [`AgvRequest::thesis_example`]: sf = 19.1175 m,
 //! tf = 10.650285 s (continuous optimum; the thesis' 10.64 s is below this bound, erratum E11),
@@ -26,6 +31,9 @@
 //! let mid = inv.state_at(5.0);
 //! assert!(mid.delta.abs() < 0.21);
 //! ```
+
+// `!(x <= limit)` is deliberate in the checks: it is also true when x is NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod forward;
 pub mod model;
