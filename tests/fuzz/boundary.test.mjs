@@ -54,9 +54,14 @@ test('every export is fuzzed', () => {
   assert.deepEqual(exported.filter((k) => !listed.has(k)), [], 'add the new export to tests/fuzz/exports.mjs');
 });
 
+// `KINOLAB_FUZZ_FAMILIES=agvInversion,dubinsPath` runs the campaign of those exports only (a
+// long run of the exports a change touched; the other tests still run).
+const FAMILIES = process.env.KINOLAB_FUZZ_FAMILIES ? new Set(process.env.KINOLAB_FUZZ_FAMILIES.split(',')) : null;
+
 for (const family of all) {
   const count = Math.ceil(COUNTS[family.cost] * MULT);
-  test(`${family.name}: ${count} mutated inputs`, async () => {
+  const skip = FAMILIES && !FAMILIES.has(family.name) ? 'not in KINOLAB_FUZZ_FAMILIES' : false;
+  test(`${family.name}: ${count} mutated inputs`, { skip }, async () => {
     const fig = await campaign(family, count, state);
     figures.push(fig);
     const errs = Object.entries(fig.errors).map(([k, n]) => `${k} ${n}`).join(', ');
