@@ -39,6 +39,8 @@ const MAX_ARRAY_LENGTH: f64 = 1e7;
 const MAX_MARKED_DEPTH: usize = 100;
 /// Nor are values longer than this as JSON (bytes).
 const MAX_MARKED_LEN: usize = 1 << 18;
+/// Options shorter than this as JSON (bytes) are always read through the marking copy.
+const MAX_PLAIN_ONLY: usize = 1 << 14;
 /// Marks a value that JSON cannot carry (`\u{1}NaN`, `\u{1}a function`, …).
 const MARK: char = '\u{1}';
 
@@ -111,7 +113,10 @@ fn parse_value<T: DeserializeOwned>(value: &JsValue, name: &str) -> Result<T, Er
         Ok(text) => String::from(text),
         Err(exception) => return Err(invalid(locate_exception(value, name, &exception))),
     };
-    let fast = if text.contains("null") { None } else { Some(from_json::<T>(&text, name)) };
+    // `JSON.stringify` drops a key whose value is a function or a symbol, so the plain copy
+    // would take `method: Symbol()` as "not given": options up to MAX_PLAIN_ONLY bytes (all
+    // but the big arrays) always take the marking copy below, which costs a few µs for them.
+    let fast = if text.contains("null") || text.len() <= MAX_PLAIN_ONLY { None } else { Some(from_json::<T>(&text, name)) };
     let fast_error = match fast {
         Some(Ok(v)) => return Ok(v),
         Some(Err(e)) => Some(e),

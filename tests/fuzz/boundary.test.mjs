@@ -21,9 +21,6 @@ const KNOWN = [
   // One preset's search took 18 s on the loaded 2-core machine (8 s in an earlier run).
   { owner: 'parking (src/parking/)', check: 'budget', re: /ms/, only: 'planParking' },
   { owner: 'velocity (src/velocity/)', check: 'contract', re: /t runs from/, only: 'planVelocity' },
-  // JSON.stringify drops a key whose value is a symbol or a function, so the reader's fast path
-  // takes it as not given: raceLine's `method: Symbol()` ran the default OCP (14.7 s loaded).
-  { owner: 'options reader (src/wasm/parse.rs)', check: 'budget', re: /ms/, input: /: (symbol|function)\b/, only: 'raceLine' },
 ];
 const known = (family, f) => KNOWN.find((k) => k.check === f.check && k.re.test(f.detail)
   && (!k.input || k.input.test(f.input)) && (!k.only || k.only === family.name));

@@ -209,3 +209,16 @@ fn dubins_sample_counts_stop_at_the_documented_maximum() {
     let m = message(wasm::dubins_path(tiny).expect_err("tiny radius"));
     assert!(m.starts_with("radius must be at least 1e-6 m (got 5e-324)"), "{m}");
 }
+
+#[wasm_bindgen_test]
+fn a_symbol_or_a_function_is_never_taken_as_not_given() {
+    // JSON.stringify drops such a key: `samples: Symbol()` was read as the default 200 samples
+    // (and raceLine's `method: Symbol()` ran its default OCP for seconds).
+    for (expr, got) in [("Symbol('s')", "a symbol"), ("() => 1", "a function")] {
+        let e = wasm::dubins_path(with_value(PATH, &["samples"], expr)).expect_err(expr);
+        assert_eq!(kind(&e), "invalid-input");
+        assert_eq!(message(e), format!("options.samples: expected a whole number >= 0, got {got}"));
+    }
+    // `undefined` still means "not given".
+    assert!(wasm::dubins_path(with_value(PATH, &["samples"], "undefined")).is_ok());
+}
