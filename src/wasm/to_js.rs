@@ -252,49 +252,28 @@ impl SeqSer {
     }
 }
 
-impl ser::SerializeSeq for SeqSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
-        self.push(v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
+/// The four sequence-like serde traits, all building an array.
+macro_rules! seq_like {
+    ($($tr:ident::$method:ident),*) => {$(
+        impl ser::$tr for SeqSer {
+            type Ok = JsValue;
+            type Error = SerError;
+            fn $method<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
+                self.push(v)
+            }
+            fn end(self) -> Result<JsValue, SerError> {
+                self.done()
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeTuple for SeqSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_element<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
-        self.push(v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
-}
-
-impl ser::SerializeTupleStruct for SeqSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
-        self.push(v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
-}
-
-impl ser::SerializeTupleVariant for SeqSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
-        self.push(v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
-}
+seq_like!(
+    SerializeSeq::serialize_element,
+    SerializeTuple::serialize_element,
+    SerializeTupleStruct::serialize_field,
+    SerializeTupleVariant::serialize_field
+);
 
 struct MapSer {
     obj: Object,
@@ -336,27 +315,23 @@ impl StructSer {
     }
 }
 
-impl ser::SerializeStruct for StructSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, k: &'static str, v: &T) -> Result<(), SerError> {
-        self.field(k, v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
+/// The two struct-like serde traits, both building an object.
+macro_rules! struct_like {
+    ($($tr:ident),*) => {$(
+        impl ser::$tr for StructSer {
+            type Ok = JsValue;
+            type Error = SerError;
+            fn serialize_field<T: Serialize + ?Sized>(&mut self, k: &'static str, v: &T) -> Result<(), SerError> {
+                self.field(k, v)
+            }
+            fn end(self) -> Result<JsValue, SerError> {
+                self.done()
+            }
+        }
+    )*};
 }
 
-impl ser::SerializeStructVariant for StructSer {
-    type Ok = JsValue;
-    type Error = SerError;
-    fn serialize_field<T: Serialize + ?Sized>(&mut self, k: &'static str, v: &T) -> Result<(), SerError> {
-        self.field(k, v)
-    }
-    fn end(self) -> Result<JsValue, SerError> {
-        self.done()
-    }
-}
+struct_like!(SerializeStruct, SerializeStructVariant);
 
 /// Collects the numbers of a [`Samples`] (a sequence of `f64`).
 struct Collect(Vec<f64>);
