@@ -276,24 +276,22 @@ impl<'g> Planner<'g> {
         self.run(tile, x0, false, true)
     }
 
-    fn run(&mut self, tile: &Tile, x0: &State, record: bool, open_loop: bool) -> std::result::Result<Outcome, Infeasible> {
+    /// The feasibility screens every tile passes first (speed recursion, non-empty target sets),
+    /// counted: the speed bounds, the edges and the effective target sets.
+    #[allow(clippy::type_complexity)]
+    fn screen(&mut self, tile: &Tile) -> std::result::Result<(SpeedBounds, Vec<Edge>, Vec<Rc<TargetSet>>), Infeasible> {
         self.counters.tiles += 1;
-        let (sb, edges) = match self.bounds(tile) {
-            Ok(v) => v,
-            Err(e) => {
-                if matches!(e, Infeasible::SpeedInterval(_)) {
-                    self.counters.speed_rejects += 1;
-                }
-                return Err(e);
+        let (sb, edges) = self.bounds(tile).inspect_err(|e| {
+            if matches!(e, Infeasible::SpeedInterval(_)) {
+                self.counters.speed_rejects += 1;
             }
-        };
-        let sets = match self.target_sets(tile) {
-            Ok(s) => s,
-            Err(e) => {
-                self.counters.target_rejects += 1;
-                return Err(e);
-            }
-        };
+        })?;
+        let sets = self.target_sets(tile).inspect_err(|_| self.counters.target_rejects += 1)?;
+        Ok((sb, edges, sets))
+    }
+
+    fn run(&mut self, tile: &Tile, x0: &State, record: bool, open_loop: bool) -> std::result::Result<Outcome, Infeasible> {
+        let (sb, edges, sets) = self.screen(tile)?;
         let key: MemoKey = (
             tile.entry,
             tile.cells[0],
@@ -667,23 +665,7 @@ impl<'g> Planner<'g> {
     /// target box's centre for a start tile) at the largest acceleration f_lon, capped by the
     /// edge speed bound and, in a turn, by √(f_lat·d/2). Returns (A, the state on edge j1|j2).
     pub fn estimate(&mut self, tile: &Tile, x0: &State) -> std::result::Result<(f64, State), Infeasible> {
-        self.counters.tiles += 1;
-        let (sb, edges) = match self.bounds(tile) {
-            Ok(v) => v,
-            Err(e) => {
-                if matches!(e, Infeasible::SpeedInterval(_)) {
-                    self.counters.speed_rejects += 1;
-                }
-                return Err(e);
-            }
-        };
-        let sets = match self.target_sets(tile) {
-            Ok(s) => s,
-            Err(e) => {
-                self.counters.target_rejects += 1;
-                return Err(e);
-            }
-        };
+        let (sb, edges, sets) = self.screen(tile)?;
         let bx = sets[1].inner_box().ok_or(Infeasible::EmptyTarget(1))?;
         let d = self.grid.cell_size();
         let j1 = tile.cells[0];
