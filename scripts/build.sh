@@ -6,6 +6,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --lib --release --target wasm32-unknown-unknown
+rm -rf pkg/snippets
 wasm-bindgen --target web --out-dir pkg --out-name kinolab \
   "${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
 raw=$(stat -c %s pkg/kinolab_bg.wasm)
@@ -58,7 +59,7 @@ cat > pkg/package.json <<EOF
     "./kinolab_bg.wasm": "./kinolab_bg.wasm",
     "./package.json": "./package.json"
   },
-  "files": ["index.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "README.md"],
+  "files": ["index.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "snippets", "README.md"],
   "sideEffects": ["./node.js"]
 }
 EOF
@@ -72,6 +73,7 @@ rm -rf dist
 mkdir -p dist/pkg dist/vendor/uplot
 cp -r www/. dist/
 cp pkg/*.js pkg/*.d.ts pkg/kinolab_bg.wasm pkg/package.json dist/pkg/
+cp -r pkg/snippets dist/pkg/
 [ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
 cp -r node_modules/uplot/dist dist/vendor/uplot/dist
 cp node_modules/uplot/LICENSE dist/vendor/uplot/ 2>/dev/null || true

@@ -20,6 +20,7 @@ mod parse;
 mod tracking;
 mod raceline;
 mod tiles;
+mod tape;
 mod to_js;
 mod trailer;
 mod velocity;

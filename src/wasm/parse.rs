@@ -11,15 +11,14 @@
 //! - a message names the field, says the expected type in words and describes the received
 //!   value by its type, never by echoing it; it is at most [`MAX_MESSAGE`] characters.
 //!
-//! `JSON.stringify` turns `NaN` and `±Infinity` into `null` and typed arrays into objects. The
-//! fast path parses the plain JSON; only when that fails, or when the text holds a `null`
-//! (which may have been a `NaN`), is the value copied again with a replacer that marks
-//! non-finite numbers, functions, symbols and `BigInt`s and turns typed arrays into arrays, so
-//! that `radius: NaN` is reported as NaN and a `Float64Array` is accepted where an array of
-//! numbers is expected.
+//! The copy (`copyOptions` in `glue.js`, one call) is a plain `JSON.stringify` for plain data;
+//! anything else (NaN, ±Infinity, functions, symbols, `BigInt`s, typed arrays, objects with a
+//! `toJSON`) is copied with a JS replacer that marks what JSON would lose, so that
+//! `radius: NaN` is reported as NaN (not as `null`), a symbol is not taken as "not given", and
+//! a `Float64Array` is accepted where an array of numbers is expected.
 
 use crate::error::Error;
-use js_sys::{Array, ArrayBuffer, Function, JsString, Reflect, JSON};
+use js_sys::{Array, ArrayBuffer, Function, JsString, Reflect};
 use serde::de::DeserializeOwned;
 use std::fmt::Write as _;
 use wasm_bindgen::prelude::*;
@@ -35,58 +34,17 @@ const WALK_NODES: usize = 20_000;
 /// Arrays longer than this are named by the walk when the copy fails (`JSON.stringify` gives
 /// up on a sparse array of length 2³² − 1 with "Invalid string length").
 const MAX_ARRAY_LENGTH: f64 = 1e7;
-/// Values nested deeper than this (as JSON) are not copied a second time with the replacer.
+/// How deep the search for a marked value in the JSON text goes.
 const MAX_MARKED_DEPTH: usize = 100;
-/// Nor are values longer than this as JSON (bytes).
-const MAX_MARKED_LEN: usize = 1 << 18;
-/// Options shorter than this as JSON (bytes) are always read through the marking copy.
-const MAX_PLAIN_ONLY: usize = 1 << 14;
 /// Marks a value that JSON cannot carry (`\u{1}NaN`, `\u{1}a function`, …).
 const MARK: char = '\u{1}';
 
-thread_local! {
-    /// The `JSON.stringify` replacer of the slow path, made once per instance.
-    static REPLACER: Closure<dyn FnMut(JsValue, JsValue) -> JsValue> =
-        Closure::new(|_key: JsValue, value: JsValue| replace(value));
-    /// `Array.from`, called through the catching `Reflect.apply` (a typed array's iterator
-    /// may have been replaced by one that throws).
-    static ARRAY_FROM: JsValue = Reflect::get(&Array::new().constructor(), &JsValue::from_str("from"))
-        .unwrap_or(JsValue::UNDEFINED);
-}
-
-fn replace(value: JsValue) -> JsValue {
-    if let Some(x) = value.as_f64() {
-        return if x.is_finite() {
-            value
-        } else if x.is_nan() {
-            JsValue::from_str("\u{1}NaN")
-        } else if x > 0.0 {
-            JsValue::from_str("\u{1}Infinity")
-        } else {
-            JsValue::from_str("\u{1}-Infinity")
-        };
-    }
-    if value.is_function() {
-        return JsValue::from_str("\u{1}a function");
-    }
-    if value.is_symbol() {
-        return JsValue::from_str("\u{1}a symbol");
-    }
-    if value.is_bigint() {
-        return JsValue::from_str("\u{1}a BigInt");
-    }
-    // `ArrayBuffer.isView` only reads an internal slot: it never throws, not even on a Proxy.
-    // The replacer runs inside `JSON.stringify`, so nothing here may throw: every JS call
-    // below is a type test or a catching call.
-    if ArrayBuffer::is_view(&value) {
-        let args = Array::of1(&value);
-        let copied = ARRAY_FROM.with(|f| match f.dyn_ref::<Function>() {
-            Some(f) => Reflect::apply(f, &JsValue::UNDEFINED, &args).ok(),
-            None => None,
-        });
-        return copied.unwrap_or_else(|| JsValue::from_str("\u{1}a typed array that could not be read"));
-    }
-    value
+#[wasm_bindgen(module = "/src/wasm/glue.js")]
+extern "C" {
+    /// The options as JSON text (plain data by one `JSON.stringify`, anything else with the
+    /// marking replacer), or the exception the copy threw.
+    #[wasm_bindgen(catch, js_name = copyOptions)]
+    fn copy_options(value: &JsValue) -> Result<JsValue, JsValue>;
 }
 
 /// Reads an export's options into `T`, strictly (see the module docs). Every failure is an
@@ -107,60 +65,15 @@ fn parse_value<T: DeserializeOwned>(value: &JsValue, name: &str) -> Result<T, Er
     if !value.is_object() || value.is_function() {
         return Err(invalid(format!("{name}: expected an object, got {}", js_type(value))));
     }
-    // Fast path: plain JSON, parsed once. A copy that throws (a getter, a Proxy trap, a cycle,
-    // a BigInt) is located by a walk that makes catching calls only.
-    let text = match JSON::stringify(value) {
-        Ok(text) => String::from(text),
-        Err(exception) => return Err(invalid(locate_exception(value, name, &exception))),
-    };
-    // `JSON.stringify` drops a key whose value is a function or a symbol, so the plain copy
-    // would take `method: Symbol()` as "not given": options up to MAX_PLAIN_ONLY bytes (all
-    // but the big arrays) always take the marking copy below, which costs a few µs for them.
-    let fast = if text.contains("null") || text.len() <= MAX_PLAIN_ONLY { None } else { Some(from_json::<T>(&text, name)) };
-    let fast_error = match fast {
-        Some(Ok(v)) => return Ok(v),
-        Some(Err(e)) => Some(e),
-        None => None,
-    };
-    // Slow path: the marking copy gives the precise reason (or succeeds, e.g. typed arrays).
-    // Deep values skip it: the replacer then runs at a depth where the JS stack may overflow
-    // while one of its (wasm) frames is live.
-    // Deep or large values skip it too: the replacer costs a wasm call per value (a sparse
-    // array of 10⁶ holes would take seconds).
-    if json_depth(&text) > MAX_MARKED_DEPTH || text.len() > MAX_MARKED_LEN {
-        return Err(fast_error.unwrap_or_else(|| from_json::<T>(&text, name).err().unwrap_or_else(|| invalid(format!("{name}: could not be read")))));
+    // One copy in JavaScript (glue.js), parsed once; a copy that throws (a getter, a Proxy
+    // trap, a cycle) is located by a walk that makes catching calls only.
+    match copy_options(value) {
+        Ok(text) => match text.as_string() {
+            Some(text) => from_json::<T>(&text, name),
+            None => Err(invalid(format!("{name}: could not be read"))),
+        },
+        Err(exception) => Err(invalid(locate_exception(value, name, &exception))),
     }
-    let marked = REPLACER.with(|r| JSON::stringify_with_replacer(value, r.as_ref().unchecked_ref()));
-    match marked {
-        Ok(text) => from_json::<T>(&String::from(text), name),
-        Err(exception) => Err(fast_error.unwrap_or_else(|| invalid(locate_exception(value, name, &exception)))),
-    }
-}
-
-/// The deepest nesting of arrays and objects in a JSON text.
-fn json_depth(text: &str) -> usize {
-    let (mut depth, mut max, mut in_string, mut escaped) = (0usize, 0usize, false, false);
-    for b in text.bytes() {
-        if in_string {
-            match b {
-                _ if escaped => escaped = false,
-                b'\\' => escaped = true,
-                b'"' => in_string = false,
-                _ => {}
-            }
-            continue;
-        }
-        match b {
-            b'"' => in_string = true,
-            b'[' | b'{' => {
-                depth += 1;
-                max = max.max(depth);
-            }
-            b']' | b'}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-    }
-    max
 }
 
 fn invalid(message: String) -> Error {
