@@ -88,14 +88,8 @@ fn from_json<T: DeserializeOwned>(text: &str, name: &str) -> Result<T, Error> {
             MAX_JSON >> 20
         )));
     }
-    // Plain serde_json first (through [`strict::Strict`], which refuses a struct written as
-    // an array); the path-tracking pass runs only to explain a failure.
-    let mut de = serde_json::Deserializer::from_str(text);
-    if let Ok(v) = T::deserialize(strict::Strict(&mut de)) {
-        if de.end().is_ok() {
-            return Ok(v);
-        }
-    }
+    // One pass, tracking the path (through [`strict::Strict`], which refuses a struct written
+    // as an array): a second, plain pass would double the code of every options type.
     let mut de = serde_json::Deserializer::from_str(text);
     let out: T = serde_path_to_error::deserialize(strict::Strict(&mut de)).map_err(|e| {
         let path = e.path().to_string();
