@@ -108,6 +108,13 @@ pub mod check {
         }
     }
 
+    /// Runs `check` with the field name `name()` built only when the check fails, so that a
+    /// call that passes formats nothing (names like `start.x` or `η3` are built per call):
+    /// `check::named(|| format!("{which}.x"), |n| check::finite(n, x))`.
+    pub fn named<T>(name: impl FnOnce() -> String, check: impl Fn(&str) -> Result<T>) -> Result<T> {
+        check("").or_else(|_| check(&name()))
+    }
+
     /// `value` must be finite with `|value| <= limit`. Guards against values so large that the
     /// arithmetic downstream overflows.
     pub fn bounded(name: &str, value: f64, limit: f64) -> Result<f64> {

@@ -124,7 +124,7 @@ fn validate_state(which: &str, s: &AgvState, v_max: f64, a_max: f64) -> Result<(
         ("delta", s.delta),
         ("deltaRate", s.delta_rate),
     ] {
-        check::bounded(&format!("{which}.{name}"), v, INPUT_LIMIT)?;
+        check::named(|| format!("{which}.{name}"), |n| check::bounded(n, v, INPUT_LIMIT))?;
     }
     if s.delta.abs() >= FRAC_PI_2 {
         return Err(Error::invalid(format!(

@@ -130,8 +130,8 @@ impl Scene {
             }
             let mut v = Vec::with_capacity(poly.len());
             for (k, p) in poly.iter().enumerate() {
-                let x = check::bounded(&format!("{name}, vertex {} x", k + 1), p[0], COORD_LIMIT)?;
-                let y = check::bounded(&format!("{name}, vertex {} y", k + 1), p[1], COORD_LIMIT)?;
+                let x = check::named(|| format!("{name}, vertex {} x", k + 1), |n| check::bounded(n, p[0], COORD_LIMIT))?;
+                let y = check::named(|| format!("{name}, vertex {} y", k + 1), |n| check::bounded(n, p[1], COORD_LIMIT))?;
                 v.push(DVec2::new(x, y));
             }
             // Drop repeated consecutive vertices (and a closing copy of the first).

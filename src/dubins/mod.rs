@@ -210,7 +210,7 @@ pub(crate) fn check_coordinate(name: &str, field: &str, value: f64, limit: f64) 
     if value.abs() <= limit {
         return Ok(());
     }
-    check::bounded(&format!("{name}.{field}"), value, limit).map(|_| ())
+    check::named(|| format!("{name}.{field}"), |n| check::bounded(n, value, limit)).map(|_| ())
 }
 
 /// Validate a planar pose; `name` is used in messages ("start", "goal").

@@ -40,7 +40,7 @@ impl EndpointData {
             ("dkappa", self.dkappa),
             ("ddkappa", self.ddkappa),
         ] {
-            check::finite(&format!("{which}.{name}"), v)?;
+            check::named(|| format!("{which}.{name}"), |n| check::finite(n, v))?;
         }
         Ok(())
     }

@@ -109,8 +109,8 @@ impl EtaSpline {
         start.validate("start")?;
         end.validate("end")?;
         for (which, p) in [("start", &start), ("end", &end)] {
-            check::bounded(&format!("{which}.x"), p.x, MAX_SIZE)?;
-            check::bounded(&format!("{which}.y"), p.y, MAX_SIZE)?;
+            check::named(|| format!("{which}.x"), |n| check::bounded(n, p.x, MAX_SIZE))?;
+            check::named(|| format!("{which}.y"), |n| check::bounded(n, p.y, MAX_SIZE))?;
         }
         if eta.len() != 2 && eta.len() != order.eta_len() {
             return Err(Error::invalid(format!(
@@ -122,7 +122,7 @@ impl EtaSpline {
         }
         let mut e = [0.0; 8];
         for (i, &v) in eta.iter().enumerate() {
-            e[i] = check::finite(&format!("η{}", i + 1), v)?;
+            e[i] = check::named(|| format!("η{}", i + 1), |n| check::finite(n, v))?;
         }
         check::positive("η1", e[0])?;
         check::positive("η2", e[1])?;

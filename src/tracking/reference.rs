@@ -68,8 +68,8 @@ impl SplineReference {
     pub fn new(points: &[[f64; 2]], speed: f64) -> Result<Self> {
         check::count("reference.points (number of control points)", points.len(), MIN_POINTS, MAX_POINTS)?;
         for (i, p) in points.iter().enumerate() {
-            check::bounded(&format!("reference.points[{i}][0]"), p[0], MAX_COORD)?;
-            check::bounded(&format!("reference.points[{i}][1]"), p[1], MAX_COORD)?;
+            check::named(|| format!("reference.points[{i}][0]"), |n| check::bounded(n, p[0], MAX_COORD))?;
+            check::named(|| format!("reference.points[{i}][1]"), |n| check::bounded(n, p[1], MAX_COORD))?;
         }
         check::positive("reference.speed", speed)?;
         check::bounded("reference.speed", speed, MAX_COORD)?;

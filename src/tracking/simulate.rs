@@ -62,8 +62,8 @@ impl Controller {
 fn validate_noise(noise: &Noise) -> Result<()> {
     let amp = |a: &[f64; 4]| -> Result<()> {
         for (i, v) in a.iter().enumerate() {
-            check::non_negative(&format!("noise.amplitude[{i}]"), *v)?;
-            check::bounded(&format!("noise.amplitude[{i}]"), *v, 1e3)?;
+            check::named(|| format!("noise.amplitude[{i}]"), |n| check::non_negative(n, *v))?;
+            check::named(|| format!("noise.amplitude[{i}]"), |n| check::bounded(n, *v, 1e3))?;
         }
         Ok(())
     };
@@ -79,7 +79,7 @@ fn validate_noise(noise: &Noise) -> Result<()> {
             }
             for (i, row) in values.iter().enumerate() {
                 for (c, v) in row.iter().enumerate() {
-                    check::bounded(&format!("noise.values[{i}][{c}]"), *v, 1e3)?;
+                    check::named(|| format!("noise.values[{i}][{c}]"), |n| check::bounded(n, *v, 1e3))?;
                 }
             }
             Ok(())
@@ -140,20 +140,20 @@ fn validate(req: &Request) -> Result<Validated> {
     }
     let per = (per_f as usize).max(1);
     for (i, g) in req.gains.iter().enumerate() {
-        check::positive(&format!("gains[{i}]"), *g)?;
-        check::bounded(&format!("gains[{i}]"), *g, 1e4)?;
+        check::named(|| format!("gains[{i}]"), |n| check::positive(n, *g))?;
+        check::named(|| format!("gains[{i}]"), |n| check::bounded(n, *g, 1e4))?;
     }
     for (i, o) in req.initial_offset.iter().enumerate() {
-        check::bounded(&format!("initialOffset[{i}]"), *o, MAX_COORD)?;
+        check::named(|| format!("initialOffset[{i}]"), |n| check::bounded(n, *o, MAX_COORD))?;
     }
     if req.kicks.len() > 10_000 {
         return Err(Error::invalid(format!("kicks has {} entries; at most 10000 are accepted", req.kicks.len())));
     }
     for (i, k) in req.kicks.iter().enumerate() {
-        check::bounded(&format!("kicks[{i}].t"), k.t, 1e6)?;
-        check::bounded(&format!("kicks[{i}].dx"), k.dx, MAX_COORD)?;
-        check::bounded(&format!("kicks[{i}].dy"), k.dy, MAX_COORD)?;
-        check::bounded(&format!("kicks[{i}].dtheta"), k.dtheta, 1e3)?;
+        check::named(|| format!("kicks[{i}].t"), |n| check::bounded(n, k.t, 1e6))?;
+        check::named(|| format!("kicks[{i}].dx"), |n| check::bounded(n, k.dx, MAX_COORD))?;
+        check::named(|| format!("kicks[{i}].dy"), |n| check::bounded(n, k.dy, MAX_COORD))?;
+        check::named(|| format!("kicks[{i}].dtheta"), |n| check::bounded(n, k.dtheta, 1e3))?;
     }
     check::non_negative("delay", req.delay)?;
     if req.delay > 10.0 {

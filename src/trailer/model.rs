@@ -82,7 +82,7 @@ impl Configuration {
     /// `which` names the configuration in messages ("start", "goal").
     pub fn validate(&self, which: &str) -> Result<()> {
         for (name, v) in [("x", self.x), ("y", self.y), ("theta0", self.theta0), ("theta1", self.theta1), ("delta", self.delta)] {
-            check::bounded(&format!("{which}.{name}"), v, MAX_MAGNITUDE)?;
+            check::named(|| format!("{which}.{name}"), |n| check::bounded(n, v, MAX_MAGNITUDE))?;
         }
         let phi = self.hitch_angle();
         if phi.abs() >= FRAC_PI_2 {
