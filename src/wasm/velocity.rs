@@ -1,116 +1,22 @@
 //! `planVelocity`: minimum-time velocity planning (jerk-only MTVP, exact bounded optimum, or the
 //! thesis' LP teaching mode).
 
-use super::{js_error, parse, Obj};
+use super::parse;
+use super::to_js::{to_js, Samples};
 use crate::error::{check, Error};
 use crate::velocity::jerk_only::{self, JerkPlan};
 use crate::velocity::lp::LpReport;
 use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, VelocityRequest};
-use js_sys::Array;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** One constant-jerk piece. */
-export interface VelocitySegment { duration: number; jerk: number; }
-/** One extremal examined by the jerk-only MTVP (spec §2.5), in thesis order. */
-export interface JerkCandidateRow {
-  /** "PJDS" | "NJDS" (single bang) | "PJS" | "NJS" (root of the + / − quartic). */
-  case: string;
-  /** Sign of the first jerk: +1 or −1. */
-  sign: number;
-  /** The root (or single-bang duration), s. */
-  tf: number;
-  /** Switch times (s); null when undefined (spurious root). */
-  t1: number | null; t2: number | null;
-  /** Denominator D = uM·tf − (af − a0) of the t2 formula (0 at the spurious root, E6). */
-  d: number;
-  /** Reaches the target with ordered switch times. */
-  valid: boolean;
-  /** Normalised end-state residual after exact propagation (Infinity when not simulated). */
-  residual: number;
-  /** Why it was rejected ("" when valid). */
-  note: string;
-  /** Its pieces (empty when not constructible). */
-  segments: VelocitySegment[];
-}
-/** The jerk-only MTVP with its teaching table: the problem without aMax / vMax. For a
- *  jerk-only request this is the solution; otherwise it is a lower bound on tf. */
-export interface JerkOnlyReport {
-  tf: number;
-  /** Signed jerk of the first piece (±jMax). */
-  uM: number;
-  t1: number; t2: number;
-  case: string;
-  candidates: JerkCandidateRow[];
-  /** Index of the global minimum in `candidates`. */
-  best: number;
-  /** Index of the thesis' first hit (first valid in thesis order); differs from `best` in the
-   *  E5 counter-examples. */
-  firstHit: number;
-  /** Near single-bang data: tf is very sensitive to the inputs (spec N2). */
-  illConditioned: boolean;
-  /** The two quartics whose positive roots are the PJS / NJS candidates (spec §2.3), in
-   *  normalised time τ = tf / timeScale: ascending coefficients of 96·Q₊(τ) and 96·Q₋(τ). */
-  quartic: { timeScale: number; plus: Float64Array; minus: Float64Array };
-}
-/** One LP of the teaching mode's search. */
-export interface LpCallRow {
-  /** Horizon N·Ts tried (s). */
-  tf: number; steps: number; ts: number;
-  /** Clarabel's status ("Solved", "PrimalInfeasible", …). */
-  status: string;
-  iterations: number;
-  /** Optimal terminal slack ε (normalised; NaN when not solved). Feasible iff ≈ 0. */
-  epsilon: number;
-  feasible: boolean;
-}
-/** The LP teaching mode's report. */
-export interface LpReportResult {
-  ts: number; steps: number;
-  /** The jerk-only optimum: no discrete solution is shorter. */
-  lowerBound: number;
-  calls: LpCallRow[];
-  /** Prop. 2 (sufficient conditions for existence). */
-  prop2: { holds: boolean; failed: string[]; sref: number };
-  terminalError: number;
-  /** Largest velocity excursion beyond the bounds between samples (m/s). */
-  interSampleOvershoot: number;
-}
-/** Result of {@link planVelocity}. */
-export interface VelocityPlanResult {
-  /** Minimum time (s). */
-  tf: number;
-  method: "exact" | "lp";
-  /** The winning profile: jerk-only case ("PJS", …), bounded family ("cruise at vMax", …) or "LP". */
-  family: string;
-  /** Constant-jerk pieces; for "lp" the N sampling steps. */
-  segments: VelocitySegment[];
-  /** Samples (see `samples`); `t` is non-decreasing, from exactly 0 to exactly `tf`, and the last
-   *  sample is the end state: (distance, vf, af) to within 1e-7 of max(1, distance, tf, |v0|, |vf|). */
-  t: Float64Array; s: Float64Array; v: Float64Array; a: Float64Array; j: Float64Array;
-  /** Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp"). */
-  switches: Float64Array;
-  /** MTVP switch times (jerk-only exact requests; null otherwise). */
-  t1: number | null; t2: number | null;
-  /** The jerk-only MTVP and its candidate table (with `teaching: true`, else null). */
-  jerkOnly: JerkOnlyReport | null;
-  /** The LP report ("lp" only, else null). */
-  lp: LpReportResult | null;
-  /** Remarks: the vehicle reverses, ill-conditioned data, Prop. 2 not satisfied, … */
-  warnings: string[];
-}
-"#;
 
 /// Options of {@link planVelocity}. Units: m, s, m/s, m/s², m/s³. The motion goes from
 /// (s, v, a) = (0, v0, a0) to (distance, vf, af) with |jerk| ≤ jMax, and optionally |a| ≤ aMax
 /// and vMin ≤ v ≤ vMax. Omitting aMax and vMax gives the jerk-only problem (v may go negative).
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-#[tsify(rename = "PlanVelocityOptions")]
-struct Options {
+struct PlanVelocityOptions {
     /// Distance to travel, > 0.
     distance: f64,
     /// Initial velocity.
@@ -161,78 +67,213 @@ struct Options {
     teaching: bool,
 }
 
-fn segments(key: &str, segs: &[Segment]) -> (String, JsValue) {
-    let arr: Array = segs.iter().map(|g| Obj::new().num("duration", g.duration).num("jerk", g.jerk).build()).collect();
-    (key.to_string(), arr.into())
+/// One constant-jerk piece.
+#[derive(Serialize, Tsify)]
+pub(super) struct VelocitySegment {
+    /// Duration (s).
+    duration: f64,
+    /// Constant jerk (m/s³).
+    jerk: f64,
 }
 
-fn jerk_report(jp: &JerkPlan, p: &Problem) -> Obj {
-    let rows: Array = jp
-        .candidates
-        .iter()
-        .map(|c| {
-            let (k, segs) = segments("segments", &c.segments);
-            Obj::new()
-                .str("case", case_name(c.case))
-                .num("sign", case_sign(c.case))
-                .num("tf", c.tf)
-                .num("t1", c.t1)
-                .num("t2", c.t2)
-                .num("d", JerkPlan::denominator(c, p.j_max, p.a0, p.af))
-                .bool("valid", c.valid)
-                .num("residual", c.residual)
-                .str("note", &c.note)
-                .set(&k, &segs)
-                .build()
-        })
-        .collect();
-    let idx = |i: Option<usize>| i.map_or(-1.0, |i| i as f64);
-    Obj::new()
-        .num("tf", jp.tf)
-        .num("uM", jp.u_m)
-        .num("t1", jp.t1)
-        .num("t2", jp.t2)
-        .str("case", case_name(jp.case))
-        .set("candidates", &rows.into())
-        .num("best", idx(jp.best_index()))
-        .num("firstHit", idx(jp.first_hit_index()))
-        .bool("illConditioned", jp.ill_conditioned())
-        .obj("quartic", {
-            let n = p.normalized();
-            Obj::new()
-                .num("timeScale", p.time_scale())
-                .f64s("plus", &jerk_only::quartic(&n, 1.0))
-                .f64s("minus", &jerk_only::quartic(&n, -1.0))
-        })
+pub(super) fn segments(segs: &[Segment]) -> Vec<VelocitySegment> {
+    segs.iter().map(|g| VelocitySegment { duration: g.duration, jerk: g.jerk }).collect()
 }
 
-fn lp_report(r: &LpReport) -> Obj {
-    let calls: Array = r
-        .calls
-        .iter()
-        .map(|c| {
-            Obj::new()
-                .num("tf", c.tf)
-                .num("steps", c.steps as f64)
-                .num("ts", c.ts)
-                .str("status", &c.status)
-                .num("iterations", c.iterations as f64)
-                .num("epsilon", c.epsilon)
-                .bool("feasible", c.feasible)
-                .build()
-        })
-        .collect();
-    Obj::new()
-        .num("ts", r.ts)
-        .num("steps", r.steps as f64)
-        .num("lowerBound", r.lower_bound)
-        .set("calls", &calls.into())
-        .obj("prop2", Obj::new().bool("holds", r.prop2.holds).strs("failed", &r.prop2.failed).num("sref", r.prop2.sref))
-        .num("terminalError", r.terminal_error)
-        .num("interSampleOvershoot", r.inter_sample_overshoot)
+/// One extremal examined by the jerk-only MTVP (spec §2.5), in thesis order.
+#[derive(Serialize, Tsify)]
+struct JerkCandidateRow {
+    /// "PJDS" | "NJDS" (single bang) | "PJS" | "NJS" (root of the + / − quartic).
+    case: &'static str,
+    /// Sign of the first jerk: +1 or −1.
+    sign: f64,
+    /// The root (or single-bang duration), s.
+    tf: f64,
+    /// Switch times (s); null when undefined (spurious root).
+    #[tsify(type = "number | null")]
+    t1: f64,
+    #[tsify(type = "number | null")]
+    t2: f64,
+    /// Denominator D = uM·tf − (af − a0) of the t2 formula (0 at the spurious root, E6).
+    d: f64,
+    /// Reaches the target with ordered switch times.
+    valid: bool,
+    /// Normalised end-state residual after exact propagation (null when not simulated).
+    residual: f64,
+    /// Why it was rejected ("" when valid).
+    note: String,
+    /// Its pieces (empty when not constructible).
+    segments: Vec<VelocitySegment>,
 }
 
-fn request(o: &Options) -> Result<VelocityRequest, Error> {
+/// The two quartics whose positive roots are the PJS / NJS candidates (spec §2.3), in
+/// normalised time τ = tf / timeScale: ascending coefficients of 96·Q₊(τ) and 96·Q₋(τ).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct JerkQuartics {
+    time_scale: f64,
+    plus: Samples,
+    minus: Samples,
+}
+
+/// The jerk-only MTVP with its teaching table: the problem without aMax / vMax. For a
+/// jerk-only request this is the solution; otherwise it is a lower bound on tf.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct JerkOnlyReport {
+    tf: f64,
+    /// Signed jerk of the first piece (±jMax).
+    u_m: f64,
+    t1: f64,
+    t2: f64,
+    case: &'static str,
+    candidates: Vec<JerkCandidateRow>,
+    /// Index of the global minimum in `candidates` (−1 when none).
+    best: i64,
+    /// Index of the thesis' first hit (first valid in thesis order); differs from `best` in the
+    /// E5 counter-examples.
+    first_hit: i64,
+    /// Near single-bang data: tf is very sensitive to the inputs (spec N2).
+    ill_conditioned: bool,
+    quartic: JerkQuartics,
+}
+
+impl JerkOnlyReport {
+    fn new(jp: &JerkPlan, p: &Problem) -> Self {
+        let idx = |i: Option<usize>| i.map_or(-1, |i| i as i64);
+        let n = p.normalized();
+        JerkOnlyReport {
+            tf: jp.tf,
+            u_m: jp.u_m,
+            t1: jp.t1,
+            t2: jp.t2,
+            case: case_name(jp.case),
+            candidates: jp
+                .candidates
+                .iter()
+                .map(|c| JerkCandidateRow {
+                    case: case_name(c.case),
+                    sign: case_sign(c.case),
+                    tf: c.tf,
+                    t1: c.t1,
+                    t2: c.t2,
+                    d: JerkPlan::denominator(c, p.j_max, p.a0, p.af),
+                    valid: c.valid,
+                    residual: c.residual,
+                    note: c.note.clone(),
+                    segments: segments(&c.segments),
+                })
+                .collect(),
+            best: idx(jp.best_index()),
+            first_hit: idx(jp.first_hit_index()),
+            ill_conditioned: jp.ill_conditioned(),
+            quartic: JerkQuartics {
+                time_scale: p.time_scale(),
+                plus: jerk_only::quartic(&n, 1.0).as_slice().into(),
+                minus: jerk_only::quartic(&n, -1.0).as_slice().into(),
+            },
+        }
+    }
+}
+
+/// One LP of the teaching mode's search.
+#[derive(Serialize, Tsify)]
+struct LpCallRow {
+    /// Horizon N·Ts tried (s).
+    tf: f64,
+    steps: usize,
+    ts: f64,
+    /// Clarabel's status ("Solved", "PrimalInfeasible", …).
+    status: String,
+    iterations: u32,
+    /// Optimal terminal slack ε (normalised; null when not solved). Feasible iff ≈ 0.
+    epsilon: f64,
+    feasible: bool,
+}
+
+/// Prop. 2 (sufficient conditions for existence).
+#[derive(Serialize, Tsify)]
+struct LpProp2 {
+    holds: bool,
+    /// Each condition that fails, in words.
+    failed: Vec<String>,
+    sref: f64,
+}
+
+/// The LP teaching mode's report.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct LpReportResult {
+    ts: f64,
+    steps: usize,
+    /// The jerk-only optimum: no discrete solution is shorter.
+    lower_bound: f64,
+    calls: Vec<LpCallRow>,
+    prop2: LpProp2,
+    terminal_error: f64,
+    /// Largest velocity excursion beyond the bounds between samples (m/s).
+    inter_sample_overshoot: f64,
+}
+
+impl From<&LpReport> for LpReportResult {
+    fn from(r: &LpReport) -> Self {
+        LpReportResult {
+            ts: r.ts,
+            steps: r.steps,
+            lower_bound: r.lower_bound,
+            calls: r
+                .calls
+                .iter()
+                .map(|c| LpCallRow {
+                    tf: c.tf,
+                    steps: c.steps,
+                    ts: c.ts,
+                    status: c.status.clone(),
+                    iterations: c.iterations,
+                    epsilon: c.epsilon,
+                    feasible: c.feasible,
+                })
+                .collect(),
+            prop2: LpProp2 { holds: r.prop2.holds, failed: r.prop2.failed.clone(), sref: r.prop2.sref },
+            terminal_error: r.terminal_error,
+            inter_sample_overshoot: r.inter_sample_overshoot,
+        }
+    }
+}
+
+/// Result of {@link planVelocity}.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct VelocityPlanResult {
+    /// Minimum time (s).
+    tf: f64,
+    #[tsify(type = "\"exact\" | \"lp\"")]
+    method: &'static str,
+    /// The winning profile: jerk-only case ("PJS", …), bounded family ("cruise at vMax", …) or "LP".
+    family: String,
+    /// Constant-jerk pieces; for "lp" the N sampling steps.
+    segments: Vec<VelocitySegment>,
+    /// Samples (see `samples`); `t` is non-decreasing, from exactly 0 to exactly `tf`, and the last
+    /// sample is the end state: (distance, vf, af) to within 1e-7 of max(1, distance, tf, |v0|, |vf|).
+    t: Samples,
+    s: Samples,
+    v: Samples,
+    a: Samples,
+    j: Samples,
+    /// Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp").
+    switches: Samples,
+    /// MTVP switch times (jerk-only exact requests; null otherwise).
+    t1: Option<f64>,
+    t2: Option<f64>,
+    /// The jerk-only MTVP and its candidate table (with `teaching: true`, else null).
+    jerk_only: Option<JerkOnlyReport>,
+    /// The LP report ("lp" only, else null).
+    lp: Option<LpReportResult>,
+    /// Remarks: the vehicle reverses, ill-conditioned data, Prop. 2 not satisfied, …
+    warnings: Vec<String>,
+}
+
+fn request(o: &PlanVelocityOptions) -> Result<VelocityRequest, Error> {
     let method = match o.method.as_deref() {
         None | Some("exact") => Method::Exact,
         Some("lp") => Method::Lp,
@@ -262,7 +303,7 @@ fn request(o: &Options) -> Result<VelocityRequest, Error> {
 
 /// The core work of one call (plan and sample), without the conversions: for `benchCore`.
 pub(super) fn core(options: JsValue) -> Result<impl FnMut() -> Result<(), Error>, JsValue> {
-    let o: Options = parse(options)?;
+    let o: PlanVelocityOptions = parse(options)?;
     let req = request(&o)?;
     let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
     Ok(move || {
@@ -272,19 +313,16 @@ pub(super) fn core(options: JsValue) -> Result<impl FnMut() -> Result<(), Error>
     })
 }
 
-fn run(o: Options) -> Result<JsValue, Error> {
+fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
     let req = request(&o)?;
     let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
     let p = Problem::from_request(&req)?;
     let plan = velocity::plan(&req)?;
     // The teaching table (every jerk-only candidate with its note, the quartics) only on request.
-    let jp = if o.teaching {
-        Some(match &plan.jerk_only {
-            Some(jp) => jp.clone(),
-            None => jerk_only::solve_problem(&p)?,
-        })
-    } else {
-        None
+    let jerk_only = match (o.teaching, &plan.jerk_only) {
+        (false, _) => None,
+        (true, Some(jp)) => Some(JerkOnlyReport::new(jp, &p)),
+        (true, None) => Some(JerkOnlyReport::new(&jerk_only::solve_problem(&p)?, &p)),
     };
     let smp = plan.profile.sample_with_knots(samples);
     let mut warnings = Vec::new();
@@ -295,37 +333,28 @@ fn run(o: Options) -> Result<JsValue, Error> {
     if p.is_jerk_only() && plan.jerk_only.as_ref().is_some_and(|j| j.ill_conditioned()) {
         warnings.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
     }
-    let (is_lp, switches) = match plan.method {
-        Method::Lp => (true, Vec::new()),
-        Method::Exact => (false, plan.profile.switch_times()),
-    };
-    let (t1, t2) = match (&plan.jerk_only, plan.method) {
-        (Some(j), Method::Exact) => (JsValue::from_f64(j.t1), JsValue::from_f64(j.t2)),
-        _ => (JsValue::NULL, JsValue::NULL),
-    };
+    let exact = plan.method == Method::Exact;
+    let switch_times = plan.jerk_only.as_ref().filter(|_| exact).map(|j| (j.t1, j.t2));
     if let Some(r) = &plan.lp {
         warnings.extend(r.warnings.iter().cloned());
     }
-    let (k, segs) = segments("segments", &plan.segments);
-    let out = Obj::new()
-        .num("tf", plan.tf)
-        .str("method", if is_lp { "lp" } else { "exact" })
-        .str("family", &plan.family)
-        .set(&k, &segs)
-        .f64s("t", &smp.t)
-        .f64s("s", &smp.s)
-        .f64s("v", &smp.v)
-        .f64s("a", &smp.a)
-        .f64s("j", &smp.j)
-        .f64s("switches", &switches)
-        .val("t1", &t1)
-        .val("t2", &t2)
-        .val("jerkOnly", &jp.map_or(JsValue::NULL, |jp| jerk_report(&jp, &p).build()));
-    let out = match &plan.lp {
-        Some(r) => out.obj("lp", lp_report(r)),
-        None => out.set("lp", &JsValue::NULL),
-    };
-    Ok(out.strs("warnings", &warnings).build())
+    to_js(&VelocityPlanResult {
+        tf: plan.tf,
+        method: if exact { "exact" } else { "lp" },
+        segments: segments(&plan.segments),
+        t: smp.t.into(),
+        s: smp.s.into(),
+        v: smp.v.into(),
+        a: smp.a.into(),
+        j: smp.j.into(),
+        switches: if exact { plan.profile.switch_times().into() } else { Samples::default() },
+        t1: switch_times.map(|t| t.0),
+        t2: switch_times.map(|t| t.1),
+        jerk_only,
+        lp: plan.lp.as_ref().map(LpReportResult::from),
+        family: plan.family,
+        warnings,
+    })
 }
 
 /// Plan a minimum-time velocity profile along a path: distance `distance`, from velocity `v0`
@@ -354,6 +383,5 @@ fn run(o: Options) -> Result<JsValue, Error> {
 /// problem, e.g. "jMax must be > 0 (got 0)" or "initial velocity v0 = 2 is above vMax = 1".
 #[wasm_bindgen(js_name = planVelocity, unchecked_return_type = "VelocityPlanResult")]
 pub fn plan_velocity(#[wasm_bindgen(unchecked_param_type = "PlanVelocityOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    let o: Options = parse(options)?;
-    run(o).map_err(|e| js_error(&e))
+    run(parse(options)?)
 }
