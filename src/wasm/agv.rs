@@ -1,54 +1,12 @@
 //! `agvInversion`: time-optimal dynamic path inversion of an AGV (core: [`crate::agv`]).
 
-use super::{js_error, parse, Obj};
+use super::parse;
+use super::to_js::{to_js, Samples};
+use super::velocity::{segments, VelocitySegment};
 use crate::agv::{self, AgvRequest, AgvState, SteeringExtreme};
-use js_sys::Array;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
-
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** An extreme steering angle: value (rad), curve parameter u and time (s). */
-export interface AgvSteeringExtreme { delta: number; u: number; t: number }
-/** The result of {@link agvInversion}. Time arrays have `samples` entries from t = 0 to tf. */
-export interface AgvInversionResult {
-  /** Minimum time (s). */
-  tf: number;
-  /** Length sf of the forward (front-wheel) path Γf (m): the distance of the speed plan. */
-  forwardLength: number;
-  /** Length of the rear path Γ (m). */
-  rearLength: number;
-  /** The rear-axle path Γ, uniform in its arc length `s`: position, heading, κ (1/m), dκ/ds (1/m²), u. */
-  rear: { s: Float64Array; x: Float64Array; y: Float64Array; theta: Float64Array;
-          kappa: Float64Array; dkappa: Float64Array; u: Float64Array };
-  /** The forward path Γf, uniform in its arc length: position, heading (= rear heading + δ), u. */
-  forward: { s: Float64Array; x: Float64Array; y: Float64Array; theta: Float64Array; u: Float64Array };
-  /** Time (s). */
-  t: Float64Array;
-  /** Distance along Γf (m), front-wheel speed (m/s), acceleration (m/s²), jerk (m/s³). */
-  s: Float64Array; v: Float64Array; a: Float64Array; j: Float64Array;
-  /** Steering angle δ (rad) and rate δ̇ (rad/s). */
-  delta: Float64Array; deltaRate: Float64Array;
-  /** Rear-axle speed v cos δ (m/s). */
-  vRear: Float64Array;
-  /** Rear-axle pose (heading continuous) and the curvature of Γ there, and the curve parameter. */
-  x: Float64Array; y: Float64Array; theta: Float64Array; kappa: Float64Array; u: Float64Array;
-  /** The speed plan's constant-jerk pieces. */
-  segments: { duration: number; jerk: number }[];
-  /** Smallest and largest steering angle along the path. */
-  deltaMin: AgvSteeringExtreme; deltaMax: AgvSteeringExtreme;
-  /** Times inside (0, tf) where the AGV stops (v = 0). */
-  stops: Float64Array;
-  /** max |κ| and max |dκ/ds| of Γ over its samples. */
-  kappaMax: number; dkappaMax: number;
-  /** With `simulate: true`: the open-loop poses (about `samples` of them) and the errors (m, rad). */
-  openLoop?: { x: Float64Array; y: Float64Array; theta: Float64Array;
-               finalPositionError: number; finalHeadingError: number; maxDeviation: number };
-  /** Human-readable warnings (stops, steering near ±π/2). */
-  warnings: string[];
-}
-"#;
 
 /// The extended state of the AGV at one end. (x, y) is the rear-axle midpoint, `theta` the
 /// heading (rad), `v` the front-wheel speed (m/s, 0 … vMax), `a` its rate (m/s², |a| ≤ aMax),
@@ -131,8 +89,101 @@ struct AgvOptions {
 
 const OPEN_LOOP_STEPS: usize = 4000;
 
-fn extreme(e: &SteeringExtreme) -> Obj {
-    Obj::new().num("delta", e.delta).num("u", e.u).num("t", e.t)
+/// An extreme steering angle: value (rad), curve parameter u and time (s).
+#[derive(Serialize, Tsify)]
+struct AgvSteeringExtreme {
+    delta: f64,
+    u: f64,
+    t: f64,
+}
+
+impl From<SteeringExtreme> for AgvSteeringExtreme {
+    fn from(e: SteeringExtreme) -> Self {
+        AgvSteeringExtreme { delta: e.delta, u: e.u, t: e.t }
+    }
+}
+
+/// The rear-axle path Γ, uniform in its arc length `s`: position, heading, κ (1/m), dκ/ds (1/m²), u.
+#[derive(Serialize, Tsify)]
+struct AgvRearPath {
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    kappa: Samples,
+    dkappa: Samples,
+    u: Samples,
+}
+
+/// The forward path Γf, uniform in its arc length: position, heading (= rear heading + δ), u.
+#[derive(Serialize, Tsify)]
+struct AgvForwardPath {
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    u: Samples,
+}
+
+/// The open-loop poses (about `samples` of them) and the errors (m, rad).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct AgvOpenLoop {
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    final_position_error: f64,
+    final_heading_error: f64,
+    max_deviation: f64,
+}
+
+/// The result of {@link agvInversion}. Time arrays have `samples` entries from t = 0 to tf.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct AgvInversionResult {
+    /// Minimum time (s).
+    tf: f64,
+    /// Length sf of the forward (front-wheel) path Γf (m): the distance of the speed plan.
+    forward_length: f64,
+    /// Length of the rear path Γ (m).
+    rear_length: f64,
+    rear: AgvRearPath,
+    forward: AgvForwardPath,
+    /// Time (s).
+    t: Samples,
+    /// Distance along Γf (m).
+    s: Samples,
+    /// Front-wheel speed (m/s), acceleration (m/s²), jerk (m/s³).
+    v: Samples,
+    a: Samples,
+    j: Samples,
+    /// Steering angle δ (rad) and rate δ̇ (rad/s).
+    delta: Samples,
+    delta_rate: Samples,
+    /// Rear-axle speed v cos δ (m/s).
+    v_rear: Samples,
+    /// Rear-axle pose (heading continuous) and the curvature of Γ there, and the curve parameter.
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    kappa: Samples,
+    u: Samples,
+    /// The speed plan's constant-jerk pieces.
+    segments: Vec<VelocitySegment>,
+    /// Smallest and largest steering angle along the path.
+    delta_min: AgvSteeringExtreme,
+    delta_max: AgvSteeringExtreme,
+    /// Times inside (0, tf) where the AGV stops (v = 0).
+    stops: Samples,
+    /// max |κ| and max |dκ/ds| of Γ over its samples.
+    kappa_max: f64,
+    dkappa_max: f64,
+    /// With `simulate: true`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    open_loop: Option<AgvOpenLoop>,
+    /// Human-readable warnings (stops, steering near ±π/2).
+    warnings: Vec<String>,
 }
 
 /// Invert a path for an AGV (a tricycle with a steered, driven front wheel; thesis ch. 3):
@@ -169,13 +220,13 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
         eta,
         rest_dkappa: o.rest_dkappa,
     };
-    let inv = agv::invert(&req).map_err(|e| js_error(&e))?;
-    let smp = inv.sample(o.samples).map_err(|e| js_error(&e))?;
-    let rear = inv.rear_samples(o.path_samples).map_err(|e| js_error(&e))?;
-    let fwd = inv.forward_samples(o.path_samples).map_err(|e| js_error(&e))?;
+    let inv = agv::invert(&req)?;
+    let smp = inv.sample(o.samples)?;
+    let rear = inv.rear_samples(o.path_samples)?;
+    let fwd = inv.forward_samples(o.path_samples)?;
     let (dmin, dmax) = inv.steering_extremes();
     let stops = inv.stops();
-    let rp = &rear.path;
+    let rp = rear.path;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
 
     let mut warnings = Vec::new();
@@ -190,73 +241,62 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
     if big > 1.2 {
         warnings.push(format!("the steering angle reaches {big:.3} rad, close to ±π/2: the path is very tight for this wheelbase"));
     }
-
-    let segments: Array = inv
-        .plan()
-        .segments
-        .iter()
-        .map(|g| Obj::new().num("duration", g.duration).num("jerk", g.jerk).build())
-        .collect();
-
-    let mut out = Obj::new()
-        .num("tf", inv.tf())
-        .num("forwardLength", inv.forward_length())
-        .num("rearLength", inv.rear_length())
-        .obj(
-            "rear",
-            Obj::new()
-                .f64s("s", &rp.s)
-                .f64s("x", &rp.x)
-                .f64s("y", &rp.y)
-                .f64s("theta", &rp.theta)
-                .f64s("kappa", &rp.kappa)
-                .f64s("dkappa", &rp.dkappa)
-                .f64s("u", &rear.u),
-        )
-        .obj(
-            "forward",
-            Obj::new().f64s("s", &fwd.s).f64s("x", &fwd.x).f64s("y", &fwd.y).f64s("theta", &fwd.theta).f64s("u", &fwd.u),
-        )
-        .f64s("t", &smp.t)
-        .f64s("s", &smp.s)
-        .f64s("v", &smp.v)
-        .f64s("a", &smp.a)
-        .f64s("j", &smp.j)
-        .f64s("delta", &smp.delta)
-        .f64s("deltaRate", &smp.delta_rate)
-        .f64s("vRear", &smp.v_rear)
-        .f64s("x", &smp.x)
-        .f64s("y", &smp.y)
-        .f64s("theta", &smp.theta)
-        .f64s("kappa", &smp.kappa)
-        .f64s("u", &smp.u)
-        .set("segments", &segments.into())
-        .obj("deltaMin", extreme(&dmin))
-        .obj("deltaMax", extreme(&dmax))
-        .f64s("stops", &stops)
-        .num("kappaMax", max_abs(&rp.kappa))
-        .num("dkappaMax", max_abs(&rp.dkappa));
-    if o.simulate {
-        let ol = inv.open_loop(OPEN_LOOP_STEPS).map_err(|e| js_error(&e))?;
+    let open_loop = if o.simulate {
+        let ol = inv.open_loop(OPEN_LOOP_STEPS)?;
         let stride = (OPEN_LOOP_STEPS / o.samples.max(1)).max(1);
-        let pick = |f: fn(&crate::geometry::Pose) -> f64| -> Vec<f64> {
+        let pick = |f: fn(&crate::geometry::Pose) -> f64| -> Samples {
             let mut v: Vec<f64> = ol.poses.iter().step_by(stride).map(f).collect();
             // always end on the last simulated pose (no panic path: an empty run gives [])
             if let Some(last) = ol.poses.last().filter(|_| (ol.poses.len() - 1) % stride != 0) {
                 v.push(f(last));
             }
-            v
+            v.into()
         };
-        out = out.obj(
-            "openLoop",
-            Obj::new()
-                .f64s("x", &pick(|p| p.x))
-                .f64s("y", &pick(|p| p.y))
-                .f64s("theta", &pick(|p| p.theta))
-                .num("finalPositionError", ol.final_position_error)
-                .num("finalHeadingError", ol.final_heading_error)
-                .num("maxDeviation", ol.max_deviation),
-        );
-    }
-    Ok(out.strs("warnings", &warnings).build())
+        Some(AgvOpenLoop {
+            x: pick(|p| p.x),
+            y: pick(|p| p.y),
+            theta: pick(|p| p.theta),
+            final_position_error: ol.final_position_error,
+            final_heading_error: ol.final_heading_error,
+            max_deviation: ol.max_deviation,
+        })
+    } else {
+        None
+    };
+    to_js(&AgvInversionResult {
+        tf: inv.tf(),
+        forward_length: inv.forward_length(),
+        rear_length: inv.rear_length(),
+        kappa_max: max_abs(&rp.kappa),
+        dkappa_max: max_abs(&rp.dkappa),
+        rear: AgvRearPath {
+            s: rp.s.into(),
+            x: rp.x.into(),
+            y: rp.y.into(),
+            theta: rp.theta.into(),
+            kappa: rp.kappa.into(),
+            dkappa: rp.dkappa.into(),
+            u: rear.u.into(),
+        },
+        forward: AgvForwardPath { s: fwd.s.into(), x: fwd.x.into(), y: fwd.y.into(), theta: fwd.theta.into(), u: fwd.u.into() },
+        t: smp.t.into(),
+        s: smp.s.into(),
+        v: smp.v.into(),
+        a: smp.a.into(),
+        j: smp.j.into(),
+        delta: smp.delta.into(),
+        delta_rate: smp.delta_rate.into(),
+        v_rear: smp.v_rear.into(),
+        x: smp.x.into(),
+        y: smp.y.into(),
+        theta: smp.theta.into(),
+        kappa: smp.kappa.into(),
+        u: smp.u.into(),
+        segments: segments(&inv.plan().segments),
+        delta_min: dmin.into(),
+        delta_max: dmax.into(),
+        stops: stops.into(),
+        open_loop,
+        warnings,
+    })
 }
