@@ -1,100 +1,165 @@
 //! `dubinsPath`, `dubinsAirplane`.
 
-use super::{js_error, parse, Obj};
-use crate::dubins::{
-    self, plan_airplane, AirplanePath, AirplaneRequest, Family, HelixStyle, MediumMode, Method,
-    Pose3, Segment,
-};
+use super::parse;
+use super::to_js::{to_js, Samples};
+use crate::dubins::{self, plan_airplane, AirplaneRequest, Family, HelixStyle, MediumMode, Method, Segment, MAX_SAMPLES};
 use crate::error::check;
 use crate::geometry::Pose;
 use crate::path::Path;
-use js_sys::Array;
-use serde::Deserialize;
-use tsify::Tsify;
+use serde::{Deserialize, Serialize};
 use std::f64::consts::TAU;
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::intern;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** A planar pose: position (m) and heading θ (rad, counter-clockwise from +x). */
-export interface Pose2 { x: number; y: number; theta: number; }
-/** A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x). */
-export interface Pose3 { x: number; y: number; z: number; theta: number; }
-/** One piece of a horizontal path. `length` is horizontal (m); `radius` is the turning radius
- *  (m, 0 for a straight). A helix is one arc whose length spans all its full turns. */
-export interface DubinsSegment { kind: "L" | "S" | "R"; length: number; radius: number; }
-/** The shortest Dubins path, sampled uniformly in arc length. */
-export interface DubinsPathResult {
-  /** Length (m). */
-  length: number;
-  /** The word: "LSL" | "RSR" | "LSR" | "RSL" | "RLR" | "LRL". */
-  word: string;
-  /** The three segments (some may have length 0). */
-  segments: DubinsSegment[];
-  /** The word parameters (t, p, q) in units of ρ (arcs in rad). */
-  params: [number, number, number];
-  /** Lengths of every feasible word (m), keyed by word; the shortest is `length`. */
-  words: Record<string, number>;
-  /** Arc length at each sample (m). */
-  s: Float64Array;
-  x: Float64Array; y: Float64Array;
-  /** Heading, continuous (not wrapped), rad. */
-  theta: Float64Array;
-  /** Signed curvature (1/m): ±1/ρ on arcs, 0 on the straight. */
-  kappa: Float64Array;
+/// A planar pose: position (m) and heading θ (rad, counter-clockwise from +x). (The TypeScript of
+/// [`Pose`], which deserialises itself.)
+#[derive(Tsify)]
+#[allow(dead_code)] // declares the TypeScript only
+struct Pose2 {
+    x: f64,
+    y: f64,
+    theta: f64,
 }
-/** A time-optimal Dubins-airplane path: constant horizontal speed, constant climb rate. */
-export interface DubinsAirplaneResult {
-  /** Flight time (s) = groundLength / speed. */
-  duration: number;
-  /** Length of the horizontal projection (m) = Σ segment lengths. */
-  groundLength: number;
-  /** "low" (h ≤ Δ), "medium" (a path of length h exists), "medium-gap" (none does: the path is
-   *  longer than h, the climb is not saturated) or "high" (h ≥ Δ + 2πρ: helix). */
-  regime: "low" | "medium" | "medium-gap" | "high";
-  /** The constant climb rate ż (m/s, negative when descending); |climb| ≤ the rate limit. */
-  climb: number;
-  /** True when |climb| equals the rate limit (medium and high). */
-  saturated: boolean;
-  /** The rate limit that applies (climbRate when climbing, sinkRate when descending), m/s. */
-  rateLimit: number;
-  /** The constant flight-path angle atan(Δz / groundLength), rad. */
-  flightPathAngle: number;
-  segments: DubinsSegment[];
-  /** Full helix turns (0 unless high). */
-  helixTurns: number;
-  /** Helix radius (m), or null. */
-  helixRadius: number | null;
-  /** In "medium-gap" only: no planar path has a length in (lMax, l2) (m); the path flies l2. */
-  gap?: { lMax: number; l2: number };
-  /** How the horizontal path was built: "shortest", "F1-L" … "F4-RLR-", "helix-single",
-   *  "helix-owen", "gap-word LSR", "gap-loop", "gap-family F3", … */
-  method: string;
-  /** The prescribed-length family ("F1-L", …) in the medium case (pass it back as `prefer`). */
-  family: string | null;
-  /** The family parameter of the medium path (φ rad for F1/F2, R/ρ for F3, r for F4), or null;
-   *  pass it back as `warmStart` together with `prefer: family`. */
-  familyParameter: number | null;
-  /** Δ: the shortest planar Dubins length (m), and its word. */
-  shortestLength: number; shortestWord: string;
-  /** h = |Δz|·v/w: the horizontal length needed at the rate limit (m). */
-  requiredLength: number;
-  /** max(Δ/v, |Δz|/w): no path is faster (s). Equal to `duration` except in a gap. */
-  lowerBound: number;
-  /** ∫κ² ds of the horizontal path (1/m). */
-  bending: number;
-  /** Altitude changes (m, magnitudes) bounding the regimes for these planar poses: low up to
-   *  Δ·w/v, high from (Δ + 2πρ)·w/v, medium between; for climbing (w⁺) and sinking (w⁻). */
-  thresholds: { climbLow: number; climbHigh: number; sinkLow: number; sinkHigh: number };
-  /** The same path in the Owen–Beard–McLain constant-airspeed model (spec §1.3). */
-  fixedWing: { airspeed: number; length3d: number; duration: number; flightPathAngle: number };
-  /** Samples uniform in time from 0 to duration. */
-  t: Float64Array; x: Float64Array; y: Float64Array; z: Float64Array;
-  /** Heading, continuous (not wrapped), rad. */
-  theta: Float64Array;
+
+/// A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x). (The
+/// TypeScript of [`dubins::Pose3`], which deserialises itself.)
+#[derive(Tsify)]
+#[allow(dead_code)] // declares the TypeScript only
+struct Pose3 {
+    x: f64,
+    y: f64,
+    z: f64,
+    theta: f64,
 }
-"#;
+
+/// One piece of a horizontal path. `length` is horizontal (m); `radius` is the turning radius
+/// (m, 0 for a straight). A helix is one arc whose length spans all its full turns.
+#[derive(Serialize, Tsify)]
+struct DubinsSegment {
+    #[tsify(type = "\"L\" | \"S\" | \"R\"")]
+    kind: &'static str,
+    length: f64,
+    radius: f64,
+}
+
+fn segments(segs: &[Segment]) -> Vec<DubinsSegment> {
+    segs.iter().map(|s| DubinsSegment { kind: s.kind.as_str(), length: s.length, radius: s.radius }).collect()
+}
+
+/// Serialises (key, value) pairs as an object, in their order.
+fn as_object<S: serde::Serializer>(pairs: &[(&'static str, f64)], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_map(pairs.iter().map(|(k, v)| (k, v)))
+}
+
+/// The shortest Dubins path, sampled uniformly in arc length.
+#[derive(Serialize, Tsify)]
+struct DubinsPathResult {
+    /// Length (m).
+    length: f64,
+    /// The word: "LSL" | "RSR" | "LSR" | "RSL" | "RLR" | "LRL".
+    word: &'static str,
+    /// The three segments (some may have length 0).
+    segments: Vec<DubinsSegment>,
+    /// The word parameters (t, p, q) in units of ρ (arcs in rad).
+    params: [f64; 3],
+    /// Lengths of every feasible word (m), keyed by word; the shortest is `length`.
+    #[serde(serialize_with = "as_object")]
+    #[tsify(type = "Record<string, number>")]
+    words: Vec<(&'static str, f64)>,
+    /// Arc length at each sample (m).
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    /// Heading, continuous (not wrapped), rad.
+    theta: Samples,
+    /// Signed curvature (1/m): ±1/ρ on arcs, 0 on the straight.
+    kappa: Samples,
+}
+
+/// In "medium-gap" only: no planar path has a length in (lMax, l2) (m); the path flies l2.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct DubinsGap {
+    l_max: f64,
+    l2: f64,
+}
+
+/// Altitude changes (m, magnitudes) bounding the regimes for these planar poses: low up to
+/// Δ·w/v, high from (Δ + 2πρ)·w/v, medium between; for climbing (w⁺) and sinking (w⁻).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct DubinsThresholds {
+    climb_low: f64,
+    climb_high: f64,
+    sink_low: f64,
+    sink_high: f64,
+}
+
+/// The same path in the Owen–Beard–McLain constant-airspeed model (spec §1.3).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct DubinsFixedWing {
+    airspeed: f64,
+    length3d: f64,
+    duration: f64,
+    flight_path_angle: f64,
+}
+
+/// A time-optimal Dubins-airplane path: constant horizontal speed, constant climb rate.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct DubinsAirplaneResult {
+    /// Flight time (s) = groundLength / speed.
+    duration: f64,
+    /// Length of the horizontal projection (m) = Σ segment lengths.
+    ground_length: f64,
+    /// "low" (h ≤ Δ), "medium" (a path of length h exists), "medium-gap" (none does: the path is
+    /// longer than h, the climb is not saturated) or "high" (h ≥ Δ + 2πρ: helix).
+    #[tsify(type = "\"low\" | \"medium\" | \"medium-gap\" | \"high\"")]
+    regime: &'static str,
+    /// The constant climb rate ż (m/s, negative when descending); |climb| ≤ the rate limit.
+    climb: f64,
+    /// True when |climb| equals the rate limit (medium and high).
+    saturated: bool,
+    /// The rate limit that applies (climbRate when climbing, sinkRate when descending), m/s.
+    rate_limit: f64,
+    /// The constant flight-path angle atan(Δz / groundLength), rad.
+    flight_path_angle: f64,
+    segments: Vec<DubinsSegment>,
+    /// Full helix turns (0 unless high).
+    helix_turns: u32,
+    /// Helix radius (m), or null.
+    helix_radius: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    #[tsify(optional)]
+    gap: Option<DubinsGap>,
+    /// How the horizontal path was built: "shortest", "F1-L" … "F4-RLR-", "helix-single",
+    /// "helix-owen", "gap-word LSR", "gap-loop", "gap-family F3", …
+    method: String,
+    /// The prescribed-length family ("F1-L", …) in the medium case (pass it back as `prefer`).
+    family: Option<String>,
+    /// The family parameter of the medium path (φ rad for F1/F2, R/ρ for F3, r for F4), or null;
+    /// pass it back as `warmStart` together with `prefer: family`.
+    family_parameter: Option<f64>,
+    /// Δ: the shortest planar Dubins length (m), and its word.
+    shortest_length: f64,
+    shortest_word: &'static str,
+    /// h = |Δz|·v/w: the horizontal length needed at the rate limit (m).
+    required_length: f64,
+    /// max(Δ/v, |Δz|/w): no path is faster (s). Equal to `duration` except in a gap.
+    lower_bound: f64,
+    /// ∫κ² ds of the horizontal path (1/m).
+    bending: f64,
+    thresholds: DubinsThresholds,
+    fixed_wing: DubinsFixedWing,
+    /// Samples uniform in time from 0 to duration.
+    t: Samples,
+    x: Samples,
+    y: Samples,
+    z: Samples,
+    /// Heading, continuous (not wrapped), rad.
+    theta: Samples,
+}
 
 /// Options of {@link dubinsPath}.
 #[derive(Deserialize, Tsify)]
@@ -121,9 +186,9 @@ fn default_path_samples() -> usize {
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct DubinsAirplaneOptions {
     #[tsify(type = "Pose3")]
-    start: Pose3,
+    start: dubins::Pose3,
     #[tsify(type = "Pose3")]
-    goal: Pose3,
+    goal: dubins::Pose3,
     /// Minimum horizontal turning radius ρ (m), at least 1e-6.
     radius: f64,
     /// Horizontal speed v (m/s), > 0.
@@ -168,16 +233,6 @@ fn default_airplane_samples() -> usize {
     400
 }
 
-use dubins::MAX_SAMPLES;
-
-fn segments_js(segs: &[Segment]) -> JsValue {
-    let arr: Array = segs
-        .iter()
-        .map(|s| Obj::new().str("kind", intern(s.kind.as_str())).num("length", s.length).num("radius", s.radius).build())
-        .collect();
-    arr.into()
-}
-
 /// The shortest Dubins path (minimum turning radius `radius`) between two planar poses,
 /// sampled uniformly in arc length.
 ///
@@ -195,28 +250,22 @@ pub fn dubins_path(
     #[wasm_bindgen(unchecked_param_type = "DubinsPathOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
     let o: DubinsPathOptions = parse(options)?;
-    check::count("samples", o.samples, 2, MAX_SAMPLES).map_err(|e| js_error(&e))?;
-    let p = dubins::shortest(o.start, o.goal, o.radius).map_err(|e| js_error(&e))?;
-    let all = dubins::all_words(o.start, o.goal, o.radius).map_err(|e| js_error(&e))?;
-    let mut words = Obj::new();
-    for w in &all {
-        words = words.num(w.word.as_str(), w.length());
-    }
-    let samples = p.sample_uniform(o.samples);
-    let params = p.params();
-    let params: Array = params.iter().map(|&v| JsValue::from_f64(v)).collect();
-    Ok(Obj::new()
-        .num("length", p.length())
-        .str("word", p.word.as_str())
-        .val("segments", &segments_js(&p.segments))
-        .val("params", &params.into())
-        .obj("words", words)
-        .f64s("s", &samples.s)
-        .f64s("x", &samples.x)
-        .f64s("y", &samples.y)
-        .f64s("theta", &samples.theta)
-        .f64s("kappa", &samples.kappa)
-        .build())
+    check::count("samples", o.samples, 2, MAX_SAMPLES)?;
+    let p = dubins::shortest(o.start, o.goal, o.radius)?;
+    let words = dubins::all_words(o.start, o.goal, o.radius)?.iter().map(|w| (w.word.as_str(), w.length())).collect();
+    let smp = p.sample_uniform(o.samples);
+    to_js(&DubinsPathResult {
+        length: p.length(),
+        word: p.word.as_str(),
+        segments: segments(&p.segments),
+        params: p.params(),
+        words,
+        s: smp.s.into(),
+        x: smp.x.into(),
+        y: smp.y.into(),
+        theta: smp.theta.into(),
+        kappa: smp.kappa.into(),
+    })
 }
 
 /// The core work of one `dubinsPath` call, without the conversions: for `benchCore`.
@@ -306,58 +355,49 @@ pub fn dubins_airplane(
     let req = airplane_request(&o)?;
     let p = plan_airplane(&req)?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
-    let fw = p.fixed_wing(airspeed).map_err(|e| js_error(&e))?;
-    Ok(airplane_result(&req, &p, airspeed, fw, o.samples))
-}
-
-fn airplane_result(
-    req: &AirplaneRequest,
-    p: &AirplanePath,
-    airspeed: f64,
-    fw: dubins::FixedWingView,
-    samples: usize,
-) -> JsValue {
+    let fw = p.fixed_wing(airspeed)?;
     let w = req.rate_limit();
     let dz = req.goal.z - req.start.z;
     let sink = req.sink_rate.unwrap_or(req.climb_rate);
     let (delta, rho, v) = (p.shortest_length, req.radius, req.speed);
-    let thresholds = Obj::new()
-        .num("climbLow", delta * req.climb_rate / v)
-        .num("climbHigh", (delta + TAU * rho) * req.climb_rate / v)
-        .num("sinkLow", delta * sink / v)
-        .num("sinkHigh", (delta + TAU * rho) * sink / v);
     let (method, family) = method_label(&p.method);
-    let s = p.sample(samples);
-    let mut out = Obj::new()
-        .num("duration", p.duration)
-        .num("groundLength", p.ground_length)
-        .str("regime", intern(p.regime.as_str()))
-        .num("climb", p.climb)
-        .bool("saturated", dz != 0.0 && p.climb.abs() >= w * (1.0 - 1e-9))
-        .num("rateLimit", w)
-        .num("flightPathAngle", p.flight_path_angle)
-        .val("segments", &segments_js(&p.segments))
-        .num("helixTurns", f64::from(p.helix_turns))
-        .val("helixRadius", &p.helix_radius.map_or(JsValue::NULL, JsValue::from_f64))
-        .str("method", &method)
-        .val("family", &family.map_or(JsValue::NULL, |f| JsValue::from_str(&f)))
-        .val("familyParameter", &p.family_parameter.map_or(JsValue::NULL, JsValue::from_f64))
-        .num("shortestLength", delta)
-        .str("shortestWord", p.shortest_word.as_str())
-        .num("requiredLength", p.required_length)
-        .num("lowerBound", (delta / v).max(dz.abs() / w))
-        .num("bending", p.bending)
-        .obj("thresholds", thresholds)
-        .obj(
-            "fixedWing",
-            Obj::new()
-                .num("airspeed", airspeed)
-                .num("length3d", fw.length_3d)
-                .num("duration", fw.duration)
-                .num("flightPathAngle", fw.flight_path_angle),
-        );
-    if let Some(g) = p.gap {
-        out = out.obj("gap", Obj::new().num("lMax", g.l_max).num("l2", g.l2));
-    }
-    out.f64s("t", &s.t).f64s("x", &s.x).f64s("y", &s.y).f64s("z", &s.z).f64s("theta", &s.theta).build()
+    let smp = p.sample(o.samples);
+    to_js(&DubinsAirplaneResult {
+        duration: p.duration,
+        ground_length: p.ground_length,
+        regime: p.regime.as_str(),
+        climb: p.climb,
+        saturated: dz != 0.0 && p.climb.abs() >= w * (1.0 - 1e-9),
+        rate_limit: w,
+        flight_path_angle: p.flight_path_angle,
+        segments: segments(&p.segments),
+        helix_turns: p.helix_turns,
+        helix_radius: p.helix_radius,
+        gap: p.gap.map(|g| DubinsGap { l_max: g.l_max, l2: g.l2 }),
+        method,
+        family,
+        family_parameter: p.family_parameter,
+        shortest_length: delta,
+        shortest_word: p.shortest_word.as_str(),
+        required_length: p.required_length,
+        lower_bound: (delta / v).max(dz.abs() / w),
+        bending: p.bending,
+        thresholds: DubinsThresholds {
+            climb_low: delta * req.climb_rate / v,
+            climb_high: (delta + TAU * rho) * req.climb_rate / v,
+            sink_low: delta * sink / v,
+            sink_high: (delta + TAU * rho) * sink / v,
+        },
+        fixed_wing: DubinsFixedWing {
+            airspeed,
+            length3d: fw.length_3d,
+            duration: fw.duration,
+            flight_path_angle: fw.flight_path_angle,
+        },
+        t: smp.t.into(),
+        x: smp.x.into(),
+        y: smp.y.into(),
+        z: smp.z.into(),
+        theta: smp.theta.into(),
+    })
 }
