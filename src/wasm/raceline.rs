@@ -1,107 +1,37 @@
 //! `raceLine`: minimum-lap-time race line (core: [`crate::raceline`]).
 
-use super::{js_error, parse, Obj};
+use super::to_js::{to_js, Samples};
+use super::{js_error, parse};
 use crate::error::{check, Error};
 use crate::raceline::{self, Method, Progress, Request, Shape, Vehicle};
 use serde::de::IgnoredAny;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** A track of {@link raceLine}: the thesis ellipse (semi-axes `a` along x, default 45 m, and
- *  `b` along y, default 95 m), the thesis flower (ρ = 200 − 40 cos 4t), or any closed
- *  counter-clockwise centre line through at least 8 points (closed implicitly: do not repeat
- *  the first point; the start is the first point). `width` is the full track width (m),
- *  default 10. */
-export type RaceTrack =
-  | { kind: "ellipse"; a?: number; b?: number; width?: number }
-  | { kind: "flower"; width?: number }
-  | { kind: "centerline"; x: number[]; y: number[]; width: number };
-/** Reported after every SCP iteration of {@link raceLine}. */
-export interface RaceLineProgress {
-  /** Iteration number, from 1. */
-  iteration: number;
-  /** Time of the current iterate (s). */
-  time: number;
-  /** Its dynamics defect Σ‖x_{i+1} − Φ_i‖₁. */
-  defect: number;
-}
-/** Options of {@link raceLine}. */
-export interface RaceLineOptions {
-  track: RaceTrack;
-  /** Laps, 1 … 5 (default 1). Fixed start on the centre line, aligned, at v0; free end. */
-  laps?: number;
-  /** Vehicle model (default "bicycle"). */
-  model?: "point-mass" | "bicycle";
-  /** Tyres of the bicycle (default "linear"; "magic-formula" is experimental). */
-  tyres?: "linear" | "magic-formula";
-  /** Start speed (m/s), default 10 (15 for Magic Formula tyres). */
-  v0?: number;
-  /** Grid spacing along the centre line (m), ≥ 0.25, default 2. */
-  ds?: number;
-  /** Friction-circle radius (m/s²), default 10 (Magic Formula: the bound on |ax| only). */
-  aMax?: number;
-  /** "ocp" (default): the full optimal control problem by SCP; "min-curvature": the
-   *  minimum-curvature line with a forward–backward speed profile; "centerline": the centre
-   *  line with that profile. */
-  method?: "ocp" | "min-curvature" | "centerline";
-  /** SCP iteration budget, 1 … 500 (default 60; Magic Formula: 160 in all, of which the linear
-   *  warm start takes at most half). */
-  maxIterations?: number;
-  /** Called after every SCP iteration; if it throws, the solve stops with an Error. */
-  onProgress?: (p: RaceLineProgress) => void;
-}
-/** The result of {@link raceLine}: samples at the grid nodes s_i = i·h (h ≈ ds). Inputs
- *  (`ax`, `delta`) and `ay` belong to the interval starting at the node (the last node repeats
- *  the last interval's). */
-export interface RaceLineResult {
-  /** Total time (s) = the sum of the time steps. */
-  time: number;
-  /** Time of each lap (s). */
-  lapTimes: Float64Array;
-  /** Centre-line arc length (m) and time (s). */
-  s: Float64Array; t: Float64Array;
-  /** Position (m). */
-  x: Float64Array; y: Float64Array;
-  /** Lateral offset from the centre line, left positive (m), |n| ≤ width/2. */
-  n: Float64Array;
-  /** Speed (m/s; vx for the bicycle). */
-  v: Float64Array;
-  /** Longitudinal and lateral acceleration (m/s²). */
-  ax: Float64Array; ay: Float64Array;
-  /** Steering angle (rad); steady-state L κ + Kus ay for the point mass and the FB lines. */
-  delta: Float64Array;
-  /** Heading (rad), continuous. */
-  psi: Float64Array;
-  /** SCP iterations (min-curvature: 1 QP; centerline: 0). */
-  iterations: number;
-  /** Final dynamics defect (0 for the FB methods). */
-  defect: number;
-  /** "converged", "max-iterations" or "stalled". */
-  status: "converged" | "max-iterations" | "stalled";
-  /** Length of one lap of the centre line (m). */
-  trackLength: number;
-  /** The stopping test that ended the solve, in words (e.g. "defect ≤ 1e-6 and the accepted
-   *  step changed the merit by < 1e-7 (relative)"; "the iteration budget ran out"). */
-  reason: string;
-}
-"#;
-
-#[derive(Deserialize)]
+/// A track of {@link raceLine}: the thesis ellipse (semi-axes `a` along x, default 45 m, and
+/// `b` along y, default 95 m), the thesis flower (ρ = 200 − 40 cos 4t), or any closed
+/// counter-clockwise centre line through at least 8 points (closed implicitly: do not repeat
+/// the first point; the start is the first point). `width` is the full track width (m),
+/// default 10.
+#[derive(Deserialize, Tsify)]
 #[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
-enum TrackOptions {
+enum RaceTrack {
     Ellipse {
         #[serde(default)]
+        #[tsify(optional)]
         a: Option<f64>,
         #[serde(default)]
+        #[tsify(optional)]
         b: Option<f64>,
         #[serde(default)]
+        #[tsify(optional)]
         width: Option<f64>,
     },
     Flower {
         #[serde(default)]
+        #[tsify(optional)]
         width: Option<f64>,
     },
     Centerline {
@@ -111,68 +41,146 @@ enum TrackOptions {
     },
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// The vehicle model of {@link raceLine}.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "kebab-case")]
-enum ModelName {
+enum RaceModel {
     PointMass,
     Bicycle,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// The tyres of the bicycle.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "kebab-case")]
-enum TyreName {
+enum RaceTyres {
     Linear,
     MagicFormula,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// "ocp": the full optimal control problem by SCP; "min-curvature": the minimum-curvature line
+/// with a forward–backward speed profile; "centerline": the centre line with that profile.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "kebab-case")]
-enum MethodName {
+enum RaceMethod {
     Ocp,
     MinCurvature,
     Centerline,
 }
 
-#[derive(Deserialize)]
+/// Options of {@link raceLine}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Options {
-    track: TrackOptions,
+struct RaceLineOptions {
+    track: RaceTrack,
+    /// Laps, 1 … 5 (default 1). Fixed start on the centre line, aligned, at v0; free end.
     #[serde(default)]
+    #[tsify(optional)]
     laps: Option<usize>,
+    /// Vehicle model (default "bicycle").
     #[serde(default)]
-    model: Option<ModelName>,
+    #[tsify(optional)]
+    model: Option<RaceModel>,
+    /// Tyres of the bicycle (default "linear"; "magic-formula" is experimental).
     #[serde(default)]
-    tyres: Option<TyreName>,
+    #[tsify(optional)]
+    tyres: Option<RaceTyres>,
+    /// Start speed (m/s), default 10 (15 for Magic Formula tyres).
     #[serde(default)]
+    #[tsify(optional)]
     v0: Option<f64>,
+    /// Grid spacing along the centre line (m), ≥ 0.25, default 2.
     #[serde(default)]
+    #[tsify(optional)]
     ds: Option<f64>,
+    /// Friction-circle radius (m/s²), default 10 (Magic Formula: the bound on |ax| only).
     #[serde(default)]
+    #[tsify(optional)]
     a_max: Option<f64>,
+    /// Default "ocp".
     #[serde(default)]
-    method: Option<MethodName>,
+    #[tsify(optional)]
+    method: Option<RaceMethod>,
+    /// SCP iteration budget, 1 … 500 (default 60; Magic Formula: 160 in all, of which the linear
+    /// warm start takes at most half).
     #[serde(default)]
+    #[tsify(optional)]
     max_iterations: Option<usize>,
-    /// Read separately (a function), see [`race_line`].
+    /// Called after every SCP iteration; if it throws, the solve stops with an Error. (Read
+    /// separately, being a function, see [`race_line`]: declared here so that the strict parse
+    /// accepts the key.)
     #[serde(default)]
+    #[tsify(optional, type = "(p: RaceLineProgress) => void")]
     #[allow(dead_code)]
     on_progress: Option<IgnoredAny>,
 }
 
-fn request(o: Options) -> Result<Request, Error> {
+/// Reported after every SCP iteration of {@link raceLine}.
+#[derive(Serialize, Tsify)]
+struct RaceLineProgress {
+    /// Iteration number, from 1.
+    iteration: usize,
+    /// Time of the current iterate (s).
+    time: f64,
+    /// Its dynamics defect Σ‖x_{i+1} − Φ_i‖₁.
+    defect: f64,
+}
+
+/// The result of {@link raceLine}: samples at the grid nodes s_i = i·h (h ≈ ds). Inputs
+/// (`ax`, `delta`) and `ay` belong to the interval starting at the node (the last node repeats
+/// the last interval's).
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct RaceLineResult {
+    /// Total time (s) = the sum of the time steps.
+    time: f64,
+    /// Time of each lap (s).
+    lap_times: Samples,
+    /// Centre-line arc length (m).
+    s: Samples,
+    /// Time (s).
+    t: Samples,
+    /// Position (m).
+    x: Samples,
+    y: Samples,
+    /// Lateral offset from the centre line, left positive (m), |n| ≤ width/2.
+    n: Samples,
+    /// Speed (m/s; vx for the bicycle).
+    v: Samples,
+    /// Longitudinal and lateral acceleration (m/s²).
+    ax: Samples,
+    ay: Samples,
+    /// Steering angle (rad); steady-state L κ + Kus ay for the point mass and the FB lines.
+    delta: Samples,
+    /// Heading (rad), continuous.
+    psi: Samples,
+    /// SCP iterations (min-curvature: 1 QP; centerline: 0).
+    iterations: usize,
+    /// Final dynamics defect (0 for the FB methods).
+    defect: f64,
+    /// "converged", "max-iterations" or "stalled".
+    #[tsify(type = "\"converged\" | \"max-iterations\" | \"stalled\"")]
+    status: &'static str,
+    /// Length of one lap of the centre line (m).
+    track_length: f64,
+    /// The stopping test that ended the solve, in words (e.g. "defect ≤ 1e-6 and the accepted
+    /// step changed the merit by < 1e-7 (relative)"; "the iteration budget ran out").
+    reason: String,
+}
+
+fn request(o: RaceLineOptions) -> Result<Request, Error> {
     let (shape, width) = match o.track {
-        TrackOptions::Ellipse { a, b, width } => (Shape::Ellipse { a: a.unwrap_or(45.0), b: b.unwrap_or(95.0) }, width),
-        TrackOptions::Flower { width } => (Shape::Flower, width),
-        TrackOptions::Centerline { x, y, width } => (Shape::Centerline { x, y }, Some(width)),
+        RaceTrack::Ellipse { a, b, width } => (Shape::Ellipse { a: a.unwrap_or(45.0), b: b.unwrap_or(95.0) }, width),
+        RaceTrack::Flower { width } => (Shape::Flower, width),
+        RaceTrack::Centerline { x, y, width } => (Shape::Centerline { x, y }, Some(width)),
     };
     let width = check::positive("track.width", width.unwrap_or(10.0))?;
-    let vehicle = match (o.model.unwrap_or(ModelName::Bicycle), o.tyres) {
-        (ModelName::PointMass, None) => Vehicle::PointMass,
-        (ModelName::PointMass, Some(_)) => {
+    let vehicle = match (o.model.unwrap_or(RaceModel::Bicycle), o.tyres) {
+        (RaceModel::PointMass, None) => Vehicle::PointMass,
+        (RaceModel::PointMass, Some(_)) => {
             return Err(Error::invalid("tyres apply to the bicycle only (model is \"point-mass\")"))
         }
-        (ModelName::Bicycle, None | Some(TyreName::Linear)) => Vehicle::linear_bicycle(),
-        (ModelName::Bicycle, Some(TyreName::MagicFormula)) => Vehicle::mf_bicycle(),
+        (RaceModel::Bicycle, None | Some(RaceTyres::Linear)) => Vehicle::linear_bicycle(),
+        (RaceModel::Bicycle, Some(RaceTyres::MagicFormula)) => Vehicle::mf_bicycle(),
     };
     let d = Request::default();
     Ok(Request {
@@ -183,10 +191,10 @@ fn request(o: Options) -> Result<Request, Error> {
         v0: o.v0,
         ds: o.ds.unwrap_or(d.ds),
         a_max: o.a_max.unwrap_or(d.a_max),
-        method: match o.method.unwrap_or(MethodName::Ocp) {
-            MethodName::Ocp => Method::Ocp,
-            MethodName::MinCurvature => Method::MinCurvature,
-            MethodName::Centerline => Method::Centerline,
+        method: match o.method.unwrap_or(RaceMethod::Ocp) {
+            RaceMethod::Ocp => Method::Ocp,
+            RaceMethod::MinCurvature => Method::MinCurvature,
+            RaceMethod::Centerline => Method::Centerline,
         },
         max_iterations: o.max_iterations,
         ..d
@@ -217,13 +225,12 @@ pub fn race_line(#[wasm_bindgen(unchecked_param_type = "RaceLineOptions")] optio
     } else {
         None
     };
-    let o: Options = parse(options)?;
-    let req = request(o).map_err(|e| js_error(&e))?;
+    let req = request(parse(options)?)?;
     let mut thrown: Option<JsValue> = None;
     let mut report = |p: &Progress| -> bool {
         let Some(f) = &callback else { return true };
-        let arg = Obj::new().num("iteration", p.iteration as f64).num("time", p.time).num("defect", p.defect).build();
-        match f.call1(&JsValue::NULL, &arg) {
+        let arg = RaceLineProgress { iteration: p.iteration, time: p.time, defect: p.defect };
+        match to_js(&arg).and_then(|arg| f.call1(&JsValue::NULL, &arg)) {
             Ok(_) => true,
             Err(e) => {
                 thrown = Some(e);
@@ -237,26 +244,26 @@ pub fn race_line(#[wasm_bindgen(unchecked_param_type = "RaceLineOptions")] optio
             .dyn_ref::<js_sys::Error>()
             .map(|err| String::from(err.message()))
             .unwrap_or_else(|| "a non-Error value".to_string());
-        return Err(js_error(&Error::invalid(format!("onProgress threw: {msg}"))));
+        return Err(Error::invalid(format!("onProgress threw: {msg}")).into());
     }
-    let p = result.map_err(|e| js_error(&e))?;
-    Ok(Obj::new()
-        .num("time", p.time)
-        .f64s("lapTimes", &p.lap_times)
-        .f64s("s", &p.s)
-        .f64s("t", &p.t)
-        .f64s("x", &p.x)
-        .f64s("y", &p.y)
-        .f64s("n", &p.n)
-        .f64s("v", &p.v)
-        .f64s("ax", &p.ax)
-        .f64s("ay", &p.ay)
-        .f64s("delta", &p.delta)
-        .f64s("psi", &p.psi)
-        .num("iterations", p.iterations as f64)
-        .num("defect", p.defect)
-        .str("status", p.status.as_str())
-        .num("trackLength", p.track_length)
-        .str("reason", &p.reason)
-        .build())
+    let p = result?;
+    to_js(&RaceLineResult {
+        time: p.time,
+        lap_times: p.lap_times.into(),
+        s: p.s.into(),
+        t: p.t.into(),
+        x: p.x.into(),
+        y: p.y.into(),
+        n: p.n.into(),
+        v: p.v.into(),
+        ax: p.ax.into(),
+        ay: p.ay.into(),
+        delta: p.delta.into(),
+        psi: p.psi.into(),
+        iterations: p.iterations,
+        defect: p.defect,
+        status: p.status.as_str(),
+        track_length: p.track_length,
+        reason: p.reason,
+    })
 }
