@@ -1,175 +1,134 @@
 //! `planTiles`: the hierarchical tile planner with the MPC local planner, and the RRT / T-RRT
 //! baselines on the same map (core: [`crate::tiles`], [`crate::sampling`]).
 
-use super::{js_error, parse, Obj};
+use super::parse;
+use super::to_js::{to_js, Samples};
 use crate::error::Error;
 use crate::tiles::grid::{Cell, Grid};
 use crate::tiles::model::{Aircraft, Particle, Vehicle};
 use crate::tiles::{self, PlannerKind, Request};
-use js_sys::Array;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** Options of {@link planTiles}. */
-export interface TilesOptions {
-  /** The world: `cells` row-major, row 0 at the bottom (y up); cell (col, row) covers
-   *  [col·cellSize, (col+1)·cellSize] × [row·cellSize, (row+1)·cellSize]. A value 0 is an
-   *  obstacle, a value > 0 the cell's speed limit (particle) or its cost rate (aircraft). */
-  grid: { cols: number; rows: number; cellSize: number; cells: number[] };
-  /** Start pose and speed (v defaults to vMin; ignored for the aircraft, which flies at v_cr). */
-  start: { x: number; y: number; theta: number; v?: number };
-  /** Goal cell. */
-  goal: { col: number; row: number };
-  /** Vehicle (default particle, fLat 1, fLon 0.25, vMin 0.25; aircraft: v_cr 85 m/s, bank −45°…20°). */
-  vehicle?: { model?: "particle" | "aircraft"; fLat?: number; fLon?: number; vMin?: number };
-  /** Planner (default "tiles"). */
-  planner?: "tiles" | "rrt" | "t-rrt";
-  /** Cells traversed per tile, 1 … 6 (default 4). */
-  H?: number;
-  /** MPC step (s; default 0.25, aircraft 2). */
-  dt?: number;
-  /** RRT extension time δ (s; default 1). */
-  delta?: number;
-  /** RRT seed (default 1). */
-  seed?: number;
-  /** Budget: lifted vertices expanded (tiles, default 3000) or tree nodes (RRT, default 20000). */
-  maxNodes?: number;
-}
-/** One executed tile. */
-export interface TileRecord {
-  /** j0 (null for the start tile) and j1 … j_L as [col, row]. */
-  entry: [number, number] | null; cells: [number, number][];
-  t0: number; t1: number; cost: number; nMin: number; solves: number;
-  /** The state on leaving j1. */
-  end: { x: number; y: number; theta: number; v: number };
-  /** The target box X̂1: tangential range on the exit edge and world-heading range. */
-  target: { sLo: number; sHi: number; hLo: number; hHi: number; vLo: number; vHi: number };
-  /** The MPC predictions of each step: flat [x0, y0, x1, y1, …] per step. */
-  predictions: Float64Array[];
-}
-/** The result of {@link planTiles}. */
-export interface TilesResult {
-  success: boolean;
-  /** Why not, when `success` is false; null otherwise. */
-  reason: string | null;
-  /** Travel time (s), or the integrated workspace cost (aircraft). */
-  cost: number;
-  /** The cells crossed, start to goal. */
-  channel: [number, number][];
-  /** The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ). */
-  t: Float64Array; x: Float64Array; y: Float64Array; theta: Float64Array; v: Float64Array;
-  a: Float64Array; omega: Float64Array;
-  tiles: TileRecord[];
-  stats: {
-    expanded: number; evaluated: number; solves: number; iterations: number; targetSets: number;
-    speedRejects: number; targetRejects: number;
-    /** TILEPLAN calls answered from the outcome memo. */
-    memoHits: number;
-    /** j1 of every expanded lifted vertex, flat [col, row, col, row, …] (the search animation). */
-    order: Float64Array;
-    /** The single-edge Dijkstra channel without vehicle constraints, and its cost. */
-    geometricChannel: [number, number][]; geometricCost: number;
-    nodes: number; rrtIterations: number; invalid: number; rejected: number;
-  };
-  /** RRT / T-RRT tree (node positions, parent index, −1 for the root); null for tiles. */
-  tree: { x: Float64Array; y: Float64Array; parent: Float64Array } | null;
-}
-"#;
-
-#[derive(Deserialize)]
+/// The world of {@link planTiles}: `cells` row-major, row 0 at the bottom (y up); cell (col, row)
+/// covers [col·cellSize, (col+1)·cellSize] × [row·cellSize, (row+1)·cellSize]. A value 0 is an
+/// obstacle, a value > 0 the cell's speed limit (particle) or its cost rate (aircraft).
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct GridOptions {
+struct TilesGrid {
     cols: usize,
     rows: usize,
     cell_size: f64,
     cells: Vec<f64>,
 }
 
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct StartOptions {
+/// Start pose and speed (v defaults to vMin; ignored for the aircraft, which flies at v_cr).
+#[derive(Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct TilesStart {
     x: f64,
     y: f64,
     theta: f64,
     #[serde(default)]
+    #[tsify(optional)]
     v: Option<f64>,
 }
 
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct GoalOptions {
+/// A cell: column (0 at the left) and row (0 at the bottom).
+#[derive(Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct TilesGoal {
     col: usize,
     row: usize,
 }
 
-#[derive(Deserialize, Clone, Copy, PartialEq)]
+/// The vehicle model of {@link planTiles}.
+#[derive(Deserialize, Tsify, Clone, Copy, PartialEq)]
 #[serde(rename_all = "lowercase")]
-enum Model {
+enum TilesModel {
     Particle,
     Aircraft,
 }
 
-#[derive(Deserialize)]
+/// Vehicle (default particle, fLat 1, fLon 0.25, vMin 0.25; aircraft: v_cr 85 m/s, bank −45°…20°).
+#[derive(Deserialize, Tsify, Default)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct VehicleOptions {
+struct TilesVehicle {
     #[serde(default)]
-    model: Option<Model>,
+    #[tsify(optional)]
+    model: Option<TilesModel>,
     #[serde(default)]
+    #[tsify(optional)]
     f_lat: Option<f64>,
     #[serde(default)]
+    #[tsify(optional)]
     f_lon: Option<f64>,
     #[serde(default)]
+    #[tsify(optional)]
     v_min: Option<f64>,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// The planner of {@link planTiles}.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "kebab-case")]
-enum PlannerOption {
+enum TilesPlanner {
     Tiles,
     Rrt,
     TRrt,
 }
 
-#[derive(Deserialize)]
+/// Options of {@link planTiles}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Options {
-    grid: GridOptions,
-    start: StartOptions,
-    goal: GoalOptions,
+struct TilesOptions {
+    grid: TilesGrid,
+    start: TilesStart,
+    /// Goal cell.
+    goal: TilesGoal,
     #[serde(default)]
-    vehicle: Option<VehicleOptions>,
+    #[tsify(optional)]
+    vehicle: Option<TilesVehicle>,
+    /// Planner (default "tiles").
     #[serde(default)]
-    planner: Option<PlannerOption>,
+    #[tsify(optional)]
+    planner: Option<TilesPlanner>,
+    /// Cells traversed per tile, 1 … 6 (default 4).
     #[serde(default, rename = "H")]
+    #[tsify(optional)]
     h: Option<usize>,
+    /// MPC step (s; default 0.25, aircraft 2).
     #[serde(default)]
+    #[tsify(optional)]
     dt: Option<f64>,
+    /// RRT extension time δ (s; default 1).
     #[serde(default)]
+    #[tsify(optional)]
     delta: Option<f64>,
+    /// RRT seed (default 1).
     #[serde(default)]
+    #[tsify(optional)]
     seed: Option<f64>,
+    /// Budget: lifted vertices expanded (tiles, default 3000) or tree nodes (RRT, default 20000).
     #[serde(default)]
+    #[tsify(optional)]
     max_nodes: Option<usize>,
 }
 
-fn cell_pair(c: &Cell) -> JsValue {
-    let a = Array::new();
-    a.push(&JsValue::from_f64(c.col as f64));
-    a.push(&JsValue::from_f64(c.row as f64));
-    a.into()
+/// A cell as [col, row].
+fn pair(c: &Cell) -> [usize; 2] {
+    [c.col, c.row]
 }
 
-fn cells(cs: &[Cell]) -> JsValue {
-    cs.iter().map(cell_pair).collect::<Array>().into()
+fn pairs(cs: &[Cell]) -> Vec<[usize; 2]> {
+    cs.iter().map(pair).collect()
 }
 
-fn request(o: Options) -> Result<Request, Error> {
+fn request(o: TilesOptions) -> Result<Request, Error> {
     let grid = Grid::new(o.grid.cols, o.grid.rows, o.grid.cell_size, o.grid.cells)?;
-    let vo = o.vehicle.unwrap_or(VehicleOptions { model: None, f_lat: None, f_lon: None, v_min: None });
-    let vehicle = match vo.model.unwrap_or(Model::Particle) {
-        Model::Particle => {
+    let vo = o.vehicle.unwrap_or_default();
+    let vehicle = match vo.model.unwrap_or(TilesModel::Particle) {
+        TilesModel::Particle => {
             let d = Particle::default();
             Vehicle::Particle(Particle {
                 f_lat: vo.f_lat.unwrap_or(d.f_lat),
@@ -178,7 +137,7 @@ fn request(o: Options) -> Result<Request, Error> {
                 ..d
             })
         }
-        Model::Aircraft => Vehicle::Aircraft(Aircraft::default()),
+        TilesModel::Aircraft => Vehicle::Aircraft(Aircraft::default()),
     };
     let v = match (o.start.v, vehicle) {
         (Some(v), _) => v,
@@ -187,10 +146,10 @@ fn request(o: Options) -> Result<Request, Error> {
     };
     let mut r = Request::new(grid, [o.start.x, o.start.y, o.start.theta, v], Cell::new(o.goal.col, o.goal.row));
     r.vehicle = vehicle;
-    r.planner = match o.planner.unwrap_or(PlannerOption::Tiles) {
-        PlannerOption::Tiles => PlannerKind::Tiles,
-        PlannerOption::Rrt => PlannerKind::Rrt,
-        PlannerOption::TRrt => PlannerKind::TRrt,
+    r.planner = match o.planner.unwrap_or(TilesPlanner::Tiles) {
+        TilesPlanner::Tiles => PlannerKind::Tiles,
+        TilesPlanner::Rrt => PlannerKind::Rrt,
+        TilesPlanner::TRrt => PlannerKind::TRrt,
     };
     if let Some(h) = o.h {
         r.h = h;
@@ -209,6 +168,101 @@ fn request(o: Options) -> Result<Request, Error> {
     Ok(r)
 }
 
+/// The state on leaving j1.
+#[derive(Serialize, Tsify)]
+struct TileEnd {
+    x: f64,
+    y: f64,
+    theta: f64,
+    v: f64,
+}
+
+/// The target box X̂1: tangential range on the exit edge and world-heading range.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TileTarget {
+    s_lo: f64,
+    s_hi: f64,
+    h_lo: f64,
+    h_hi: f64,
+    v_lo: f64,
+    v_hi: f64,
+}
+
+/// One executed tile.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TileRecord {
+    /// j0 (null for the start tile) and j1 … j_L as [col, row].
+    entry: Option<[usize; 2]>,
+    cells: Vec<[usize; 2]>,
+    t0: f64,
+    t1: f64,
+    cost: f64,
+    n_min: usize,
+    solves: usize,
+    end: TileEnd,
+    target: TileTarget,
+    /// The MPC predictions of each step: flat [x0, y0, x1, y1, …] per step.
+    predictions: Vec<Samples>,
+}
+
+/// Search statistics of {@link planTiles}.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct TilesStats {
+    expanded: usize,
+    evaluated: usize,
+    solves: usize,
+    iterations: u64,
+    target_sets: usize,
+    speed_rejects: usize,
+    target_rejects: usize,
+    /// TILEPLAN calls answered from the outcome memo.
+    memo_hits: usize,
+    /// j1 of every expanded lifted vertex, flat [col, row, col, row, …] (the search animation).
+    order: Samples,
+    /// The single-edge Dijkstra channel without vehicle constraints, and its cost.
+    geometric_channel: Vec<[usize; 2]>,
+    geometric_cost: f64,
+    nodes: usize,
+    rrt_iterations: usize,
+    invalid: usize,
+    rejected: usize,
+}
+
+/// RRT / T-RRT tree: node positions, parent index (−1 for the root).
+#[derive(Serialize, Tsify)]
+struct TilesTree {
+    x: Samples,
+    y: Samples,
+    parent: Samples,
+}
+
+/// The result of {@link planTiles}.
+#[derive(Serialize, Tsify)]
+struct TilesResult {
+    success: bool,
+    /// Why not, when `success` is false; null otherwise.
+    reason: Option<String>,
+    /// Travel time (s), or the integrated workspace cost (aircraft).
+    cost: f64,
+    /// The cells crossed, start to goal.
+    channel: Vec<[usize; 2]>,
+    /// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ).
+    t: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    v: Samples,
+    a: Samples,
+    omega: Samples,
+    tiles: Vec<TileRecord>,
+    stats: TilesStats,
+    /// The RRT / T-RRT tree; null for tiles.
+    tree: Option<TilesTree>,
+}
+
 /// Plan on a grid of cells with obstacles and speed limits: the hierarchical tile planner
 /// (lifted search over H-histories, MPC local planner on clarabel, TILEPLAN), or kinodynamic
 /// RRT / T-RRT on the same map and vehicle. No path is `success: false` with a reason; bad
@@ -221,73 +275,59 @@ fn request(o: Options) -> Result<Request, Error> {
 /// ```
 #[wasm_bindgen(js_name = planTiles, unchecked_return_type = "TilesResult")]
 pub fn plan_tiles(#[wasm_bindgen(unchecked_param_type = "TilesOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    let o: Options = parse(options)?;
-    let req = request(o).map_err(|e| js_error(&e))?;
-    let p = tiles::plan(&req).map_err(|e| js_error(&e))?;
-    let tr = &p.trajectory;
-    let tiles_arr = Array::new();
-    for t in &p.tiles {
-        let preds = Array::new();
-        for pr in &t.predictions {
-            let flat: Vec<f64> = pr.iter().flat_map(|&(x, y)| [x, y]).collect();
-            preds.push(&js_sys::Float64Array::from(flat.as_slice()).into());
-        }
-        let term = &t.terminal;
-        let rec = Obj::new()
-            .val("entry", &t.tile.entry.as_ref().map_or(JsValue::NULL, cell_pair))
-            .val("cells", &cells(&t.tile.cells))
-            .num("t0", t.t0)
-            .num("t1", t.t1)
-            .num("cost", t.cost)
-            .num("nMin", t.n_min as f64)
-            .num("solves", t.solves as f64)
-            .obj("end", Obj::new().num("x", t.end[0]).num("y", t.end[1]).num("theta", t.end[2]).num("v", t.end[3]))
-            .obj(
-                "target",
-                Obj::new().num("sLo", term.s_lo).num("sHi", term.s_hi).num("hLo", term.h_lo).num("hHi", term.h_hi).num("vLo", term.v_lo).num("vHi", term.v_hi),
-            )
-            .val("predictions", &preds.into());
-        tiles_arr.push(&rec.build());
-    }
-    let s = &p.stats;
-    let order: Vec<f64> = s.order.iter().flat_map(|c| [c.col as f64, c.row as f64]).collect();
-    let stats = Obj::new()
-        .num("expanded", s.expanded as f64)
-        .num("evaluated", s.evaluated as f64)
-        .num("solves", s.counters.solves as f64)
-        .num("iterations", s.counters.iterations as f64)
-        .num("targetSets", s.counters.target_sets as f64)
-        .num("speedRejects", s.counters.speed_rejects as f64)
-        .num("targetRejects", s.counters.target_rejects as f64)
-        .num("memoHits", s.counters.memo_hits as f64)
-        .f64s("order", &order)
-        .val("geometricChannel", &cells(&s.geometric_channel))
-        .num("geometricCost", s.geometric_cost)
-        .num("nodes", s.nodes as f64)
-        .num("rrtIterations", s.iterations as f64)
-        .num("invalid", s.invalid as f64)
-        .num("rejected", s.rejected as f64);
-    let tree = match &p.tree {
-        Some(t) => {
-            let parent: Vec<f64> = t.parent.iter().map(|&q| q as f64).collect();
-            Obj::new().f64s("x", &t.x).f64s("y", &t.y).f64s("parent", &parent).build()
-        }
-        None => JsValue::NULL,
+    let p = tiles::plan(&request(parse(options)?)?)?;
+    let tiles = p
+        .tiles
+        .iter()
+        .map(|t| {
+            let term = &t.terminal;
+            TileRecord {
+                entry: t.tile.entry.as_ref().map(pair),
+                cells: pairs(&t.tile.cells),
+                t0: t.t0,
+                t1: t.t1,
+                cost: t.cost,
+                n_min: t.n_min,
+                solves: t.solves,
+                end: TileEnd { x: t.end[0], y: t.end[1], theta: t.end[2], v: t.end[3] },
+                target: TileTarget { s_lo: term.s_lo, s_hi: term.s_hi, h_lo: term.h_lo, h_hi: term.h_hi, v_lo: term.v_lo, v_hi: term.v_hi },
+                predictions: t.predictions.iter().map(|pr| pr.iter().flat_map(|&(x, y)| [x, y]).collect()).collect(),
+            }
+        })
+        .collect();
+    let (s, c) = (&p.stats, &p.stats.counters);
+    let stats = TilesStats {
+        expanded: s.expanded,
+        evaluated: s.evaluated,
+        solves: c.solves,
+        iterations: c.iterations,
+        target_sets: c.target_sets,
+        speed_rejects: c.speed_rejects,
+        target_rejects: c.target_rejects,
+        memo_hits: c.memo_hits,
+        order: s.order.iter().flat_map(|c| [c.col as f64, c.row as f64]).collect(),
+        geometric_channel: pairs(&s.geometric_channel),
+        geometric_cost: s.geometric_cost,
+        nodes: s.nodes,
+        rrt_iterations: s.iterations,
+        invalid: s.invalid,
+        rejected: s.rejected,
     };
-    Ok(Obj::new()
-        .bool("success", p.success)
-        .val("reason", &p.reason.as_deref().map_or(JsValue::NULL, JsValue::from_str))
-        .num("cost", p.cost)
-        .val("channel", &cells(&p.channel))
-        .f64s("t", &tr.t)
-        .f64s("x", &tr.x)
-        .f64s("y", &tr.y)
-        .f64s("theta", &tr.theta)
-        .f64s("v", &tr.v)
-        .f64s("a", &tr.a)
-        .f64s("omega", &tr.omega)
-        .val("tiles", &tiles_arr.into())
-        .obj("stats", stats)
-        .val("tree", &tree)
-        .build())
+    let tr = p.trajectory;
+    to_js(&TilesResult {
+        success: p.success,
+        reason: p.reason,
+        cost: p.cost,
+        channel: pairs(&p.channel),
+        t: tr.t.into(),
+        x: tr.x.into(),
+        y: tr.y.into(),
+        theta: tr.theta.into(),
+        v: tr.v.into(),
+        a: tr.a.into(),
+        omega: tr.omega.into(),
+        tiles,
+        stats,
+        tree: p.tree.map(|t| TilesTree { x: t.x.into(), y: t.y.into(), parent: t.parent.iter().map(|&q| q as f64).collect() }),
+    })
 }
