@@ -1,228 +1,192 @@
-//! `planParking`, `parkingPresets`.
+//! `planParking`, `parkingPresets`, `parkingScene`.
 
-use super::{js_error, parse, Obj};
+use super::parse;
+use super::to_js::{to_js, Samples};
+use crate::error::check;
 use crate::parking::{self, presets, scenes, Car, Config, GoalMode, Maneuver, Progress, Request, SpeedLimits, WarmStart};
 use crate::path::Path;
-use js_sys::Array;
-use serde::Deserialize;
-use std::f64::consts::PI;
+use serde::{Deserialize, Serialize};
+use std::f64::consts::{PI, TAU};
+use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** A car configuration: rear-axle midpoint (m), heading θ (rad), steering angle δ (rad, default 0). */
-export interface ParkingConfig { x: number; y: number; theta: number; delta?: number; }
-/** The car. Defaults: the spec's compact car (l = 2.3 m, δM = 0.464 rad, κ̇M = 2.5 1/m²,
- *  body 0.6 m behind the rear axle to 0.75 m ahead of the front axle, 1.6 m wide). */
-export interface ParkingCar {
-  wheelbase?: number; maxSteer?: number; maxCurvatureRate?: number;
-  rearOverhang?: number; frontOverhang?: number; width?: number;
-}
-/** Options of {@link planParking}. */
-export interface ParkingOptions {
-  car?: ParkingCar;
-  /** Obstacle polygons [[x, y], …]; convex, or simple polygons (split into triangles). */
-  obstacles?: [number, number][][];
-  /** Optional parking-area bounds the whole body must stay inside. */
-  bounds?: { min: [number, number]; max: [number, number] };
-  start: ParkingConfig; goal: ParkingConfig;
-  /** Direction of the last move (default "any"). */
-  goalMode?: "forward" | "backward" | "any";
-  /** [λ1, λ2, λ3] ≥ 0 of J = λ1·max|κ| + λ2·max|κ̇| + λ3·length (default [0.5, 0.2, 0.3]). */
-  weights?: [number, number, number];
-  /** 1 … 3 (default 3). */
-  maxPaths?: number;
-  /** A previous result's `warmStart`: re-optimise from it (fast, for dragging). */
-  warmStart?: { directions: number[]; z: number[] };
-  /** Speed limits of the timing (defaults 1.5 m/s, 1 m/s², 2 m/s³). */
-  speed?: { vMax?: number; aMax?: number; jMax?: number };
-  /** Samples per path in the result, uniform in arc length (default 200, 2 … 10000). */
-  samples?: number;
-  /** Body-point step of the optimiser's sampling (m, default 0.2) and of the verification (default 0.02). */
-  eps?: number; verifyEps?: number;
-  /** Budget of the cold search: objective evaluations (default 40000, 100 … 1000000) and/or
-   *  wall-clock milliseconds (checked every 256 evaluations and every 2²² work units). Whatever
-   *  the budget, the whole search (seed search, optimisation, verification) also stops at a
-   *  fixed amount of counted work (8·10⁷ body placements × (obstacle pieces + 4), about 2 s
-   *  natively), so the same options stop at the same point on every machine. When it is spent
-   *  the best verified maneuver so far is returned, or an "infeasible" error if there is none. */
-  budget?: { evaluations?: number; timeMs?: number };
-}
-/** What {@link planParking}'s progress callback receives (every 256 evaluations and at each
- *  stage). Return `false` from the callback to stop the search. */
-export interface ParkingProgress { fraction: number; evaluations: number; stage: string; }
-/** One path of a maneuver. `theta` is the car heading (the path tangent + π on a backward path). */
-export interface ParkingPath {
-  /** +1 forward, −1 backward. */
-  direction: number;
-  /** [ηa, ηb] of its simplified η³-spline. */
-  eta: Float64Array;
-  length: number;
-  s: Float64Array; x: Float64Array; y: Float64Array; theta: Float64Array;
-  /** Curvature along the direction of travel (1/m) and dκ/ds (1/m²). */
-  kappa: Float64Array; dkappa: Float64Array;
-  /** Steering angle δ = direction·atan(l κ) (rad). */
-  delta: Float64Array;
-}
-/** A verified parking maneuver. */
-export interface ParkingResult {
-  paths: ParkingPath[];
-  /** Where the car stops and reverses: pose and the steering held. */
-  cusps: ParkingConfig[];
-  /** e.g. "− + −". */
-  sequence: string;
-  directions: number[];
-  kappaMax: number; dkappaMax: number; totalLength: number;
-  /** J = λ1 κMax + λ2 dkappaMax + λ3 totalLength. */
-  cost: number;
-  /** Smallest gap between body and obstacles on the verification grid (m); `null` when the
-   *  scene has no obstacles and no bounds (nothing to hit). */
-  clearance: number | null;
-  /** κM = tan δM / l and κ̇M. */
-  kappaBound: number; dkappaBound: number;
-  /** The optimal z (thesis Table 2.1 layout: κ̇ ends, η, cusp positions, cusp tangents, cusp curvatures). */
-  z: Float64Array;
-  /** Pass back as `warmStart` to re-plan from this result. */
-  warmStart: { directions: number[]; z: number[] };
-  warmStarted: boolean;
-  /** Objective evaluations spent. */
-  evaluations: number;
-  /** Patterns tried by the search; `cost` is `null` for a pattern without a verified maneuver. */
-  attempts: { sequence: string; feasible: boolean; cost: number | null; reason: string }[];
-  /** Verification samples per path and the largest body-point step between them (m). */
-  verifySamples: number[]; verifyEps: number;
-  /** Time samples (every 40 ms): the car stops (v = 0) at each cusp. v < 0 backward. */
-  timing: {
-    t: Float64Array; v: Float64Array; s: Float64Array; x: Float64Array; y: Float64Array;
-    theta: Float64Array; delta: Float64Array; path: Float64Array; durations: Float64Array;
-  };
-  duration: number;
-}
-/** A shipped scene: its id, a name, a note (what is placeholder) and its {@link ParkingOptions}. */
-export interface ParkingPreset { id: string; name: string; note: string; options: ParkingOptions; }
-/** Options of {@link parkingScene}: a scene family with its sizes (m) for a car (default: the
- *  mid-size car of the families, 4.4 m × 1.8 m, wheelbase 2.6 m, overhangs 0.9 m, δM 0.55 rad).
- *  `gap`: parallel gap bumper to bumper (default 1.7 car lengths); `bay`: perpendicular bay
- *  width (default car width + 0.8); `width`: garage inside width (default car width + 0.8);
- *  `street`: street width of the garage (default 6) or of the three-point turn (default 10);
- *  `startOffset`: moves the start along the street (defaults 0, −6, −6, 0). */
-export interface ParkingSceneOptions {
-  family: "parallel" | "perpendicular" | "garage" | "three-point-turn";
-  car?: ParkingCar; gap?: number; bay?: number; width?: number; street?: number; startOffset?: number;
-}
-"#;
-
-#[derive(Deserialize)]
+/// The car. Defaults: the spec's compact car (l = 2.3 m, δM = 0.464 rad, κ̇M = 2.5 1/m²,
+/// body 0.6 m behind the rear axle to 0.75 m ahead of the front axle, 1.6 m wide).
+#[derive(Deserialize, Serialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct CarOptions {
+struct ParkingCar {
+    #[serde(skip_serializing_if = "Option::is_none")]
     wheelbase: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     max_steer: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     max_curvature_rate: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     rear_overhang: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     front_overhang: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     width: Option<f64>,
 }
 
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ConfigOptions {
-    x: f64,
-    y: f64,
-    theta: f64,
-    #[serde(default)]
-    delta: f64,
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct BoundsOptions {
-    min: [f64; 2],
-    max: [f64; 2],
-}
-
-#[derive(Deserialize)]
-#[serde(deny_unknown_fields)]
-struct WarmOptions {
-    directions: Vec<f64>,
-    z: Vec<f64>,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct SpeedOptions {
-    v_max: Option<f64>,
-    a_max: Option<f64>,
-    j_max: Option<f64>,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct BudgetOptions {
-    evaluations: Option<usize>,
-    time_ms: Option<f64>,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "lowercase")]
-enum ModeOption {
-    Forward,
-    Backward,
-    Any,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct ParkingOptions {
-    car: Option<CarOptions>,
-    #[serde(default)]
-    obstacles: Vec<Vec<[f64; 2]>>,
-    bounds: Option<BoundsOptions>,
-    start: ConfigOptions,
-    goal: ConfigOptions,
-    goal_mode: Option<ModeOption>,
-    weights: Option<[f64; 3]>,
-    max_paths: Option<usize>,
-    warm_start: Option<WarmOptions>,
-    speed: Option<SpeedOptions>,
-    samples: Option<usize>,
-    eps: Option<f64>,
-    verify_eps: Option<f64>,
-    budget: Option<BudgetOptions>,
-}
-
-fn car_of(o: Option<CarOptions>, d: Car) -> Car {
-    match o {
-        None => d,
-        Some(c) => Car {
+impl ParkingCar {
+    /// The car, with `d`'s values where none is given.
+    fn or(o: Option<ParkingCar>, d: Car) -> Car {
+        let Some(c) = o else { return d };
+        Car {
             wheelbase: c.wheelbase.unwrap_or(d.wheelbase),
             max_steer: c.max_steer.unwrap_or(d.max_steer),
             max_curvature_rate: c.max_curvature_rate.unwrap_or(d.max_curvature_rate),
             rear_overhang: c.rear_overhang.unwrap_or(d.rear_overhang),
             front_overhang: c.front_overhang.unwrap_or(d.front_overhang),
             width: c.width.unwrap_or(d.width),
-        },
+        }
     }
 }
 
+impl From<&Car> for ParkingCar {
+    fn from(c: &Car) -> Self {
+        ParkingCar {
+            wheelbase: Some(c.wheelbase),
+            max_steer: Some(c.max_steer),
+            max_curvature_rate: Some(c.max_curvature_rate),
+            rear_overhang: Some(c.rear_overhang),
+            front_overhang: Some(c.front_overhang),
+            width: Some(c.width),
+        }
+    }
+}
+
+/// A car configuration: rear-axle midpoint (m), heading θ (rad), steering angle δ (rad, default 0).
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct ParkingConfig {
+    x: f64,
+    y: f64,
+    theta: f64,
+    #[serde(default)]
+    #[tsify(optional)]
+    delta: f64,
+}
+
+impl From<&Config> for ParkingConfig {
+    fn from(c: &Config) -> Self {
+        ParkingConfig { x: c.x, y: c.y, theta: c.theta, delta: c.delta }
+    }
+}
+
+/// Parking-area bounds the whole body must stay inside.
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct ParkingBounds {
+    min: [f64; 2],
+    max: [f64; 2],
+}
+
+/// A maneuver to re-optimise from: a previous result's `warmStart`.
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct ParkingWarmStart {
+    directions: Vec<f64>,
+    z: Vec<f64>,
+}
+
+/// Speed limits of the timing (defaults 1.5 m/s, 1 m/s², 2 m/s³).
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct ParkingSpeed {
+    #[tsify(optional)]
+    v_max: Option<f64>,
+    #[tsify(optional)]
+    a_max: Option<f64>,
+    #[tsify(optional)]
+    j_max: Option<f64>,
+}
+
+/// Budget of the cold search: objective evaluations (default 40000, 100 … 1000000) and/or
+/// wall-clock milliseconds (checked every 256 evaluations and every 2²² work units). Whatever
+/// the budget, the whole search (seed search, optimisation, verification) also stops at a
+/// fixed amount of counted work (8·10⁷ body placements × (obstacle pieces + 4), about 2 s
+/// natively), so the same options stop at the same point on every machine. When it is spent
+/// the best verified maneuver so far is returned, or an "infeasible" error if there is none.
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct ParkingBudget {
+    #[tsify(optional)]
+    evaluations: Option<usize>,
+    #[tsify(optional)]
+    time_ms: Option<f64>,
+}
+
+/// The direction of the last move.
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(rename_all = "lowercase")]
+enum ParkingGoalMode {
+    Forward,
+    Backward,
+    Any,
+}
+
+/// Options of {@link planParking}.
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(rename_all = "camelCase", deny_unknown_fields)]
+struct ParkingOptions {
+    #[serde(skip_serializing_if = "Option::is_none")]
+    car: Option<ParkingCar>,
+    /// Obstacle polygons [[x, y], …]; convex, or simple polygons (split into triangles).
+    #[serde(default)]
+    #[tsify(optional)]
+    obstacles: Vec<Vec<[f64; 2]>>,
+    /// Optional parking-area bounds the whole body must stay inside.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    bounds: Option<ParkingBounds>,
+    start: ParkingConfig,
+    goal: ParkingConfig,
+    /// Direction of the last move (default "any").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    goal_mode: Option<ParkingGoalMode>,
+    /// [λ1, λ2, λ3] ≥ 0 of J = λ1·max|κ| + λ2·max|κ̇| + λ3·length (default [0.5, 0.2, 0.3]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    weights: Option<[f64; 3]>,
+    /// 1 … 3 (default 3).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    max_paths: Option<usize>,
+    /// A previous result's `warmStart`: re-optimise from it (fast, for dragging).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    warm_start: Option<ParkingWarmStart>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    speed: Option<ParkingSpeed>,
+    /// Samples per path in the result, uniform in arc length (default 200, 2 … 10000).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    samples: Option<usize>,
+    /// Body-point step of the optimiser's sampling (m, default 0.2).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    eps: Option<f64>,
+    /// Body-point step of the verification (m, default 0.02).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    verify_eps: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    budget: Option<ParkingBudget>,
+}
+
 fn request(o: ParkingOptions) -> Request {
-    let car = car_of(o.car, Car::default());
     let ds = SpeedLimits::default();
     let speed = match o.speed {
         None => ds,
         Some(s) => SpeedLimits { v_max: s.v_max.unwrap_or(ds.v_max), a_max: s.a_max.unwrap_or(ds.a_max), j_max: s.j_max.unwrap_or(ds.j_max) },
     };
-    let cfg = |c: ConfigOptions| Config::new(c.x, c.y, c.theta, c.delta);
+    let cfg = |c: ParkingConfig| Config::new(c.x, c.y, c.theta, c.delta);
     let def = Request::default();
     Request {
-        car,
+        car: ParkingCar::or(o.car, Car::default()),
         obstacles: o.obstacles,
         bounds: o.bounds.map(|b| (b.min, b.max)),
         start: cfg(o.start),
         goal: cfg(o.goal),
         goal_mode: match o.goal_mode {
-            Some(ModeOption::Forward) => GoalMode::Forward,
-            Some(ModeOption::Backward) => GoalMode::Backward,
-            Some(ModeOption::Any) | None => GoalMode::Any,
+            Some(ParkingGoalMode::Forward) => GoalMode::Forward,
+            Some(ParkingGoalMode::Backward) => GoalMode::Backward,
+            Some(ParkingGoalMode::Any) | None => GoalMode::Any,
         },
         weights: o.weights.unwrap_or(def.weights),
         max_paths: o.max_paths.unwrap_or(def.max_paths),
@@ -237,92 +201,158 @@ fn request(o: ParkingOptions) -> Request {
     }
 }
 
-fn nums(v: &[f64]) -> JsValue {
-    v.iter().map(|x| JsValue::from_f64(*x)).collect::<Array>().into()
+/// What {@link planParking}'s progress callback receives (every 256 evaluations and at each
+/// stage). Return `false` from the callback to stop the search.
+#[derive(Serialize, Tsify)]
+struct ParkingProgress {
+    fraction: f64,
+    evaluations: usize,
+    stage: String,
+}
+
+/// One path of a maneuver. `theta` is the car heading (the path tangent + π on a backward path).
+#[derive(Serialize, Tsify)]
+struct ParkingPath {
+    /// +1 forward, −1 backward.
+    direction: f64,
+    /// [ηa, ηb] of its simplified η³-spline.
+    eta: Samples,
+    length: f64,
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    /// Curvature along the direction of travel (1/m) and dκ/ds (1/m²).
+    kappa: Samples,
+    dkappa: Samples,
+    /// Steering angle δ = direction·atan(l κ) (rad).
+    delta: Samples,
+}
+
+/// A pattern tried by the search; `cost` is `null` for a pattern without a verified maneuver.
+#[derive(Serialize, Tsify)]
+struct ParkingAttempt {
+    sequence: String,
+    feasible: bool,
+    cost: Option<f64>,
+    reason: String,
+}
+
+/// Time samples (every 40 ms): the car stops (v = 0) at each cusp. v < 0 backward.
+#[derive(Serialize, Tsify)]
+struct ParkingTiming {
+    t: Samples,
+    v: Samples,
+    s: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    delta: Samples,
+    /// Index of the path each sample is on.
+    path: Samples,
+    /// Duration of each path (s).
+    durations: Samples,
+}
+
+/// A verified parking maneuver.
+#[derive(Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+struct ParkingResult {
+    paths: Vec<ParkingPath>,
+    /// Where the car stops and reverses: pose and the steering held.
+    cusps: Vec<ParkingConfig>,
+    /// e.g. "− + −".
+    sequence: String,
+    directions: Vec<f64>,
+    kappa_max: f64,
+    dkappa_max: f64,
+    total_length: f64,
+    /// J = λ1 κMax + λ2 dkappaMax + λ3 totalLength.
+    cost: f64,
+    /// Smallest gap between body and obstacles on the verification grid (m); `null` when the
+    /// scene has no obstacles and no bounds (nothing to hit).
+    clearance: Option<f64>,
+    /// κM = tan δM / l and κ̇M.
+    kappa_bound: f64,
+    dkappa_bound: f64,
+    /// The optimal z (thesis Table 2.1 layout: κ̇ ends, η, cusp positions, cusp tangents, cusp curvatures).
+    z: Samples,
+    /// Pass back as `warmStart` to re-plan from this result.
+    warm_start: ParkingWarmStart,
+    warm_started: bool,
+    /// Objective evaluations spent.
+    evaluations: usize,
+    /// Patterns tried by the search.
+    attempts: Vec<ParkingAttempt>,
+    /// Verification samples per path and the largest body-point step between them (m).
+    verify_samples: Vec<usize>,
+    verify_eps: f64,
+    timing: ParkingTiming,
+    duration: f64,
 }
 
 fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue> {
-    let paths = Array::new();
+    let mut paths = Vec::with_capacity(m.paths.len());
     // Car headings continuous over the whole maneuver, starting at the start heading as given.
     let mut heading = r.start.theta;
     for (sp, d) in m.splines.iter().zip(&m.paths) {
-        let s = sp.sample(samples).map_err(|e| js_error(&e))?;
-        let p = s.path;
+        let p = sp.sample(samples)?.path;
         let back = if d.direction < 0.0 { PI } else { 0.0 };
         let first = p.theta.first().map_or(heading, |t| t + back);
-        let shift = back + std::f64::consts::TAU * ((heading - first) / std::f64::consts::TAU).round();
+        let shift = back + TAU * ((heading - first) / TAU).round();
         let theta: Vec<f64> = p.theta.iter().map(|t| t + shift).collect();
         heading = theta.last().copied().unwrap_or(heading);
-        let delta: Vec<f64> = p.kappa.iter().map(|k| r.car.steer_of(*k, d.direction)).collect();
-        paths.push(
-            &Obj::new()
-                .num("direction", d.direction)
-                .f64s("eta", &d.eta)
-                .num("length", sp.length())
-                .f64s("s", &p.s)
-                .f64s("x", &p.x)
-                .f64s("y", &p.y)
-                .f64s("theta", &theta)
-                .f64s("kappa", &p.kappa)
-                .f64s("dkappa", &p.dkappa)
-                .f64s("delta", &delta)
-                .build(),
-        );
+        paths.push(ParkingPath {
+            direction: d.direction,
+            eta: d.eta.as_slice().into(),
+            length: sp.length(),
+            delta: p.kappa.iter().map(|k| r.car.steer_of(*k, d.direction)).collect(),
+            s: p.s.into(),
+            x: p.x.into(),
+            y: p.y.into(),
+            theta: theta.into(),
+            kappa: p.kappa.into(),
+            dkappa: p.dkappa.into(),
+        });
     }
-    let cusps: Array = m
-        .cusps(&r.car)
-        .iter()
-        .map(|c| Obj::new().num("x", c.x).num("y", c.y).num("theta", c.theta).num("delta", c.delta).build())
-        .collect();
-    let attempts: Array = m
-        .attempts
-        .iter()
-        .map(|a| {
-            let o = Obj::new().str("sequence", &a.sequence).bool("feasible", a.feasible);
-            let o = match a.cost {
-                Some(c) => o.num("cost", c),
-                None => o.val("cost", &JsValue::NULL),
-            };
-            o.str("reason", &a.reason).build()
-        })
-        .collect();
     let t = &m.timing;
-    let path_idx: Vec<f64> = t.path.iter().map(|&i| i as f64).collect();
-    let timing = Obj::new()
-        .f64s("t", &t.t)
-        .f64s("v", &t.v)
-        .f64s("s", &t.s)
-        .f64s("x", &t.x)
-        .f64s("y", &t.y)
-        .f64s("theta", &t.theta)
-        .f64s("delta", &t.delta)
-        .f64s("path", &path_idx)
-        .f64s("durations", &t.durations);
-    let dirs = m.pattern.directions();
-    let warm = Obj::new().set("directions", &nums(&dirs)).set("z", &nums(&m.z));
-    let verify: Vec<f64> = m.verify_samples.iter().map(|&n| n as f64).collect();
-    Ok(Obj::new()
-        .set("paths", &paths.into())
-        .set("cusps", &cusps.into())
-        .str("sequence", &m.pattern.label())
-        .set("directions", &nums(&dirs))
-        .num("kappaMax", m.kappa_max)
-        .num("dkappaMax", m.dkappa_max)
-        .num("totalLength", m.total_length)
-        .num("cost", m.cost)
-        .val("clearance", &m.clearance.map_or(JsValue::NULL, JsValue::from_f64))
-        .num("kappaBound", r.car.max_curvature())
-        .num("dkappaBound", r.car.max_curvature_rate)
-        .f64s("z", &m.z)
-        .obj("warmStart", warm)
-        .bool("warmStarted", m.warm_started)
-        .num("evaluations", m.evaluations as f64)
-        .set("attempts", &attempts.into())
-        .set("verifySamples", &nums(&verify))
-        .num("verifyEps", m.verify_eps)
-        .obj("timing", timing)
-        .num("duration", t.t.last().copied().unwrap_or(0.0))
-        .build())
+    let directions = m.pattern.directions();
+    to_js(&ParkingResult {
+        paths,
+        cusps: m.cusps(&r.car).iter().map(ParkingConfig::from).collect(),
+        sequence: m.pattern.label(),
+        kappa_max: m.kappa_max,
+        dkappa_max: m.dkappa_max,
+        total_length: m.total_length,
+        cost: m.cost,
+        clearance: m.clearance,
+        kappa_bound: r.car.max_curvature(),
+        dkappa_bound: r.car.max_curvature_rate,
+        z: m.z.as_slice().into(),
+        warm_start: ParkingWarmStart { directions: directions.clone(), z: m.z.clone() },
+        directions,
+        warm_started: m.warm_started,
+        evaluations: m.evaluations,
+        attempts: m
+            .attempts
+            .iter()
+            .map(|a| ParkingAttempt { sequence: a.sequence.clone(), feasible: a.feasible, cost: a.cost, reason: a.reason.clone() })
+            .collect(),
+        verify_samples: m.verify_samples.clone(),
+        verify_eps: m.verify_eps,
+        timing: ParkingTiming {
+            t: t.t.as_slice().into(),
+            v: t.v.as_slice().into(),
+            s: t.s.as_slice().into(),
+            x: t.x.as_slice().into(),
+            y: t.y.as_slice().into(),
+            theta: t.theta.as_slice().into(),
+            delta: t.delta.as_slice().into(),
+            path: t.path.iter().map(|&i| i as f64).collect(),
+            durations: t.durations.as_slice().into(),
+        },
+        duration: t.t.last().copied().unwrap_or(0.0),
+    })
 }
 
 /// Plan a parking maneuver of 1–3 η³-spline paths with cusps among convex obstacles
@@ -353,17 +383,13 @@ pub fn plan_parking(
     #[wasm_bindgen(unchecked_param_type = "(p: ParkingProgress) => boolean | void")] on_progress: Option<js_sys::Function>,
 ) -> Result<JsValue, JsValue> {
     let o: ParkingOptions = parse(options)?;
-    let samples = o.samples.unwrap_or(200);
-    crate::error::check::count("samples", samples, 2, 10_000).map_err(|e| js_error(&e))?;
+    let samples = check::count("samples", o.samples.unwrap_or(200), 2, 10_000)?;
     let time_ms = o.budget.as_ref().and_then(|b| b.time_ms);
-    if let Some(b) = &o.budget {
-        if let Some(n) = b.evaluations {
-            crate::error::check::count("budget.evaluations", n, 100, 1_000_000).map_err(|e| js_error(&e))?;
-        }
-        if let Some(t) = b.time_ms {
-            crate::error::check::bounded("budget.timeMs", crate::error::check::positive("budget.timeMs", t).map_err(|e| js_error(&e))?, 1e7)
-                .map_err(|e| js_error(&e))?;
-        }
+    if let Some(n) = o.budget.as_ref().and_then(|b| b.evaluations) {
+        check::count("budget.evaluations", n, 100, 1_000_000)?;
+    }
+    if let Some(t) = time_ms {
+        check::bounded("budget.timeMs", check::positive("budget.timeMs", t)?, 1e7)?;
     }
     let r = request(o);
     let t0 = js_sys::Date::now();
@@ -371,56 +397,53 @@ pub fn plan_parking(
         if time_ms.is_some_and(|t| js_sys::Date::now() - t0 > t) {
             return false;
         }
-        match &on_progress {
-            None => true,
-            Some(f) => {
-                let arg = Obj::new().num("fraction", p.fraction).num("evaluations", p.evaluations as f64).str("stage", &p.stage).build();
-                // A throwing callback (caught here) stops the search too.
-                match f.call1(&JsValue::NULL, &arg) {
-                    Ok(v) => v.as_bool() != Some(false),
-                    Err(_) => false,
-                }
-            }
+        let Some(f) = &on_progress else { return true };
+        let arg = ParkingProgress { fraction: p.fraction, evaluations: p.evaluations, stage: p.stage.clone() };
+        // A throwing callback (caught here) stops the search too.
+        match to_js(&arg).and_then(|arg| f.call1(&JsValue::NULL, &arg)) {
+            Ok(v) => v.as_bool() != Some(false),
+            Err(_) => false,
         }
     };
     let progress: Option<&mut parking::search::ProgressFn> = if on_progress.is_some() || time_ms.is_some() { Some(&mut cb) } else { None };
-    let m = parking::plan_with_progress(&r, progress).map_err(|e| js_error(&e))?;
+    let m = parking::plan_with_progress(&r, progress)?;
     result(&m, &r, samples)
 }
 
-fn config_obj(c: &Config) -> Obj {
-    Obj::new().num("x", c.x).num("y", c.y).num("theta", c.theta).num("delta", c.delta)
+/// A shipped scene: its id, a name, a note (what is placeholder) and its {@link ParkingOptions}.
+#[derive(Serialize, Tsify)]
+struct ParkingPreset {
+    id: &'static str,
+    name: &'static str,
+    note: &'static str,
+    options: ParkingOptions,
 }
 
-fn preset_obj(p: &presets::Preset) -> JsValue {
-    let r = &p.request;
-        let obstacles: Array = r
-            .obstacles
-            .iter()
-            .map(|o| -> JsValue { o.iter().map(|v| nums(v)).collect::<Array>().into() })
-            .collect();
-        let c = &r.car;
-        let car = Obj::new()
-            .num("wheelbase", c.wheelbase)
-            .num("maxSteer", c.max_steer)
-            .num("maxCurvatureRate", c.max_curvature_rate)
-            .num("rearOverhang", c.rear_overhang)
-            .num("frontOverhang", c.front_overhang)
-            .num("width", c.width);
-        let mode = match r.goal_mode {
-            GoalMode::Forward => "forward",
-            GoalMode::Backward => "backward",
-            GoalMode::Any => "any",
+impl From<&presets::Preset> for ParkingPreset {
+    fn from(p: &presets::Preset) -> Self {
+        let r = &p.request;
+        let options = ParkingOptions {
+            car: Some((&r.car).into()),
+            obstacles: r.obstacles.clone(),
+            start: (&r.start).into(),
+            goal: (&r.goal).into(),
+            goal_mode: Some(match r.goal_mode {
+                GoalMode::Forward => ParkingGoalMode::Forward,
+                GoalMode::Backward => ParkingGoalMode::Backward,
+                GoalMode::Any => ParkingGoalMode::Any,
+            }),
+            weights: Some(r.weights),
+            max_paths: Some(r.max_paths),
+            bounds: None,
+            warm_start: None,
+            speed: None,
+            samples: None,
+            eps: None,
+            verify_eps: None,
+            budget: None,
         };
-        let options = Obj::new()
-            .obj("car", car)
-            .set("obstacles", &obstacles.into())
-            .obj("start", config_obj(&r.start))
-            .obj("goal", config_obj(&r.goal))
-            .str("goalMode", mode)
-            .set("weights", &nums(&r.weights))
-            .num("maxPaths", r.max_paths as f64);
-        Obj::new().str("id", p.id).str("name", p.name).str("note", p.note).obj("options", options).build()
+        ParkingPreset { id: p.id, name: p.name, note: p.note, options }
+    }
 }
 
 /// The shipped scenes (the thesis' two examples with placeholder obstacles, three hand-drawn
@@ -428,27 +451,42 @@ fn preset_obj(p: &presets::Preset) -> JsValue {
 /// with ready-to-use {@link ParkingOptions}.
 #[wasm_bindgen(js_name = parkingPresets, unchecked_return_type = "ParkingPreset[]")]
 pub fn parking_presets() -> JsValue {
-    presets::all().iter().map(preset_obj).collect::<Array>().into()
+    // Fixed data: the conversion fails only on a bug in a result type (the tests would show it).
+    to_js(&presets::all().iter().map(ParkingPreset::from).collect::<Vec<_>>()).unwrap_or(JsValue::NULL)
 }
 
-#[derive(Deserialize)]
+/// A scene family of {@link parkingScene}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "kebab-case")]
-enum FamilyOption {
+enum ParkingFamily {
     Parallel,
     Perpendicular,
     Garage,
     ThreePointTurn,
 }
 
-#[derive(Deserialize)]
+/// Options of {@link parkingScene}: a scene family with its sizes (m) for a car (default: the
+/// mid-size car of the families, 4.4 m × 1.8 m, wheelbase 2.6 m, overhangs 0.9 m, δM 0.55 rad).
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct SceneOptions {
-    family: FamilyOption,
-    car: Option<CarOptions>,
+struct ParkingSceneOptions {
+    family: ParkingFamily,
+    #[tsify(optional)]
+    car: Option<ParkingCar>,
+    /// Parallel: the gap bumper to bumper (default 1.7 car lengths).
+    #[tsify(optional)]
     gap: Option<f64>,
+    /// Perpendicular: the bay width (default car width + 0.8).
+    #[tsify(optional)]
     bay: Option<f64>,
+    /// Garage: its inside width (default car width + 0.8).
+    #[tsify(optional)]
     width: Option<f64>,
+    /// The street width of the garage (default 6) or of the three-point turn (default 10).
+    #[tsify(optional)]
     street: Option<f64>,
+    /// Moves the start along the street (defaults 0, −6, −6, 0).
+    #[tsify(optional)]
     start_offset: Option<f64>,
 }
 
@@ -461,18 +499,17 @@ struct SceneOptions {
 /// ```
 #[wasm_bindgen(js_name = parkingScene, unchecked_return_type = "ParkingPreset")]
 pub fn parking_scene(#[wasm_bindgen(unchecked_param_type = "ParkingSceneOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    let o: SceneOptions = parse(options)?;
-    let car = car_of(o.car, Car::midsize());
+    let o: ParkingSceneOptions = parse(options)?;
+    let car = ParkingCar::or(o.car, Car::midsize());
     let family = match o.family {
-        FamilyOption::Parallel => scenes::Family::Parallel { gap: o.gap.unwrap_or(1.7 * car.length()) },
-        FamilyOption::Perpendicular => scenes::Family::Perpendicular { bay: o.bay.unwrap_or(car.width + 0.8) },
-        FamilyOption::Garage => scenes::Family::Garage { width: o.width.unwrap_or(car.width + 0.8), street: o.street.unwrap_or(6.0) },
-        FamilyOption::ThreePointTurn => scenes::Family::ThreePointTurn { street: o.street.unwrap_or(10.0) },
+        ParkingFamily::Parallel => scenes::Family::Parallel { gap: o.gap.unwrap_or(1.7 * car.length()) },
+        ParkingFamily::Perpendicular => scenes::Family::Perpendicular { bay: o.bay.unwrap_or(car.width + 0.8) },
+        ParkingFamily::Garage => scenes::Family::Garage { width: o.width.unwrap_or(car.width + 0.8), street: o.street.unwrap_or(6.0) },
+        ParkingFamily::ThreePointTurn => scenes::Family::ThreePointTurn { street: o.street.unwrap_or(10.0) },
     };
     let offset = o.start_offset.unwrap_or(match family {
         scenes::Family::Perpendicular { .. } | scenes::Family::Garage { .. } => -6.0,
         _ => 0.0,
     });
-    let p = presets::family_for(&car, family, offset).map_err(|e| js_error(&e))?;
-    Ok(preset_obj(&p))
+    to_js(&ParkingPreset::from(&presets::family_for(&car, family, offset)?))
 }
