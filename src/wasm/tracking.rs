@@ -1,7 +1,7 @@
 //! `simulateTracking`: trajectory tracking by replanning (core: [`crate::tracking`]).
 
 use super::to_js::{to_js, Samples};
-use super::{js_error, parse};
+use super::parse;
 use crate::error::Error;
 use crate::tracking::{
     self, bounds::ConvexBounds, Kick, Method, Model, Noise, Observer, ReferenceSpec, Request,
@@ -10,118 +10,95 @@ use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** The reference of {@link simulateTracking}: a closed uniform quintic B-spline through ≥ 6
- *  control points (parameter u = j + t uses P_j … P_{j+5}, indices mod M; the run starts at
- *  u = 0), re-parametrised to constant `speed` (m/s, > 0); or a circle of `radius` around
- *  `center` (default [0, 0]), run counter-clockwise from its point at angle 0. */
-export type TrackingReference =
-  | { kind: "bspline"; points: [number, number][]; speed: number }
-  | { kind: "circle"; radius: number; speed: number; center?: [number, number] };
-/** Process noise added to the state derivative, piecewise constant. Explicit: `values[i]` on
- *  [i·hold, (i+1)·hold), 3 components (ηx, ηy, ηθ) for the unicycle, 4 (ηx, ηz, ηθ0, ηθ1) for
- *  the trailer; zero after the last row. Seeded: "uniform" i.i.d. on [−a, a] refreshed every
- *  `hold`; "const" the bias +a; "sine" a·sin(t_i + φ) (1 rad/s, phases from the seed, sampled
- *  every `hold`); "adversarial" (spec §1.5) position noise of norm hypot(a0, a1) along the left
- *  normal and +a2 (+a3) on the headings, sign flipping every `hold`. The same noise given to
- *  several runs is the same disturbance. */
-export type TrackingNoise =
-  | { hold: number; values: number[][] }
-  | { kind: "uniform" | "const" | "sine" | "adversarial"; amplitude: number[]; hold?: number; seed?: number };
-/** Options of {@link simulateTracking}. */
-export interface TrackingOptions {
-  /** "unicycle" or "trailer" (a unicycle truck with one trailer hitched at its axle). */
-  model: "unicycle" | "trailer";
-  reference: TrackingReference;
-  /** "convex": Method A (unicycle); "iterative": Method B; "samson": Samson's controller
-   *  (unicycle); "feedforward": the reference's nominal inputs only. */
-  method: "convex" | "iterative" | "samson" | "feedforward";
-  /** Measurement / replanning period T (s), > 0, a multiple of dt. */
-  period: number;
-  /** Simulated time (s), > 0; duration / dt ≤ 200000 steps. */
-  duration: number;
-  /** RK4 step (s), default 0.005. */
-  dt?: number;
-  /** Method B's smoothness l ∈ {0, 1, 2} (inputs C^{l−1}); default 1 (unicycle), 0 (trailer, the only value there). */
-  smoothness?: number;
-  /** Samson's gains [k1, k2, k3] > 0, default [2, 2, 2]. */
-  gains?: [number, number, number];
-  /** Samson's state: "sampled" (the thesis's open-loop observer reset at kT, default) or "continuous". */
-  observer?: "sampled" | "continuous";
-  /** Trailer hitch length d (m), default 1. */
-  hitch?: number;
-  /** Trailer: 1 pulling (default), −1 pushing. */
-  direction?: 1 | -1;
-  noise?: TrackingNoise;
-  /** Start offset from the reference's start pose (m, m, rad); default 0. */
-  initialOffset?: { x: number; y: number; theta: number };
-  /** Instant displacements of the vehicle at time t (rounded to the step). */
-  kicks?: { t: number; dx: number; dy: number; dtheta: number }[];
-  /** Input delay (s), 0 … 10, rounded to a multiple of dt; default 0. */
-  delay?: number;
-  /** Number of output samples, 2 … 20001 (default: every step, decimated to about 4001). */
-  samples?: number;
+/// The reference of {@link simulateTracking}: a closed uniform quintic B-spline through ≥ 6
+/// control points (parameter u = j + t uses P_j … P_{j+5}, indices mod M; the run starts at
+/// u = 0), re-parametrised to constant `speed` (m/s, > 0); or a circle of `radius` around
+/// `center` (default [0, 0]), run counter-clockwise from its point at angle 0.
+#[derive(Deserialize, Tsify)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum TrackingReference {
+    Bspline {
+        points: Vec<[f64; 2]>,
+        speed: f64,
+    },
+    Circle {
+        radius: f64,
+        speed: f64,
+        #[serde(default)]
+        #[tsify(optional)]
+        center: Option<[f64; 2]>,
+    },
 }
-"#;
 
-#[derive(Deserialize, Clone, Copy)]
+/// "unicycle" or "trailer" (a unicycle truck with one trailer hitched at its axle).
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
-enum ModelName {
+enum TrackingModel {
     Unicycle,
     Trailer,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// "convex": Method A (unicycle); "iterative": Method B; "samson": Samson's controller
+/// (unicycle); "feedforward": the reference's nominal inputs only.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
-enum RefKind {
-    Bspline,
-    Circle,
-}
-
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct RefOptions {
-    kind: RefKind,
-    #[serde(default)]
-    points: Option<Vec<[f64; 2]>>,
-    speed: f64,
-    #[serde(default)]
-    radius: Option<f64>,
-    #[serde(default)]
-    center: Option<[f64; 2]>,
-}
-
-#[derive(Deserialize, Clone, Copy)]
-#[serde(rename_all = "lowercase")]
-enum MethodName {
+enum TrackingMethod {
     Convex,
     Iterative,
     Samson,
     Feedforward,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// Samson's state: "sampled" (the thesis's open-loop observer reset at kT, default) or "continuous".
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
-enum ObserverName {
+enum TrackingObserver {
     Sampled,
     Continuous,
 }
 
-#[derive(Deserialize, Clone, Copy)]
+/// A seeded noise: "uniform" i.i.d. on [−a, a] refreshed every `hold`; "const" the bias +a;
+/// "sine" a·sin(t_i + φ) (1 rad/s, phases from the seed, sampled every `hold`); "adversarial"
+/// (spec §1.5) position noise of norm hypot(a0, a1) along the left normal and +a2 (+a3) on the
+/// headings, sign flipping every `hold`.
+#[derive(Deserialize, Tsify, Clone, Copy)]
 #[serde(rename_all = "lowercase")]
-enum NoiseKind {
+enum TrackingNoiseKind {
     Uniform,
     Const,
     Sine,
     Adversarial,
 }
 
+/// Process noise added to the state derivative, piecewise constant. Explicit: `values[i]` on
+/// [i·hold, (i+1)·hold), 3 components (ηx, ηy, ηθ) for the unicycle, 4 (ηx, ηz, ηθ0, ηθ1) for
+/// the trailer; zero after the last row. Seeded: see {@link TrackingNoiseKind}; `hold` default
+/// 0.1 s, `seed` default 1. The same noise given to several runs is the same disturbance.
+/// (The TypeScript of [`NoiseOptions`], which reads both shapes so that its messages can say
+/// which field is wrong.)
+#[derive(Tsify)]
+#[serde(untagged)]
+#[allow(dead_code)] // declares the TypeScript only
+enum TrackingNoise {
+    Explicit {
+        hold: f64,
+        values: Vec<Vec<f64>>,
+    },
+    Seeded {
+        kind: TrackingNoiseKind,
+        amplitude: Vec<f64>,
+        #[tsify(optional)]
+        hold: Option<f64>,
+        #[tsify(optional)]
+        seed: Option<f64>,
+    },
+}
+
 #[derive(Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct NoiseOptions {
     #[serde(default)]
-    kind: Option<NoiseKind>,
+    kind: Option<TrackingNoiseKind>,
     #[serde(default)]
     hold: Option<f64>,
     #[serde(default)]
@@ -132,82 +109,88 @@ struct NoiseOptions {
     seed: Option<f64>,
 }
 
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Offset {
+/// Start offset from the reference's start pose (m, m, rad).
+#[derive(Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct TrackingOffset {
     x: f64,
     y: f64,
     theta: f64,
 }
 
-#[derive(Deserialize)]
-#[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct KickOptions {
+/// An instant displacement of the vehicle at time t (rounded to the step).
+#[derive(Deserialize, Tsify)]
+#[serde(deny_unknown_fields)]
+struct TrackingKick {
     t: f64,
     dx: f64,
     dy: f64,
     dtheta: f64,
 }
 
-#[derive(Deserialize)]
+/// Options of {@link simulateTracking}.
+#[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-struct Options {
-    model: ModelName,
-    reference: RefOptions,
-    method: MethodName,
+struct TrackingOptions {
+    model: TrackingModel,
+    reference: TrackingReference,
+    method: TrackingMethod,
+    /// Measurement / replanning period T (s), > 0, a multiple of dt.
     period: f64,
+    /// Simulated time (s), > 0; duration / dt ≤ 200000 steps.
     duration: f64,
+    /// RK4 step (s), default 0.005.
     #[serde(default)]
+    #[tsify(optional)]
     dt: Option<f64>,
+    /// Method B's smoothness l ∈ {0, 1, 2} (inputs C^{l−1}); default 1 (unicycle), 0 (trailer, the only value there).
     #[serde(default)]
+    #[tsify(optional)]
     smoothness: Option<usize>,
+    /// Samson's gains [k1, k2, k3] > 0, default [2, 2, 2].
     #[serde(default)]
+    #[tsify(optional)]
     gains: Option<[f64; 3]>,
+    /// Default "sampled".
     #[serde(default)]
-    observer: Option<ObserverName>,
+    #[tsify(optional)]
+    observer: Option<TrackingObserver>,
+    /// Trailer hitch length d (m), default 1.
     #[serde(default)]
+    #[tsify(optional)]
     hitch: Option<f64>,
+    /// Trailer: 1 pulling (default), −1 pushing.
     #[serde(default)]
+    #[tsify(optional, type = "1 | -1")]
     direction: Option<f64>,
     #[serde(default)]
+    #[tsify(optional, type = "TrackingNoise")]
     noise: Option<NoiseOptions>,
+    /// Default 0.
     #[serde(default)]
-    initial_offset: Option<Offset>,
+    #[tsify(optional)]
+    initial_offset: Option<TrackingOffset>,
     #[serde(default)]
-    kicks: Option<Vec<KickOptions>>,
+    #[tsify(optional)]
+    kicks: Option<Vec<TrackingKick>>,
+    /// Input delay (s), 0 … 10, rounded to a multiple of dt; default 0.
     #[serde(default)]
+    #[tsify(optional)]
     delay: Option<f64>,
+    /// Number of output samples, 2 … 20001 (default: every step, decimated to about 4001).
     #[serde(default)]
+    #[tsify(optional)]
     samples: Option<usize>,
 }
 
-fn reference(r: RefOptions) -> Result<ReferenceSpec, Error> {
-    match r.kind {
-        RefKind::Bspline => {
-            if r.radius.is_some() || r.center.is_some() {
-                return Err(Error::invalid("reference: `radius` and `center` belong to kind \"circle\", not \"bspline\""));
-            }
-            let points = r.points.ok_or_else(|| Error::invalid("reference.points is required for kind \"bspline\""))?;
-            Ok(ReferenceSpec::Spline { points, speed: r.speed })
-        }
-        RefKind::Circle => {
-            if r.points.is_some() {
-                return Err(Error::invalid("reference: `points` belong to kind \"bspline\", not \"circle\""));
-            }
-            let radius = r.radius.ok_or_else(|| Error::invalid("reference.radius is required for kind \"circle\""))?;
-            Ok(ReferenceSpec::Circle { radius, speed: r.speed, center: r.center.unwrap_or([0.0, 0.0]) })
-        }
-    }
-}
-
-fn components(model: ModelName) -> (usize, &'static str) {
+fn components(model: TrackingModel) -> (usize, &'static str) {
     match model {
-        ModelName::Unicycle => (3, "(ηx, ηy, ηθ) for the unicycle"),
-        ModelName::Trailer => (4, "(ηx, ηz, ηθ0, ηθ1) for the trailer"),
+        TrackingModel::Unicycle => (3, "(ηx, ηy, ηθ) for the unicycle"),
+        TrackingModel::Trailer => (4, "(ηx, ηz, ηθ0, ηθ1) for the trailer"),
     }
 }
 
-fn to_row(v: &[f64], name: &str, model: ModelName) -> Result<[f64; 4], Error> {
+fn to_row(v: &[f64], name: &str, model: TrackingModel) -> Result<[f64; 4], Error> {
     let (n, what) = components(model);
     if v.len() != n {
         return Err(Error::invalid(format!("{name} must have {n} components {what} (got {})", v.len())));
@@ -217,7 +200,7 @@ fn to_row(v: &[f64], name: &str, model: ModelName) -> Result<[f64; 4], Error> {
     Ok(row)
 }
 
-fn noise(o: NoiseOptions, model: ModelName) -> Result<Noise, Error> {
+fn noise(o: NoiseOptions, model: TrackingModel) -> Result<Noise, Error> {
     let Some(kind) = o.kind else {
         if o.amplitude.is_some() || o.seed.is_some() {
             return Err(Error::invalid("noise: `amplitude` and `seed` need a `kind` (\"uniform\", \"const\", \"sine\" or \"adversarial\")"));
@@ -246,33 +229,36 @@ fn noise(o: NoiseOptions, model: ModelName) -> Result<Noise, Error> {
     };
     let hold = o.hold.unwrap_or(0.1);
     Ok(match kind {
-        NoiseKind::Uniform => Noise::Uniform { amplitude, hold, seed },
-        NoiseKind::Const => Noise::Const { amplitude },
-        NoiseKind::Sine => Noise::Sine { amplitude, hold, seed },
-        NoiseKind::Adversarial => Noise::Adversarial { amplitude, hold },
+        TrackingNoiseKind::Uniform => Noise::Uniform { amplitude, hold, seed },
+        TrackingNoiseKind::Const => Noise::Const { amplitude },
+        TrackingNoiseKind::Sine => Noise::Sine { amplitude, hold, seed },
+        TrackingNoiseKind::Adversarial => Noise::Adversarial { amplitude, hold },
     })
 }
 
-fn request(o: Options) -> Result<Request, Error> {
+fn request(o: TrackingOptions) -> Result<Request, Error> {
     let model = match o.model {
-        ModelName::Unicycle => {
+        TrackingModel::Unicycle => {
             if o.hitch.is_some() || o.direction.is_some() {
                 return Err(Error::invalid("`hitch` and `direction` apply to model \"trailer\" only"));
             }
             Model::Unicycle
         }
-        ModelName::Trailer => Model::Trailer { hitch: o.hitch.unwrap_or(1.0), direction: o.direction.unwrap_or(1.0) },
+        TrackingModel::Trailer => Model::Trailer { hitch: o.hitch.unwrap_or(1.0), direction: o.direction.unwrap_or(1.0) },
     };
     let method = match o.method {
-        MethodName::Convex => Method::Convex,
-        MethodName::Iterative => Method::Iterative,
-        MethodName::Samson => Method::Samson,
-        MethodName::Feedforward => Method::Feedforward,
+        TrackingMethod::Convex => Method::Convex,
+        TrackingMethod::Iterative => Method::Iterative,
+        TrackingMethod::Samson => Method::Samson,
+        TrackingMethod::Feedforward => Method::Feedforward,
     };
     let defaults = Request::default();
     Ok(Request {
         model,
-        reference: reference(o.reference)?,
+        reference: match o.reference {
+            TrackingReference::Bspline { points, speed } => ReferenceSpec::Spline { points, speed },
+            TrackingReference::Circle { radius, speed, center } => ReferenceSpec::Circle { radius, speed, center: center.unwrap_or([0.0, 0.0]) },
+        },
         method,
         period: o.period,
         duration: o.duration,
@@ -280,8 +266,8 @@ fn request(o: Options) -> Result<Request, Error> {
         smoothness: o.smoothness,
         gains: o.gains.unwrap_or(defaults.gains),
         observer: match o.observer {
-            None | Some(ObserverName::Sampled) => Observer::Sampled,
-            Some(ObserverName::Continuous) => Observer::Continuous,
+            None | Some(TrackingObserver::Sampled) => Observer::Sampled,
+            Some(TrackingObserver::Continuous) => Observer::Continuous,
         },
         noise: match o.noise {
             Some(n) => noise(n, o.model)?,
@@ -515,10 +501,9 @@ struct TrackingResult {
 /// speed or duration ≤ 0, NaN, a noise row of the wrong length, too many steps, …).
 #[wasm_bindgen(js_name = simulateTracking, unchecked_return_type = "TrackingResult")]
 pub fn simulate_tracking(#[wasm_bindgen(unchecked_param_type = "TrackingOptions")] options: JsValue) -> Result<JsValue, JsValue> {
-    let o: Options = parse(options)?;
-    let is_trailer = matches!(o.model, ModelName::Trailer);
-    let req = request(o).map_err(|e| js_error(&e))?;
-    let run = tracking::simulate(&req).map_err(|e| js_error(&e))?;
+    let o: TrackingOptions = parse(options)?;
+    let is_trailer = matches!(o.model, TrackingModel::Trailer);
+    let run = tracking::simulate(&request(o)?)?;
     let s = &run.samples;
     let times: Vec<f64> = run.replans.iter().map(|r| r.t).collect();
     let hidx = if is_trailer { 3 } else { 2 };
