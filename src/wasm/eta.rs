@@ -8,16 +8,6 @@ use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
 
-#[wasm_bindgen(typescript_custom_section)]
-const TS: &'static str = r#"
-/** Options of {@link eta4Spline}: as {@link Eta3Options}, with `eta` = [η1 … η8] (or [η1, η2]). */
-export type Eta4Options = Eta3Options;
-/** As {@link EtaSplineResult}, with d²κ/ds². */
-export interface Eta4SplineResult extends EtaSplineResult {
-  ddkappa: Float64Array;
-}
-"#;
-
 /// Data at one end of an η-spline: position (m) and heading `theta` (rad); `kappa` = curvature
 /// κ (1/m), `dkappa` = dκ/ds (1/m²), `ddkappa` = d²κ/ds² (1/m³, η⁴ only), each default 0.
 #[derive(Deserialize, Tsify)]
@@ -51,8 +41,7 @@ fn default_samples() -> usize {
 /// Options of {@link eta3Spline} (and {@link eta4Spline}).
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
-#[tsify(rename = "Eta3Options")]
-struct EtaOptions {
+struct Eta3Options {
     #[tsify(type = "EtaEnd")]
     start: EndOptions,
     #[tsify(type = "EtaEnd")]
@@ -66,9 +55,14 @@ struct EtaOptions {
     samples: usize,
 }
 
+/// Options of {@link eta4Spline}: as {@link Eta3Options}, with `eta` = [η1 … η8] (or [η1, η2]).
+#[tsify::declare]
+#[allow(dead_code)] // declares the TypeScript only
+type Eta4Options = Eta3Options;
+
 /// The core work of one call (build and sample), without the conversions: for `benchCore`.
 pub(super) fn core(order: EtaOrder, options: JsValue) -> Result<impl FnMut() -> Result<(), crate::Error>, JsValue> {
-    let o: EtaOptions = parse(options)?;
+    let o: Eta3Options = parse(options)?;
     let (a, b): (EndpointData, EndpointData) = (o.start.into(), o.end.into());
     Ok(move || {
         let sp = EtaSpline::new(order, a, b, &o.eta)?;
@@ -100,7 +94,7 @@ struct EtaSplineResult {
     kappa: Samples,
     /// dκ/ds (1/m²).
     dkappa: Samples,
-    /// d²κ/ds² (1/m³), η⁴ only.
+    /// d²κ/ds² (1/m³): in {@link Eta4SplineResult} only.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[tsify(optional)]
     ddkappa: Option<Samples>,
@@ -120,8 +114,18 @@ struct EtaSplineResult {
     warnings: Vec<String>,
 }
 
-fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
-    let o: EtaOptions = parse(options)?;
+/// As {@link EtaSplineResult}, with d²κ/ds².
+#[derive(Serialize, Tsify)]
+struct Eta4SplineResult {
+    #[serde(flatten)]
+    spline: EtaSplineResult,
+    /// d²κ/ds² (1/m³).
+    ddkappa: Samples,
+}
+
+/// The spline of `options`, sampled, and its d²κ/ds² samples.
+fn spline(order: EtaOrder, options: JsValue) -> Result<(EtaSplineResult, Samples), JsValue> {
+    let o: Eta3Options = parse(options)?;
     let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta)?;
     let samples = sp.sample(o.samples)?;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -133,7 +137,7 @@ fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
         );
     }
     let p = samples.path;
-    to_js(&EtaSplineResult {
+    let result = EtaSplineResult {
         length: sp.length(),
         kappa_max: max_abs(&p.kappa),
         dkappa_max: max_abs(&p.dkappa),
@@ -143,13 +147,14 @@ fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
         theta: p.theta.into(),
         kappa: p.kappa.into(),
         dkappa: p.dkappa.into(),
-        ddkappa: (order == EtaOrder::Eta4).then(|| samples.ddkappa.into()),
+        ddkappa: None,
         u: samples.u.into(),
         control: EtaControl { x: ctrl.iter().map(|c| c.x).collect(), y: ctrl.iter().map(|c| c.y).collect() },
         min_speed: sp.min_speed(),
         regular: sp.is_regular(),
         warnings,
-    })
+    };
+    Ok((result, samples.ddkappa.into()))
 }
 
 /// Build an η³-spline (G³, degree 7) between two poses with curvature data and sample it
@@ -167,7 +172,7 @@ fn spline(order: EtaOrder, options: JsValue) -> Result<JsValue, JsValue> {
 /// Throws an `Error` with a readable message on bad input (η1 ≤ 0, non-finite values, …).
 #[wasm_bindgen(js_name = eta3Spline, unchecked_return_type = "EtaSplineResult")]
 pub fn eta3_spline(#[wasm_bindgen(unchecked_param_type = "Eta3Options")] options: JsValue) -> Result<JsValue, JsValue> {
-    spline(EtaOrder::Eta3, options)
+    to_js(&spline(EtaOrder::Eta3, options)?.0)
 }
 
 /// Build an η⁴-spline (G⁴, degree 9) between two poses with curvature data up to d²κ/ds²
@@ -180,5 +185,6 @@ pub fn eta3_spline(#[wasm_bindgen(unchecked_param_type = "Eta3Options")] options
 /// ```
 #[wasm_bindgen(js_name = eta4Spline, unchecked_return_type = "Eta4SplineResult")]
 pub fn eta4_spline(#[wasm_bindgen(unchecked_param_type = "Eta4Options")] options: JsValue) -> Result<JsValue, JsValue> {
-    spline(EtaOrder::Eta4, options)
+    let (spline, ddkappa) = spline(EtaOrder::Eta4, options)?;
+    to_js(&Eta4SplineResult { spline, ddkappa })
 }
