@@ -8,7 +8,7 @@
 //! calls the core and converts back; nothing here computes.
 
 use crate::error::{Error, ErrorKind};
-use js_sys::{Array, Float64Array, Object, Reflect};
+use js_sys::Reflect;
 use wasm_bindgen::prelude::*;
 
 mod agv;
@@ -66,48 +66,5 @@ pub(crate) fn js_error(e: &Error) -> JsValue {
 impl From<Error> for JsValue {
     fn from(e: Error) -> Self {
         js_error(&e)
-    }
-}
-
-/// Builds a plain JS result object.
-pub(crate) struct Obj(Object);
-
-impl Obj {
-    pub(crate) fn new() -> Self {
-        Obj(Object::new())
-    }
-    fn set(self, key: &str, value: &JsValue) -> Self {
-        // Keys are interned: a cached JS string instead of a UTF-8 decode on every call.
-        let _ = Reflect::set(&self.0, &JsValue::from_str(wasm_bindgen::intern(key)), value);
-        self
-    }
-    /// A number; `null` when it is not finite (JSON cannot carry NaN or ±Infinity, and a
-    /// result never holds them: "no value" is `null`).
-    pub(crate) fn num(self, key: &str, v: f64) -> Self {
-        self.set(key, &if v.is_finite() { JsValue::from_f64(v) } else { JsValue::NULL })
-    }
-    pub(crate) fn bool(self, key: &str, v: bool) -> Self {
-        self.set(key, &JsValue::from_bool(v))
-    }
-    #[allow(dead_code)] // used by planners that report a label (regime, status)
-    pub(crate) fn str(self, key: &str, v: &str) -> Self {
-        self.set(key, &JsValue::from_str(v))
-    }
-    pub(crate) fn f64s(self, key: &str, v: &[f64]) -> Self {
-        self.set(key, &Float64Array::from(v).into())
-    }
-    pub(crate) fn strs(self, key: &str, v: &[String]) -> Self {
-        let arr: Array = v.iter().map(|s| JsValue::from_str(s)).collect();
-        self.set(key, &arr.into())
-    }
-    /// Any JS value (an array, `null`, …).
-    pub(crate) fn val(self, key: &str, v: &JsValue) -> Self {
-        self.set(key, v)
-    }
-    pub(crate) fn obj(self, key: &str, v: Obj) -> Self {
-        self.set(key, &v.0.into())
-    }
-    pub(crate) fn build(self) -> JsValue {
-        self.0.into()
     }
 }
