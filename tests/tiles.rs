@@ -353,6 +353,48 @@ fn invariant_6_empty_speed_interval_rejects_without_mpc() {
     assert_eq!(tp.counters.speed_rejects, 1);
 }
 
+#[test]
+fn h1_tiles_end_where_every_continuation_is_feasible() {
+    // A tile without look-ahead (H = 1) on an open 5×5 grid at 2.5: its X̂1 on the edge j1|j2
+    // is the intersection over the continuations j3 of j2 (straight, left, right), so its
+    // speed range is capped by the turn speed √(f_lat √(1 − ε²) d/2) = 1.4107 of the
+    // turning continuations, not the paper's min(v^max) = 2.5; in a corridor one cell wide
+    // (only the straight continuation) the cap is the straight one's.
+    let settings = Settings { dt: 0.25, margin: 1, wall_margin: 0.02, resolution: Resolution::default(), passes: 2 };
+    let v_turn = (0.99f64.sqrt() * 2.0).sqrt();
+    assert!((speed::turn_speed(1.0, 0.1, 4.0) - v_turn).abs() < 1e-12);
+    let open = Grid::new(5, 5, 4.0, vec![2.5; 25]).unwrap();
+    let tile = Tile { entry: Some(Cell::new(0, 2)), cells: vec![Cell::new(1, 2), Cell::new(2, 2)] };
+    let x0 = [4.0, 10.0, 0.0, 1.0];
+    let mut tp = TilePlanner::new(&open, Vehicle::default(), settings).with_goal(Cell::new(4, 4));
+    let o = tp.plan_tile(&tile, &x0, true).unwrap();
+    assert!((o.terminal.v_hi - v_turn).abs() < 1e-12, "v̄_1 = {}", o.terminal.v_hi);
+    assert!(o.end[3] <= v_turn + 1e-3, "exit speed {}", o.end[3]);
+    // The same tile ending at the goal keeps the paper's whole edge and speed range.
+    let mut tp = TilePlanner::new(&open, Vehicle::default(), settings).with_goal(Cell::new(2, 2));
+    let o = tp.plan_tile(&tile, &x0, true).unwrap();
+    assert_eq!(o.terminal.v_hi, 2.5);
+    // A corridor (row 2 only): the straight continuation alone, v̄ from its recursion.
+    let mut cells = vec![0.0; 25];
+    for k in 0..5 {
+        cells[2 * 5 + k] = 2.5;
+    }
+    let corridor = Grid::new(5, 5, 4.0, cells).unwrap();
+    let mut tp = TilePlanner::new(&corridor, Vehicle::default(), settings).with_goal(Cell::new(4, 2));
+    let o = tp.plan_tile(&tile, &x0, true).unwrap();
+    assert_eq!(o.terminal.v_hi, 2.5);
+    // A dead end (j2 has no continuation) is infeasible before any MPC.
+    let mut cells = vec![0.0; 25];
+    for k in 0..3 {
+        cells[2 * 5 + k] = 2.5;
+    }
+    cells[4 * 5 + 4] = 2.5;
+    let dead = Grid::new(5, 5, 4.0, cells).unwrap();
+    let mut tp = TilePlanner::new(&dead, Vehicle::default(), settings).with_goal(Cell::new(4, 4));
+    assert!(matches!(tp.plan_tile(&tile, &x0, false), Err(Infeasible::EmptyTarget(1))));
+    assert_eq!(tp.counters.solves, 0);
+}
+
 // ---- Effective target sets (7–13) ----
 
 #[test]

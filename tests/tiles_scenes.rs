@@ -100,9 +100,10 @@ fn the_page_presets_plan_with_the_page_options() {
     for p in presets::all() {
         scenes.push((p.name.into(), page_preset(&p)));
     }
-    // H = 1 is not included: a one-cell look-ahead cannot brake for a slow cell or a turn two
-    // cells ahead (the page's "lanes" and "empty" fail at H = 1; known open, see the report).
-    let hs: Vec<usize> = if long() { (2..=6).collect() } else { vec![4] };
+    // H = 1 included: a tile without look-ahead ends in the states from which every
+    // continuation of j2 is feasible (tileplan::Planner::continuable); with the paper's whole
+    // exit edge the page's "empty" and "lanes" found no path at H = 1, even with exact pricing.
+    let hs: Vec<usize> = if long() { (1..=6).collect() } else { vec![1, 4] };
     for (name, r0) in &scenes {
         for &h in &hs {
             let mut r = r0.clone();

@@ -462,7 +462,7 @@ pub fn plan(r: &Request) -> Result<Plan> {
 
 fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start_cell: Cell, mut stats: Stats) -> Result<Plan> {
     let grid = &r.grid;
-    let mut tp = TilePlanner::new(grid, r.vehicle, settings);
+    let mut tp = TilePlanner::new(grid, r.vehicle, settings).with_goal(r.goal);
     let to_go = cost_to_go(grid, &r.vehicle, r.goal);
     // Along the history j0, j1 … j_L: the cells j1 … j_{L−1} crossed (turns known), then the
     // cost to go from entering j_L.

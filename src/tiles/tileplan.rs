@@ -160,6 +160,7 @@ pub struct Planner<'g> {
     settings: Settings,
     cache: HashMap<Key, Rc<TargetSet>>,
     memo: HashMap<MemoKey, std::result::Result<Outcome, Infeasible>>,
+    goal: Option<Cell>,
     /// Counters.
     pub counters: Counters,
 }
@@ -171,7 +172,14 @@ fn unwrap_near(a: f64, near: f64) -> f64 {
 impl<'g> Planner<'g> {
     /// A planner for a grid and vehicle.
     pub fn new(grid: &'g Grid, vehicle: Vehicle, settings: Settings) -> Self {
-        Self { grid, vehicle, settings, cache: HashMap::new(), memo: HashMap::new(), counters: Counters::default() }
+        Self { grid, vehicle, settings, cache: HashMap::new(), memo: HashMap::new(), goal: None, counters: Counters::default() }
+    }
+
+    /// The goal cell of the search: a tile that ends there needs no continuation (see
+    /// [`Planner::continuable`]).
+    pub fn with_goal(mut self, goal: Cell) -> Self {
+        self.goal = Some(goal);
+        self
     }
 
     /// The speed limit (particle) or the constant speed (aircraft) in a cell.
@@ -287,7 +295,61 @@ impl<'g> Planner<'g> {
             }
         })?;
         let sets = self.target_sets(tile).inspect_err(|_| self.counters.target_rejects += 1)?;
+        if sets.len() == 2 && self.goal != tile.cells.get(1).copied() && matches!(self.vehicle, Vehicle::Particle(_)) {
+            let (sb, sets) = self.continuable(tile, sb, sets).inspect_err(|_| self.counters.target_rejects += 1)?;
+            return Ok((sb, edges, sets));
+        }
         Ok((sb, edges, sets))
+    }
+
+    /// A tile without look-ahead (H = 1: the tile ends on the edge j1|j2, and j2 is not the
+    /// goal). The paper's X_1 = X_H is then the whole edge with every heading and every speed up
+    /// to min(v^max_{j1}, v^max_{j2}) (§3.1): nothing in the tile keeps ξ1 a state from which
+    /// the next cell j2 can be crossed, and the MPC, rewarded for speed (Λ = −w_v v), leaves j1
+    /// as fast as it can. With one state label per lifted vertex the search cannot fall back
+    /// on a slower arrival, so on open grids every branch ends trapped (the exact pricing finds
+    /// no path on the page's "empty" preset). [DESIGN] X̂1 of such a tile is therefore the
+    /// intersection, over every continuation j3 of j2, of Ĉ_1 and the speed interval of the
+    /// H = 2 tile (j0, j1, j2, j3): ξ1 can continue whichever cell the search takes next. When
+    /// j2 is a dead end the tile is infeasible; when the intersection is empty, the paper's set
+    /// stays. Particle only: the aircraft flies at constant speed (what traps the particle is
+    /// its speed growing cell by cell), and with r_min ≈ d the intersection of its turning
+    /// continuations is a sliver that a one-cell MPC cannot reach.
+    #[allow(clippy::type_complexity)]
+    fn continuable(&mut self, tile: &Tile, mut sb: SpeedBounds, sets: Vec<Rc<TargetSet>>) -> std::result::Result<(SpeedBounds, Vec<Rc<TargetSet>>), Infeasible> {
+        let (j1, j2) = (tile.cells[0], tile.cells[1]);
+        let next: Vec<Cell> = self.grid.free_neighbors(j2).filter(|&c| c != j1 && Some(c) != tile.entry).collect();
+        let mut lo = sets[1].lo.clone();
+        let mut hi = sets[1].hi.clone();
+        let (mut v_lo, mut v_hi) = (sb.lower[1], sb.upper[1]);
+        let mut any = false;
+        for j3 in next {
+            let t2 = Tile { entry: tile.entry, cells: vec![j1, j2, j3] };
+            let Ok((sb2, _)) = self.bounds(&t2) else { continue };
+            let Ok(s2) = self.target_sets(&t2) else { continue };
+            any = true;
+            for i in 0..lo.len() {
+                if s2[1].has(i) && lo[i] <= hi[i] {
+                    lo[i] = lo[i].max(s2[1].lo[i]);
+                    hi[i] = hi[i].min(s2[1].hi[i]);
+                } else {
+                    (lo[i], hi[i]) = (f64::NAN, f64::NAN);
+                }
+            }
+            v_lo = v_lo.max(sb2.lower[1]);
+            v_hi = v_hi.min(sb2.upper[1]);
+        }
+        if !any {
+            return Err(Infeasible::EmptyTarget(1));
+        }
+        let d = sets[1].d;
+        let set = TargetSet { d, lo, hi };
+        if set.is_empty() || v_lo > v_hi {
+            return Ok((sb, sets));
+        }
+        sb.lower[1] = v_lo;
+        sb.upper[1] = v_hi;
+        Ok((sb, vec![sets[0].clone(), Rc::new(set)]))
     }
 
     fn run(&mut self, tile: &Tile, x0: &State, record: bool, open_loop: bool) -> std::result::Result<Outcome, Infeasible> {
