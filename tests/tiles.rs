@@ -100,15 +100,16 @@ fn t1_costs_vary_little_with_h() {
 
 #[test]
 fn aircraft_channel_is_reported_with_the_geometric_one() {
-    // T5 (the H-cost channel differs from the geometric one) is not reproduced on this preset:
-    // the staircase is flyable as a diagonal. Check the two channels are consistent instead.
+    // T5 on the preset (tests/tiles_scenes.rs has every H): the geometric channel turns in the
+    // lane's corner cell (1, 2), the H-cost channel goes round it; both join start and goal.
     let p = presets::aircraft();
     let plan = plan_preset(&p, 4);
-    assert!(plan.success, "{:?}", plan.reason);
+    check_plan(&p, &plan);
     let g = &plan.stats.geometric_channel;
     assert_eq!(g.first(), plan.channel.first());
     assert_eq!(g.last(), plan.channel.last());
-    assert!(plan.stats.geometric_cost > 0.0);
+    assert!(g.contains(&Cell::new(1, 2)) && !plan.channel.contains(&Cell::new(1, 2)), "geometric {g:?}, H-cost {:?}", plan.channel);
+    assert!(plan.stats.geometric_cost > 0.0 && plan.cost > plan.stats.geometric_cost);
 }
 
 #[test]

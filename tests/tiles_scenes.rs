@@ -109,6 +109,12 @@ fn the_page_presets_plan_with_the_page_options() {
             let mut r = r0.clone();
             r.h = h;
             let plan = tiles::plan(&r).unwrap();
+            if h == 1 && matches!(r.vehicle, Vehicle::Aircraft(_)) {
+                // The aircraft without look-ahead flies into the lane's corner it cannot turn in
+                // (T5): no path, reported as such.
+                assert!(!plan.success && plan.reason.as_deref().is_some_and(|m| m.contains("failed")), "aircraft H = 1: {:?}", plan.reason);
+                continue;
+            }
             eprintln!("page {name} H = {h}: cost {:.3}, {} cells, {} expanded, {} MPC solves", plan.cost, plan.channel.len(), plan.stats.expanded, plan.stats.counters.solves);
             check(&r, &plan, &format!("page {name}, H = {h}"));
         }
@@ -286,45 +292,27 @@ fn t3_trrt_on_the_lanes_is_faster_but_takes_longer() {
     assert!(cost > tp.cost, "T3: T-RRT mean time {cost} vs tiles {}", tp.cost);
 }
 
-/// An aircraft world for T5: 1.5 km cells (r_min = 2023 m ≈ 1.35 d), cost 6 everywhere but a
-/// cheap (cost 1) L-shaped lane one cell wide: east along row 1 from column 1 to column 10, then
-/// north along column 10 to the goal (10, 10). Flying along the lane's middle, the quarter turn
-/// inside the corner cell would need r ≤ d/2 = 750 m.
-fn aircraft_u_turn() -> Request {
-    let (cols, rows) = (13, 12);
-    let mut c = vec![6.0; cols * rows];
-    for k in 1..=10 {
-        c[cols + k] = 1.0;
-    }
-    for rr in 1..=10 {
-        c[rr * cols + 10] = 1.0;
-    }
-    let d = 1500.0;
-    let g = Grid::new(cols, rows, d, c).unwrap();
-    let mut r = Request::new(g, [1.5 * d, 1.5 * d, 0.0, 85.0], Cell::new(10, 10));
-    r.vehicle = Vehicle::Aircraft(model::Aircraft::default());
-    r.dt = Some(2.0);
-    r.max_nodes = Some(3000);
-    r
-}
-
 #[test]
 fn t5_aircraft_channel_differs_from_the_geometric_one() {
-    let r = aircraft_u_turn();
-    let plan = tiles::plan(&r).unwrap();
-    check(&r, &plan, "aircraft U-turn");
-    let geo = &plan.stats.geometric_channel;
-    eprintln!("T5: geometric channel {geo:?} (cost {:.1}); H-cost channel {:?} (cost {:.1})", plan.stats.geometric_cost, plan.channel, plan.cost);
-    // The geometric channel is the L with its corner cell (10, 1) …
-    let corner = [Cell::new(9, 1), Cell::new(10, 1), Cell::new(10, 2)];
-    assert!(geo.windows(3).any(|w| w == corner), "the geometric channel takes the corner");
-    // … which the aircraft cannot turn in: the H-cost channel differs and avoids it.
-    assert_ne!(&plan.channel, geo);
-    assert!(!plan.channel.windows(3).any(|w| w == corner), "the H-cost channel {:?} turns in the corner cell", plan.channel);
-    // The page's aircraft preset: its staircase is flown as a diagonal, both channels agree
-    // in their ends (T5 is not visible there).
+    // The page's aircraft preset: 2 km cells (r_min = 2023 m ≈ d), cost 6 but for a cheap
+    // L-shaped lane one cell wide, south along column 1 from the start, then east along row 2.
     let p = presets::aircraft();
-    let pr = page_preset(&p);
-    let pp = tiles::plan(&pr).unwrap();
-    check(&pr, &pp, "page aircraft");
+    let r = page_preset(&p);
+    let geo = geometric_channel(&r.grid, &r.vehicle, Cell::new(1, 11), r.goal).unwrap().0;
+    // The geometric channel is the L with its corner cell (1, 2) …
+    let corner = [Cell::new(1, 3), Cell::new(1, 2), Cell::new(2, 2)];
+    assert!(geo.windows(3).any(|w| w == corner), "the geometric channel {geo:?} takes the corner");
+    // … a quarter turn inside one cell, which needs r ≤ d/2 = 1000 m: the H-cost channel
+    // differs from it and avoids the corner cell, at every H of the page's table.
+    for h in [4, 5, 6] {
+        let mut r = r.clone();
+        r.h = h;
+        let plan = tiles::plan(&r).unwrap();
+        check(&r, &plan, &format!("aircraft, H = {h}"));
+        assert_eq!(plan.stats.geometric_channel, geo);
+        eprintln!("T5 H = {h}: geometric channel {:?} (cost {:.1}); H-cost channel {:?} (cost {:.1})", geo.iter().map(|c| (c.col, c.row)).collect::<Vec<_>>(), plan.stats.geometric_cost, plan.channel.iter().map(|c| (c.col, c.row)).collect::<Vec<_>>(), plan.cost);
+        assert_ne!(plan.channel, geo);
+        assert!(!plan.channel.contains(&Cell::new(1, 2)), "H = {h}: the H-cost channel {:?} crosses the corner cell", plan.channel);
+        assert!(plan.cost > plan.stats.geometric_cost, "H = {h}: cost {} below the geometric bound {}", plan.cost, plan.stats.geometric_cost);
+    }
 }

@@ -6,8 +6,9 @@
 //! * `maze`: 24×24 cells of side 4, a wall splits the map; a one-cell-wide, slow (1.25)
 //!   short-cut crosses it between the start and the goal, and a long, wide, fast (3.5) detour
 //!   goes over the top.
-//! * `aircraft`: 12×12 cells of 2 km (r_min ≈ 2.02 km), a workspace cost field with a cheap
-//!   one-cell staircase from the top-left to the bottom-right corner (flown as a diagonal).
+//! * `aircraft`: 12×13 cells of 1.5 km (r_min ≈ 2.02 km ≈ 1.35 d), a workspace cost field with a
+//!   cheap one-cell L-shaped lane from the top-left; its corner cannot be turned in one cell, so
+//!   the H-cost channel differs from the geometric one (T5).
 
 use super::grid::Cell;
 use super::model::{Aircraft, Particle, Vehicle};
@@ -131,34 +132,27 @@ pub fn maze() -> Preset {
 
 /// The "aircraft" preset.
 pub fn aircraft() -> Preset {
-    let (cols, rows) = (12, 12);
-    let mut c = vec![4.0; cols * rows];
-    // A cheap staircase from the top-left to the bottom-right: right, down, right, down, …
-    let (mut k, mut r) = (0usize, rows - 1);
-    c[r * cols + k] = 1.0;
-    while k < cols - 1 || r > 0 {
-        if k < cols - 1 {
-            k += 1;
-            c[r * cols + k] = 1.0;
-        }
-        if r > 0 {
-            r -= 1;
-            c[r * cols + k] = 1.0;
-        }
-    }
-    // A few obstacles (mountains).
-    for (kk, rr) in [(2, 5), (3, 5), (2, 4), (8, 8), (8, 9), (9, 9)] {
-        c[rr * cols + kk] = 0.0;
-    }
+    let (cols, rows) = (12, 13);
     let d = 2000.0;
+    // Cost 6 everywhere but a cheap (cost 1) L-shaped lane one cell wide: south along column 1
+    // from the start (1, 11) to row 2, then east along row 2 to the goal (10, 2). The geometric
+    // channel turns inside the corner cell (1, 2), a quarter turn that would need r ≤ d/2 =
+    // 750 m (r_min = 2023 m from the 20° bank side).
+    let mut c = vec![6.0; cols * rows];
+    for r in 2..=11 {
+        c[r * cols + 1] = 1.0;
+    }
+    for k in 1..=10 {
+        c[2 * cols + k] = 1.0;
+    }
     Preset {
         name: "aircraft",
         cols,
         rows,
         cell_size: d,
         cells: c,
-        start: [0.5 * d, (rows as f64 - 0.5) * d, 0.0, 85.0],
-        goal: Cell::new(cols - 1, 0),
+        start: [1.5 * d, 11.5 * d, -std::f64::consts::FRAC_PI_2, 85.0],
+        goal: Cell::new(10, 2),
         vehicle: Vehicle::Aircraft(Aircraft::default()),
         dt: 2.0,
     }

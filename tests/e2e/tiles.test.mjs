@@ -65,7 +65,7 @@ test('the page plans the maze on load, then RRT on the same map, then the aircra
   assert.ok(b.success && b.tree > 10, JSON.stringify(b));
   assert.ok(b.cost > a.cost, `RRT ${b.cost} vs tiles ${a.cost}`);
   assert.ok(inGoal(b));
-  // The aircraft map (2 km cells, cost rates) with the tile planner; the view zooms out to fit it.
+  // The aircraft map (12 × 13 cells of 2 km, cost rates) with the tile planner; the view zooms out to fit it.
   n = await page.evaluate(() => window.kinolab.plans);
   await page.selectOption('select[aria-label="planner"]', 'tiles');
   await settle(n);
@@ -74,7 +74,7 @@ test('the page plans the maze on load, then RRT on the same map, then the aircra
   await settle(n);
   const c = await result();
   assert.ok(c.success && c.cost > 100, JSON.stringify(c));
-  const fit = await page.evaluate(() => { const v = window.kinolab.view; return [v.toScreen(0, 0), v.toScreen(24000, 24000), v.width, v.height]; });
+  const fit = await page.evaluate(() => { const v = window.kinolab.view; return [v.toScreen(0, 0), v.toScreen(24000, 26000), v.width, v.height]; });
   assert.ok(fit[0][0] >= 0 && fit[1][0] <= fit[2] && fit[1][1] >= 0 && fit[0][1] <= fit[3], `the map fits the view: ${JSON.stringify(fit)}`);
   assert.deepEqual(problems, []);
 });

@@ -38,11 +38,12 @@ function preset(name) {
     return { grid: { cols, rows, cellSize: 4, cells: c }, start: { x: 30, y: 38, theta: 0, v: 1 }, goal: { col: 16, row: 9 }, vehicle: { model: 'particle' } };
   }
   if (name === 'aircraft') {
-    const n = 12, c = Array(n * n).fill(4);
-    let k = 0, r = n - 1; c[r * n + k] = 1;
-    while (k < n - 1 || r > 0) { if (k < n - 1) { k++; c[r * n + k] = 1; } if (r > 0) { r--; c[r * n + k] = 1; } }
-    for (const [kk, rr] of [[2, 5], [3, 5], [2, 4], [8, 8], [8, 9], [9, 9]]) c[rr * n + kk] = 0;
-    return { grid: { cols: n, rows: n, cellSize: 2000, cells: c }, start: { x: 1000, y: 23000, theta: 0, v: 85 }, goal: { col: n - 1, row: 0 }, vehicle: { model: 'aircraft' }, dt: 2 };
+    // Cost 6 but for a cheap L-shaped lane (south along column 1, east along row 2): its corner
+    // cell cannot be turned in by the aircraft (r_min 2023 m, cells of 2 km).
+    const n = 12, m = 13, c = Array(n * m).fill(6);
+    for (let r = 2; r <= 11; r++) c[r * n + 1] = 1;
+    for (let k = 1; k <= 10; k++) c[2 * n + k] = 1;
+    return { grid: { cols: n, rows: m, cellSize: 2000, cells: c }, start: { x: 3000, y: 23000, theta: -Math.PI / 2, v: 85 }, goal: { col: 10, row: 2 }, vehicle: { model: 'aircraft' }, dt: 2 };
   }
   return { grid: { cols: 12, rows: 12, cellSize: 4, cells: Array(144).fill(2.5) }, start: { x: 2, y: 2, theta: 0, v: 1 }, goal: { col: 10, row: 10 }, vehicle: { model: 'particle' } };
 }
