@@ -202,7 +202,7 @@ struct RrtRun {
     shortcut: bool,
 }
 
-fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, shortcut: impl Fn(&Cell) -> bool) -> Vec<(f64, RrtRun)> {
+fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, nodes: usize, shortcut: impl Fn(&Cell) -> bool) -> Vec<(f64, RrtRun)> {
     let mut out = Vec::new();
     for &delta in deltas {
         for seed in 1..=seeds {
@@ -210,7 +210,7 @@ fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, 
             r.planner = kind;
             r.delta = delta;
             r.seed = seed;
-            r.max_nodes = Some(6000);
+            r.max_nodes = Some(nodes);
             let pl = tiles::plan(&r).unwrap();
             let tr = &pl.trajectory;
             let mean_speed = if pl.success && tr.t.len() > 1 {
@@ -229,7 +229,7 @@ fn mean(v: &[f64]) -> f64 {
 }
 
 fn maze_shortcut(c: &Cell) -> bool {
-    (c.col == 11 || c.col == 12) && c.row == 9
+    (c.col == 11 || c.col == 12) && c.row == 8
 }
 
 #[test]
@@ -240,7 +240,8 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     check(&r, &tiles_plan, "maze");
     assert!(tiles_plan.channel.iter().any(maze_shortcut), "the tile planner takes the short-cut");
     let seeds = if long() { 20 } else { 6 };
-    let runs = rrt_runs(&p, PlannerKind::Rrt, &[0.5, 1.0, 1.5], seeds, maze_shortcut);
+    // The page's RRT budget (20 000 nodes): the runs that miss the short-cut take the detour.
+    let runs = rrt_runs(&p, PlannerKind::Rrt, &[0.5, 1.0, 1.5], seeds, 20_000, maze_shortcut);
     let ok: Vec<&RrtRun> = runs.iter().map(|(_, r)| r).filter(|r| r.success).collect();
     assert!(ok.len() * 4 >= runs.len() * 3, "only {} of {} RRT runs reached the goal", ok.len(), runs.len());
     let costs: Vec<f64> = ok.iter().map(|r| r.cost).collect();
@@ -256,15 +257,15 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     assert!(m >= 1.15 * tiles_plan.cost, "T2: RRT mean {m} vs tiles {}", tiles_plan.cost);
     // No RRT run beats the tile planner by more than the MPC's margin steps (one step per cell).
     assert!(lo >= tiles_plan.cost - 0.25 * tiles_plan.channel.len() as f64, "an RRT run at {lo}");
-    // T4: the runs that miss the short-cut form a second, higher cluster. On this preset the
-    // short-cut lies on the straight line from the start to the goal, so few runs miss it (the
-    // spec's ≥ 20 % is not reached): 1 of the 17 successful runs of the default set (δ = 1.5, seed 2).
+    // T4: a share of the runs (the spec's target ≥ 20 %) miss the short-cut, whose mouth lies
+    // beside the start (row 8), not ahead of it (row 9); they form a second, higher cluster:
+    // 6 of the 18 runs of the default set (33 %), costs 77–155 s against 35–57 s.
     let miss: Vec<f64> = ok.iter().filter(|r| !r.shortcut).map(|r| r.cost).collect();
     let take: Vec<f64> = ok.iter().filter(|r| r.shortcut).map(|r| r.cost).collect();
     eprintln!("T4 maze: {} of {} runs miss the short-cut, costs {miss:.2?}; the others' mean {:.2}", miss.len(), ok.len(), mean(&take));
-    assert!(!miss.is_empty(), "T4: every RRT run took the short-cut");
+    assert!(miss.len() * 5 >= ok.len(), "T4: only {} of {} RRT runs missed the short-cut", miss.len(), ok.len());
     let take_max = take.iter().fold(0.0f64, |a, &b| a.max(b));
-    let cluster = miss.iter().all(|&c| c > 1.5 * mean(&take));
+    let cluster = miss.iter().all(|&c| c > 1.5 * mean(&take) && c > take_max);
     assert!(cluster, "T4: the runs missing the short-cut ({miss:?}) are not a higher cluster (others' mean {}, max {take_max})", mean(&take));
 }
 
@@ -277,7 +278,7 @@ fn t3_trrt_on_the_lanes_is_faster_but_takes_longer() {
     let tr = &tp.trajectory;
     let tiles_speed = (1..tr.t.len()).map(|i| tr.v[i] * (tr.t[i] - tr.t[i - 1])).sum::<f64>() / tr.t[tr.t.len() - 1];
     let seeds = if long() { 20 } else { 4 };
-    let runs = rrt_runs(&p, PlannerKind::TRrt, &[0.5, 1.0, 1.5], seeds, |_| false);
+    let runs = rrt_runs(&p, PlannerKind::TRrt, &[0.5, 1.0, 1.5], seeds, 6000, |_| false);
     let ok: Vec<&RrtRun> = runs.iter().map(|(_, r)| r).filter(|r| r.success).collect();
     assert!(ok.len() * 4 >= runs.len() * 3, "only {} of {} T-RRT runs reached the goal", ok.len(), runs.len());
     let cost = mean(&ok.iter().map(|r| r.cost).collect::<Vec<_>>());

@@ -11,7 +11,7 @@ const cells = Array.from({ length: cols * rows }, (_, i) => {
 });
 const set = (k, r, v) => { cells[r * cols + k] = v; };
 for (let r = 1; r <= 18; r++) { set(11, r, 0); set(12, r, 0); }
-for (let k = 9; k <= 14; k++) { set(k, 9, 1.25); set(k, 8, 0); set(k, 10, 0); }
+for (let k = 9; k <= 14; k++) { set(k, 8, 1.25); set(k, 7, 0); set(k, 9, 0); }
 for (let k = 1; k < cols - 1; k++) for (let r = 19; r <= 22; r++) set(k, r, 3.5);
 for (let r = 3; r <= 15; r++) if (r !== 9) { set(5, r, 0); set(18, r, 0); }
 for (let k = 1; k <= 4; k++) set(k, 15, 0);

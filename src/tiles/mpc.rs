@@ -25,6 +25,10 @@ pub const RHO_W: f64 = 0.1;
 pub const W_V: f64 = 1.0;
 /// Weight W on the terminal slacks.
 pub const W_SLACK: f64 = 1e3;
+/// The cone of the friction ellipse is ‖·‖ ≤ 1 − this: an interior-point solution meets its
+/// cone only to the solver's tolerance (an AlmostSolved step left 1 + 1.3e-6 on the maze), so
+/// invariant 15 (≤ 1 + 1e-6) holds with room.
+pub const ELLIPSE_MARGIN: f64 = 1e-5;
 
 /// The terminal set X̂1 as rows: the exit edge line, a tangential range, a world-heading range
 /// and a speed range.
@@ -215,7 +219,7 @@ pub fn solve(p: &Problem) -> Solution {
     let vh = vhat(p);
     if let Vehicle::Particle(pp) = p.vehicle {
         for (k, &v) in vh.iter().enumerate() {
-            rows.row(&[], 1.0);
+            rows.row(&[], 1.0 - ELLIPSE_MARGIN);
             rows.row(&[(iu(k, 1), -v / pp.f_lat)], 0.0);
             rows.row(&[(iu(k, 0), -1.0 / pp.f_lon)], 0.0);
             cones.push(SecondOrderConeT(3));

@@ -4,8 +4,8 @@
 //!   separated by walls with slow gaps at both ends; the start and the goal lie in the 2.5 lane,
 //!   the fastest lane is the long way round.
 //! * `maze`: 24×24 cells of side 4, a wall splits the map; a one-cell-wide, slow (1.25)
-//!   short-cut crosses it between the start and the goal, and a long, wide, fast (3.5) detour
-//!   goes over the top.
+//!   short-cut crosses it one row below the start–goal line (so that a sampling planner finds
+//!   its mouth only sometimes, T4), and a long, wide, fast (3.5) detour goes over the top.
 //! * `aircraft`: 12×13 cells of 1.5 km (r_min ≈ 2.02 km ≈ 1.35 d), a workspace cost field with a
 //!   cheap one-cell L-shaped lane from the top-left; its corner cannot be turned in one cell, so
 //!   the H-cost channel differs from the geometric one (T5).
@@ -87,16 +87,17 @@ pub fn maze() -> Preset {
     let (cols, rows) = (24, 24);
     let mut c = border(cols, rows, 2.0);
     let set = |c: &mut Vec<f64>, k: usize, r: usize, v: f64| c[r * cols + k] = v;
-    // The dividing wall (col 11–12) from row 1 to row 18, with the short-cut at row 9.
+    // The dividing wall (col 11–12) from row 1 to row 18, with the short-cut at row 8.
     for r in 1..=18 {
         set(&mut c, 11, r, 0.0);
         set(&mut c, 12, r, 0.0);
     }
-    // The short-cut: a one-cell corridor at row 9 from col 9 to col 14, speed 1.25.
+    // The short-cut: a one-cell corridor at row 8 from col 9 to col 14, speed 1.25, one row
+    // below the start–goal line (row 9): its mouth is beside the start, not ahead of it.
     for k in 9..=14 {
-        set(&mut c, k, 9, 1.25);
-        set(&mut c, k, 8, 0.0);
-        set(&mut c, k, 10, 0.0);
+        set(&mut c, k, 8, 1.25);
+        set(&mut c, k, 7, 0.0);
+        set(&mut c, k, 9, 0.0);
     }
     // The fast detour: rows 19–22 over the top.
     for k in 1..cols - 1 {

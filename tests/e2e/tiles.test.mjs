@@ -49,11 +49,12 @@ test('the page plans the maze on load, then RRT on the same map, then the aircra
     return { success: r.success, cost: r.cost, tree: r.tree ? r.tree.x.length : null, end: [r.x.at(-1), r.y.at(-1)], goal: window.kinolab.state().goal };
   });
   const settle = (n) => page.waitForFunction((m) => window.kinolab.plans > m && window.kinolab.settled, n, { timeout: 25000 });
-  // The maze (the world of examples/node/tiles.mjs): TILEPLAN H = 4 through the slow door, the
-  // travel time natively (27.348 s at every H from 1 to 6; tests/tiles.rs T1 checks they agree).
+  // The maze (the world of examples/node/tiles.mjs): TILEPLAN H = 4 through the slow door one row
+  // below the start–goal line, the travel time natively (33.757 s at H = 3 … 6, 32.106 at H = 1
+  // and 2; tests/tiles.rs T1 checks H = 4, 5, 6 agree).
   const a = await result();
   assert.ok(a.success);
-  assert.ok(Math.abs(a.cost - 27.348) < 2e-3, `tiles cost ${a.cost}`);
+  assert.ok(Math.abs(a.cost - 33.757) < 2e-3, `tiles cost ${a.cost}`);
   assert.equal(a.tree, null);
   const inGoal = (r) => Math.floor(r.end[0] / 4) === r.goal.col && Math.floor(r.end[1] / 4) === r.goal.row;
   assert.ok(inGoal(a), `ends in the goal cell: ${a.end}`);

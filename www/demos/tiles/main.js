@@ -30,7 +30,8 @@ function preset(name) {
   if (name === 'maze') {
     const c = border(2);
     for (let r = 1; r <= 18; r++) { set(c, 11, r, 0); set(c, 12, r, 0); }
-    for (let k = 9; k <= 14; k++) { set(c, k, 9, 1.25); set(c, k, 8, 0); set(c, k, 10, 0); }
+    // The slow short-cut at row 8, one row below the start–goal line.
+    for (let k = 9; k <= 14; k++) { set(c, k, 8, 1.25); set(c, k, 7, 0); set(c, k, 9, 0); }
     for (let k = 1; k < cols - 1; k++) for (let r = 19; r <= 22; r++) set(c, k, r, 3.5);
     for (let r = 3; r <= 15; r++) if (r !== 9) { set(c, 5, r, 0); set(c, 18, r, 0); }
     for (let k = 1; k <= 4; k++) set(c, k, 15, 0);
