@@ -16,6 +16,14 @@
 //! again; the paper's pricing of every tile by TILEPLAN is [`SearchMode::Exact`] (see
 //! [`SearchMode`] for why it is not the default).
 //!
+//! H = 1 (invariant 4: the lifted graph is the edge graph of G) has no look-ahead: the paper's
+//! target set of such a tile is the whole exit edge, and the greedy MPC then leaves cells in
+//! states the next cell cannot be crossed from (no path on an open grid even with exact
+//! pricing). For the particle a tile without look-ahead therefore ends in the states from
+//! which every continuation is feasible ([`tileplan::Planner::with_goal`], design, conservative:
+//! on the page's lanes H = 1 costs 52.3 s against 34.4 s at H = 4). The aircraft keeps the
+//! paper's set; on its preset H = 1 finds no path (the lane's corner, T5).
+//!
 //! The baselines are kinodynamic RRT and T-RRT from [`crate::sampling`], on the same world
 //! ([`rrt_system`]).
 //!

@@ -26,7 +26,8 @@ export interface TilesOptions {
   vehicle?: { model?: "particle" | "aircraft"; fLat?: number; fLon?: number; vMin?: number };
   /** Planner (default "tiles"). */
   planner?: "tiles" | "rrt" | "t-rrt";
-  /** Cells traversed per tile, 1 … 6 (default 4). */
+  /** Cells traversed per tile, 1 … 6 (default 4). With H = 1 (no look-ahead) a particle tile
+   * ends only in states from which every continuation of the next cell is feasible (slower). */
   H?: number;
   /** MPC step (s; default 0.25, aircraft 2). */
   dt?: number;
