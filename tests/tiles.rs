@@ -561,8 +561,8 @@ fn invariants_12_13_speed_and_curvature_bounds() {
         assert!(b.upper[k] <= vmax[k].min(vmax[k + 1]) + 1e-12, "edge {k}");
         assert!(b.lower[k] >= vmin - 1e-12);
     }
-    for k in 1..f {
-        if !parallel[k] {
+    for (k, &par) in parallel.iter().enumerate().take(f).skip(1) {
+        if !par {
             assert!(b.upper[k] <= b.upper[k + 1] + 1e-12, "adjacent edges {k}");
         } else {
             assert!(b.upper[k] <= (b.upper[k + 1].powi(2) + 2.0 * eps * f_lon * d).sqrt() + 1e-12);
