@@ -100,14 +100,21 @@ fn the_page_presets_plan_with_the_page_options() {
     for p in presets::all() {
         scenes.push((p.name.into(), page_preset(&p)));
     }
-    // H = 1 is not included: a one-cell look-ahead cannot brake for a slow cell or a turn two
-    // cells ahead (the page's "lanes" and "empty" fail at H = 1; known open, see the report).
-    let hs: Vec<usize> = if long() { (2..=6).collect() } else { vec![4] };
+    // H = 1 included: a tile without look-ahead ends in the states from which every
+    // continuation of j2 is feasible (tileplan::Planner::continuable); with the paper's whole
+    // exit edge the page's "empty" and "lanes" found no path at H = 1, even with exact pricing.
+    let hs: Vec<usize> = if long() { (1..=6).collect() } else { vec![1, 4] };
     for (name, r0) in &scenes {
         for &h in &hs {
             let mut r = r0.clone();
             r.h = h;
             let plan = tiles::plan(&r).unwrap();
+            if h == 1 && matches!(r.vehicle, Vehicle::Aircraft(_)) {
+                // The aircraft without look-ahead flies into the lane's corner it cannot turn in
+                // (T5): no path, reported as such.
+                assert!(!plan.success && plan.reason.as_deref().is_some_and(|m| m.contains("failed")), "aircraft H = 1: {:?}", plan.reason);
+                continue;
+            }
             eprintln!("page {name} H = {h}: cost {:.3}, {} cells, {} expanded, {} MPC solves", plan.cost, plan.channel.len(), plan.stats.expanded, plan.stats.counters.solves);
             check(&r, &plan, &format!("page {name}, H = {h}"));
         }
@@ -195,7 +202,7 @@ struct RrtRun {
     shortcut: bool,
 }
 
-fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, shortcut: impl Fn(&Cell) -> bool) -> Vec<(f64, RrtRun)> {
+fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, nodes: usize, shortcut: impl Fn(&Cell) -> bool) -> Vec<(f64, RrtRun)> {
     let mut out = Vec::new();
     for &delta in deltas {
         for seed in 1..=seeds {
@@ -203,7 +210,7 @@ fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, 
             r.planner = kind;
             r.delta = delta;
             r.seed = seed;
-            r.max_nodes = Some(6000);
+            r.max_nodes = Some(nodes);
             let pl = tiles::plan(&r).unwrap();
             let tr = &pl.trajectory;
             let mean_speed = if pl.success && tr.t.len() > 1 {
@@ -222,7 +229,7 @@ fn mean(v: &[f64]) -> f64 {
 }
 
 fn maze_shortcut(c: &Cell) -> bool {
-    (c.col == 11 || c.col == 12) && c.row == 9
+    (c.col == 11 || c.col == 12) && c.row == 8
 }
 
 #[test]
@@ -233,7 +240,8 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     check(&r, &tiles_plan, "maze");
     assert!(tiles_plan.channel.iter().any(maze_shortcut), "the tile planner takes the short-cut");
     let seeds = if long() { 20 } else { 6 };
-    let runs = rrt_runs(&p, PlannerKind::Rrt, &[0.5, 1.0, 1.5], seeds, maze_shortcut);
+    // The page's RRT budget (20 000 nodes): the runs that miss the short-cut take the detour.
+    let runs = rrt_runs(&p, PlannerKind::Rrt, &[0.5, 1.0, 1.5], seeds, 20_000, maze_shortcut);
     let ok: Vec<&RrtRun> = runs.iter().map(|(_, r)| r).filter(|r| r.success).collect();
     assert!(ok.len() * 4 >= runs.len() * 3, "only {} of {} RRT runs reached the goal", ok.len(), runs.len());
     let costs: Vec<f64> = ok.iter().map(|r| r.cost).collect();
@@ -249,15 +257,15 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     assert!(m >= 1.15 * tiles_plan.cost, "T2: RRT mean {m} vs tiles {}", tiles_plan.cost);
     // No RRT run beats the tile planner by more than the MPC's margin steps (one step per cell).
     assert!(lo >= tiles_plan.cost - 0.25 * tiles_plan.channel.len() as f64, "an RRT run at {lo}");
-    // T4: the runs that miss the short-cut form a second, higher cluster. On this preset the
-    // short-cut lies on the straight line from the start to the goal, so few runs miss it (the
-    // spec's ≥ 20 % is not reached): 1 of the 17 successful runs of the default set (δ = 1.5, seed 2).
+    // T4: a share of the runs (the spec's target ≥ 20 %) miss the short-cut, whose mouth lies
+    // beside the start (row 8), not ahead of it (row 9); they form a second, higher cluster:
+    // 6 of the 18 runs of the default set (33 %), costs 77–155 s against 35–57 s.
     let miss: Vec<f64> = ok.iter().filter(|r| !r.shortcut).map(|r| r.cost).collect();
     let take: Vec<f64> = ok.iter().filter(|r| r.shortcut).map(|r| r.cost).collect();
     eprintln!("T4 maze: {} of {} runs miss the short-cut, costs {miss:.2?}; the others' mean {:.2}", miss.len(), ok.len(), mean(&take));
-    assert!(!miss.is_empty(), "T4: every RRT run took the short-cut");
+    assert!(miss.len() * 5 >= ok.len(), "T4: only {} of {} RRT runs missed the short-cut", miss.len(), ok.len());
     let take_max = take.iter().fold(0.0f64, |a, &b| a.max(b));
-    let cluster = miss.iter().all(|&c| c > 1.5 * mean(&take));
+    let cluster = miss.iter().all(|&c| c > 1.5 * mean(&take) && c > take_max);
     assert!(cluster, "T4: the runs missing the short-cut ({miss:?}) are not a higher cluster (others' mean {}, max {take_max})", mean(&take));
 }
 
@@ -270,7 +278,7 @@ fn t3_trrt_on_the_lanes_is_faster_but_takes_longer() {
     let tr = &tp.trajectory;
     let tiles_speed = (1..tr.t.len()).map(|i| tr.v[i] * (tr.t[i] - tr.t[i - 1])).sum::<f64>() / tr.t[tr.t.len() - 1];
     let seeds = if long() { 20 } else { 4 };
-    let runs = rrt_runs(&p, PlannerKind::TRrt, &[0.5, 1.0, 1.5], seeds, |_| false);
+    let runs = rrt_runs(&p, PlannerKind::TRrt, &[0.5, 1.0, 1.5], seeds, 6000, |_| false);
     let ok: Vec<&RrtRun> = runs.iter().map(|(_, r)| r).filter(|r| r.success).collect();
     assert!(ok.len() * 4 >= runs.len() * 3, "only {} of {} T-RRT runs reached the goal", ok.len(), runs.len());
     let cost = mean(&ok.iter().map(|r| r.cost).collect::<Vec<_>>());
@@ -285,45 +293,27 @@ fn t3_trrt_on_the_lanes_is_faster_but_takes_longer() {
     assert!(cost > tp.cost, "T3: T-RRT mean time {cost} vs tiles {}", tp.cost);
 }
 
-/// An aircraft world for T5: 1.5 km cells (r_min = 2023 m ≈ 1.35 d), cost 6 everywhere but a
-/// cheap (cost 1) L-shaped lane one cell wide: east along row 1 from column 1 to column 10, then
-/// north along column 10 to the goal (10, 10). Flying along the lane's middle, the quarter turn
-/// inside the corner cell would need r ≤ d/2 = 750 m.
-fn aircraft_u_turn() -> Request {
-    let (cols, rows) = (13, 12);
-    let mut c = vec![6.0; cols * rows];
-    for k in 1..=10 {
-        c[cols + k] = 1.0;
-    }
-    for rr in 1..=10 {
-        c[rr * cols + 10] = 1.0;
-    }
-    let d = 1500.0;
-    let g = Grid::new(cols, rows, d, c).unwrap();
-    let mut r = Request::new(g, [1.5 * d, 1.5 * d, 0.0, 85.0], Cell::new(10, 10));
-    r.vehicle = Vehicle::Aircraft(model::Aircraft::default());
-    r.dt = Some(2.0);
-    r.max_nodes = Some(3000);
-    r
-}
-
 #[test]
 fn t5_aircraft_channel_differs_from_the_geometric_one() {
-    let r = aircraft_u_turn();
-    let plan = tiles::plan(&r).unwrap();
-    check(&r, &plan, "aircraft U-turn");
-    let geo = &plan.stats.geometric_channel;
-    eprintln!("T5: geometric channel {geo:?} (cost {:.1}); H-cost channel {:?} (cost {:.1})", plan.stats.geometric_cost, plan.channel, plan.cost);
-    // The geometric channel is the L with its corner cell (10, 1) …
-    let corner = [Cell::new(9, 1), Cell::new(10, 1), Cell::new(10, 2)];
-    assert!(geo.windows(3).any(|w| w == corner), "the geometric channel takes the corner");
-    // … which the aircraft cannot turn in: the H-cost channel differs and avoids it.
-    assert_ne!(&plan.channel, geo);
-    assert!(!plan.channel.windows(3).any(|w| w == corner), "the H-cost channel {:?} turns in the corner cell", plan.channel);
-    // The page's aircraft preset: its staircase is flown as a diagonal, both channels agree
-    // in their ends (T5 is not visible there).
+    // The page's aircraft preset: 2 km cells (r_min = 2023 m ≈ d), cost 6 but for a cheap
+    // L-shaped lane one cell wide, south along column 1 from the start, then east along row 2.
     let p = presets::aircraft();
-    let pr = page_preset(&p);
-    let pp = tiles::plan(&pr).unwrap();
-    check(&pr, &pp, "page aircraft");
+    let r = page_preset(&p);
+    let geo = geometric_channel(&r.grid, &r.vehicle, Cell::new(1, 11), r.goal).unwrap().0;
+    // The geometric channel is the L with its corner cell (1, 2) …
+    let corner = [Cell::new(1, 3), Cell::new(1, 2), Cell::new(2, 2)];
+    assert!(geo.windows(3).any(|w| w == corner), "the geometric channel {geo:?} takes the corner");
+    // … a quarter turn inside one cell, which needs r ≤ d/2 = 1000 m: the H-cost channel
+    // differs from it and avoids the corner cell, at every H of the page's table.
+    for h in [4, 5, 6] {
+        let mut r = r.clone();
+        r.h = h;
+        let plan = tiles::plan(&r).unwrap();
+        check(&r, &plan, &format!("aircraft, H = {h}"));
+        assert_eq!(plan.stats.geometric_channel, geo);
+        eprintln!("T5 H = {h}: geometric channel {:?} (cost {:.1}); H-cost channel {:?} (cost {:.1})", geo.iter().map(|c| (c.col, c.row)).collect::<Vec<_>>(), plan.stats.geometric_cost, plan.channel.iter().map(|c| (c.col, c.row)).collect::<Vec<_>>(), plan.cost);
+        assert_ne!(plan.channel, geo);
+        assert!(!plan.channel.contains(&Cell::new(1, 2)), "H = {h}: the H-cost channel {:?} crosses the corner cell", plan.channel);
+        assert!(plan.cost > plan.stats.geometric_cost, "H = {h}: cost {} below the geometric bound {}", plan.cost, plan.stats.geometric_cost);
+    }
 }

@@ -93,7 +93,8 @@ struct TilesOptions {
     #[serde(default)]
     #[tsify(optional)]
     planner: Option<TilesPlanner>,
-    /// Cells traversed per tile, 1 … 6 (default 4).
+    /// Cells traversed per tile, 1 … 6 (default 4). With H = 1 (no look-ahead) a particle tile
+    /// ends only in states from which every continuation of the next cell is feasible (slower).
     #[serde(default, rename = "H")]
     #[tsify(optional)]
     h: Option<usize>,
