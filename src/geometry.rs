@@ -9,12 +9,16 @@ pub use glam::{DVec2, DVec3};
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pose {
+    /// x coordinate of the reference point (m), world frame.
     pub x: f64,
+    /// y coordinate of the reference point (m), world frame.
     pub y: f64,
+    /// Heading (rad), counter-clockwise from +x; not wrapped (any real value).
     pub theta: f64,
 }
 
 impl Pose {
+    /// A pose at `(x, y)` (m) with heading `theta` (rad), taken as given (no wrapping).
     pub const fn new(x: f64, y: f64, theta: f64) -> Self {
         Self { x, y, theta }
     }

@@ -20,6 +20,8 @@
 //! The WebAssembly bindings live in `src/wasm/` and are compiled only for `wasm32`; nothing
 //! else in the crate knows about JavaScript.
 
+#![warn(missing_docs)]
+
 pub mod agv;
 pub mod collision;
 pub mod dubins;

@@ -10,7 +10,9 @@ use crate::geometry::Pose;
 pub struct PathPoint {
     /// Arc length from the start (m).
     pub s: f64,
+    /// x coordinate (m), world frame.
     pub x: f64,
+    /// y coordinate (m), world frame.
     pub y: f64,
     /// Tangent angle (rad), continuous along the path (not wrapped).
     pub theta: f64,
@@ -21,6 +23,7 @@ pub struct PathPoint {
 }
 
 impl PathPoint {
+    /// The pose `(x, y, θ)` of this point.
     pub fn pose(&self) -> Pose {
         Pose::new(self.x, self.y, self.theta)
     }
@@ -29,15 +32,22 @@ impl PathPoint {
 /// Samples of a path, one vector per quantity (structure of arrays, as the page wants them).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct PathSamples {
+    /// Arc lengths from the start (m), increasing.
     pub s: Vec<f64>,
+    /// x coordinates (m).
     pub x: Vec<f64>,
+    /// y coordinates (m).
     pub y: Vec<f64>,
+    /// Tangent angles (rad), unwrapped (continuous) by [`Path::sample_uniform`].
     pub theta: Vec<f64>,
+    /// Signed curvatures κ (1/m), positive turning left.
     pub kappa: Vec<f64>,
+    /// Curvature derivatives dκ/ds (1/m²).
     pub dkappa: Vec<f64>,
 }
 
 impl PathSamples {
+    /// Empty samples with room for `n` points in every vector.
     pub fn with_capacity(n: usize) -> Self {
         Self {
             s: Vec::with_capacity(n),
@@ -48,6 +58,7 @@ impl PathSamples {
             dkappa: Vec::with_capacity(n),
         }
     }
+    /// Append one point (to every vector).
     pub fn push(&mut self, p: PathPoint) {
         self.s.push(p.s);
         self.x.push(p.x);
@@ -56,12 +67,17 @@ impl PathSamples {
         self.kappa.push(p.kappa);
         self.dkappa.push(p.dkappa);
     }
+    /// Number of points.
     pub fn len(&self) -> usize {
         self.s.len()
     }
+    /// Whether there are no points.
     pub fn is_empty(&self) -> bool {
         self.s.is_empty()
     }
+    /// Point `i` reassembled from the vectors.
+    ///
+    /// Panics if `i >= self.len()` (an internal index, never user input).
     pub fn point(&self, i: usize) -> PathPoint {
         PathPoint {
             s: self.s[i],

@@ -21,14 +21,20 @@ pub struct MotionState {
 /// Samples of a profile, one vector per quantity.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ProfileSamples {
+    /// Times (s), increasing.
     pub t: Vec<f64>,
+    /// Distances along the path (m).
     pub s: Vec<f64>,
+    /// Velocities (m/s).
     pub v: Vec<f64>,
+    /// Accelerations (m/s²).
     pub a: Vec<f64>,
+    /// Jerks (m/s³).
     pub j: Vec<f64>,
 }
 
 impl ProfileSamples {
+    /// Append one state (to every vector).
     pub fn push(&mut self, m: MotionState) {
         self.t.push(m.t);
         self.s.push(m.s);
