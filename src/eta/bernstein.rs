@@ -68,6 +68,7 @@ impl Bezier {
         Self { degree, ctrl, hodo }
     }
 
+    /// The polynomial degree n (the number of control points minus one).
     pub fn degree(&self) -> usize {
         self.degree
     }

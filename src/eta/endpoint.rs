@@ -10,11 +10,17 @@ use serde::{Deserialize, Serialize};
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct EndpointData {
+    /// x coordinate of the end point (m).
     pub x: f64,
+    /// y coordinate of the end point (m).
     pub y: f64,
+    /// Tangent angle θ (rad), counter-clockwise from +x.
     pub theta: f64,
+    /// Signed curvature κ (1/m), positive turning left.
     pub kappa: f64,
+    /// Curvature derivative dκ/ds (1/m²).
     pub dkappa: f64,
+    /// Second curvature derivative d²κ/ds² (1/m³); read only by η⁴-splines.
     pub ddkappa: f64,
 }
 
@@ -23,9 +29,11 @@ impl EndpointData {
     pub const fn pose(x: f64, y: f64, theta: f64) -> Self {
         Self { x, y, theta, kappa: 0.0, dkappa: 0.0, ddkappa: 0.0 }
     }
+    /// End data from every field: position (m), θ (rad), κ (1/m), κ̇ (1/m²), κ̈ (1/m³).
     pub const fn new(x: f64, y: f64, theta: f64, kappa: f64, dkappa: f64, ddkappa: f64) -> Self {
         Self { x, y, theta, kappa, dkappa, ddkappa }
     }
+    /// The position `(x, y)` as a vector (m).
     pub fn position(&self) -> DVec2 {
         DVec2::new(self.x, self.y)
     }

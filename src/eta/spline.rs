@@ -11,7 +11,9 @@ use crate::path::{Path, PathPoint, PathSamples};
 /// Which η-spline: η³ (G³, degree 7, six η) or η⁴ (G⁴, degree 9, eight η).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EtaOrder {
+    /// η³-spline: G³, degree 7, six η parameters.
     Eta3,
+    /// η⁴-spline: G⁴, degree 9, eight η parameters (interpolates κ̈ too).
     Eta4,
 }
 
@@ -54,11 +56,15 @@ pub const MAX_SIZE: f64 = 1e30;
 pub struct SplinePoint {
     /// The curve parameter u ∈ [0, 1].
     pub u: f64,
+    /// x coordinate (m).
     pub x: f64,
+    /// y coordinate (m).
     pub y: f64,
     /// Tangent angle, wrapped to within π of the start heading.
     pub theta: f64,
+    /// Signed curvature κ (1/m), positive turning left.
     pub kappa: f64,
+    /// Curvature derivative dκ/ds (1/m²).
     pub dkappa: f64,
     /// d²κ/ds² (computed for η⁴-splines; 0 for η³).
     pub ddkappa: f64,
@@ -69,8 +75,11 @@ pub struct SplinePoint {
 /// Samples of an η-spline uniform in arc length: the path samples plus κ̈ and u.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct EtaSamples {
+    /// The samples, uniform in arc length (θ unwrapped).
     pub path: PathSamples,
+    /// d²κ/ds² at each sample (1/m³); 0 for η³-splines.
     pub ddkappa: Vec<f64>,
+    /// The curve parameter u ∈ [0, 1] of each sample.
     pub u: Vec<f64>,
 }
 
@@ -183,12 +192,15 @@ impl EtaSpline {
         Ok(())
     }
 
+    /// Which spline this is (η³ or η⁴).
     pub fn order(&self) -> EtaOrder {
         self.order
     }
+    /// The data interpolated at u = 0.
     pub fn start(&self) -> &EndpointData {
         &self.start
     }
+    /// The data interpolated at u = 1.
     pub fn end(&self) -> &EndpointData {
         &self.end
     }
