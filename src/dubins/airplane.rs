@@ -30,13 +30,18 @@ use crate::geometry::Pose;
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Pose3 {
+    /// x coordinate (m).
     pub x: f64,
+    /// y coordinate (m).
     pub y: f64,
+    /// Altitude z (m), positive up.
     pub z: f64,
+    /// Heading θ (rad), counter-clockwise from +x.
     pub theta: f64,
 }
 
 impl Pose3 {
+    /// A 3-D pose at `(x, y, z)` (m) with heading `theta` (rad).
     pub const fn new(x: f64, y: f64, z: f64, theta: f64) -> Self {
         Self { x, y, z, theta }
     }
@@ -76,7 +81,9 @@ pub enum MediumMode {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 pub struct AirplaneRequest {
+    /// Start pose (m, rad).
     pub start: Pose3,
+    /// Goal pose (m, rad).
     pub goal: Pose3,
     /// Minimum horizontal turning radius ρ (m), at least 1e-6.
     pub radius: f64,
@@ -88,8 +95,10 @@ pub struct AirplaneRequest {
     #[serde(default)]
     pub sink_rate: Option<f64>,
     #[serde(default)]
+    /// How the high case spends its extra length (default [`HelixStyle::Single`]).
     pub helix: HelixStyle,
     #[serde(default)]
+    /// How hard the medium case searches (default [`MediumMode::Smoothest`]).
     pub medium: MediumMode,
     /// Medium case only (with [`MediumMode::Smoothest`]): when this family has an exact
     /// candidate, return it instead of the smoothest one. A page passes the previous result's
@@ -134,9 +143,13 @@ impl AirplaneRequest {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Regime {
+    /// `h ≤ Δ`: the shortest Dubins path at a constant, unsaturated climb rate (Lemma 1).
     Low,
+    /// `Δ < h < Δ + 2πρ` and a planar path of length exactly `h` exists (spec §3.5); climb saturated.
     Medium,
+    /// Medium, but no planar path of length `h` exists: the shortest known longer path, climb not saturated.
     MediumGap,
+    /// `h ≥ Δ + 2πρ`: the shortest path plus a helix, climb saturated, `T = h/v`.
     High,
 }
 
@@ -186,7 +199,9 @@ pub enum Method {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
 pub struct AirplanePath {
+    /// Start pose of the request (m, rad).
     pub start: Pose3,
+    /// Goal pose of the request (m, rad).
     pub goal: Pose3,
     /// Horizontal speed v (m/s).
     pub speed: f64,
@@ -196,6 +211,7 @@ pub struct AirplanePath {
     pub duration: f64,
     /// Length of the horizontal projection (m) = Σ segment lengths.
     pub ground_length: f64,
+    /// The altitude case (spec Def. 2).
     pub regime: Regime,
     /// The constant climb rate ż (m/s, signed: negative when descending); |ż| ≤ the limit.
     pub climb: f64,
@@ -218,6 +234,7 @@ pub struct AirplanePath {
     pub required_length: f64,
     /// ∫κ² ds of the horizontal path (1/m).
     pub bending: f64,
+    /// How the horizontal path was built.
     pub method: Method,
     /// Medium case: the parameter of the family member ([`super::PrescribedPath::parameter`]);
     /// pass it back as [`AirplaneRequest::warm_start`].
@@ -227,9 +244,13 @@ pub struct AirplanePath {
 /// Samples of an airplane path, uniform in time.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct AirplaneSamples {
+    /// Times (s), from 0 to the duration.
     pub t: Vec<f64>,
+    /// x coordinates (m).
     pub x: Vec<f64>,
+    /// y coordinates (m).
     pub y: Vec<f64>,
+    /// Altitudes (m).
     pub z: Vec<f64>,
     /// Heading, continuous (not wrapped).
     pub theta: Vec<f64>,

@@ -58,8 +58,11 @@ pub const MAX_RELATIVE_SIZE: f64 = 1e7;
 /// The kind of a segment: a left arc, a straight line, a right arc.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum SegmentKind {
+    /// Left arc (counter-clockwise, κ > 0).
     L,
+    /// Straight line (κ = 0).
     S,
+    /// Right arc (clockwise, κ < 0).
     R,
 }
 
@@ -72,6 +75,7 @@ impl SegmentKind {
             SegmentKind::S => 0.0,
         }
     }
+    /// The one-letter name: "L", "S" or "R".
     pub fn as_str(self) -> &'static str {
         match self {
             SegmentKind::L => "L",
@@ -84,6 +88,7 @@ impl SegmentKind {
 /// One piece of a planar path: an arc of radius `radius` or a straight line.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Segment {
+    /// Left arc, straight or right arc.
     pub kind: SegmentKind,
     /// Horizontal length (m), ≥ 0. A helix is one arc whose length spans all its turns.
     pub length: f64,
@@ -92,6 +97,7 @@ pub struct Segment {
 }
 
 impl Segment {
+    /// An arc of horizontal `length` (m) at `radius` (m); kind `S` gives a straight segment (radius ignored).
     pub fn arc(kind: SegmentKind, length: f64, radius: f64) -> Self {
         if kind == SegmentKind::S {
             Self::straight(length)
@@ -99,6 +105,7 @@ impl Segment {
             Self { kind, length, radius }
         }
     }
+    /// A straight segment of horizontal `length` (m).
     pub fn straight(length: f64) -> Self {
         Self { kind: SegmentKind::S, length, radius: 0.0 }
     }
@@ -120,11 +127,17 @@ impl Segment {
 /// The six Dubins words.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Word {
+    /// Left arc, straight, left arc.
     LSL,
+    /// Right arc, straight, right arc.
     RSR,
+    /// Left arc, straight, right arc.
     LSR,
+    /// Right arc, straight, left arc.
     RSL,
+    /// Right arc, left arc, right arc (CCC).
     RLR,
+    /// Left arc, right arc, left arc (CCC).
     LRL,
 }
 
@@ -148,6 +161,7 @@ impl Word {
     pub fn is_ccc(self) -> bool {
         matches!(self, Word::RLR | Word::LRL)
     }
+    /// The word's name, e.g. "LSL".
     pub fn as_str(self) -> &'static str {
         match self {
             Word::LSL => "LSL",
@@ -169,9 +183,11 @@ impl fmt::Display for Word {
 /// A planar Dubins path: one word with three segments at radius `radius`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DubinsPath {
+    /// The start pose (m, rad).
     pub start: Pose,
     /// Turning radius (m).
     pub radius: f64,
+    /// Which of the six words.
     pub word: Word,
     /// The three segments of the word (some may have length 0).
     pub segments: [Segment; 3],

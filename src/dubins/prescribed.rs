@@ -42,15 +42,22 @@ pub enum Family {
     Shortest,
     /// Pre-turn of angle φ (left / right), then the shortest path.
     F1L,
+    /// Pre-turn of angle φ to the right, then the shortest path.
     F1R,
     /// The shortest path, then a post-turn of angle φ (left / right) into the goal.
     F2L,
+    /// The shortest path, then a post-turn of angle φ to the right into the goal.
     F2R,
     /// The shortest path with an enlarged radius R.
     F3,
     /// CCC with unit outer circles and a middle circle of radius r·ρ; `side` ∈ {+1, −1}
     /// chooses one of the two middle-circle centres.
-    F4 { pattern: Word, side: i8 },
+    F4 {
+        /// The CCC word: `LRL` or `RLR`.
+        pattern: Word,
+        /// Which middle-circle centre: +1 or −1.
+        side: i8,
+    },
     /// The shortest path followed by one full circle of radius (ℓ − Δ)/2π ≥ ρ.
     Loop,
 }
@@ -105,10 +112,12 @@ const FAMILIES: [Family; 9] = [
 /// A planar path of (approximately, to 1e-9 relative, never shorter than) prescribed length.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PrescribedPath {
+    /// Which construction produced the path.
     pub family: Family,
     /// The family parameter: φ (rad) for F1/F2, R/ρ for F3, r for F4, the loop radius (m) for
     /// Loop, 0 for Shortest.
     pub parameter: f64,
+    /// The segments in driving order (horizontal lengths, m).
     pub segments: Vec<Segment>,
     /// Σ segment lengths (m).
     pub length: f64,

@@ -33,8 +33,11 @@ pub(crate) fn mod2pi(a: f64) -> f64 {
 /// A planar query in normalised coordinates: `d = D/ρ`, `α = θ0 − φ`, `β = θ1 − φ`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WordParams {
+    /// Normalised distance d = D/ρ between start and goal positions (dimensionless, ≥ 0).
     pub d: f64,
+    /// α = θ0 − φ (rad), wrapped to [0, 2π); φ is the direction from start to goal (0 if they coincide).
     pub alpha: f64,
+    /// β = θ1 − φ (rad), wrapped to [0, 2π).
     pub beta: f64,
     sa: f64,
     ca: f64,
