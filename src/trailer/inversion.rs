@@ -59,11 +59,13 @@ pub struct TrailerSamples {
     pub u: Vec<f64>,
     /// Trailer-axle midpoint.
     pub x: Vec<f64>,
+    /// Trailer-axle midpoint y1 (m).
     pub y: Vec<f64>,
     /// Trailer heading θ1 (continuous).
     pub theta1: Vec<f64>,
     /// Truck rear-axle midpoint (the hitch).
     pub x0: Vec<f64>,
+    /// Truck rear-axle midpoint y0 (m).
     pub y0: Vec<f64>,
     /// Truck heading θ0 (continuous).
     pub theta0: Vec<f64>,
@@ -77,7 +79,9 @@ pub struct TrailerSamples {
     pub speed_ratio: Vec<f64>,
     /// Trailer-path curvature data in the direction of travel.
     pub kappa: Vec<f64>,
+    /// dκ/ds in the direction of travel (1/m²).
     pub dkappa: Vec<f64>,
+    /// d²κ/ds² in the direction of travel (1/m³).
     pub ddkappa: Vec<f64>,
 }
 

@@ -46,8 +46,11 @@ use crate::eta::{EndpointData, MAX_SAMPLES};
 /// (from `params` if given, else from the naive start).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanRequest {
+    /// The vehicle, the two configurations, the direction and the objective.
     pub problem: TrailerProblem,
+    /// Optimise the η parameters (`true`) or only evaluate `params` (`false`).
     pub optimize: bool,
+    /// The path parameters to evaluate, or the optimiser's start (`None`: the naive start).
     pub params: Option<Params>,
     /// Samples of the result, uniform in arc length.
     pub samples: usize,
@@ -58,11 +61,15 @@ pub struct PlanRequest {
 /// A planned trailer path with its inversion.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
+    /// The path parameters of the result (given or optimised).
     pub params: Params,
+    /// δ_max, s_f and the objective value of `params`.
     pub evaluation: Evaluation,
     /// The end data of the trailer path (κ, κ̇ computed from the configurations).
     pub start: EndpointData,
+    /// The end data of the trailer path at the goal.
     pub end: EndpointData,
+    /// The trailer-path samples with the inversion: headings, truck speed, steering.
     pub samples: TrailerSamples,
     /// Present when the request optimised.
     pub report: Option<Report>,

@@ -14,7 +14,9 @@ pub const MAX_MAGNITUDE: f64 = 1e6;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Truck {
+    /// Truck wheelbase d0 (m), rear to front axle, > 0.
     pub d0: f64,
+    /// Distance d1 (m) from the trailer axle to the hitch (the truck's rear-axle midpoint), > 0.
     pub d1: f64,
 }
 
@@ -22,6 +24,7 @@ impl Truck {
     /// The thesis vehicle of §2.2.3: d0 = 3 m, d1 = 4 m.
     pub const THESIS: Truck = Truck { d0: 3.0, d1: 4.0 };
 
+    /// Both lengths finite, > 0 and at most [`MAX_MAGNITUDE`].
     pub fn validate(&self) -> Result<()> {
         check::positive("truck.d0 (the truck wheelbase)", self.d0)?;
         check::positive("truck.d1 (the hitch-to-trailer-axle distance)", self.d1)?;
@@ -37,7 +40,9 @@ impl Truck {
 #[serde(rename_all = "lowercase")]
 pub enum Direction {
     #[default]
+    /// The truck pulls the trailer (v > 0).
     Forward,
+    /// The truck pushes the trailer (v < 0).
     Backward,
 }
 
@@ -56,10 +61,15 @@ impl Direction {
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Configuration {
+    /// Trailer-axle midpoint x1 (m).
     pub x: f64,
+    /// Trailer-axle midpoint y1 (m).
     pub y: f64,
+    /// Truck heading θ0 (rad), counter-clockwise from +x.
     pub theta0: f64,
+    /// Trailer heading θ1 (rad), counter-clockwise from +x.
     pub theta1: f64,
+    /// Steering angle δ (rad), positive to the left; |δ| < π/2.
     pub delta: f64,
 }
 
@@ -130,9 +140,13 @@ pub fn path_curvature(truck: &Truck, dir: Direction, phi: f64, delta: f64) -> (f
 /// The state integrated by the simulator: trailer-axle midpoint and the two headings.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TrailerState {
+    /// Trailer-axle midpoint x1 (m).
     pub x1: f64,
+    /// Trailer-axle midpoint y1 (m).
     pub y1: f64,
+    /// Truck heading θ0 (rad).
     pub theta0: f64,
+    /// Trailer heading θ1 (rad).
     pub theta1: f64,
 }
 

@@ -22,10 +22,15 @@ const MAX_SIZE: f64 = 100.0;
 /// hitch) to `truck_front` ahead of its front axle (wheelbase d0). Both are `width` wide.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BodyDims {
+    /// Width of both body rectangles (m), > 0.
     pub width: f64,
+    /// Trailer box length behind the trailer axle (m), ≥ 0.
     pub trailer_rear: f64,
+    /// Trailer box length ahead of the trailer axle (m), ≥ 0.
     pub trailer_front: f64,
+    /// Truck box length behind the truck's rear axle, the hitch (m), ≥ 0.
     pub truck_rear: f64,
+    /// Truck box length ahead of the truck's front axle (m), ≥ 0.
     pub truck_front: f64,
 }
 
@@ -37,6 +42,7 @@ impl BodyDims {
         Self { width: 2.2, trailer_rear: 1.4, trailer_front: (truck.d1 - 1.2).max(0.6), truck_rear: 0.9, truck_front: 1.1 }
     }
 
+    /// Width > 0, lengths ≥ 0, all ≤ 100 m, and a trailer of positive length; errors name the field.
     pub fn validate(&self) -> Result<()> {
         check::bounded("body.width", check::positive("body.width", self.width)?, MAX_SIZE)?;
         for (name, v) in [
@@ -57,11 +63,14 @@ impl BodyDims {
 /// Which body touches an obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum BodyPart {
+    /// The truck body rectangle.
     Truck,
+    /// The trailer body rectangle.
     Trailer,
 }
 
 impl BodyPart {
+    /// "truck" or "trailer", for messages.
     pub fn name(self) -> &'static str {
         match self {
             BodyPart::Truck => "truck",
@@ -76,10 +85,13 @@ pub struct Clearance {
     /// Smallest signed gap between a body and an obstacle along the path (m); negative:
     /// minus the deepest penetration. +∞ without obstacles.
     pub clearance: f64,
+    /// Whether a body overlaps an obstacle somewhere on the checked grid (`first_hit` is set).
     pub collides: bool,
     /// Where the clearance is smallest: trailer arc length (m), obstacle (0-based), body.
     pub s_at_min: f64,
+    /// Index (0-based) of the obstacle nearest a body at `s_at_min`; `None` without obstacles.
     pub obstacle_at_min: Option<usize>,
+    /// The body nearest an obstacle at `s_at_min`.
     pub body_at_min: BodyPart,
     /// The first collision along the path: (s, obstacle index 0-based, body).
     pub first_hit: Option<(f64, usize, BodyPart)>,
@@ -105,7 +117,9 @@ impl Clearance {
 /// Obstacles plus body dimensions and the optimiser's safety margin.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TrailerScene {
+    /// The obstacles, split into convex pieces.
     pub scene: Scene,
+    /// The body rectangles.
     pub dims: BodyDims,
     /// The optimiser aims for at least this clearance (m), so that the dense check, finer
     /// than the optimiser's grid, still finds the path clear.
@@ -120,6 +134,7 @@ pub struct TrailerScene {
 pub const DEFAULT_MARGIN: f64 = 0.1;
 /// Spacing of the dense verification grid along the trailer path (m), and its least size.
 pub const VERIFY_SPACING: f64 = 0.02;
+/// Least number of samples of the dense verification grid.
 pub const VERIFY_MIN_SAMPLES: usize = 4001;
 
 impl TrailerScene {

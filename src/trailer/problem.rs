@@ -17,8 +17,11 @@ use std::f64::consts::FRAC_PI_2;
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Params {
+    /// κ̈_A = d²κ/ds² of the trailer path at the start (1/m³).
     pub ddkappa_a: f64,
+    /// κ̈_B = d²κ/ds² of the trailer path at the goal (1/m³).
     pub ddkappa_b: f64,
+    /// η₁ … η₈ of the η⁴-spline (m; odd indices shape the start, even the goal; spec ch2 §2).
     pub eta: [f64; 8],
 }
 
@@ -44,11 +47,14 @@ pub enum ParamSet {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Objective {
+    /// λ₁: the weight of δ_max (rad), ≥ 0.
     pub steer: f64,
+    /// λ₂: the weight of the path length s_f (m), ≥ 0.
     pub length: f64,
 }
 
 impl Objective {
+    /// λ = (1, 0): minimise δ_max alone, the objective of (2.84) and (2.86).
     pub const STEER: Objective = Objective { steer: 1.0, length: 0.0 };
     /// λ = (0.95, 0.05), the weights of (2.87) and (2.88).
     pub const THESIS_WEIGHTED: Objective = Objective { steer: 0.95, length: 0.05 };
@@ -57,15 +63,21 @@ impl Objective {
 /// The thesis' four optimisation problems (2.84), (2.86), (2.87), (2.88).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ThesisProblem {
+    /// (2.84): minimise δ_max over all ten parameters.
     P284,
+    /// (2.86): minimise δ_max over κ̈_A, κ̈_B, η₁, η₂.
     P286,
+    /// (2.87): minimise 0.95 δ_max + 0.05 s_f over all ten parameters.
     P287,
+    /// (2.88): minimise 0.95 δ_max + 0.05 s_f over κ̈_A, κ̈_B, η₁, η₂.
     P288,
 }
 
 impl ThesisProblem {
+    /// The four problems in the thesis' order.
     pub const ALL: [ThesisProblem; 4] = [ThesisProblem::P284, ThesisProblem::P286, ThesisProblem::P287, ThesisProblem::P288];
 
+    /// The thesis' equation number, e.g. "(2.86)".
     pub fn name(self) -> &'static str {
         match self {
             ThesisProblem::P284 => "(2.84)",
@@ -74,12 +86,14 @@ impl ThesisProblem {
             ThesisProblem::P288 => "(2.88)",
         }
     }
+    /// The problem's objective weights.
     pub fn objective(self) -> Objective {
         match self {
             ThesisProblem::P284 | ThesisProblem::P286 => Objective::STEER,
             ThesisProblem::P287 | ThesisProblem::P288 => Objective::THESIS_WEIGHTED,
         }
     }
+    /// The parameters the problem varies.
     pub fn params(self) -> ParamSet {
         match self {
             ThesisProblem::P284 | ThesisProblem::P287 => ParamSet::Full,
@@ -128,11 +142,17 @@ pub const REPORT_GRID: usize = 4001;
 /// which parameters vary, and an optional steering bound δM.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TrailerProblem {
+    /// The vehicle.
     pub truck: Truck,
+    /// The start configuration, at rest.
     pub start: Configuration,
+    /// The goal configuration, at rest.
     pub goal: Configuration,
+    /// Pulling (forward) or pushing (backward) along the trailer path.
     pub direction: Direction,
+    /// The weights of J = λ₁ δ_max + λ₂ s_f.
     pub objective: Objective,
+    /// Which parameters the optimiser varies.
     pub params: ParamSet,
     /// δM (rad), 0 < δM < π/2.
     pub max_steer: Option<f64>,

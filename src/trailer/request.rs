@@ -8,10 +8,15 @@ use crate::error::Result;
 /// Body dimensions given by the caller; each missing one takes [`BodyDims::default_for`].
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct BodyOverrides {
+    /// Width of both bodies (m).
     pub width: Option<f64>,
+    /// Trailer box length behind the trailer axle (m).
     pub trailer_rear: Option<f64>,
+    /// Trailer box length ahead of the trailer axle (m).
     pub trailer_front: Option<f64>,
+    /// Truck box length behind the hitch (m).
     pub truck_rear: Option<f64>,
+    /// Truck box length ahead of the truck's front axle (m).
     pub truck_front: Option<f64>,
 }
 
@@ -30,7 +35,9 @@ pub struct SceneSpec {
 /// A planning request as the playground makes it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Request {
+    /// The problem and what to do with it.
     pub plan: PlanRequest,
+    /// Obstacles, bodies and margin.
     pub scene: SceneSpec,
     /// Also drive the model open loop with the computed inputs and report the drift.
     pub simulate: bool,
@@ -39,6 +46,7 @@ pub struct Request {
 /// The result of [`plan_request`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Outcome {
+    /// The planned path and its inversion.
     pub plan: Plan,
     /// Trailer arc length (m) where |δ| is largest.
     pub s_at_max: f64,

@@ -26,9 +26,11 @@ pub struct Simulation {
     pub max_heading_drift: f64,
     /// Duration T (s) and RK4 steps.
     pub duration: f64,
+    /// Number of RK4 steps taken.
     pub steps: usize,
     /// The simulated trailer-axle path, every `stride`-th step (for drawing).
     pub x: Vec<f64>,
+    /// y coordinates of the simulated trailer axle (m), same stride as `x`.
     pub y: Vec<f64>,
 }
 
