@@ -51,19 +51,28 @@ use std::f64::consts::FRAC_PI_2;
 /// `v` (m/s) and acceleration `a` (m/s²), steering angle `delta` (rad) and its rate (rad/s).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct AgvState {
+    /// Rear-axle midpoint x (m).
     pub x: f64,
+    /// Rear-axle midpoint y (m).
     pub y: f64,
+    /// Heading θ (rad), counter-clockwise from +x.
     pub theta: f64,
+    /// Front-wheel speed v (m/s), in [0, vMax].
     pub v: f64,
+    /// Front-wheel acceleration v̇ (m/s²).
     pub a: f64,
+    /// Steering angle δ (rad), positive to the left (κ = tan δ / l); |δ| < π/2.
     pub delta: f64,
+    /// Steering rate δ̇ (rad/s).
     pub delta_rate: f64,
 }
 
 impl AgvState {
+    /// An end state from pose (m, rad), v (m/s), a (m/s²), δ (rad) and δ̇ (rad/s).
     pub const fn new(x: f64, y: f64, theta: f64, v: f64, a: f64, delta: f64, delta_rate: f64) -> Self {
         Self { x, y, theta, v, a, delta, delta_rate }
     }
+    /// The rear-axle pose `(x, y, θ)`.
     pub fn pose(&self) -> Pose {
         Pose::new(self.x, self.y, self.theta)
     }
@@ -72,13 +81,17 @@ impl AgvState {
 /// A path-inversion request.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AgvRequest {
+    /// The state at t = 0.
     pub start: AgvState,
+    /// The state at t = tf.
     pub end: AgvState,
     /// Distance l from the rear axle to the steered, driven front wheel (m), > 0.
     pub wheelbase: f64,
     /// Bounds on the front-wheel motion: `0 ≤ v ≤ v_max`, `|a| ≤ a_max`, `|j| ≤ j_max`.
     pub v_max: f64,
+    /// aMax (m/s²), > 0.
     pub a_max: f64,
+    /// jMax (m/s³), > 0.
     pub j_max: f64,
     /// η of the rear η³-spline: `[η1, η2]` (the simplified spline, η3 … η6 = 0) or `[η1 … η6]`.
     pub eta: Vec<f64>,
@@ -211,7 +224,9 @@ const END_TOL: f64 = 1e-8;
 /// Tolerances of [`AgvInversion::verify`]: the end poses (position relative to the size of the
 /// problem, heading in rad) and speeds (relative to vMax).
 pub const POSITION_TOL: f64 = 1e-9;
+/// Tolerance on the end headings (rad).
 pub const HEADING_TOL: f64 = 1e-8;
+/// Tolerance on the end speeds, relative to vMax.
 pub const SPEED_TOL: f64 = 1e-6;
 
 /// An error of the speed planner, in the words of this problem: its `distance` is the forward
@@ -259,19 +274,25 @@ pub struct AgvSample {
     pub s: f64,
     /// Front-wheel speed, acceleration and jerk.
     pub v: f64,
+    /// Front-wheel acceleration (m/s²).
     pub a: f64,
+    /// Front-wheel jerk (m/s³).
     pub j: f64,
     /// The curve parameter of Γ and Γf.
     pub u: f64,
     /// Rear-axle pose (heading continuous from the start heading).
     pub x: f64,
+    /// Rear-axle y (m).
     pub y: f64,
+    /// Rear-axle heading (rad).
     pub theta: f64,
     /// Curvature of Γ and its rear-arc-length derivative.
     pub kappa: f64,
+    /// dκ/ds along Γ (1/m²).
     pub dkappa: f64,
     /// Steering angle and rate.
     pub delta: f64,
+    /// Steering rate δ̇ (rad/s).
     pub delta_rate: f64,
     /// Rear-axle speed `v cos δ`.
     pub v_rear: f64,
@@ -280,18 +301,31 @@ pub struct AgvSample {
 /// Time samples of the inverted trajectory, one vector per quantity.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AgvSamples {
+    /// Times (s), from 0 to tf.
     pub t: Vec<f64>,
+    /// Front-wheel distances along Γf (m).
     pub s: Vec<f64>,
+    /// Front-wheel speeds (m/s).
     pub v: Vec<f64>,
+    /// Front-wheel accelerations (m/s²).
     pub a: Vec<f64>,
+    /// Front-wheel jerks (m/s³).
     pub j: Vec<f64>,
+    /// Curve parameters u ∈ [0, 1] of Γ and Γf.
     pub u: Vec<f64>,
+    /// Rear-axle x (m).
     pub x: Vec<f64>,
+    /// Rear-axle y (m).
     pub y: Vec<f64>,
+    /// Rear-axle headings (rad), continuous.
     pub theta: Vec<f64>,
+    /// Curvatures κ of Γ (1/m).
     pub kappa: Vec<f64>,
+    /// Steering angles δ (rad).
     pub delta: Vec<f64>,
+    /// Steering rates δ̇ (rad/s).
     pub delta_rate: Vec<f64>,
+    /// Rear-axle speeds `v cos δ` (m/s).
     pub v_rear: Vec<f64>,
 }
 
@@ -316,20 +350,26 @@ impl AgvSamples {
 /// Samples of Γf uniform in its own arc length.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct ForwardSamples {
+    /// Arc lengths along Γf (m).
     pub s: Vec<f64>,
+    /// Front-wheel x (m).
     pub x: Vec<f64>,
+    /// Front-wheel y (m).
     pub y: Vec<f64>,
     /// Heading of Γf (continuous): rear heading + δ.
     pub theta: Vec<f64>,
+    /// Curve parameters u ∈ [0, 1] (shared with Γ).
     pub u: Vec<f64>,
 }
 
 /// An extreme value of the steering angle and when it happens.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SteeringExtreme {
+    /// The extreme steering angle δ (rad).
     pub delta: f64,
     /// Curve parameter and time of the extreme.
     pub u: f64,
+    /// Time of the extreme (s).
     pub t: f64,
 }
 
@@ -435,6 +475,7 @@ impl AgvInversion {
         use crate::path::Path;
         self.rear.length()
     }
+    /// The wheelbase l (m) of the request.
     pub fn wheelbase(&self) -> f64 {
         self.request.wheelbase
     }
