@@ -4,8 +4,8 @@
 //! The trailer-axle midpoint is a flat output of the on-axle-hitched truck and trailer: any G⁴
 //! path for it (an η⁴-spline between two configurations at rest) determines the headings, the
 //! truck speed and a C¹ steering angle ([`inversion`]). The thesis shapes the path to minimise
-//! the largest steering angle, optionally with the length ([`optimize`]); an open-loop
-//! simulation of the model checks the inversion ([`simulate`]).
+//! the largest steering angle, optionally with the length ([`mod@optimize`]); an open-loop
+//! simulation of the model checks the inversion ([`mod@simulate`]).
 //!
 //! **Erratum followed** (spec §0 item 1): the thesis prints the initial configuration as
 //! (θ0, θ1) = (3π/4, π/2); the reading that matches its own κ_A = −0.25, κ̇_A = 0.1882 and all

@@ -130,7 +130,8 @@ pub fn optimize(problem: &TrailerProblem, start: Option<Params>, settings: Setti
 }
 
 /// As [`optimize`], with obstacles: the cost adds the scene's collision penalty
-/// ([`TrailerProblem::penalised_cost_in`]). A blocked path can go round an obstacle on either
+/// (100 (λ₁ + λ₂) × the worst plus the mean shortfall of the bodies' clearance below the
+/// margin, in m). A blocked path can go round an obstacle on either
 /// side and the penalty has a local minimum on each, so without a `start`, when the naive start
 /// or its result is not clear of the obstacles by the margin, the optimisation also runs
 /// from two more starts (three in all: η = (d, d), (1.5 d, 0.5 d), (0.5 d, 1.5 d) (κ̈ = 0)),
