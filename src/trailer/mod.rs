@@ -4,8 +4,8 @@
 //! The trailer-axle midpoint is a flat output of the on-axle-hitched truck and trailer: any G⁴
 //! path for it (an η⁴-spline between two configurations at rest) determines the headings, the
 //! truck speed and a C¹ steering angle ([`inversion`]). The thesis shapes the path to minimise
-//! the largest steering angle, optionally with the length ([`optimize`]); an open-loop
-//! simulation of the model checks the inversion ([`simulate`]).
+//! the largest steering angle, optionally with the length ([`mod@optimize`]); an open-loop
+//! simulation of the model checks the inversion ([`mod@simulate`]).
 //!
 //! **Erratum followed** (spec §0 item 1): the thesis prints the initial configuration as
 //! (θ0, θ1) = (3π/4, π/2); the reading that matches its own κ_A = −0.25, κ̇_A = 0.1882 and all
@@ -46,8 +46,11 @@ use crate::eta::{EndpointData, MAX_SAMPLES};
 /// (from `params` if given, else from the naive start).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlanRequest {
+    /// The vehicle, the two configurations, the direction and the objective.
     pub problem: TrailerProblem,
+    /// Optimise the η parameters (`true`) or only evaluate `params` (`false`).
     pub optimize: bool,
+    /// The path parameters to evaluate, or the optimiser's start (`None`: the naive start).
     pub params: Option<Params>,
     /// Samples of the result, uniform in arc length.
     pub samples: usize,
@@ -58,11 +61,15 @@ pub struct PlanRequest {
 /// A planned trailer path with its inversion.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Plan {
+    /// The path parameters of the result (given or optimised).
     pub params: Params,
+    /// δ_max, s_f and the objective value of `params`.
     pub evaluation: Evaluation,
     /// The end data of the trailer path (κ, κ̇ computed from the configurations).
     pub start: EndpointData,
+    /// The end data of the trailer path at the goal.
     pub end: EndpointData,
+    /// The trailer-path samples with the inversion: headings, truck speed, steering.
     pub samples: TrailerSamples,
     /// Present when the request optimised.
     pub report: Option<Report>,
