@@ -77,6 +77,7 @@ fn pm_problem(mirror: bool) -> (scp::Problem, scp::Iterate) {
         a_max: Some(10.0),
         alpha_max: None,
         smoothing: 0.0,
+        hessian: false,
     };
     (p, scp::Iterate { x: xs, u: us })
 }

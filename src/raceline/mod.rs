@@ -35,6 +35,7 @@
 
 pub mod conic;
 pub mod fb;
+pub mod hessian;
 pub mod mincurv;
 pub mod model;
 pub mod scp;
@@ -404,6 +405,7 @@ impl Context {
             a_max,
             alpha_max,
             smoothing,
+            hessian: alpha_max.is_some(),
         })
     }
 

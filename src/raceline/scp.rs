@@ -23,6 +23,16 @@
 //! ρ = actual / predicted reduction: accept if ρ > 0, double Δ (cap 4) if ρ > 0.25, halve it if
 //! ρ ≤ 0 (λ = 5, Δ₀ = 1, ε = 1e−4, as the spec's prototype).
 //!
+//! **SQP mode** ([`Problem::hessian`], the MF car, spec §5.4): the subproblem's objective gets
+//! `½ wᵀHw`, H block-diagonal with one block per interval, the Lagrangian Hessian
+//! `∇²(Δt_i − y_iᵀΦ_i + μ_iᵀα_i)` by central differences ([`lagrangian_block`]) made positive
+//! semidefinite ([`super::hessian::abs_psd`]), y and μ the duals of the last accepted
+//! subproblem (zero at the start); the predicted reduction then includes `½ wᵀHw`. When a step
+//! achieves less than half the predicted reduction, a **second-order correction** is tried: the
+//! same subproblem with the constraint values shifted by the nonlinear residual at the trial
+//! point, `A(d − w) = −c(z̄ + w)`, and the better of the two points is kept (against the
+//! Maratos effect of the L1 merit). The proximal weight is then the plain ε.
+//!
 //! **Convergence test** (the plan reports which one stopped it, [`Solution::reason`]):
 //! converged when the defect `Σ ‖x_{i+1} − Φ_i‖₁ ≤ 1e−6` and one of
 //! * the largest scaled step of an accepted iteration is below `1e−4` ([`STEP_TOL`]);
@@ -40,6 +50,7 @@
 // Row-by-row matrix assembly and fixed-size state vectors read best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
+use super::hessian::{self, Block};
 use super::model::{rk4, Input, State, Tyres, Vehicle, N, R, V, VY, XI};
 use crate::error::{Error, Result};
 use clarabel::algebra::CscMatrix;
@@ -51,6 +62,8 @@ pub const PENALTY: f64 = 5.0;
 pub const PROX: f64 = 1e-4;
 /// Proximal weight of the MF car's subproblems: `max(ε, MF_PROX/Δ)`.
 pub const MF_PROX: f64 = 0.1;
+/// Step (in scaled variables) of the central differences of the Lagrangian Hessian.
+pub const HESSIAN_STEP: f64 = 1e-3;
 /// Converged defect.
 pub const DEFECT_TOL: f64 = 1e-6;
 /// Below this defect the subproblem imposes the linearised dynamics exactly.
@@ -141,6 +154,9 @@ pub struct Problem {
     pub alpha_max: Option<f64>,
     /// Steering smoothing weight w in `w Σ (Δδ)²/h` (bicycle).
     pub smoothing: f64,
+    /// Add the (positive-semidefinite part of the) Lagrangian Hessian to the subproblems:
+    /// an SQP instead of a first-order SCP (spec §5.4; see [`super::hessian`]).
+    pub hessian: bool,
 }
 
 /// A trajectory of the discretised problem.
@@ -336,6 +352,35 @@ fn soft_grad(p: &Problem, x: &State, u: &Input, sx: &State, su: &Input) -> ([f64
     (val, g)
 }
 
+/// The PSD approximation ([`hessian::abs_psd`]) of interval i's Lagrangian Hessian block `∇²(Δt_i − yᵀΦ_i + μᵀα_i)` in scaled
+/// variables (spec §5.4), `y` the duals of the interval's dynamics rows, `mu` the net duals of
+/// the slip rows at node i.
+#[allow(clippy::too_many_arguments)]
+fn lagrangian_block(p: &Problem, i: usize, x: &State, u: &Input, sx: &State, su: &Input, y: &State, mu: [f64; 2]) -> Option<Block> {
+    let nx = p.nx();
+    let slip = p.alpha_max.is_some() && (mu[0] != 0.0 || mu[1] != 0.0);
+    let mut f = |z: &[f64; hessian::MAX]| {
+        let (mut xx, mut uu) = (*x, *u);
+        for j in 0..nx {
+            xx[j] += sx[j] * z[j];
+        }
+        for j in 0..2 {
+            uu[j] += su[j] * z[nx + j];
+        }
+        let (phi, dt) = p.step(i, &xx, &uu);
+        let mut v = dt;
+        for c in 0..nx {
+            v -= y[c] * phi[c];
+        }
+        if slip {
+            let a = p.vehicle.slip(&xx, &uu);
+            v += mu[0] * a[0] + mu[1] * a[1];
+        }
+        v
+    };
+    hessian::central(nx + 2, HESSIAN_STEP, &mut f).map(|h| hessian::abs_psd(&h, nx + 2))
+}
+
 struct Triplets {
     r: Vec<usize>,
     c: Vec<usize>,
@@ -394,6 +439,10 @@ pub fn solve(
     let mut force_soft = false;
     let mut lins: Option<Vec<Lin>> = None;
     let mut softs: Vec<([f64; 2], [[f64; 7]; 2])> = Vec::new();
+    // SQP (p.hessian): the multipliers of the last accepted subproblem and the Hessian blocks.
+    let mut mult_y: Vec<State> = vec![[0.0; 5]; nn];
+    let mut mult_mu: Vec<[f64; 2]> = vec![[0.0; 2]; nn];
+    let mut hess: Option<Vec<Block>> = None;
     let mut cache = super::conic::Cache::default();
     while iterations < max_iterations {
         if lins.is_none() {
@@ -411,6 +460,16 @@ pub fn solve(
                     softs.push(soft_grad(p, &cur.x[k], &cur.u[ui], &sx, &su));
                 }
             }
+            if p.hessian {
+                let mut hb = Vec::with_capacity(nn);
+                for i in 0..nn {
+                    match lagrangian_block(p, i, &cur.x[i], &cur.u[i], &sx, &su, &mult_y[i], mult_mu[i]) {
+                        Some(b) => hb.push(b),
+                        None => return Err(Error::numerical("the Lagrangian Hessian failed (non-finite values)")),
+                    }
+                }
+                hess = Some(hb);
+            }
             lins = Some(v);
         }
         let Some(lin) = lins.as_ref() else { break };
@@ -426,7 +485,7 @@ pub fn solve(
         // MF car: a proximal weight that grows as the trust region shrinks, so that the step
         // follows the (scaled) gradient instead of jumping to a corner of the box in every
         // variable (the LP's bang-bang step, which the MF dynamics' curvature rejects).
-        let prox = if slip { PROX.max(MF_PROX / delta) } else { PROX };
+        let prox = if slip && !p.hessian { PROX.max(MF_PROX / delta) } else { PROX };
         let mut pdiag = vec![prox; nw];
         let mut poff: Vec<(usize, usize, f64)> = Vec::new();
         for i in 0..nn {
@@ -453,8 +512,24 @@ pub fn solve(
             }
         }
         let mut pt = Triplets { r: Vec::new(), c: Vec::new(), v: Vec::new() };
-        for (j, v) in pdiag.iter().enumerate() {
-            pt.push(j, j, *v);
+        if let Some(hb) = hess.as_ref() {
+            // Upper triangles of the interval blocks (columns i·blk … i·blk + blk − 1), the
+            // proximal and smoothing diagonal folded in; the last node's states: diagonal only.
+            for i in 0..nn {
+                for a in 0..blk {
+                    for c in a..blk {
+                        let extra = if a == c { pdiag[i * blk + a] } else { 0.0 };
+                        pt.push(i * blk + a, i * blk + c, hb[i][a][c] + extra);
+                    }
+                }
+            }
+            for c in 0..nx {
+                pt.push(xcol(nn, c), xcol(nn, c), pdiag[xcol(nn, c)]);
+            }
+        } else {
+            for (j, v) in pdiag.iter().enumerate() {
+                pt.push(j, j, *v);
+            }
         }
         for (r, c, v) in poff {
             pt.push(r, c, v);
@@ -513,6 +588,7 @@ pub fn solve(
             b.push(0.0);
             row += 1;
         }
+        let slip_row0 = row;
         if slip {
             let am = p.alpha_max.unwrap_or(0.175);
             for k in 0..=nn {
@@ -575,6 +651,8 @@ pub fn solve(
         let a = CscMatrix::new_from_triplets(row, nvar, at.r, at.c, at.v);
         let mut cones: Vec<SupportedConeT<f64>> = vec![ZeroConeT(n_zero), NonnegativeConeT(n_nonneg)];
         cones.extend((0..n_soc).map(|_| SecondOrderConeT(3)));
+        let q_soc = if p.hessian { q.clone() } else { Vec::new() };
+        let b_soc = if p.hessian { b.clone() } else { Vec::new() };
         let sol = cache.solve(u64::from(soft), &pm, q, &a, b, &cones, "the SCP subproblem")?;
         let solved = super::conic::solved(sol);
         let mut accepted = false;
@@ -591,7 +669,8 @@ pub fn solve(
             delta *= 0.5;
         } else {
             failures = 0;
-            let w = &sol.x;
+            let w = sol.x.clone();
+            let mut duals = if p.hessian { Some(sol.z.clone()) } else { None };
             // Model value (without the proximal term) and the trial point.
             let mut model = 0.0;
             for i in 0..nn {
@@ -604,25 +683,79 @@ pub fn solve(
                 }
             }
             model += PENALTY * w[nw..].iter().map(|v| v.max(0.0)).sum::<f64>();
-            let mut trial = cur.clone();
-            let mut step = 0.0f64;
-            for i in 0..=nn {
-                for c in 0..nx {
-                    trial.x[i][c] += sx[c] * w[xcol(i, c)];
-                    step = step.max(w[xcol(i, c)].abs());
+            if let Some(hb) = hess.as_ref() {
+                // The quadratic model of the Lagrangian (without the proximal term).
+                for i in 0..nn {
+                    let wi = &w[i * blk..(i + 1) * blk];
+                    let mut q2 = 0.0;
+                    for a in 0..blk {
+                        for c in 0..blk {
+                            q2 += wi[a] * hb[i][a][c] * wi[c];
+                        }
+                    }
+                    model += 0.5 * q2;
                 }
-                if i < nn {
-                    for j in 0..nu {
-                        trial.u[i][j] += su[j] * w[ucol(i, j)];
-                        step = step.max(w[ucol(i, j)].abs());
+            }
+            let (mut trial, mut step) = apply_step(p, &cur, &w, &sx, &su);
+            model += p.smoothing_cost(&trial);
+            let pred = phi_cur - model;
+            let mut cand = p.merit(&trial);
+            // SQP: a second-order correction against the Maratos effect (the L1 merit rejects
+            // or barely accepts a good step because the dynamics' curvature leaves a defect
+            // of the order of the step squared): re-solve the subproblem with the constraint
+            // values shifted by the nonlinear residual at the trial point,
+            // `A (d − w) = −c(z̄ + w)` (Nocedal & Wright §15.6), and keep the better point.
+            let poor = match cand {
+                Some((phi_new, _, _)) => phi_cur - phi_new < 0.5 * pred,
+                None => true,
+            };
+            if p.hessian && pred > 1e-12 * phi_cur.abs().max(1.0) && poor {
+                let aw = mat_vec(&a, &w);
+                let mut b2 = b_soc;
+                for i in 0..nn {
+                    let (phi_t, _) = p.step(i, &trial.x[i], &trial.u[i]);
+                    for c in 0..nx {
+                        let r = nx + i * nx + c;
+                        b2[r] = aw[r] - (trial.x[i + 1][c] - phi_t[c]);
+                    }
+                }
+                if slip {
+                    for k in 0..=nn {
+                        let ui = k.min(nn - 1);
+                        let (val, g) = &softs[k];
+                        let al = p.vehicle.slip(&trial.x[k], &trial.u[ui]);
+                        for a2 in 0..2 {
+                            let mut lin_a = val[a2];
+                            for j in SOFT_FIRST..nx {
+                                lin_a += g[a2][j] * w[xcol(k, j)];
+                            }
+                            for j in 0..nu {
+                                lin_a += g[a2][nx + j] * w[ucol(ui, j)];
+                            }
+                            for (si, sgn) in [1.0, -1.0].into_iter().enumerate() {
+                                let r = slip_row0 + 4 * k + 2 * a2 + si;
+                                b2[r] -= sgn * (al[a2] - lin_a);
+                            }
+                        }
+                    }
+                }
+                let sol2 = cache.solve(u64::from(soft), &pm, q_soc, &a, b2, &cones, "the SCP correction subproblem")?;
+                if super::conic::solved(sol2) {
+                    let w2 = sol2.x.clone();
+                    let z2 = sol2.z.clone();
+                    let (trial2, step2) = apply_step(p, &cur, &w2, &sx, &su);
+                    let cand2 = p.merit(&trial2);
+                    if let Some((phi2, _, _)) = cand2 {
+                        if cand.map_or(true, |(phi1, _, _)| phi2 < phi1) {
+                            trial = trial2;
+                            step = step2;
+                            cand = cand2;
+                            duals = Some(z2);
+                        }
                     }
                 }
             }
-            trial.x[0] = p.x0;
-            clamp(p, &mut trial);
-            model += p.smoothing_cost(&trial);
-            let pred = phi_cur - model;
-            match p.merit(&trial) {
+            match cand {
                 Some((phi_new, t_new, d_new)) if pred > 1e-12 * phi_cur.abs().max(1.0) && phi_new < phi_cur => {
                     let rho = (phi_cur - phi_new) / pred;
                     accepted = true;
@@ -633,9 +766,22 @@ pub fn solve(
                     d_cur = d_new;
                     lins = None;
                     force_soft = false;
+                    if let Some(z) = duals {
+                        for i in 0..nn {
+                            for c in 0..nx {
+                                mult_y[i][c] = z.get(nx + i * nx + c).copied().unwrap_or(0.0);
+                            }
+                            if slip {
+                                for a in 0..2 {
+                                    let r = slip_row0 + 4 * i + 2 * a;
+                                    mult_mu[i][a] = z.get(r).copied().unwrap_or(0.0) - z.get(r + 1).copied().unwrap_or(0.0);
+                                }
+                            }
+                        }
+                    }
                     // (MF: expand only on a very good ratio; its proximal weight falls as Δ
                     // grows, and expanding on every fair step alternated accept and reject.)
-                    if rho > if slip { 0.75 } else { 0.25 } {
+                    if rho > if slip && !p.hessian { 0.75 } else { 0.25 } {
                         delta = (2.0 * delta).min(4.0);
                     }
                     if d_cur <= DEFECT_TOL && step < STEP_TOL {
@@ -702,6 +848,40 @@ pub fn solve(
         return Err(Error::numerical("the final iterate leaves the model's domain"));
     };
     Ok(Solution { iterate: cur, dt, defect, iterations, status, reason, history })
+}
+
+/// The trial point `cur + D w` (start fixed, clamped to the bounds) and the largest scaled step.
+fn apply_step(p: &Problem, cur: &Iterate, w: &[f64], sx: &State, su: &Input) -> (Iterate, f64) {
+    let nx = p.nx();
+    let blk = nx + 2;
+    let mut trial = cur.clone();
+    let mut step = 0.0f64;
+    for i in 0..=p.intervals {
+        for c in 0..nx {
+            trial.x[i][c] += sx[c] * w[i * blk + c];
+            step = step.max(w[i * blk + c].abs());
+        }
+        if i < p.intervals {
+            for j in 0..2 {
+                trial.u[i][j] += su[j] * w[i * blk + nx + j];
+                step = step.max(w[i * blk + nx + j].abs());
+            }
+        }
+    }
+    trial.x[0] = p.x0;
+    clamp(p, &mut trial);
+    (trial, step)
+}
+
+/// `A w` for a CSC matrix.
+fn mat_vec(a: &CscMatrix<f64>, w: &[f64]) -> Vec<f64> {
+    let mut out = vec![0.0; a.m];
+    for (j, wj) in w.iter().enumerate().take(a.n) {
+        for k in a.colptr[j]..a.colptr[j + 1] {
+            out[a.rowval[k]] += a.nzval[k] * wj;
+        }
+    }
+    out
 }
 
 /// Keep an iterate inside the bounds (removes the solver's tolerance-level excursions).
