@@ -226,7 +226,7 @@ fn valid_lap(p: &Plan, tol19: f64) {
     rel(integral, p.time, 5e-3);
 }
 
-/// Seeded random centre lines (2 by default, 12 with `KINOLAB_LONG=1`; the point mass at ds 8): every method returns a
+/// Seeded random centre lines (2 by default, 12 with `KINOLAB_LONG=1`; the point mass at ds 4): every method returns a
 /// valid lap (or the track is rejected up front with an invalid-input error, e.g. a bend too
 /// tight for the width); the OCP is never slower than the centre line, and not slower than the
 /// minimum-curvature line (0.1 % slack for a local solver, spec I15).
@@ -246,7 +246,8 @@ fn random_centre_lines_give_valid_laps() {
                 continue;
             }
         };
-        let base = Request { shape, half_width: w, vehicle: Vehicle::PointMass, ds: 8.0, max_iterations: Some(200), ..Request::default() };
+        // The default budget (60 iterations) at ds 4: the point mass's SQP takes 6–17.
+        let base = Request { shape, half_width: w, vehicle: Vehicle::PointMass, ds: 4.0, ..Request::default() };
         let c = raceline::plan(&Request { method: Method::Centerline, ..base.clone() }).unwrap();
         valid_lap(&c, 1e-9);
         let m = raceline::plan(&Request { method: Method::MinCurvature, ..base.clone() }).unwrap();
@@ -267,11 +268,12 @@ fn random_centre_lines_give_valid_laps() {
         );
         assert!(o.time <= c.time && o.time <= m.time * 1.001, "I5: {} {} {}", o.time, m.time, c.time);
         assert!(o.defect <= 1e-3);
+        assert_eq!(o.status, raceline::Status::Converged, "{}", o.reason);
         if long() {
             let b = raceline::plan(&Request { vehicle: Vehicle::linear_bicycle(), ds: 2.0, max_iterations: Some(100), ..base.clone() }).unwrap();
             valid_lap(&b, 0.05);
             eprintln!("  bicycle: {:.3} s ({} it, {:?})", b.time, b.iterations, b.status);
-            assert!((b.time - o.time).abs() <= 5e-3 * o.time, "I8 (the point mass at ds 8): {} vs {}", b.time, o.time);
+            assert!((b.time - o.time).abs() <= 5e-3 * o.time, "I8 (the point mass at ds 4): {} vs {}", b.time, o.time);
         }
         done += 1;
     }

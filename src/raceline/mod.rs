@@ -405,7 +405,10 @@ impl Context {
             a_max,
             alpha_max,
             smoothing,
-            hessian: alpha_max.is_some(),
+            // SQP for the MF car and the point mass (6–17 iterations instead of 21–104 on the
+            // seeded random tracks at ds 4); the linear bicycle converges faster without it
+            // (8 against 11 iterations on the ellipse at ds 2).
+            hessian: alpha_max.is_some() || matches!(vehicle, Vehicle::PointMass),
         })
     }
 

@@ -31,7 +31,8 @@
 //! achieves less than half the predicted reduction, a **second-order correction** is tried: the
 //! same subproblem with the constraint values shifted by the nonlinear residual at the trial
 //! point, `A(d − w) = −c(z̄ + w)`, and the better of the two points is kept (against the
-//! Maratos effect of the L1 merit). The proximal weight is then the plain ε.
+//! Maratos effect of the L1 merit). The proximal weight is then the plain ε, and the trust
+//! region on ax shrinks towards the friction-ellipse limits ([`ax_trust`]).
 //!
 //! **Convergence test** (the plan reports which one stopped it, [`Solution::reason`]):
 //! converged when the defect `Σ ‖x_{i+1} − Φ_i‖₁ ≤ 1e−6` and one of
@@ -563,9 +564,9 @@ pub fn solve(
         }
         let n_zero = row;
         // Nonnegative cone: box (bounds ∩ trust region), slacks ≥ 0, slip rows.
-        let box_row = |at: &mut Triplets, b: &mut Vec<f64>, row: &mut usize, col: usize, value: f64, lb: f64, ub: f64, s: f64| {
-            let lo = ((lb - value) / s).max(-delta).min(0.0);
-            let hi = ((ub - value) / s).min(delta).max(0.0);
+        let box_row = |at: &mut Triplets, b: &mut Vec<f64>, row: &mut usize, col: usize, value: f64, lb: f64, ub: f64, s: f64, tr: f64| {
+            let lo = ((lb - value) / s).max(-delta * tr).min(0.0);
+            let hi = ((ub - value) / s).min(delta * tr).max(0.0);
             at.push(*row, col, 1.0);
             b.push(hi);
             *row += 1;
@@ -575,11 +576,12 @@ pub fn solve(
         };
         for i in 0..=nn {
             for c in 0..nx {
-                box_row(&mut at, &mut b, &mut row, xcol(i, c), cur.x[i][c], p.x_lb[c], p.x_ub[c], sx[c]);
+                box_row(&mut at, &mut b, &mut row, xcol(i, c), cur.x[i][c], p.x_lb[c], p.x_ub[c], sx[c], 1.0);
             }
             if i < nn {
                 for j in 0..nu {
-                    box_row(&mut at, &mut b, &mut row, ucol(i, j), cur.u[i][j], p.u_lb[j], p.u_ub[j], su[j]);
+                    let tr = if j == 0 { ax_trust(p, cur.u[i][0]) } else { 1.0 };
+                    box_row(&mut at, &mut b, &mut row, ucol(i, j), cur.u[i][j], p.u_lb[j], p.u_ub[j], su[j], tr);
                 }
             }
         }
@@ -882,6 +884,17 @@ fn mat_vec(a: &CscMatrix<f64>, w: &[f64]) -> Vec<f64> {
         }
     }
     out
+}
+
+/// The MF car's trust-region factor on ax: near the friction-ellipse limits the peak force
+/// `D = μ Fz √(1 − (Fx/Fxmax)²)` and `B = BCD/(C D)` change violently with ax (the square root's
+/// slope grows without bound), so the step in ax is limited in proportion to
+/// `√(1 − (Fx/Fxmax)²)` of the more used axle (1 at ax = 0, about 0.03 at the limits).
+fn ax_trust(p: &Problem, ax: f64) -> f64 {
+    let Vehicle::Bicycle { chassis, tyres: Tyres::MagicFormula(mf) } = p.vehicle else { return 1.0 };
+    let l = mf.loads(&chassis, ax);
+    let radicand = (1.0 - l.usage[0].max(l.usage[1])).max(0.0);
+    (radicand.sqrt() / 0.5).clamp(0.03, 1.0)
 }
 
 /// Keep an iterate inside the bounds (removes the solver's tolerance-level excursions).
