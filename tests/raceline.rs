@@ -238,10 +238,11 @@ fn bicycle_grid_convergence_long() {
     rel(a.time, b.time, 1e-3);
 }
 
-/// The experimental MF car runs on the ellipse (spec §4.4: 18.255 s, ds 1; 18.256 s, ds 2) and
-/// satisfies its own limits: slip bounds, |Fy| ≤ D, D ≥ 0, (Fx/Fxmax)² ≤ 1, the
-/// friction-ellipse ax range (I3, I4). The default run is coarse (ds 4, 100 iterations in all);
-/// the long one runs ds 2 and the flower, where the thesis found no optimum (spec: 42.806 s).
+/// The experimental MF car (an SQP, spec §5.4) runs on the ellipse (spec §4.4: 18.255 s, ds 1;
+/// 18.256 s, ds 2) and satisfies its own limits: slip bounds, |Fy| ≤ D, D ≥ 0,
+/// (Fx/Fxmax)² ≤ 1, the friction-ellipse ax range (I3, I4). The default run is coarse (ds 4,
+/// 100 iterations in all); the long one runs ds 2 and the flower, where the thesis found no
+/// optimum (spec: 42.806 s, IPOPT at ds 2).
 #[test]
 fn mf_bicycle_runs() {
     let mut cases = vec![(ellipse(), if long() { 2.0 } else { 4.0 }, if long() { 160 } else { 100 }, 18.256)];
@@ -270,9 +271,15 @@ fn mf_bicycle_runs() {
                 assert!(fy.abs() <= d * (1.0 + 1e-12), "I3 at {i}: |Fy| = {} > D = {d}", fy.abs());
             }
         }
-        // A local optimum near the spec's IPOPT time (the prototype SCP without the Lagrangian
-        // Hessian stalled 1.1 % above it; allow 2 %).
-        assert!(p.time > spec * 0.99 && p.time < spec * 1.02, "{}", p.time);
+        // Within 0.15 % of the spec's IPOPT time (the SQP: ellipse ds 4 18.2607 s, +0.03 %;
+        // flower ds 4 about 42.815 s, +0.02 %; the first-order SCP it replaced stopped 0.23 % and
+        // 0.42 % above), and not below it by more than the grid allows.
+        assert!(p.time > spec * 0.999 && p.time < spec * 1.0015, "{}", p.time);
+        assert!(p.defect <= 1e-4, "{}", p.defect);
+        // The ellipse at ds 4 converges by the stated test (about 60 iterations).
+        if ds == 4.0 && spec < 20.0 {
+            assert_eq!(p.status, raceline::Status::Converged, "{}", p.reason);
+        }
     }
 }
 

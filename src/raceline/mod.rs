@@ -11,13 +11,17 @@
 //!
 //! The MF car ([`Vehicle::mf_bicycle`]) is **experimental**: it is warm-started from the optimum
 //! of a linear bicycle with the MF tyres' slip stiffness and a friction circle inside the MF
-//! friction ellipse, then refined by the same SCP with slip bounds instead of the g-g circle and a
-//! gradient-following proximal term (spec §5.4 without the Lagrangian Hessian). Being first
-//! order where few constraints are active, it creeps (as the spec's prototype did): it stops
-//! at the budget ([`Status::MaxIterations`]) or on the stall test ([`Status::Stalled`]) with a
-//! valid lap (defect ≤ [`verify::MAX_DEFECT`], slip and friction-ellipse bounds held) and the
-//! reason in [`Plan::reason`]; the ellipse at ds 4 reaches 18.28 s in 100–160 iterations
-//! (IPOPT, ds 2: 18.256 s).
+//! friction ellipse, then refined by an SQP (spec §5.4): the same subproblems with slip bounds
+//! instead of the g-g circle, plus the Lagrangian Hessian (per-interval blocks, made positive
+//! semidefinite, [`hessian`]) and a second-order correction (see [`scp`]), with a steering
+//! smoothing weight of 0.1. On the ellipse at ds 4 it converges (by the stated test) in about 60
+//! iterations at 18.2607 s (IPOPT, ds 2: 18.256 s; the first-order SCP it replaced stopped at
+//! its budget at 18.2768 s). On the flower it gets to 42.815 s at ds 4 (IPOPT, ds 2: 42.806 s)
+//! but then creeps, where the MF tyres near their peak and near the friction-ellipse limits make
+//! the quadratic model poor beyond small steps: it stops on the stall test
+//! ([`Status::Stalled`]) or at the budget ([`Status::MaxIterations`]) with a valid lap (defect ≤
+//! [`verify::MAX_DEFECT`], slip and friction-ellipse bounds held) and the reason in
+//! [`Plan::reason`]. The point mass runs the same SQP, where it converges in 6–17 iterations.
 //!
 //! Pieces: [`track`] (centre lines by arc length), [`spline`] (closed spline through points),
 //! [`model`] (Frenet dynamics, tyres), [`fb`] (speed profile), [`mincurv`] (QP), [`scp`]
@@ -115,7 +119,10 @@ pub struct Request {
     pub max_iterations: Option<usize>,
     /// SCP initial guess, default [`InitialGuess::Centerline`].
     pub initial: InitialGuess,
-    /// Steering smoothing weight `w Σ(Δδ)²/h`; default 0 (linear), 0.01 (MF, spec §4.4).
+    /// Steering smoothing weight `w Σ(Δδ)²/h`; default 0 (linear), 0.1 (MF; the spec's prototype
+    /// used 0.01, §4.4: with the SQP, 0.1 lets the ellipse at ds 4 converge in 60 iterations, at
+    /// 18.26068 s, where 0.01 stalls after 94 at 18.26070 s — the penalty fixes δ where the front
+    /// tyre's D ≈ 0 leaves it without effect).
     pub steer_smoothing: Option<f64>,
 }
 
@@ -421,7 +428,7 @@ impl Context {
             InitialGuess::MinCurvature => mincurv::solve(&self.nodes, self.track.half_width())?.0,
         };
         let mf = matches!(self.vehicle, Vehicle::Bicycle { tyres: Tyres::MagicFormula(_), .. });
-        let smoothing = check::non_negative("steerSmoothing", req.steer_smoothing.unwrap_or(if mf { 0.01 } else { 0.0 }))?;
+        let smoothing = check::non_negative("steerSmoothing", req.steer_smoothing.unwrap_or(if mf { 0.1 } else { 0.0 }))?;
         let total = budget(if mf { 160 } else { 60 })?;
         let mut history = Vec::new();
         let mut iterations = 0;
