@@ -276,8 +276,9 @@ fn mf_bicycle_runs() {
         // 0.42 % above), and not below it by more than the grid allows.
         assert!(p.time > spec * 0.999 && p.time < spec * 1.0015, "{}", p.time);
         assert!(p.defect <= 1e-4, "{}", p.defect);
-        // The ellipse at ds 4 converges by the stated test (about 60 iterations).
-        if ds == 4.0 && spec < 20.0 {
+        // The ellipse converges by the stated test (ds 4: 60 iterations, 18.26068 s; ds 2: 44,
+        // 18.25503 s against IPOPT's 18.256 s); the flower stalls near 42.815 s (ds 4).
+        if spec < 20.0 {
             assert_eq!(p.status, raceline::Status::Converged, "{}", p.reason);
         }
     }
