@@ -16,20 +16,14 @@ use wasm_bindgen::prelude::*;
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 #[tsify(rename = "AgvEnd")]
 struct EndOptions {
-    x: f64,
-    y: f64,
-    theta: f64,
+    x: f64, y: f64, theta: f64,
     #[serde(default)]
-    #[tsify(optional)]
     v: f64,
     #[serde(default)]
-    #[tsify(optional)]
     a: f64,
     #[serde(default)]
-    #[tsify(optional)]
     delta: f64,
     #[serde(default)]
-    #[tsify(optional)]
     delta_rate: f64,
 }
 
@@ -64,26 +58,21 @@ struct AgvOptions {
     j_max: f64,
     /// η of the rear η³-spline: [η1, η2] (η3 … η6 = 0) or [η1 … η6]. Default [d, d], d = the
     /// distance between the two positions (the thesis' choice).
-    #[serde(default)]
     #[tsify(optional)]
     eta: Option<Vec<f64>>,
     /// dκ/ds of the rear path (1/m²) at [start, end], used only at an end where v = 0: there it
     /// is free (κ′ = δ̇/(l v cos³δ) is 0/0). Default [0, 0].
     #[serde(default)]
-    #[tsify(optional)]
     rest_dkappa: [f64; 2],
     /// Number of time samples, 2 … 1e5 (default 400).
     #[serde(default = "default_samples")]
-    #[tsify(optional)]
     samples: usize,
     /// Number of samples of each path (uniform in its arc length), 2 … 1e5 (default 200).
     #[serde(default = "default_path_samples")]
-    #[tsify(optional)]
     path_samples: usize,
     /// Also integrate the model open loop with the computed v(t), δ(t) (4000 RK4 steps) and
     /// report the deviation (default false).
     #[serde(default)]
-    #[tsify(optional)]
     simulate: bool,
 }
 
@@ -92,9 +81,7 @@ const OPEN_LOOP_STEPS: usize = 4000;
 /// An extreme steering angle: value (rad), curve parameter u and time (s).
 #[derive(Serialize, Tsify)]
 struct AgvSteeringExtreme {
-    delta: f64,
-    u: f64,
-    t: f64,
+    delta: f64, u: f64, t: f64,
 }
 
 impl From<SteeringExtreme> for AgvSteeringExtreme {
@@ -106,35 +93,21 @@ impl From<SteeringExtreme> for AgvSteeringExtreme {
 /// The rear-axle path Γ, uniform in its arc length `s`: position, heading, κ (1/m), dκ/ds (1/m²), u.
 #[derive(Serialize, Tsify)]
 struct AgvRearPath {
-    s: Samples,
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    kappa: Samples,
-    dkappa: Samples,
-    u: Samples,
+    s: Samples, x: Samples, y: Samples, theta: Samples, kappa: Samples, dkappa: Samples, u: Samples,
 }
 
 /// The forward path Γf, uniform in its arc length: position, heading (= rear heading + δ), u.
 #[derive(Serialize, Tsify)]
 struct AgvForwardPath {
-    s: Samples,
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    u: Samples,
+    s: Samples, x: Samples, y: Samples, theta: Samples, u: Samples,
 }
 
 /// The open-loop poses (about `samples` of them) and the errors (m, rad).
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct AgvOpenLoop {
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    final_position_error: f64,
-    final_heading_error: f64,
-    max_deviation: f64,
+    x: Samples, y: Samples, theta: Samples,
+    final_position_error: f64, final_heading_error: f64, max_deviation: f64,
 }
 
 /// The result of {@link agvInversion}. Time arrays have `samples` entries from t = 0 to tf.
@@ -154,30 +127,21 @@ struct AgvInversionResult {
     /// Distance along Γf (m).
     s: Samples,
     /// Front-wheel speed (m/s), acceleration (m/s²), jerk (m/s³).
-    v: Samples,
-    a: Samples,
-    j: Samples,
+    v: Samples, a: Samples, j: Samples,
     /// Steering angle δ (rad) and rate δ̇ (rad/s).
-    delta: Samples,
-    delta_rate: Samples,
+    delta: Samples, delta_rate: Samples,
     /// Rear-axle speed v cos δ (m/s).
     v_rear: Samples,
     /// Rear-axle pose (heading continuous) and the curvature of Γ there, and the curve parameter.
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    kappa: Samples,
-    u: Samples,
+    x: Samples, y: Samples, theta: Samples, kappa: Samples, u: Samples,
     /// The speed plan's constant-jerk pieces.
     segments: Vec<VelocitySegment>,
     /// Smallest and largest steering angle along the path.
-    delta_min: AgvSteeringExtreme,
-    delta_max: AgvSteeringExtreme,
+    delta_min: AgvSteeringExtreme, delta_max: AgvSteeringExtreme,
     /// Times inside (0, tf) where the AGV stops (v = 0).
     stops: Samples,
     /// max |κ| and max |dκ/ds| of Γ over its samples.
-    kappa_max: f64,
-    dkappa_max: f64,
+    kappa_max: f64, dkappa_max: f64,
     /// With `simulate: true`.
     #[serde(skip_serializing_if = "Option::is_none")]
     #[tsify(optional)]
@@ -270,32 +234,15 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
         kappa_max: max_abs(&rp.kappa),
         dkappa_max: max_abs(&rp.dkappa),
         rear: AgvRearPath {
-            s: rp.s.into(),
-            x: rp.x.into(),
-            y: rp.y.into(),
-            theta: rp.theta.into(),
-            kappa: rp.kappa.into(),
-            dkappa: rp.dkappa.into(),
-            u: rear.u.into(),
+            s: rp.s.into(), x: rp.x.into(), y: rp.y.into(), theta: rp.theta.into(), kappa: rp.kappa.into(),
+            dkappa: rp.dkappa.into(), u: rear.u.into(),
         },
         forward: AgvForwardPath { s: fwd.s.into(), x: fwd.x.into(), y: fwd.y.into(), theta: fwd.theta.into(), u: fwd.u.into() },
-        t: smp.t.into(),
-        s: smp.s.into(),
-        v: smp.v.into(),
-        a: smp.a.into(),
-        j: smp.j.into(),
-        delta: smp.delta.into(),
-        delta_rate: smp.delta_rate.into(),
-        v_rear: smp.v_rear.into(),
-        x: smp.x.into(),
-        y: smp.y.into(),
-        theta: smp.theta.into(),
-        kappa: smp.kappa.into(),
-        u: smp.u.into(),
+        t: smp.t.into(), s: smp.s.into(), v: smp.v.into(), a: smp.a.into(), j: smp.j.into(), delta: smp.delta.into(),
+        delta_rate: smp.delta_rate.into(), v_rear: smp.v_rear.into(), x: smp.x.into(), y: smp.y.into(),
+        theta: smp.theta.into(), kappa: smp.kappa.into(), u: smp.u.into(),
         segments: segments(&inv.plan().segments),
-        delta_min: dmin.into(),
-        delta_max: dmax.into(),
-        stops: stops.into(),
+        delta_min: dmin.into(), delta_max: dmax.into(), stops: stops.into(),
         open_loop,
         warnings,
     })

@@ -16,9 +16,7 @@ use wasm_bindgen::prelude::*;
 #[derive(Tsify)]
 #[allow(dead_code)] // declares the TypeScript only
 struct Pose2 {
-    x: f64,
-    y: f64,
-    theta: f64,
+    x: f64, y: f64, theta: f64,
 }
 
 /// A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x). (The
@@ -26,10 +24,7 @@ struct Pose2 {
 #[derive(Tsify)]
 #[allow(dead_code)] // declares the TypeScript only
 struct Pose3 {
-    x: f64,
-    y: f64,
-    z: f64,
-    theta: f64,
+    x: f64, y: f64, z: f64, theta: f64,
 }
 
 /// One piece of a horizontal path. `length` is horizontal (m); `radius` is the turning radius
@@ -38,8 +33,7 @@ struct Pose3 {
 struct DubinsSegment {
     #[tsify(type = "\"L\" | \"S\" | \"R\"")]
     kind: &'static str,
-    length: f64,
-    radius: f64,
+    length: f64, radius: f64,
 }
 
 fn segments(segs: &[Segment]) -> Vec<DubinsSegment> {
@@ -67,9 +61,7 @@ struct DubinsPathResult {
     #[tsify(type = "Record<string, number>")]
     words: Vec<(&'static str, f64)>,
     /// Arc length at each sample (m).
-    s: Samples,
-    x: Samples,
-    y: Samples,
+    s: Samples, x: Samples, y: Samples,
     /// Heading, continuous (not wrapped), rad.
     theta: Samples,
     /// Signed curvature (1/m): ±1/ρ on arcs, 0 on the straight.
@@ -80,8 +72,7 @@ struct DubinsPathResult {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct DubinsGap {
-    l_max: f64,
-    l2: f64,
+    l_max: f64, l2: f64,
 }
 
 /// Altitude changes (m, magnitudes) bounding the regimes for these planar poses: low up to
@@ -89,20 +80,14 @@ struct DubinsGap {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct DubinsThresholds {
-    climb_low: f64,
-    climb_high: f64,
-    sink_low: f64,
-    sink_high: f64,
+    climb_low: f64, climb_high: f64, sink_low: f64, sink_high: f64,
 }
 
 /// The same path in the Owen–Beard–McLain constant-airspeed model (spec §1.3).
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct DubinsFixedWing {
-    airspeed: f64,
-    length3d: f64,
-    duration: f64,
-    flight_path_angle: f64,
+    airspeed: f64, length3d: f64, duration: f64, flight_path_angle: f64,
 }
 
 /// A time-optimal Dubins-airplane path: constant horizontal speed, constant climb rate.
@@ -153,10 +138,7 @@ struct DubinsAirplaneResult {
     thresholds: DubinsThresholds,
     fixed_wing: DubinsFixedWing,
     /// Samples uniform in time from 0 to duration.
-    t: Samples,
-    x: Samples,
-    y: Samples,
-    z: Samples,
+    t: Samples, x: Samples, y: Samples, z: Samples,
     /// Heading, continuous (not wrapped), rad.
     theta: Samples,
 }
@@ -173,7 +155,6 @@ pub struct DubinsPathOptions {
     radius: f64,
     /// Number of samples, uniform in arc length, 2 … 1e5 (default 200).
     #[serde(default = "default_path_samples")]
-    #[tsify(optional)]
     samples: usize,
 }
 
@@ -196,36 +177,31 @@ pub struct DubinsAirplaneOptions {
     /// Maximum climb rate w⁺ (m/s), > 0.
     climb_rate: f64,
     /// Maximum sink rate w⁻ (m/s, positive), > 0; defaults to `climbRate`.
-    #[serde(default)]
     #[tsify(optional)]
     sink_rate: Option<f64>,
     /// High altitude: "single" (the paper: one circle of radius (h − Δ)/2π, default) or "owen"
     /// (Owen–Beard–McLain: k = ⌊(h − Δ)/2πρ⌋ turns at an adjusted radius in [ρ, 2ρ)).
     #[serde(default)]
-    #[tsify(optional, type = "\"single\" | \"owen\"")]
+    #[tsify(type = "\"single\" | \"owen\"")]
     helix: HelixStyle,
     /// Medium altitude: "smoothest" (the exact path with the smallest ∫κ² ds, default) or
     /// "first" (the first exact path found; equally fast, cheaper).
     #[serde(default)]
-    #[tsify(optional, type = "\"smoothest\" | \"first\"")]
+    #[tsify(type = "\"smoothest\" | \"first\"")]
     medium: MediumMode,
     /// Medium altitude: prefer this family (a previous result's `family`, e.g. "F1-L") when it
     /// has an exact path, so a dragged path does not flip between equally fast shapes.
-    #[serde(default)]
     #[tsify(optional, type = "string | null")]
     prefer: Option<String>,
     /// With `prefer`: the previous result's `familyParameter`; the search starts next to it
     /// (a few dozen length evaluations instead of thousands) and falls back to the full search.
-    #[serde(default)]
     #[tsify(optional, type = "number | null")]
     warm_start: Option<f64>,
     /// Airspeed V (m/s) of the fixed-wing (Owen) view; defaults to `speed`.
-    #[serde(default)]
     #[tsify(optional)]
     airspeed: Option<f64>,
     /// Number of samples, uniform in time, 2 … 1e5 (default 400).
     #[serde(default = "default_airplane_samples")]
-    #[tsify(optional)]
     samples: usize,
 }
 
@@ -260,11 +236,7 @@ pub fn dubins_path(
         segments: segments(&p.segments),
         params: p.params(),
         words,
-        s: smp.s.into(),
-        x: smp.x.into(),
-        y: smp.y.into(),
-        theta: smp.theta.into(),
-        kappa: smp.kappa.into(),
+        s: smp.s.into(), x: smp.x.into(), y: smp.y.into(), theta: smp.theta.into(), kappa: smp.kappa.into(),
     })
 }
 
@@ -394,10 +366,6 @@ pub fn dubins_airplane(
             duration: fw.duration,
             flight_path_angle: fw.flight_path_angle,
         },
-        t: smp.t.into(),
-        x: smp.x.into(),
-        y: smp.y.into(),
-        z: smp.z.into(),
-        theta: smp.theta.into(),
+        t: smp.t.into(), x: smp.x.into(), y: smp.y.into(), z: smp.z.into(), theta: smp.theta.into(),
     })
 }

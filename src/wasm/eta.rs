@@ -14,17 +14,12 @@ use wasm_bindgen::prelude::*;
 #[serde(deny_unknown_fields)]
 #[tsify(rename = "EtaEnd")]
 struct EndOptions {
-    x: f64,
-    y: f64,
-    theta: f64,
+    x: f64, y: f64, theta: f64,
     #[serde(default)]
-    #[tsify(optional)]
     kappa: f64,
     #[serde(default)]
-    #[tsify(optional)]
     dkappa: f64,
     #[serde(default)]
-    #[tsify(optional)]
     ddkappa: f64,
 }
 
@@ -51,7 +46,6 @@ struct Eta3Options {
     eta: Vec<f64>,
     /// Number of samples, uniform in arc length, 2 … 1e5 (default 200).
     #[serde(default = "default_samples")]
-    #[tsify(optional)]
     samples: usize,
 }
 
@@ -74,8 +68,7 @@ pub(super) fn core(order: EtaOrder, options: JsValue) -> Result<impl FnMut() -> 
 /// Bernstein control points.
 #[derive(Serialize, Tsify)]
 struct EtaControl {
-    x: Samples,
-    y: Samples,
+    x: Samples, y: Samples,
 }
 
 /// A sampled η-spline. Arrays hold `samples` points uniform in arc length from start to end.
@@ -85,9 +78,7 @@ struct EtaSplineResult {
     /// Arc length (m).
     length: f64,
     /// Arc length at each sample (m).
-    s: Samples,
-    x: Samples,
-    y: Samples,
+    s: Samples, x: Samples, y: Samples,
     /// Tangent angle, continuous, starting at the start heading (rad).
     theta: Samples,
     /// Curvature κ (1/m).
@@ -141,11 +132,7 @@ fn spline(order: EtaOrder, options: JsValue) -> Result<(EtaSplineResult, Samples
         length: sp.length(),
         kappa_max: max_abs(&p.kappa),
         dkappa_max: max_abs(&p.dkappa),
-        s: p.s.into(),
-        x: p.x.into(),
-        y: p.y.into(),
-        theta: p.theta.into(),
-        kappa: p.kappa.into(),
+        s: p.s.into(), x: p.x.into(), y: p.y.into(), theta: p.theta.into(), kappa: p.kappa.into(),
         dkappa: p.dkappa.into(),
         ddkappa: None,
         u: samples.u.into(),

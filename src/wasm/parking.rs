@@ -61,11 +61,8 @@ impl From<&Car> for ParkingCar {
 #[derive(Deserialize, Serialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct ParkingConfig {
-    x: f64,
-    y: f64,
-    theta: f64,
+    x: f64, y: f64, theta: f64,
     #[serde(default)]
-    #[tsify(optional)]
     delta: f64,
 }
 
@@ -79,16 +76,14 @@ impl From<&Config> for ParkingConfig {
 #[derive(Deserialize, Serialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct ParkingBounds {
-    min: [f64; 2],
-    max: [f64; 2],
+    min: [f64; 2], max: [f64; 2],
 }
 
 /// A maneuver to re-optimise from: a previous result's `warmStart`.
 #[derive(Deserialize, Serialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct ParkingWarmStart {
-    directions: Vec<f64>,
-    z: Vec<f64>,
+    directions: Vec<f64>, z: Vec<f64>,
 }
 
 /// Speed limits of the timing (defaults 1.5 m/s, 1 m/s², 2 m/s³).
@@ -135,13 +130,11 @@ struct ParkingOptions {
     car: Option<ParkingCar>,
     /// Obstacle polygons [[x, y], …]; convex, or simple polygons (split into triangles).
     #[serde(default)]
-    #[tsify(optional)]
     obstacles: Vec<Vec<[f64; 2]>>,
     /// Optional parking-area bounds the whole body must stay inside.
     #[serde(skip_serializing_if = "Option::is_none")]
     bounds: Option<ParkingBounds>,
-    start: ParkingConfig,
-    goal: ParkingConfig,
+    start: ParkingConfig, goal: ParkingConfig,
     /// Direction of the last move (default "any").
     #[serde(skip_serializing_if = "Option::is_none")]
     goal_mode: Option<ParkingGoalMode>,
@@ -218,13 +211,9 @@ struct ParkingPath {
     /// [ηa, ηb] of its simplified η³-spline.
     eta: Samples,
     length: f64,
-    s: Samples,
-    x: Samples,
-    y: Samples,
-    theta: Samples,
+    s: Samples, x: Samples, y: Samples, theta: Samples,
     /// Curvature along the direction of travel (1/m) and dκ/ds (1/m²).
-    kappa: Samples,
-    dkappa: Samples,
+    kappa: Samples, dkappa: Samples,
     /// Steering angle δ = direction·atan(l κ) (rad).
     delta: Samples,
 }
@@ -241,13 +230,7 @@ struct ParkingAttempt {
 /// Time samples (every 40 ms): the car stops (v = 0) at each cusp. v < 0 backward.
 #[derive(Serialize, Tsify)]
 struct ParkingTiming {
-    t: Samples,
-    v: Samples,
-    s: Samples,
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    delta: Samples,
+    t: Samples, v: Samples, s: Samples, x: Samples, y: Samples, theta: Samples, delta: Samples,
     /// Index of the path each sample is on.
     path: Samples,
     /// Duration of each path (s).
@@ -264,17 +247,14 @@ struct ParkingResult {
     /// e.g. "− + −".
     sequence: String,
     directions: Vec<f64>,
-    kappa_max: f64,
-    dkappa_max: f64,
-    total_length: f64,
+    kappa_max: f64, dkappa_max: f64, total_length: f64,
     /// J = λ1 κMax + λ2 dkappaMax + λ3 totalLength.
     cost: f64,
     /// Smallest gap between body and obstacles on the verification grid (m); `null` when the
     /// scene has no obstacles and no bounds (nothing to hit).
     clearance: Option<f64>,
     /// κM = tan δM / l and κ̇M.
-    kappa_bound: f64,
-    dkappa_bound: f64,
+    kappa_bound: f64, dkappa_bound: f64,
     /// The optimal z (thesis Table 2.1 layout: κ̇ ends, η, cusp positions, cusp tangents, cusp curvatures).
     z: Samples,
     /// Pass back as `warmStart` to re-plan from this result.
@@ -307,11 +287,7 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
             eta: d.eta.as_slice().into(),
             length: sp.length(),
             delta: p.kappa.iter().map(|k| r.car.steer_of(*k, d.direction)).collect(),
-            s: p.s.into(),
-            x: p.x.into(),
-            y: p.y.into(),
-            theta: theta.into(),
-            kappa: p.kappa.into(),
+            s: p.s.into(), x: p.x.into(), y: p.y.into(), theta: theta.into(), kappa: p.kappa.into(),
             dkappa: p.dkappa.into(),
         });
     }
@@ -413,9 +389,7 @@ pub fn plan_parking(
 /// A shipped scene: its id, a name, a note (what is placeholder) and its {@link ParkingOptions}.
 #[derive(Serialize, Tsify)]
 struct ParkingPreset {
-    id: &'static str,
-    name: &'static str,
-    note: &'static str,
+    id: &'static str, name: &'static str, note: &'static str,
     options: ParkingOptions,
 }
 
@@ -434,12 +408,7 @@ impl From<&presets::Preset> for ParkingPreset {
             }),
             weights: Some(r.weights),
             max_paths: Some(r.max_paths),
-            bounds: None,
-            warm_start: None,
-            speed: None,
-            samples: None,
-            eps: None,
-            verify_eps: None,
+            bounds: None, warm_start: None, speed: None, samples: None, eps: None, verify_eps: None,
             budget: None,
         };
         ParkingPreset { id: p.id, name: p.name, note: p.note, options }

@@ -19,24 +19,19 @@ use wasm_bindgen::JsCast;
 #[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
 enum RaceTrack {
     Ellipse {
-        #[serde(default)]
         #[tsify(optional)]
         a: Option<f64>,
-        #[serde(default)]
         #[tsify(optional)]
         b: Option<f64>,
-        #[serde(default)]
         #[tsify(optional)]
         width: Option<f64>,
     },
     Flower {
-        #[serde(default)]
         #[tsify(optional)]
         width: Option<f64>,
     },
     Centerline {
-        x: Vec<f64>,
-        y: Vec<f64>,
+        x: Vec<f64>, y: Vec<f64>,
         width: f64,
     },
 }
@@ -73,42 +68,33 @@ enum RaceMethod {
 struct RaceLineOptions {
     track: RaceTrack,
     /// Laps, 1 … 5 (default 1). Fixed start on the centre line, aligned, at v0; free end.
-    #[serde(default)]
     #[tsify(optional)]
     laps: Option<usize>,
     /// Vehicle model (default "bicycle").
-    #[serde(default)]
     #[tsify(optional)]
     model: Option<RaceModel>,
     /// Tyres of the bicycle (default "linear"; "magic-formula" is experimental).
-    #[serde(default)]
     #[tsify(optional)]
     tyres: Option<RaceTyres>,
     /// Start speed (m/s), default 10 (15 for Magic Formula tyres).
-    #[serde(default)]
     #[tsify(optional)]
     v0: Option<f64>,
     /// Grid spacing along the centre line (m), ≥ 0.25, default 2.
-    #[serde(default)]
     #[tsify(optional)]
     ds: Option<f64>,
     /// Friction-circle radius (m/s²), default 10 (Magic Formula: the bound on |ax| only).
-    #[serde(default)]
     #[tsify(optional)]
     a_max: Option<f64>,
     /// Default "ocp".
-    #[serde(default)]
     #[tsify(optional)]
     method: Option<RaceMethod>,
     /// SCP iteration budget, 1 … 500 (default 60; Magic Formula: 160 in all, of which the linear
     /// warm start takes at most half).
-    #[serde(default)]
     #[tsify(optional)]
     max_iterations: Option<usize>,
     /// Called after every SCP iteration; if it throws, the solve stops with an Error. (Read
     /// separately, being a function, see [`race_line`]: declared here so that the strict parse
     /// accepts the key.)
-    #[serde(default)]
     #[tsify(optional, type = "(p: RaceLineProgress) => void")]
     #[allow(dead_code)]
     on_progress: Option<IgnoredAny>,
@@ -140,15 +126,13 @@ struct RaceLineResult {
     /// Time (s).
     t: Samples,
     /// Position (m).
-    x: Samples,
-    y: Samples,
+    x: Samples, y: Samples,
     /// Lateral offset from the centre line, left positive (m), |n| ≤ width/2.
     n: Samples,
     /// Speed (m/s; vx for the bicycle).
     v: Samples,
     /// Longitudinal and lateral acceleration (m/s²).
-    ax: Samples,
-    ay: Samples,
+    ax: Samples, ay: Samples,
     /// Steering angle (rad); steady-state L κ + Kus ay for the point mass and the FB lines.
     delta: Samples,
     /// Heading (rad), continuous.
@@ -249,17 +233,8 @@ pub fn race_line(#[wasm_bindgen(unchecked_param_type = "RaceLineOptions")] optio
     let p = result?;
     to_js(&RaceLineResult {
         time: p.time,
-        lap_times: p.lap_times.into(),
-        s: p.s.into(),
-        t: p.t.into(),
-        x: p.x.into(),
-        y: p.y.into(),
-        n: p.n.into(),
-        v: p.v.into(),
-        ax: p.ax.into(),
-        ay: p.ay.into(),
-        delta: p.delta.into(),
-        psi: p.psi.into(),
+        lap_times: p.lap_times.into(), s: p.s.into(), t: p.t.into(), x: p.x.into(), y: p.y.into(), n: p.n.into(),
+        v: p.v.into(), ax: p.ax.into(), ay: p.ay.into(), delta: p.delta.into(), psi: p.psi.into(),
         iterations: p.iterations,
         defect: p.defect,
         status: p.status.as_str(),

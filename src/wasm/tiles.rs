@@ -17,8 +17,7 @@ use wasm_bindgen::prelude::*;
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TilesGrid {
-    cols: usize,
-    rows: usize,
+    cols: usize, rows: usize,
     cell_size: f64,
     cells: Vec<f64>,
 }
@@ -27,10 +26,7 @@ struct TilesGrid {
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct TilesStart {
-    x: f64,
-    y: f64,
-    theta: f64,
-    #[serde(default)]
+    x: f64, y: f64, theta: f64,
     #[tsify(optional)]
     v: Option<f64>,
 }
@@ -39,8 +35,7 @@ struct TilesStart {
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct TilesGoal {
-    col: usize,
-    row: usize,
+    col: usize, row: usize,
 }
 
 /// The vehicle model of {@link planTiles}.
@@ -55,16 +50,12 @@ enum TilesModel {
 #[derive(Deserialize, Tsify, Default)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TilesVehicle {
-    #[serde(default)]
     #[tsify(optional)]
     model: Option<TilesModel>,
-    #[serde(default)]
     #[tsify(optional)]
     f_lat: Option<f64>,
-    #[serde(default)]
     #[tsify(optional)]
     f_lon: Option<f64>,
-    #[serde(default)]
     #[tsify(optional)]
     v_min: Option<f64>,
 }
@@ -86,31 +77,25 @@ struct TilesOptions {
     start: TilesStart,
     /// Goal cell.
     goal: TilesGoal,
-    #[serde(default)]
     #[tsify(optional)]
     vehicle: Option<TilesVehicle>,
     /// Planner (default "tiles").
-    #[serde(default)]
     #[tsify(optional)]
     planner: Option<TilesPlanner>,
     /// Cells traversed per tile, 1 … 6 (default 4).
-    #[serde(default, rename = "H")]
+    #[serde(rename = "H")]
     #[tsify(optional)]
     h: Option<usize>,
     /// MPC step (s; default 0.25, aircraft 2).
-    #[serde(default)]
     #[tsify(optional)]
     dt: Option<f64>,
     /// RRT extension time δ (s; default 1).
-    #[serde(default)]
     #[tsify(optional)]
     delta: Option<f64>,
     /// RRT seed (default 1).
-    #[serde(default)]
     #[tsify(optional)]
     seed: Option<f64>,
     /// Budget: lifted vertices expanded (tiles, default 3000) or tree nodes (RRT, default 20000).
-    #[serde(default)]
     #[tsify(optional)]
     max_nodes: Option<usize>,
 }
@@ -171,22 +156,14 @@ fn request(o: TilesOptions) -> Result<Request, Error> {
 /// The state on leaving j1.
 #[derive(Serialize, Tsify)]
 struct TileEnd {
-    x: f64,
-    y: f64,
-    theta: f64,
-    v: f64,
+    x: f64, y: f64, theta: f64, v: f64,
 }
 
 /// The target box X̂1: tangential range on the exit edge and world-heading range.
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TileTarget {
-    s_lo: f64,
-    s_hi: f64,
-    h_lo: f64,
-    h_hi: f64,
-    v_lo: f64,
-    v_hi: f64,
+    s_lo: f64, s_hi: f64, h_lo: f64, h_hi: f64, v_lo: f64, v_hi: f64,
 }
 
 /// One executed tile.
@@ -196,11 +173,8 @@ struct TileRecord {
     /// j0 (null for the start tile) and j1 … j_L as [col, row].
     entry: Option<[usize; 2]>,
     cells: Vec<[usize; 2]>,
-    t0: f64,
-    t1: f64,
-    cost: f64,
-    n_min: usize,
-    solves: usize,
+    t0: f64, t1: f64, cost: f64,
+    n_min: usize, solves: usize,
     end: TileEnd,
     target: TileTarget,
     /// The MPC predictions of each step: flat [x0, y0, x1, y1, …] per step.
@@ -211,13 +185,9 @@ struct TileRecord {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TilesStats {
-    expanded: usize,
-    evaluated: usize,
-    solves: usize,
+    expanded: usize, evaluated: usize, solves: usize,
     iterations: u64,
-    target_sets: usize,
-    speed_rejects: usize,
-    target_rejects: usize,
+    target_sets: usize, speed_rejects: usize, target_rejects: usize,
     /// TILEPLAN calls answered from the outcome memo.
     memo_hits: usize,
     /// j1 of every expanded lifted vertex, flat [col, row, col, row, …] (the search animation).
@@ -225,18 +195,13 @@ struct TilesStats {
     /// The single-edge Dijkstra channel without vehicle constraints, and its cost.
     geometric_channel: Vec<[usize; 2]>,
     geometric_cost: f64,
-    nodes: usize,
-    rrt_iterations: usize,
-    invalid: usize,
-    rejected: usize,
+    nodes: usize, rrt_iterations: usize, invalid: usize, rejected: usize,
 }
 
 /// RRT / T-RRT tree: node positions, parent index (−1 for the root).
 #[derive(Serialize, Tsify)]
 struct TilesTree {
-    x: Samples,
-    y: Samples,
-    parent: Samples,
+    x: Samples, y: Samples, parent: Samples,
 }
 
 /// The result of {@link planTiles}.
@@ -250,13 +215,7 @@ struct TilesResult {
     /// The cells crossed, start to goal.
     channel: Vec<[usize; 2]>,
     /// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ).
-    t: Samples,
-    x: Samples,
-    y: Samples,
-    theta: Samples,
-    v: Samples,
-    a: Samples,
-    omega: Samples,
+    t: Samples, x: Samples, y: Samples, theta: Samples, v: Samples, a: Samples, omega: Samples,
     tiles: Vec<TileRecord>,
     stats: TilesStats,
     /// The RRT / T-RRT tree; null for tiles.
@@ -319,12 +278,7 @@ pub fn plan_tiles(#[wasm_bindgen(unchecked_param_type = "TilesOptions")] options
         reason: p.reason,
         cost: p.cost,
         channel: pairs(&p.channel),
-        t: tr.t.into(),
-        x: tr.x.into(),
-        y: tr.y.into(),
-        theta: tr.theta.into(),
-        v: tr.v.into(),
-        a: tr.a.into(),
+        t: tr.t.into(), x: tr.x.into(), y: tr.y.into(), theta: tr.theta.into(), v: tr.v.into(), a: tr.a.into(),
         omega: tr.omega.into(),
         tiles,
         stats,

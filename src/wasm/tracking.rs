@@ -22,9 +22,7 @@ enum TrackingReference {
         speed: f64,
     },
     Circle {
-        radius: f64,
-        speed: f64,
-        #[serde(default)]
+        radius: f64, speed: f64,
         #[tsify(optional)]
         center: Option<[f64; 2]>,
     },
@@ -97,15 +95,10 @@ enum TrackingNoise {
 #[derive(Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct NoiseOptions {
-    #[serde(default)]
     kind: Option<TrackingNoiseKind>,
-    #[serde(default)]
     hold: Option<f64>,
-    #[serde(default)]
     values: Option<Vec<Vec<f64>>>,
-    #[serde(default)]
     amplitude: Option<Vec<f64>>,
-    #[serde(default)]
     seed: Option<f64>,
 }
 
@@ -113,19 +106,14 @@ struct NoiseOptions {
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct TrackingOffset {
-    x: f64,
-    y: f64,
-    theta: f64,
+    x: f64, y: f64, theta: f64,
 }
 
 /// An instant displacement of the vehicle at time t (rounded to the step).
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
 struct TrackingKick {
-    t: f64,
-    dx: f64,
-    dy: f64,
-    dtheta: f64,
+    t: f64, dx: f64, dy: f64, dtheta: f64,
 }
 
 /// Options of {@link simulateTracking}.
@@ -140,45 +128,34 @@ struct TrackingOptions {
     /// Simulated time (s), > 0; duration / dt ≤ 200000 steps.
     duration: f64,
     /// RK4 step (s), default 0.005.
-    #[serde(default)]
     #[tsify(optional)]
     dt: Option<f64>,
     /// Method B's smoothness l ∈ {0, 1, 2} (inputs C^{l−1}); default 1 (unicycle), 0 (trailer, the only value there).
-    #[serde(default)]
     #[tsify(optional)]
     smoothness: Option<usize>,
     /// Samson's gains [k1, k2, k3] > 0, default [2, 2, 2].
-    #[serde(default)]
     #[tsify(optional)]
     gains: Option<[f64; 3]>,
     /// Default "sampled".
-    #[serde(default)]
     #[tsify(optional)]
     observer: Option<TrackingObserver>,
     /// Trailer hitch length d (m), default 1.
-    #[serde(default)]
     #[tsify(optional)]
     hitch: Option<f64>,
     /// Trailer: 1 pulling (default), −1 pushing.
-    #[serde(default)]
     #[tsify(optional, type = "1 | -1")]
     direction: Option<f64>,
-    #[serde(default)]
     #[tsify(optional, type = "TrackingNoise")]
     noise: Option<NoiseOptions>,
     /// Default 0.
-    #[serde(default)]
     #[tsify(optional)]
     initial_offset: Option<TrackingOffset>,
-    #[serde(default)]
     #[tsify(optional)]
     kicks: Option<Vec<TrackingKick>>,
     /// Input delay (s), 0 … 10, rounded to a multiple of dt; default 0.
-    #[serde(default)]
     #[tsify(optional)]
     delay: Option<f64>,
     /// Number of output samples, 2 … 20001 (default: every step, decimated to about 4001).
-    #[serde(default)]
     #[tsify(optional)]
     samples: Option<usize>,
 }
@@ -309,9 +286,7 @@ struct TrackingConvexBounds {
     /// Heading-error bound.
     heading: Option<f64>,
     /// Input bounds: v ∈ [speedMin, speedMax], |ω| ≤ omega.
-    speed_min: Option<f64>,
-    speed_max: Option<f64>,
-    omega: Option<f64>,
+    speed_min: Option<f64>, speed_max: Option<f64>, omega: Option<f64>,
     /// V2 ≥ V_m: the planned speed may reach 0.
     speed_may_vanish: bool,
 }
@@ -354,12 +329,7 @@ struct TrackingIterativeBounds {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrackingBounds {
-    n: f64,
-    n_theta: f64,
-    period: f64,
-    v_min: f64,
-    v_max: f64,
-    a_max: f64,
+    n: f64, n_theta: f64, period: f64, v_min: f64, v_max: f64, a_max: f64,
     #[tsify(type = "TrackingConvexBounds | null")]
     convex: Option<TrackingConvexBounds>,
     #[tsify(type = "TrackingIterativeBounds | null")]
@@ -372,10 +342,7 @@ struct TrackingBounds {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrackingGuards {
-    low_speed: usize,
-    heading_clamp: usize,
-    jackknife: usize,
-    plan_mismatch: usize,
+    low_speed: usize, heading_clamp: usize, jackknife: usize, plan_mismatch: usize,
     non_finite: bool,
     stopped_at: Option<f64>,
 }
@@ -383,42 +350,33 @@ struct TrackingGuards {
 /// x, y and a heading, sampled.
 #[derive(Serialize, Tsify)]
 struct TrackingPoses {
-    x: Samples,
-    y: Samples,
-    theta: Samples,
+    x: Samples, y: Samples, theta: Samples,
 }
 
 /// The replanned curves: `points` per replan, concatenated in `x`, `y`.
 #[derive(Serialize, Tsify)]
 struct TrackingPlans {
     points: usize,
-    x: Samples,
-    y: Samples,
+    x: Samples, y: Samples,
 }
 
 /// Largest |u(kT⁺) − u(kT⁻)|.
 #[derive(Serialize, Tsify)]
 struct TrackingInputJump {
-    v: f64,
-    omega: f64,
+    v: f64, omega: f64,
 }
 
 /// Applied input ranges.
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrackingInputRange {
-    v_min: f64,
-    v_max: f64,
-    omega_min: f64,
-    omega_max: f64,
+    v_min: f64, v_max: f64, omega_min: f64, omega_max: f64,
 }
 
 /// sup of ‖γ_i − γ0‖, ‖γ̇_i − γ̇0‖, ‖γ̈_i − γ̈0‖ (convex) or of y_p − y_d (iterative); 0 otherwise.
 #[derive(Serialize, Tsify)]
 struct TrackingPlanDeviation {
-    position: f64,
-    velocity: f64,
-    acceleration: f64,
+    position: f64, velocity: f64, acceleration: f64,
 }
 
 /// The result of {@link simulateTracking}. Sample arrays share the time base `t`.
@@ -427,8 +385,7 @@ struct TrackingPlanDeviation {
 struct TrackingResult {
     t: Samples,
     /// Output position (robot, or trailer-axle midpoint).
-    x: Samples,
-    y: Samples,
+    x: Samples, y: Samples,
     /// Output heading (θ, or trailer θ1; unwrapped).
     theta: Samples,
     /// Applied speed.

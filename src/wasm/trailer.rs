@@ -12,11 +12,8 @@ use wasm_bindgen::prelude::*;
 /// `d1` (m; the hitch is at the truck's rear-axle midpoint), optional steering limit (rad).
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-#[tsify(rename = "TrailerTruck")]
-struct TruckOptions {
-    d0: f64,
-    d1: f64,
-    #[serde(default)]
+struct TrailerTruck {
+    d0: f64, d1: f64,
     #[tsify(optional)]
     max_steer: Option<f64>,
 }
@@ -26,19 +23,14 @@ struct TruckOptions {
 /// must stay below π/2.
 #[derive(Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
-#[tsify(rename = "TrailerConfig")]
-struct ConfigOptions {
-    x: f64,
-    y: f64,
-    theta0: f64,
-    theta1: f64,
+struct TrailerConfig {
+    x: f64, y: f64, theta0: f64, theta1: f64,
     #[serde(default)]
-    #[tsify(optional)]
     delta: f64,
 }
 
-impl From<ConfigOptions> for Configuration {
-    fn from(c: ConfigOptions) -> Self {
+impl From<TrailerConfig> for Configuration {
+    fn from(c: TrailerConfig) -> Self {
         Configuration { x: c.x, y: c.y, theta0: c.theta0, theta1: c.theta1, delta: c.delta }
     }
 }
@@ -46,10 +38,8 @@ impl From<ConfigOptions> for Configuration {
 /// The free shaping parameters: κ̈ (1/m³) at the start and goal, and η1 … η8 (or η1, η2).
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-#[tsify(rename = "TrailerParams")]
-struct ParamsOptions {
-    ddkappa_a: f64,
-    ddkappa_b: f64,
+struct TrailerParams {
+    ddkappa_a: f64, ddkappa_b: f64,
     #[tsify(type = "number[] | Float64Array")]
     eta: Vec<f64>,
 }
@@ -58,61 +48,48 @@ struct ParamsOptions {
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
 struct TrailerOptions {
-    #[tsify(type = "TrailerTruck")]
-    truck: TruckOptions,
-    #[tsify(type = "TrailerConfig")]
-    start: ConfigOptions,
-    #[tsify(type = "TrailerConfig")]
-    goal: ConfigOptions,
+    truck: TrailerTruck,
+    start: TrailerConfig, goal: TrailerConfig,
     /// Weights λ1 of δ_max (rad) and λ2 of the length (m) in J = λ1 δ_max + λ2 s_f; default
     /// { steer: 1, length: 0 }.
-    #[serde(default)]
     #[tsify(optional, type = "{ steer: number; length: number }")]
     objective: Option<Objective>,
     /// "simple": optimise κ̈A, κ̈B, η1, η2 (η3…η8 = 0; thesis (2.86)/(2.88)); "full": all ten
     /// ((2.84)/(2.87)). Default "simple".
     #[serde(default)]
-    #[tsify(optional, type = "\"simple\" | \"full\"")]
+    #[tsify(type = "\"simple\" | \"full\"")]
     parameters: ParamSet,
     /// "forward": the truck pulls the trailer (default); "backward": it pushes it.
     #[serde(default)]
-    #[tsify(optional, type = "\"forward\" | \"backward\"")]
+    #[tsify(type = "\"forward\" | \"backward\"")]
     direction: Direction,
     /// true: minimise J (from `params` if given, else from κ̈ = 0, η = (d, d, 0…)); false:
     /// evaluate `params`. Default false.
     #[serde(default)]
-    #[tsify(optional)]
     optimize: bool,
-    #[serde(default)]
-    #[tsify(optional, type = "TrailerParams")]
-    params: Option<ParamsOptions>,
+    #[tsify(optional)]
+    params: Option<TrailerParams>,
     /// Samples of the result, uniform in arc length, 2 … 1e5 (default 300).
     #[serde(default = "default_samples")]
-    #[tsify(optional)]
     samples: usize,
     /// Optimiser budget in cost evaluations (default 4000 simple, 30000 full; at most 30000).
-    #[serde(default)]
     #[tsify(optional)]
     max_evaluations: Option<usize>,
     /// Also integrate the model open-loop with the computed inputs and report the drift
     /// (default false).
     #[serde(default)]
-    #[tsify(optional)]
     simulate: bool,
     /// Obstacles: simple polygons [[x, y], …] (≥ 3 vertices; non-convex ones are split into
     /// convex pieces), numbered from 1 in messages. The optimiser keeps the truck and trailer
     /// bodies clear of them (by `margin`).
     #[serde(default)]
-    #[tsify(optional, type = "[number, number][][]")]
     obstacles: Vec<Vec<[f64; 2]>>,
     /// The body rectangles (m), each field optional: default width 2.2; trailer from 1.4 behind
     /// its axle to max(0.6, d1 − 1.2) ahead of it; truck from 0.9 behind the hitch to 1.1 ahead
     /// of its front axle.
-    #[serde(default)]
-    #[tsify(optional, type = "TrailerBody")]
-    body: Option<BodyOptions>,
+    #[tsify(optional)]
+    body: Option<TrailerBody>,
     /// Clearance (m) the optimiser aims for between the bodies and the obstacles (default 0.1).
-    #[serde(default)]
     #[tsify(optional)]
     margin: Option<f64>,
 }
@@ -120,8 +97,7 @@ struct TrailerOptions {
 /// Body dimensions of {@link TrailerOptions.body} (m).
 #[derive(Deserialize, Default, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-#[tsify(rename = "TrailerBody")]
-struct BodyOptions {
+struct TrailerBody {
     #[tsify(optional)]
     width: Option<f64>,
     #[tsify(optional)]
@@ -138,7 +114,7 @@ fn default_samples() -> usize {
     300
 }
 
-fn to_params(p: ParamsOptions) -> Result<Params, JsValue> {
+fn to_params(p: TrailerParams) -> Result<Params, JsValue> {
     let mut eta = [0.0; 8];
     match p.eta.len() {
         2 | 8 => eta[..p.eta.len()].copy_from_slice(&p.eta),
@@ -177,8 +153,7 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
     let o: TrailerOptions = parse(options)?;
     let problem = TrailerProblem {
         truck: Truck { d0: o.truck.d0, d1: o.truck.d1 },
-        start: o.start.into(),
-        goal: o.goal.into(),
+        start: o.start.into(), goal: o.goal.into(),
         direction: o.direction,
         objective: o.objective.unwrap_or(Objective::STEER),
         params: o.parameters,
@@ -204,10 +179,7 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
 /// Path data at one end.
 #[derive(Serialize, Tsify)]
 struct TrailerEnd {
-    theta: f64,
-    kappa: f64,
-    dkappa: f64,
-    ddkappa: f64,
+    theta: f64, kappa: f64, dkappa: f64, ddkappa: f64,
 }
 
 impl From<&crate::eta::EndpointData> for TrailerEnd {
@@ -219,16 +191,14 @@ impl From<&crate::eta::EndpointData> for TrailerEnd {
 /// The path's end data.
 #[derive(Serialize, Tsify)]
 struct TrailerEnds {
-    start: TrailerEnd,
-    goal: TrailerEnd,
+    start: TrailerEnd, goal: TrailerEnd,
 }
 
 /// The parameters used (optimised or given); eta has 8 entries.
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrailerParamsUsed {
-    ddkappa_a: f64,
-    ddkappa_b: f64,
+    ddkappa_a: f64, ddkappa_b: f64,
     eta: Samples,
 }
 
@@ -236,11 +206,9 @@ struct TrailerParamsUsed {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrailerOptimizerReport {
-    evaluations: usize,
-    runs: usize,
+    evaluations: usize, runs: usize,
     converged: bool,
-    start_cost: f64,
-    cost: f64,
+    start_cost: f64, cost: f64,
 }
 
 /// Drift of the open-loop simulation from the plan (m), and the simulated trailer path (RK4,
@@ -248,12 +216,8 @@ struct TrailerOptimizerReport {
 #[derive(Serialize, Tsify)]
 #[serde(rename_all = "camelCase")]
 struct TrailerSimulation {
-    max_drift: f64,
-    final_drift: f64,
-    max_heading_drift: f64,
-    duration: f64,
-    x: Samples,
-    y: Samples,
+    max_drift: f64, final_drift: f64, max_heading_drift: f64, duration: f64,
+    x: Samples, y: Samples,
 }
 
 /// The first overlap along the path: obstacle number (from 1), trailer arc length s (m) and
@@ -269,8 +233,7 @@ struct TrailerCollision {
 /// Per result sample, 1 where the truck / trailer body overlaps an obstacle.
 #[derive(Serialize, Tsify)]
 struct TrailerHits {
-    truck: Flags,
-    trailer: Flags,
+    truck: Flags, trailer: Flags,
 }
 
 /// A planned trailer path and its flat-output inversion, sampled uniformly in arc length.
@@ -291,13 +254,11 @@ struct TrailerResult {
     /// Arc length along the trailer path (m).
     s: Samples,
     /// Trailer-axle midpoint.
-    x: Samples,
-    y: Samples,
+    x: Samples, y: Samples,
     /// Trailer heading θ1 (rad, continuous).
     theta1: Samples,
     /// Truck rear-axle midpoint (the hitch).
-    x0: Samples,
-    y0: Samples,
+    x0: Samples, y0: Samples,
     /// Truck heading θ0 (rad, continuous).
     theta0: Samples,
     /// Steering angle δ (rad).

@@ -30,40 +30,32 @@ struct PlanVelocityOptions {
     /// Jerk bound, > 0.
     j_max: f64,
     /// Acceleration bound, > 0 (optional).
-    #[serde(default)]
     #[tsify(optional)]
     a_max: Option<f64>,
     /// Velocity bound, > 0 (optional; needs aMax).
-    #[serde(default)]
     #[tsify(optional)]
     v_max: Option<f64>,
     /// Velocity floor (default −vMax; 0 forbids reversing; needs vMax).
-    #[serde(default)]
     #[tsify(optional)]
     v_min: Option<f64>,
     /// "exact" (default): the continuous-time optimum. "lp": the thesis' discretised LP.
-    #[serde(default)]
     #[tsify(optional, type = "\"exact\" | \"lp\"")]
     method: Option<String>,
     /// LP only: fixed sampling time Ts (s); the number of steps is searched (thesis mode).
-    #[serde(default)]
     #[tsify(optional)]
     ts: Option<f64>,
     /// LP only: fixed number of steps N (2 … 2000, default 100); tf is bisected. Not with ts.
     /// The search has a work budget (6000 steps over all its LPs, about 2 s in a browser): a
     /// large N may stop before the bisection converges (warning) or fail with an error saying so.
-    #[serde(default)]
     #[tsify(optional)]
     steps: Option<usize>,
     /// About this many samples uniform in time (2 … 1e6, default 500); every switch time is
     /// added twice (left and right limit) so that the jerk plots as a staircase.
-    #[serde(default)]
     #[tsify(optional)]
     samples: Option<usize>,
     /// Also return the teaching table `jerkOnly` (every jerk-only candidate with its note, the
     /// quartics); default false (it costs more than the plan itself).
     #[serde(default)]
-    #[tsify(optional)]
     teaching: bool,
 }
 
@@ -112,8 +104,7 @@ struct JerkCandidateRow {
 #[serde(rename_all = "camelCase")]
 struct JerkQuartics {
     time_scale: f64,
-    plus: Samples,
-    minus: Samples,
+    plus: Samples, minus: Samples,
 }
 
 /// The jerk-only MTVP with its teaching table: the problem without aMax / vMax. For a
@@ -123,9 +114,7 @@ struct JerkQuartics {
 struct JerkOnlyReport {
     tf: f64,
     /// Signed jerk of the first piece (±jMax).
-    u_m: f64,
-    t1: f64,
-    t2: f64,
+    u_m: f64, t1: f64, t2: f64,
     case: &'static str,
     candidates: Vec<JerkCandidateRow>,
     /// Index of the global minimum in `candidates` (−1 when none).
@@ -255,16 +244,11 @@ struct VelocityPlanResult {
     segments: Vec<VelocitySegment>,
     /// Samples (see `samples`); `t` is non-decreasing, from exactly 0 to exactly `tf`, and the last
     /// sample is the end state: (distance, vf, af) to within 1e-7 of max(1, distance, tf, |v0|, |vf|).
-    t: Samples,
-    s: Samples,
-    v: Samples,
-    a: Samples,
-    j: Samples,
+    t: Samples, s: Samples, v: Samples, a: Samples, j: Samples,
     /// Times of the boundaries between pieces inside (0, tf) (exact only; empty for "lp").
     switches: Samples,
     /// MTVP switch times (jerk-only exact requests; null otherwise).
-    t1: Option<f64>,
-    t2: Option<f64>,
+    t1: Option<f64>, t2: Option<f64>,
     /// The jerk-only MTVP and its candidate table (with `teaching: true`, else null).
     jerk_only: Option<JerkOnlyReport>,
     /// The LP report ("lp" only, else null).
@@ -342,11 +326,7 @@ fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
         tf: plan.tf,
         method: if exact { "exact" } else { "lp" },
         segments: segments(&plan.segments),
-        t: smp.t.into(),
-        s: smp.s.into(),
-        v: smp.v.into(),
-        a: smp.a.into(),
-        j: smp.j.into(),
+        t: smp.t.into(), s: smp.s.into(), v: smp.v.into(), a: smp.a.into(), j: smp.j.into(),
         switches: if exact { plan.profile.switch_times().into() } else { Samples::default() },
         t1: switch_times.map(|t| t.0),
         t2: switch_times.map(|t| t.1),
