@@ -202,3 +202,75 @@ fn exclusion_test_never_hides_a_root() {
     assert!(!poly::excludes(&[-1.0, 0.0, 1.0], 1.0, 2.0) && !poly::excludes(&[-1.0, 0.0, 1.0], -3.0, -1.0));
     assert!(poly::excludes(&[-1.0, 0.0, 1.0], 1.001, 2.0) && poly::excludes(&[-1.0, 0.0, 1.0], -0.999, 0.999));
 }
+
+#[test]
+fn closed_form_quartic_finds_the_roots_the_isolation_finds() {
+    // `poly::quartic_roots` (Ferrari + Newton) on random quartics (against the isolation, where
+    // its roots are separated) and on root-built ones (against the true roots: near-double real
+    // roots, near-real complex pairs, double roots): every root is found to its attainable
+    // accuracy, every closed-form root is a root up to rounding, and near-multiple roots are
+    // declined (left to the isolation).
+    let mut rng = SmallRng::seed_from_u64(0xfe77a);
+    // Declined per kind: generic ones rarely, exact double roots always, near-real pairs
+    // (imaginary part log-uniform in [1e-7, 3]) where the pair is a touching root.
+    let mut declined = [0; 5];
+    for i in 0..100_000 {
+        let r = |rng: &mut SmallRng| rng.gen_range(-5.0..5.0);
+        let lead = rng.gen_range(0.1..10.0) * if rng.gen_bool(0.5) { 1.0 } else { -1.0 };
+        let (real, complex): (Vec<f64>, Vec<(f64, f64)>) = match i % 5 {
+            0 => (vec![], vec![]),
+            1 => ((0..4).map(|_| r(&mut rng)).collect(), vec![]),
+            2 => {
+                let x0 = r(&mut rng);
+                let d = 10f64.powf(rng.gen_range(-6.0..-1.0));
+                (vec![x0, x0 + d, r(&mut rng), r(&mut rng)], vec![])
+            }
+            3 => (vec![r(&mut rng), r(&mut rng)], vec![(r(&mut rng), 10f64.powf(rng.gen_range(-7.0..0.5)))]),
+            _ => {
+                let x0 = r(&mut rng);
+                (vec![x0, x0, r(&mut rng), r(&mut rng)], vec![])
+            }
+        };
+        let c: Vec<f64> = if i % 5 == 0 { (0..4).map(|_| r(&mut rng)).chain([lead]).collect() } else { from_roots(lead, &real, &complex) };
+        let c5: [f64; 5] = c.as_slice().try_into().unwrap();
+        let Some((cr, n)) = poly::quartic_roots(&c5) else {
+            declined[i % 5] += 1;
+            continue;
+        };
+        let closed = cr[..n].to_vec();
+        assert!(closed.windows(2).all(|w| w[0] <= w[1]), "{c:?}: {closed:?}");
+        for &y in &closed {
+            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * y.abs().powi(m as i32)).sum();
+            let (p, dp) = poly::eval(&c, y);
+            assert!(p.abs() <= 1e-12 * mag || (p / dp).abs() <= 1e-9 * (1.0 + y.abs()), "case {i}: {c:?}: closed-form root {y} has p = {p:e}, p' = {dp:e}");
+        }
+        if i % 5 == 0 {
+            let b = poly::fujiwara_bound(&c);
+            let iso = fast(&c, -b, b);
+            if iso.windows(2).all(|w| w[1] - w[0] > 1e-2) {
+                assert!(covered(&c, &iso, &closed) && covered(&c, &closed, &iso), "case {i}: {c:?}: isolation {iso:?}, closed form {closed:?}");
+            }
+            continue;
+        }
+        for (k, &x) in real.iter().enumerate() {
+            let near = real.iter().enumerate().filter(|&(m, &y)| m != k && (x - y).abs() < 1e-2).count()
+                + 2 * complex.iter().filter(|&&(re, im)| (x - re).abs() < 1e-2 && im < 1e-2).count();
+            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
+            let dp = lead.abs()
+                * real.iter().enumerate().filter(|&(m, _)| m != k).map(|(_, &y)| (x - y).abs()).product::<f64>()
+                * complex.iter().map(|&(re, im)| (x - re).powi(2) + im * im).product::<f64>();
+            let tol = cluster_tol(near).max(1e3 * f64::EPSILON * mag / dp / (1.0 + x.abs()));
+            assert!(closed.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {closed:?}");
+        }
+    }
+    assert!(declined[0] < 200 && declined[1] < 200 && declined[3] < 10_000, "declined {declined:?}");
+    assert!(declined[4] > 19_000, "exact double roots are declined: {declined:?}");
+    // Degenerate inputs: no closed form.
+    assert!(poly::quartic_roots(&[1.0, 0.0, 0.0, 0.0, 0.0]).is_none());
+    assert!(poly::quartic_roots(&[1.0, f64::NAN, 0.0, 0.0, 1.0]).is_none());
+    let (q, n) = poly::quartic_roots(&from_roots(1.0, &[1.0, 2.0, 3.0, 4.0], &[]).try_into().unwrap()).unwrap();
+    assert_eq!(n, 4);
+    for (a, b) in q.iter().zip([1.0, 2.0, 3.0, 4.0]) {
+        assert!((a - b).abs() < 1e-13, "{q:?}");
+    }
+}

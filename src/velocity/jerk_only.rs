@@ -243,13 +243,28 @@ pub(crate) fn candidates(p: &Problem) -> Vec<JerkCandidate> {
 }
 
 /// The minimum-time valid candidate, decided on the stack: the same candidates and the same
-/// tie rule as [`best_index`] over [`candidates`], without building the table, and with the
-/// search cut short: the `−` quartic is searched only below the best time found so far (plus
-/// the tie margin), and skipped when [`poly::excludes`] proves it has no root there. `None`
-/// only on a numerical failure.
+/// tie rule as [`best_index`] over [`candidates`], without building the table. The single
+/// bangs first, then the roots of both quartics in closed form ([`extremals`]), in ascending
+/// order, each built only while it can still win (below the best time so far plus the tie
+/// margin): usually one or two are built. `None` only on a numerical failure.
 pub(crate) fn best(p: &Problem) -> Option<Cand> {
     let pick = std::cell::RefCell::new(Pick(None));
     // A root above the best time (with a margin over the tie rule and the polish) cannot win.
+    let cutoff = || pick.borrow().0.as_ref().map_or(f64::INFINITY, |(b, _)| b.tf * (1.0 + 1e-8));
+    bangs(p, &mut |c: &Cand| pick.borrow_mut().consider(c));
+    extremals(p, f64::INFINITY, &cutoff, &|_| false, &mut |c: &Cand| pick.borrow_mut().consider(c));
+    match pick.into_inner().0 {
+        Some((c, _)) => Some(c),
+        // Nothing valid (a numerical failure of the closed forms): the safeguarded isolation.
+        None => best_isolated(p),
+    }
+}
+
+/// [`best`] by the safeguarded root isolation of [`two_switch`] (the reference the closed form
+/// falls back to): the `−` quartic is searched only below the best time found so far (plus
+/// the tie margin), and skipped when [`poly::excludes`] proves it has no root there.
+pub(crate) fn best_isolated(p: &Problem) -> Option<Cand> {
+    let pick = std::cell::RefCell::new(Pick(None));
     let cutoff = || pick.borrow().0.as_ref().map_or(f64::INFINITY, |(b, _)| b.tf * (1.0 + 1e-8));
     bangs(p, &mut |c: &Cand| pick.borrow_mut().consider(c));
     let search = Search { hi: f64::INFINITY, cutoff: &cutoff, polish: &|_| true };
@@ -258,6 +273,63 @@ pub(crate) fn best(p: &Problem) -> Option<Cand> {
     two_switch(p, -1.0, &search, &mut |c: &Cand| pick.borrow_mut().consider(c));
     pick.into_inner().0.map(|(c, _)| c)
 }
+
+/// Calls `f` on the two-switch extremals of both jerk signs in ascending duration (PJS before
+/// NJS at equal durations, the thesis order): the positive real roots of both quartics in
+/// closed form ([`poly::quartic_roots`]), up to `hi` and while a root does not exceed
+/// `cutoff()` (read before each). An extremal is polished by Newton steps when its residual
+/// exceeds [`TOL_POLISH`] or `polish` asks for it. Where the closed form declines
+/// (near-multiple roots, see [`poly::quartic_roots`]) that quartic's roots are isolated as in
+/// [`two_switch`].
+pub(crate) fn extremals(p: &Problem, hi: f64, cutoff: &dyn Fn() -> f64, polish: &dyn Fn(&[Segment; 3]) -> bool, f: &mut impl FnMut(&Cand)) {
+    let mut roots = [(0.0, 0.0); 16];
+    let mut n = 0;
+    for sigma in [1.0, -1.0] {
+        let q = quartic(p, sigma * p.j_max);
+        let (r, nr) = match poly::quartic_roots(&q) {
+            Some((r, nr)) => {
+                let mut r8 = [0.0; 8];
+                r8[..4].copy_from_slice(&r);
+                (r8, nr)
+            }
+            // Near-multiple roots: the safeguarded isolation (as in `two_switch`).
+            None => {
+                let bound = poly::cauchy_bound(&q).min(poly::fujiwara_bound(&q)).min(hi);
+                if poly::excludes(&q, 0.0, bound) {
+                    continue;
+                }
+                poly::real_roots4(&q, 0.0, bound)
+            }
+        };
+        for &tau in &r[..nr.min(8)] {
+            if tau > 0.0 && tau <= hi {
+                roots[n] = (tau, sigma);
+                n += 1;
+            }
+        }
+    }
+    // Insertion sort by duration (stable: PJS first at equal durations).
+    let v = &mut roots[..n];
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && v[j - 1].0 > v[j].0 {
+            v.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    for &(tau, sigma) in v.iter() {
+        if tau > cutoff() {
+            break;
+        }
+        let case = if sigma > 0.0 { JerkCase::Pjs } else { JerkCase::Njs };
+        f(&extremal_with(p, case, sigma * p.j_max, tau, TOL_POLISH, polish));
+    }
+}
+
+/// Residual above which the hot path polishes an extremal by Newton steps on its durations
+/// (below it the closed-form durations are exact to rounding: the polish would only move
+/// them by rounding amounts).
+pub const TOL_POLISH: f64 = 1e-14;
 
 /// The best valid candidate so far and its number of canonical pieces.
 struct Pick(Option<(Cand, usize)>);
@@ -354,6 +426,11 @@ pub(crate) fn two_switch(p: &Problem, sigma: f64, search: &Search, f: &mut impl 
 /// `D = 0` is reported, not built), polished by Newton steps when `polish` says it is worth
 /// it (kept when they reduce the residual: long profiles need them).
 fn extremal(p: &Problem, case: JerkCase, u: f64, tau: f64, polish_if: &dyn Fn(&[Segment; 3]) -> bool) -> Cand {
+    extremal_with(p, case, u, tau, TOL_RESIDUAL, polish_if)
+}
+
+/// [`extremal`], polished when the residual exceeds `tol_polish` or `polish_if` says so.
+fn extremal_with(p: &Problem, case: JerkCase, u: f64, tau: f64, tol_polish: f64, polish_if: &dyn Fn(&[Segment; 3]) -> bool) -> Cand {
     let da = p.af - p.a0;
     let dv = p.vf - p.v0;
     let start = p.start();
@@ -381,7 +458,7 @@ fn extremal(p: &Problem, case: JerkCase, u: f64, tau: f64, polish_if: &dyn Fn(&[
         Segment { duration: tau - t2, jerk: u },
     ];
     let mut r = residual(p, propagate(start, &segs), tau);
-    if r > TOL_RESIDUAL || polish_if(&segs) {
+    if r > tol_polish || polish_if(&segs) {
         if let Some(better) = polish(start, p.target(), &segs) {
             let tb: f64 = better.iter().map(|g| g.duration).sum();
             let rb = residual(p, propagate(start, &better), tb);

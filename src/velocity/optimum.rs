@@ -4,17 +4,18 @@
 //! candidate table of [`super::jerk_only`] (the same candidates, verified by the same checks,
 //! compared by the same tie rule), but on the stack and with early exits, cheapest first:
 //!
-//! 1. **jerk only**: the best of the single bangs and the roots of the two quartics
-//!    ([`super::jerk_only::best`]); no notes, no table.
+//! 1. **jerk only**: the best of the single bangs and the roots of the two quartics, in closed
+//!    form and ascending, built only while they can win ([`super::jerk_only::best`]); no notes,
+//!    no table. Where its end state misses in physical units (badly conditioned data), the
+//!    safeguarded isolation with every extremal polished decides instead.
 //! 2. **rest to rest** (`v0 = a0 = vf = af = 0`, bounded): the classical symmetric S-curve in
 //!    closed form (accelerate to a peak velocity `vp` — with an acceleration plateau when
 //!    `vp > aMax²/jMax` — cruise at `vMax` if the distance allows, mirror). It is verified like
 //!    any candidate and falls through to step 3 if the check fails.
 //! 3. **cruises first** (closed forms, [`super::bounded_cruise`]): the fastest verified cruise
 //!    bounds the rest of the search.
-//! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots are
-//!    isolated only up to it, not at all when [`super::poly::excludes`] rules them out, and an
-//!    extremal is polished only when it respects the bounds). The jerk-only optimum is a lower
+//! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots in
+//!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can win). The jerk-only optimum is a lower
 //!    bound on the bounded minimum time (the bounded feasible set is a subset): if the best
 //!    verified profile takes that time, it is the optimum.
 //! 5. otherwise the plateau families ([`super::bounded_ramps`]), each sub-interval skipped when
@@ -163,7 +164,13 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     let n = p.normalized_at(ts);
     if p.is_jerk_only() {
         let Some(c) = jerk_only::best(&n) else { return Err(no_jerk_candidate(&n)) };
-        return finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2));
+        return finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2)).or_else(|e| {
+            // Badly conditioned data: every extremal polished, as the isolation path does.
+            match jerk_only::best_isolated(&n) {
+                Some(c) => finish(p, ts, Family::of_case(c.case), c.segments(), (c.t1, c.t2)),
+                None => Err(e),
+            }
+        });
     }
     bounded::check_boundary(p)?;
     if n.v0 == 0.0 && n.a0 == 0.0 && n.vf == 0.0 && n.af == 0.0 {
@@ -189,13 +196,9 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
         }
     };
     jerk_only::bangs(&n, &mut ramp);
-    // Only a candidate within the bounds (with a wide margin: the polish moves the durations
-    // by rounding amounts) can win; the others count by their time alone.
-    let within = |s: &[Segment; 3]| bounded::within(&n, s, 1e-6).is_some();
     let cut = || best.borrow().cutoff() * (1.0 + 1e-8);
-    let search = jerk_only::Search { hi, cutoff: &cut, polish: &within };
-    jerk_only::two_switch(&n, 1.0, &search, &mut ramp);
-    jerk_only::two_switch(&n, -1.0, &search, &mut ramp);
+    // Both quartics in closed form, roots ascending, while they can still win.
+    jerk_only::extremals(&n, hi, &cut, &|_| false, &mut ramp);
     let mut best = best.into_inner();
     // Step 3: the best verified profile takes the least time of all extremals: nothing is faster.
     if let Some((tf, _, _)) = best.0 {

@@ -407,6 +407,176 @@ fn taylor_shift(a: &mut [f64; 5], s: f64) {
     }
 }
 
+/// Real roots of a **cubic** `x³ + a x² + b x + c` in closed form (Cardano when one root is
+/// real, the trigonometric form when three are), each polished by one Newton step: `r[..n]`,
+/// unsorted. Used for the resolvent of [`quartic_roots`].
+fn cubic_monic(a: f64, b: f64, c: f64) -> ([f64; 3], usize) {
+    let mut r = [0.0; 3];
+    // x = w − a/3: w³ + P w + Q = 0.
+    let a3 = a / 3.0;
+    let pp = b - a * a3;
+    let qq = (2.0 * a3 * a3 - b) * a3 + c;
+    let disc = 0.25 * qq * qq + pp * pp * pp / 27.0;
+    let n = if disc > 0.0 {
+        // One real root: u = cbrt(−Q/2 − sign(Q)·√Δ) (no cancellation), w = u − P/(3u).
+        let u = (-0.5 * qq - disc.sqrt().copysign(qq)).cbrt();
+        r[0] = if u != 0.0 { u - pp / (3.0 * u) } else { 0.0 } - a3;
+        1
+    } else if pp < 0.0 {
+        // Three real roots: w = 2√(−P/3) cos((θ − 2πk)/3), cos θ = (3Q/(2P))·√(−3/P).
+        let m = (-pp / 3.0).sqrt();
+        let cos_t = (-0.5 * qq / (m * m * m)).clamp(-1.0, 1.0);
+        let t = cos_t.acos() / 3.0;
+        let (sn, cs) = t.sin_cos();
+        // cos(t − 2π/3) and cos(t + 2π/3) from cos t and sin t.
+        let h = 0.5 * 3f64.sqrt();
+        r[0] = 2.0 * m * cs - a3;
+        r[1] = 2.0 * m * (-0.5 * cs + h * sn) - a3;
+        r[2] = 2.0 * m * (-0.5 * cs - h * sn) - a3;
+        3
+    } else {
+        // P = Q = 0: a triple root.
+        r[0] = -a3;
+        1
+    };
+    // One Newton step, kept only if it shrinks |f| (at a near-double root f' ≈ 0 and the
+    // step would be noise over noise).
+    let f = |x: f64| ((x + a) * x + b) * x + c;
+    for x in &mut r[..n] {
+        let fx = f(*x);
+        let df = (3.0 * *x + 2.0 * a) * *x + b;
+        if df != 0.0 && fx != 0.0 {
+            let y = *x - fx / df;
+            if f(y).abs() < fx.abs() {
+                *x = y;
+            }
+        }
+    }
+    (r, n)
+}
+
+/// Real roots of `y² + s y + t` into `out` (`n` counts them); with a negative discriminant,
+/// the real part `−s/2` of the complex pair into `pairs` (a near-real pair is a touching root
+/// of the quartic to be tested by the caller).
+fn quadratic_monic(s: f64, t: f64, out: &mut [f64; 4], n: &mut usize, pairs: &mut [f64; 2], np: &mut usize) {
+    let disc = s * s - 4.0 * t;
+    if !(disc >= 0.0) {
+        if disc < 0.0 {
+            pairs[*np] = -0.5 * s;
+            *np += 1;
+        }
+        return;
+    }
+    let q = -0.5 * (s + disc.sqrt().copysign(s));
+    if q != 0.0 {
+        out[*n] = q;
+        out[*n + 1] = t / q;
+        *n += 2;
+    } else {
+        out[*n] = 0.0;
+        *n += 1;
+    }
+}
+
+/// Real roots of the **quartic** with ascending coefficients `c` (`c[4] ≠ 0`) in closed form:
+/// Ferrari's factorisation into two quadratics through the largest root of the resolvent
+/// cubic ([`cubic_monic`]), then Newton steps on `c` itself (plain Horner, a step kept only
+/// while it shrinks `|p|`). Returns `r[..n]` sorted ascending, or `None` (then use
+/// [`real_roots4`]) when the coefficients are not finite or the leading one vanishes, and
+/// wherever the closed form can be inaccurate: two roots within `1e-6` relative, or a complex
+/// pair whose real part is a touching root (`|p| <= 1e-10 Σ|c_i||x|^i`). These near-multiple
+/// roots are rare and exactly where the isolation's touching-root test is needed.
+pub fn quartic_roots(c: &[f64; 5]) -> Option<([f64; 4], usize)> {
+    let lead = c[4];
+    if !(lead != 0.0 && c.iter().all(|x| x.is_finite())) {
+        return None;
+    }
+    let (a, b, cc, d) = (c[3] / lead, c[2] / lead, c[1] / lead, c[0] / lead);
+    // x = y − a/4: y⁴ + p y² + q y + r.
+    let s = 0.25 * a;
+    let s2 = s * s;
+    let p = b - 6.0 * s2;
+    let q = cc - 2.0 * b * s + 8.0 * s2 * s;
+    let r = d - cc * s + b * s2 - 3.0 * s2 * s2;
+    let mut ys = [0.0; 4];
+    let mut n = 0;
+    let (mut pairs, mut np) = ([0.0; 2], 0);
+    // The square of the roots' scale (from p and r); q negligible against its cube: y⁴ + p y² + r.
+    let rho2 = p.abs() + r.abs().sqrt();
+    if q * q <= 1e-28 * rho2 * rho2 * rho2 {
+        // Biquadratic: z² + p z + r with z = y².
+        let mut zs = [0.0; 4];
+        let mut nz = 0;
+        let (mut zp, mut nzp) = ([0.0; 2], 0);
+        quadratic_monic(p, r, &mut zs, &mut nz, &mut zp, &mut nzp);
+        if nzp > 0 && zp[0] > 0.0 {
+            // A near-real pair of z is a near-double root at ±√Re z: tested below.
+            let y = zp[0].sqrt();
+            pairs = [y, -y];
+            np = 2;
+        }
+        for &z in &zs[..nz] {
+            if z >= -1e-12 * rho2 {
+                let y = z.max(0.0).sqrt();
+                ys[n] = y;
+                ys[n + 1] = -y;
+                n += 2;
+            }
+        }
+    } else {
+        // Resolvent m³ + p m² + (p²/4 − r) m − q²/8 = 0: its largest root is > 0.
+        let (ms, nm) = cubic_monic(p, 0.25 * p * p - r, -0.125 * q * q);
+        let m = ms[..nm].iter().fold(f64::NEG_INFINITY, |x, &y| x.max(y));
+        if !(m > 0.0 && m.is_finite()) {
+            return None;
+        }
+        let w = (2.0 * m).sqrt();
+        let h = 0.5 * p + m;
+        let k = 0.5 * q / w;
+        quadratic_monic(-w, h + k, &mut ys, &mut n, &mut pairs, &mut np);
+        quadratic_monic(w, h - k, &mut ys, &mut n, &mut pairs, &mut np);
+    }
+    // A complex pair whose real part is a root up to rounding (a touching root in the sense
+    // of the isolation, with a wider margin): a near-multiple root, left to the isolation.
+    for &y in &pairs[..np] {
+        let x = y - s;
+        if eval_slice(c, x).0.abs() <= 1e-10 * magnitude(c, x) {
+            return None;
+        }
+    }
+    let mut out = [0.0; 4];
+    for (o, &y) in out.iter_mut().zip(&ys[..n]) {
+        let mut x = y - s;
+        let (mut f, mut df) = eval_slice(c, x);
+        for _ in 0..2 {
+            if f == 0.0 || df == 0.0 {
+                break;
+            }
+            let xn = x - f / df;
+            let (fnew, dfn) = eval_slice(c, xn);
+            if !(fnew.abs() < f.abs()) {
+                break;
+            }
+            (x, f, df) = (xn, fnew, dfn);
+        }
+        *o = x;
+    }
+    let v = &mut out[..n];
+    for i in 1..n {
+        let mut j = i;
+        while j > 0 && v[j - 1] > v[j] {
+            v.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+    // Two roots that (nearly) coincide: a near-multiple root, where the factorisation can
+    // lose a neighbour; left to the isolation.
+    if v.windows(2).any(|w| w[1] - w[0] <= 1e-6 * (1.0 + w[0].abs())) {
+        return None;
+    }
+    Some((out, n))
+}
+
 /// Fujiwara's bound: every complex root satisfies
 /// `|x| <= 2 max(|c_{n-1}/c_n|, |c_{n-2}/c_n|^{1/2}, ..., |c_0/(2 c_n)|^{1/n})`;
 /// much tighter than [`cauchy_bound`] when the coefficients are large.

@@ -1,0 +1,42 @@
+//! Instruction-count driver for the peer comparison (deterministic, for valgrind/callgrind):
+//! `peers_count <set> <who> <n>` solves the first `n` inputs of a set of
+//! `benches/common/peer_inputs.rs` (`jerk-only`, `bounded`, `rest-to-rest`, `dubins`) with
+//! `who` = `kinolab` or `peer` (rsruckig, dubins_paths). Instructions per call =
+//! (Ir(n = N) − Ir(n = 0)) / N (the inputs are generated in both runs).
+
+use std::hint::black_box;
+
+#[path = "../benches/common/peer_inputs.rs"]
+mod peer_inputs;
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let set = args.get(1).map(String::as_str).unwrap_or("jerk-only");
+    let who = args.get(2).map(String::as_str).unwrap_or("kinolab");
+    let n: usize = args.get(3).and_then(|s| s.parse().ok()).unwrap_or(1000);
+    let total = 2000;
+    let mut acc = 0.0;
+    if set == "dubins" {
+        let inputs = peer_inputs::dubins(total);
+        for &(a, b, r) in inputs.iter().take(n) {
+            acc += match who {
+                "kinolab" => kinolab::dubins::shortest(black_box(a), b, r).map_or(0.0, |d| d.length()),
+                _ => peer_inputs::dubins_paths_length(black_box(a), b, r).unwrap_or(0.0),
+            };
+        }
+    } else {
+        let inputs = match set {
+            "jerk-only" => peer_inputs::jerk_only(total),
+            "bounded" => peer_inputs::bounded(total),
+            _ => peer_inputs::rest_to_rest(total),
+        };
+        let mut peer = peer_inputs::Ruckig1::new();
+        for r in inputs.iter().take(n) {
+            acc += match who {
+                "kinolab" => kinolab::velocity::optimum(black_box(r)).map_or(0.0, |o| o.tf),
+                _ => peer.duration(black_box(r)).unwrap_or(0.0),
+            };
+        }
+    }
+    println!("{set} {who} x{n}: sum = {acc}");
+}
