@@ -81,7 +81,8 @@ const MAX_ROOTS: usize = 16;
 
 /// Real roots in `[l, h]` of the miss `f`, a polynomial of degree <= 4 there (see the module
 /// doc): exact interpolation at the Chebyshev–Lobatto points `x = cos(kπ/4)` of the interval
-/// mapped to `[-1, 1]`, checked at `x = ±1/2`, roots by [`poly::real_roots4`]. Falls back to the
+/// mapped to `[-1, 1]`, checked at `x = ±1/2`, roots by [`poly::quartic_roots`] (or
+/// [`poly::real_roots4`] where the closed form declines or the degree drops). Falls back to the
 /// dense scan when a sample is not finite or the check fails.
 fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize) {
     let mut out = [0.0; MAX_ROOTS];
@@ -135,6 +136,18 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
         if fit_ok {
             if poly::excludes(&c, -1.0, 1.0) {
                 return (out, 0);
+            }
+            // A quartic in closed form (roots kept on [-1, 1]); near-multiple roots, a lower
+            // degree or rounding trouble: the safeguarded isolation.
+            if let Some((xr, n)) = poly::quartic_roots(&c).filter(|_| c[4].abs() > 1e-9 * scale) {
+                let mut m = 0;
+                for &x in &xr[..n] {
+                    if (-1.0..=1.0).contains(&x) {
+                        out[m] = (mid + half * x).clamp(l, h);
+                        m += 1;
+                    }
+                }
+                return (out, m);
             }
             let (xr, n) = poly::real_roots4(&c, -1.0, 1.0);
             let n = n.min(MAX_ROOTS);
