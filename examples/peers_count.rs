@@ -30,6 +30,19 @@ fn main() {
             "bounded" => peer_inputs::bounded(total),
             _ => peer_inputs::rest_to_rest(total),
         };
+        if who == "families" {
+            // The winning families' histogram (what the hot path's ordering is tuned for).
+            let mut h: Vec<(&str, usize)> = Vec::new();
+            for r in inputs.iter().take(n) {
+                let f = kinolab::velocity::optimum(r).map_or("error", |o| o.family.as_str());
+                match h.iter_mut().find(|(g, _)| *g == f) {
+                    Some(e) => e.1 += 1,
+                    None => h.push((f, 1)),
+                }
+            }
+            println!("{set}: {h:?}");
+            return;
+        }
         let mut peer = peer_inputs::Ruckig1::new();
         for r in inputs.iter().take(n) {
             acc += match who {
