@@ -13,11 +13,15 @@
 //!    `vp > aMax²/jMax` — cruise at `vMax` if the distance allows, mirror). It is verified like
 //!    any candidate and falls through to step 3 if the check fails.
 //! 3. **cruises first** (closed forms, [`super::bounded_cruise`]): the fastest verified cruise
-//!    bounds the rest of the search.
+//!    bounds the rest of the search; a cruise at `vMax` that never reverses is the optimum
+//!    ([`cruise_ramps`]).
 //! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots in
-//!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can win). The jerk-only optimum is a lower
-//!    bound on the bounded minimum time (the bounded feasible set is a subset): if the best
-//!    verified profile takes that time, it is the optimum.
+//!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can
+//!    win). The jerk-only optimum is a lower bound on the bounded minimum time (the bounded
+//!    feasible set is a subset): if the best verified profile takes that time, it is the
+//!    optimum.
+//!    A verified cruise at `vMax` whose ramps take no longer than that lower bound is the
+//!    optimum as well ([`cruise_ramps`]).
 //! 5. otherwise the plateau families ([`super::bounded_ramps`]), each sub-interval skipped when
 //!    its least possible duration exceeds the best so far, each candidate verified as it is
 //!    produced and only the best kept.
@@ -183,6 +187,12 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     // The cruises first (closed forms, cheap): their time bounds the search of the others.
     let mut best = Best::default();
     bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
+    // A cruise at vMax that never reverses is the optimum ([`cruise_ramps`]).
+    if let Some((_, Family::CruiseMax, pieces)) = &best.0 {
+        if matches!(cruise_ramps(&n, pieces.as_slice()), Some((_, v_least)) if v_least >= 0.0) {
+            return best.finish(p, ts);
+        }
+    }
     // The jerk-only extremals (three ramps) below that time (with a margin over the tie rule
     // and the polish): a verified cruise is feasible, so the jerk-only optimum, a lower bound
     // of every bounded profile, is among them.
@@ -206,6 +216,15 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
             return best.finish(p, ts);
         }
     }
+    // A cruise at vMax whose ramps last less than any profile can (the jerk-only optimum is a
+    // lower bound of every bounded profile): see [`cruise_ramps`].
+    if let Some((tf, Family::CruiseMax, pieces)) = &best.0 {
+        if let Some((ramps, _)) = cruise_ramps(&n, pieces.as_slice()) {
+            if lower >= ramps + 1e-9 * tf {
+                return best.finish(p, ts);
+            }
+        }
+    }
     let cutoff = std::cell::Cell::new(best.cutoff());
     bounded_ramps::visit_plateaus(&n, &|| cutoff.get(), &mut |family, segs| {
         best.consider(&n, family, segs);
@@ -218,6 +237,53 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
 }
 
 const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
+
+/// The duration of the ramps (everything but the cruise) of a verified cruise at `vMax`, when
+/// it has a cruise piece of positive duration; `None` otherwise.
+///
+/// Why it certifies the optimum: a verified cruise `C` at `vMax` of
+/// duration `Tc` rises to `vMax` as fast as the bounds allow (jerk `+jMax`, a plateau at
+/// `aMax`, then `−jMax` landing on `a = 0` exactly at `vMax`: the velocity of any profile that
+/// never exceeds `vMax` stays below this head, because `v + a²/(2jMax) <= vMax` whenever
+/// `a > 0`), and by time reversal its tail is the latest possible descent onto `(vf, af)`.
+/// So a feasible profile `P` of duration `T` covers at most
+/// `∫ head + vMax·(T − t_head − t_tail) + ∫ tail` when `T >= t_head + t_tail`, which is less
+/// than the distance of `C` when `T < Tc`. If every profile lasts at least `t_head + t_tail`
+/// (the jerk-only optimum, a lower bound of every bounded profile, is at least that), no
+/// profile is faster than `C`, and none as fast differs from it (the bound is then attained
+/// only by `C` itself): `C` is the optimum of every family.
+///
+/// Also returned: the least velocity of `C`. When it is `>= 0`, the bound holds for every
+/// `T < Tc` without the lower bound (for `T < t_head + t_tail`, split `[0, T]` at
+/// `m = min(t_head, T)`: `P` covers at most `∫₀^m head + ∫ of the last T − m of the tail`,
+/// and the parts of the head and tail it leaves out, like the cruise, cover `>= 0`).
+fn cruise_ramps(n: &Problem, segs: &[Segment]) -> Option<(f64, f64)> {
+    let mut k = n.start();
+    let mut cruise = 0.0;
+    let mut total = 0.0;
+    let mut v_least = k.v;
+    let atol = 1e-9 * (1.0 + n.a_max.min(1e300));
+    for g in segs {
+        if g.jerk == 0.0 && k.a.abs() <= atol && (k.v - n.v_max).abs() <= 1e-9 * (1.0 + n.v_max.abs()) {
+            cruise += g.duration;
+        }
+        if g.jerk != 0.0 {
+            // Interior velocity extremum where a crosses 0.
+            let t0 = -k.a / g.jerk;
+            if t0 > 0.0 && t0 < g.duration {
+                v_least = v_least.min(k.step(t0, g.jerk).v);
+            }
+        }
+        total += g.duration;
+        k = k.step(g.duration, g.jerk);
+        v_least = v_least.min(k.v);
+    }
+    if cruise > 0.0 {
+        Some((total - cruise, v_least))
+    } else {
+        None
+    }
+}
 
 /// Order of the families in the full enumeration (for ties).
 fn rank(f: Family) -> u8 {
