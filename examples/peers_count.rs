@@ -44,6 +44,25 @@ fn main() {
             return;
         }
         let mut peer = peer_inputs::Ruckig1::new();
+        if who == "compare" {
+            // The largest absolute and relative differences of the minimum times.
+            let all = match set {
+                "jerk-only" => peer_inputs::jerk_only(n),
+                "bounded" => peer_inputs::bounded(n),
+                _ => peer_inputs::rest_to_rest(n),
+            };
+            let (mut abs, mut rel) = (0.0_f64, 0.0_f64);
+            for r in &all {
+                let (Ok(o), Some(t)) = (kinolab::velocity::optimum(r), peer.duration(r)) else {
+                    println!("failure on {r:?}");
+                    continue;
+                };
+                abs = abs.max((o.tf - t).abs());
+                rel = rel.max((o.tf - t).abs() / t);
+            }
+            println!("{set}: {} inputs, max |T_kinolab - T_ruckig| = {abs:.2e} s (relative {rel:.2e})", all.len());
+            return;
+        }
         for r in inputs.iter().take(n) {
             acc += match who {
                 "kinolab" => kinolab::velocity::optimum(black_box(r)).map_or(0.0, |o| o.tf),
