@@ -319,7 +319,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         }
     }
     let e = &r.effort;
-    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals;
+    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals + e.final_evals;
     let mut seeder = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, e.seed);
     let mut best: Option<(Candidate, Verification, f64)> = None;
     let mut last_reason = String::new();
@@ -340,8 +340,20 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
             let before = seeder.work.get();
             seeder.work_limit = before.saturating_add(ctx.work_left());
-            seeded.push((*p, seeder.search(p)));
+            let mut seeds = seeder.search(p);
             ctx.charge(seeder.work.get() - before);
+            // The finer lattice adds its distinct cusp patterns to a pattern that has seeds.
+            if let (Some(fine), false) = (e.fine_seed, seeds.is_empty()) {
+                let mut f = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, fine);
+                f.work_limit = ctx.work_left();
+                for s in f.search(p) {
+                    if seeds.iter().all(|o| o.distinct_from(&s)) {
+                        seeds.push(s);
+                    }
+                }
+                ctx.charge(f.work.get());
+            }
+            seeded.push((*p, seeds));
         }
         for (p, seeds) in &seeded {
             done += 1;
@@ -364,37 +376,14 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 });
                 continue;
             };
-            let mut reason = String::from("no candidate");
-            let mut found = None;
-            let first = cands.first().cloned();
-            for c in cands {
-                let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
-                match &v.failure {
-                    None => {
-                        found = Some((c, v));
-                        break;
-                    }
-                    Some(why) => reason = why.clone(),
-                }
-            }
-            // A near miss (κ within 30 % of κM, penetration under 0.15 m) gets up to three more
-            // polishes with smaller simplexes: penalty optima sit on the constraint boundary.
-            if let (None, Some(mut c)) = (&found, first) {
-                for factor in [0.3, 0.15, 0.3] {
-                    let km = ctx.car.max_curvature();
-                    if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {
-                        break;
-                    }
-                    c = ctx.optimise(p, &c.z, factor, e.polish_evals);
-                    let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
-                    match &v.failure {
-                        None => {
-                            found = Some((c, v));
-                            break;
-                        }
-                        Some(why) => reason = why.clone(),
-                    }
-                }
+            // Seeds whose refinement does not verify while no pattern of this h has a maneuver
+            // yet: the heuristic guesses next (h = 3 has none among the seeded ones), and the
+            // near-miss polishes after those.
+            let fallback = !seeds.is_empty() && h == 3 && best.is_none();
+            let (mut found, mut reason) = verify_first(ctx, r, p, cands, !fallback);
+            if found.is_none() && fallback && !ctx.stopped {
+                let cands = ctx.search_pattern(p, e);
+                (found, reason) = verify_first(ctx, r, p, cands, true);
             }
             match found {
                 Some((c, v)) => {
@@ -426,6 +415,37 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     Err(Error::infeasible(format!(
         "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
     )))
+}
+
+/// The first candidate that passes the dense verification; if none does and `near_miss`, a
+/// near miss (κ within 30 % of κM, penetration under 0.15 m) of the best one gets up to three
+/// more polishes with smaller simplexes (penalty optima sit on the constraint boundary).
+/// Otherwise the last reason.
+fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>, near_miss: bool) -> (Option<(Candidate, Verification)>, String) {
+    let mut reason = String::from("no candidate");
+    let first = cands.first().cloned();
+    for c in cands {
+        let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+        match &v.failure {
+            None => return (Some((c, v)), reason),
+            Some(why) => reason = why.clone(),
+        }
+    }
+    if let (Some(mut c), true) = (first, near_miss) {
+        for factor in [0.3, 0.15, 0.3] {
+            let km = ctx.car.max_curvature();
+            if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {
+                break;
+            }
+            c = ctx.optimise(p, &c.z, factor, r.effort.polish_evals);
+            let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+            match &v.failure {
+                None => return (Some((c, v)), reason),
+                Some(why) => reason = why.clone(),
+            }
+        }
+    }
+    (None, reason)
 }
 
 /// The pattern of a warm start, or `None` when it no longer fits the request.

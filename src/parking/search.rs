@@ -3,6 +3,11 @@
 //! item 5), a penalised Nelder–Mead (argmin, [`crate::numeric::optim`]) on scaled variables,
 //! and the dense verification of the best candidates.
 //!
+//! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
+//! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
+//! first), polishes to the best short runs of distinct seeds, and a final run with a small
+//! simplex restarts from the best polished optimum.
+//!
 //! **Scaled variables.** κ̇ / κ̇M, ln(η / R), cusp position relative to the start–goal midpoint
 //! in units of R (R = start–goal distance + car length), Θ in radians (unbounded, wrapped by
 //! the trigonometry), K / κM. **Objective (exact L1 penalty):**
@@ -91,22 +96,28 @@ pub struct Effort {
     pub seed: SeedSettings,
     /// Also rank the local heuristic guesses of §4.6 item 5 with the seeds (h ≤ 2).
     pub heuristic_guesses: bool,
+    /// Evaluations of the final run from the best polished candidate (0: none).
+    pub final_evals: usize,
+    /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
+    pub fine_seed: Option<SeedSettings>,
 }
 
 impl Default for Effort {
-    /// 3 short runs of 500 evaluations and 1 polish of 2 500 per pattern; at most 40 000
-    /// evaluations in all (≈ 1 s natively in the worst case).
+    /// 3 short runs of 500 evaluations, 2 polishes of 1 500 and a final run of 1 000 per
+    /// pattern; seeds from two lattices; at most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
             short_evals: 500,
-            polish_runs: 1,
-            polish_evals: 2500,
+            polish_runs: 2,
+            polish_evals: 1500,
             warm_evals: 400,
             max_evaluations: 40_000,
             max_work: MAX_WORK,
             seed: SeedSettings::default(),
             heuristic_guesses: true,
+            final_evals: 1000,
+            fine_seed: Some(SeedSettings::fine()),
         }
     }
 }
@@ -125,6 +136,8 @@ impl Effort {
             max_work: u64::MAX,
             seed: SeedSettings { cell: 0.35, headings: 96, step: 0.7, max_expansions: 20_000, max_seeds: 8, greed: 1.2, ..SeedSettings::default() },
             heuristic_guesses: true,
+            final_evals: 4000,
+            fine_seed: Some(SeedSettings { cell: 0.25, headings: 120, step: 0.5, max_expansions: 30_000, max_seeds: 8, greed: 1.1, ..SeedSettings::default() }),
         }
     }
 }
@@ -425,58 +438,91 @@ impl<'a, 'p> Context<'a, 'p> {
 
     /// Optimise one pattern from its geometric seeds (and, with `effort.heuristic_guesses`
     /// and h ≤ 2, the local heuristic guesses); returns the polished candidates, best first.
+    /// The guesses of one seed form one group (its cusp pattern), each heuristic guess its own.
     pub fn search_seeded(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort) -> Vec<Candidate> {
-        let mut guesses: Vec<Vec<f64>> = Vec::new();
-        for s in seeds {
+        let mut guesses: Vec<(usize, Vec<f64>)> = Vec::new();
+        for (g, s) in seeds.iter().enumerate() {
             for k in [false, true] {
-                guesses.push(self.seed_z(p, s, true, k));
-                guesses.push(self.seed_z(p, s, false, k));
+                guesses.push((g, self.seed_z(p, s, true, k)));
+                guesses.push((g, self.seed_z(p, s, false, k)));
             }
         }
         if effort.heuristic_guesses && p.h <= 2 {
-            guesses.extend(self.guesses(p));
+            guesses.extend(self.guesses(p).into_iter().enumerate().map(|(k, z)| (seeds.len() + k, z)));
         }
-        self.optimise_guesses(p, guesses, effort)
+        self.optimise_guesses(p, guesses, effort, seeds.is_empty())
     }
 
     /// Optimise one pattern from its heuristic guesses; returns the polished candidates, best first.
     pub fn search_pattern(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
-        let guesses = self.guesses(p);
-        self.optimise_guesses(p, guesses, effort)
+        let guesses = self.guesses(p).into_iter().enumerate().collect();
+        self.optimise_guesses(p, guesses, effort, true)
     }
 
-    /// Rank the guesses by their penalised objective, give the best ones a short run and
-    /// polish the best short runs.
-    fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<Vec<f64>>, effort: &Effort) -> Vec<Candidate> {
-        let mut ranked: Vec<(f64, Vec<f64>)> = guesses
+    /// Successive refinement of the guesses (groups: guesses of one seed): rank them by their
+    /// penalised objective, give a short run to the best guess of each group in turn (the
+    /// distinct cusp patterns first, then the next best guesses), polish the best short runs
+    /// of distinct groups, and give the best polished one a final run (a restart from its
+    /// optimum with a smaller simplex). Without a geometric seed (`give_up`), a pattern whose
+    /// short runs stay far from feasible is not polished.
+    fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<(usize, Vec<f64>)>, effort: &Effort, give_up: bool) -> Vec<Candidate> {
+        let mut ranked: Vec<(f64, usize, Vec<f64>)> = guesses
             .into_iter()
-            .map(|z| {
+            .map(|(g, z)| {
                 let f = self.penalised(p, &z).0;
-                (f, z)
+                (f, g, z)
             })
             .collect();
         ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
-        let mut short: Vec<Candidate> = ranked
-            .iter()
-            .take(effort.short_runs)
-            .map(|(_, z)| self.optimise(p, z, 1.0, effort.short_evals))
-            .collect();
-        short.sort_by(|a, b| a.f.total_cmp(&b.f));
-        // A pattern whose best short run is still far from feasible (κ 30 % over the bound or
-        // 0.3 m of penetration) is not worth polishing: report it as it is.
-        let km = self.car.max_curvature();
-        if let Some(b) = short.first() {
-            if b.metrics.kappa_max > 1.3 * km || b.metrics.min_gap < -0.3 {
-                short.truncate(1);
-                return short;
+        // The best guess of each group first, then the rest in rank order.
+        let mut order: Vec<usize> = Vec::new();
+        let mut seen: Vec<usize> = Vec::new();
+        for (k, (_, g, _)) in ranked.iter().enumerate() {
+            if !seen.contains(g) {
+                seen.push(*g);
+                order.push(k);
             }
         }
-        let mut polished: Vec<Candidate> = short
+        let rest: Vec<usize> = (0..ranked.len()).filter(|k| !order.contains(k)).collect();
+        order.extend(rest);
+        let mut short: Vec<(usize, Candidate)> = order
             .iter()
-            .take(effort.polish_runs)
-            .map(|c| self.optimise(p, &c.z, 0.5, effort.polish_evals))
+            .take(effort.short_runs)
+            .map(|&k| (ranked[k].1, self.optimise(p, &ranked[k].2, 1.0, effort.short_evals)))
             .collect();
+        short.sort_by(|a, b| a.1.f.total_cmp(&b.1.f));
+        // A pattern without seeds whose best short run is still far from feasible (κ 30 % over
+        // the bound or 0.3 m of penetration) is not worth polishing: report it as it is.
+        let km = self.car.max_curvature();
+        if let (Some((_, b)), true) = (short.first(), give_up) {
+            if b.metrics.kappa_max > 1.3 * km || b.metrics.min_gap < -0.3 {
+                return short.into_iter().take(1).map(|(_, c)| c).collect();
+            }
+        }
+        // Polish the best short runs, one per group while there are groups left.
+        let mut picks: Vec<usize> = Vec::new();
+        let mut groups: Vec<usize> = Vec::new();
+        for (k, (g, _)) in short.iter().enumerate() {
+            if picks.len() < effort.polish_runs && !groups.contains(g) {
+                groups.push(*g);
+                picks.push(k);
+            }
+        }
+        for k in 0..short.len() {
+            if picks.len() < effort.polish_runs && !picks.contains(&k) {
+                picks.push(k);
+            }
+        }
+        let mut polished: Vec<Candidate> = picks.iter().map(|&k| self.optimise(p, &short[k].1.z, 0.5, effort.polish_evals)).collect();
         polished.sort_by(|a, b| a.f.total_cmp(&b.f));
+        if effort.final_evals > 0 {
+            if let Some(b) = polished.first() {
+                let c = self.optimise(p, &b.z.clone(), 0.15, effort.final_evals);
+                if c.f <= polished[0].f {
+                    polished.insert(0, c);
+                }
+            }
+        }
         polished
     }
 

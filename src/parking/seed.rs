@@ -10,7 +10,10 @@
 //! * **Motion primitives.** From a node on path k (direction σₖ) the car drives `step` metres
 //!   with a constant steering curvature c ∈ {−κₐ, −κₐ/2, 0, κₐ/2, κₐ}, κₐ = `curvature_fraction`·κM
 //!   (a margin: the η³ path that replaces the arcs needs room for its curvature transitions).
-//!   The exact arc is used: dθ = c·ds with ds = σₖ·step signed along the heading.
+//!   The exact arc is used: dθ = c·ds with ds = σₖ·step signed along the heading. A primitive
+//!   blocked part-way is cut before its first colliding placement when at least 30 % of it is
+//!   clear: the car drives up to an obstacle (a kerb, a garage jamb) and can reverse or turn
+//!   there, between two lattice steps (what finds seeds out of tight garages).
 //! * **Cusps.** A node on path k < h − 1 reached by a motion may switch to path k + 1 at the
 //!   same pose (cost `cusp_penalty`): the direction reverses there.
 //! * **Collision.** The car body is placed every ≤ 0.4 m of body-point travel along each
@@ -32,6 +35,9 @@
 //!   the straight-line distance and the heading change still to make over κₐ (both lower bounds
 //!   of the length on any path, so a cusp never makes a node look worse), weighted by `greed` ≥ 1
 //!   (a weighted A*: seeds need not be optimal, the refinement optimises).
+//!
+//! The default search adds the seeds of a second, finer lattice ([`SeedSettings::fine`]) to a
+//! pattern that has seeds (distinct cusp patterns only).
 //!
 //! Several distinct solutions (different cusp cells) are collected, best first, until
 //! `max_seeds` or 1.5× the expansions of the first one. Everything is capped by
@@ -91,6 +97,14 @@ impl Default for SeedSettings {
     }
 }
 
+impl SeedSettings {
+    /// The second, finer lattice of the default search (shorter primitives, more headings, a
+    /// less greedy search): its seeds place the cusps where the coarse lattice cannot.
+    pub fn fine() -> Self {
+        Self { cell: 0.35, headings: 96, step: 0.7, max_expansions: 8_000, max_seeds: 4, greed: 1.2, ..Self::default() }
+    }
+}
+
 /// A geometric maneuver for one pattern: the cusp poses and the length of each path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Seed {
@@ -103,6 +117,13 @@ pub struct Seed {
     pub cusp_curvatures: Vec<(f64, f64)>,
     /// Search cost (length with the curvature surcharge, plus cusp penalties).
     pub cost: f64,
+}
+
+impl Seed {
+    /// Some cusp of the two seeds is more than 1 m or 0.3 rad apart (another cusp pattern).
+    pub fn distinct_from(&self, o: &Seed) -> bool {
+        o.cusps.iter().zip(&self.cusps).any(|(a, b)| a.0.distance(b.0) > 1.0 || (a.1 - b.1).abs() > 0.3)
+    }
 }
 
 #[derive(Clone, Copy)]
@@ -317,9 +338,7 @@ impl<'a> SeedSearch<'a> {
                 let hit = self.connect(n.pos, n.heading, sigma).or(near.then_some(d));
                 if let Some(len) = hit {
                     let seed = self.reconstruct(&nodes, idx, len, pattern);
-                    let distinct = seeds.iter().all(|o| {
-                        o.cusps.iter().zip(&seed.cusps).any(|(a, b)| a.0.distance(b.0) > 1.0 || (a.1 - b.1).abs() > 0.3)
-                    });
+                    let distinct = seeds.iter().all(|o| o.distinct_from(&seed));
                     if seeds.is_empty() {
                         limit = limit.min(used + used / 2 + 200);
                     }
@@ -334,23 +353,27 @@ impl<'a> SeedSearch<'a> {
                 self.push(&mut nodes, &mut best_g, &mut open, m, pattern);
             }
             for &c in &curv {
-                let mut ok = true;
+                // The clear placements along the primitive; a blocked one is cut short before the
+                // first collision if at least 30 % of it is clear (the car can drive up to an
+                // obstacle and reverse there, or start a turn between two lattice steps).
+                let mut free = sub;
                 for k in 1..=sub {
                     let (p, h) = Self::drive(n.pos, n.heading, c, sigma * s.step * k as f64 / sub as f64);
                     if !self.clear(p, h) {
-                        ok = false;
+                        free = k - 1;
                         break;
                     }
                 }
-                if !ok {
+                let len = s.step * free as f64 / sub as f64;
+                if len < 0.3 * s.step {
                     continue;
                 }
-                let (p, h) = Self::drive(n.pos, n.heading, c, sigma * s.step);
+                let (p, h) = Self::drive(n.pos, n.heading, c, sigma * len);
                 if p.x < self.lo.x || p.y < self.lo.y || p.x > self.hi.x || p.y > self.hi.y {
                     continue;
                 }
-                let cost = s.step * (1.0 + 0.2 * c.abs() / self.kappa) + s.steer_penalty * (c - n.c).abs() / self.kappa;
-                let m = Node { pos: p, heading: h, seg: n.seg, g: n.g + cost, parent: idx, seg_len: n.seg_len + s.step, cusp: false, c };
+                let cost = len * (1.0 + 0.2 * c.abs() / self.kappa) + s.steer_penalty * (c - n.c).abs() / self.kappa;
+                let m = Node { pos: p, heading: h, seg: n.seg, g: n.g + cost, parent: idx, seg_len: n.seg_len + len, cusp: false, c };
                 self.push(&mut nodes, &mut best_g, &mut open, m, pattern);
             }
             if nodes.len() > 4_000_000 {
