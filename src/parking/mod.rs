@@ -377,13 +377,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 continue;
             };
             // Seeds whose refinement does not verify while no pattern of this h has a maneuver
-            // yet: the heuristic guesses next (h = 3 has none among the seeded ones), and the
-            // near-miss polishes after those.
+            // yet: the heuristic guesses next (h = 3 has none among the seeded ones), with their
+            // near-miss polishes.
+            // If those fail too, the near-miss polishes of the best seeded candidate.
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
+            let seeded_best: Vec<Candidate> = cands.iter().take(1).cloned().collect();
             let (mut found, mut reason) = verify_first(ctx, r, p, cands, !fallback);
             if found.is_none() && fallback && !ctx.stopped {
                 let cands = ctx.search_pattern(p, e);
                 (found, reason) = verify_first(ctx, r, p, cands, true);
+                if found.is_none() && !ctx.stopped {
+                    (found, reason) = verify_first(ctx, r, p, seeded_best, true);
+                }
             }
             match found {
                 Some((c, v)) => {
