@@ -34,11 +34,15 @@ pub enum JerkCase {
 /// One extremal examined by the solver, in physical units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct JerkCandidate {
+    /// Which case (single bang or quartic root, and its jerk sign) produced it.
     pub case: JerkCase,
     /// Candidate duration (s): the quartic root or the single-bang duration.
     pub tf: f64,
-    /// Switch times (s) in the MTVP convention (0 for single bangs; NaN when undefined).
+    /// First switch time `t1` (s), MTVP convention: jerk `u` on `[0,t1]` (spec §2.3, (1.14)
+    /// corrected, E1); 0 for single bangs; NaN when undefined.
     pub t1: f64,
+    /// Second switch time `t2` (s), `t1 <= t2 <= tf` (jerk `-u` on `[t1,t2]`, `u` on `[t2,tf]`;
+    /// spec (1.15)): 0 for single bangs; NaN when undefined.
     pub t2: f64,
     /// Whether the candidate reaches the target within tolerance with ordered switch times.
     pub valid: bool,
@@ -57,8 +61,9 @@ pub struct JerkPlan {
     pub tf: f64,
     /// Signed jerk of the first interval (`±jMax`).
     pub u_m: f64,
-    /// Switch times (s), MTVP convention.
+    /// First switch time `t1` (s), MTVP convention: jerk `u_m` on `[0,t1]`.
     pub t1: f64,
+    /// Second switch time `t2` (s), `t1 <= t2 <= tf`: jerk `-u_m` on `[t1,t2]`, `u_m` on `[t2,tf]`.
     pub t2: f64,
     /// Case of the chosen candidate.
     pub case: JerkCase,

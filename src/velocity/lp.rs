@@ -57,6 +57,7 @@ pub enum Search {
 /// Options of the LP teaching mode.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LpOptions {
+    /// How the horizon is searched (default [`Search::FixedSteps`]).
     pub search: Search,
     /// Sampling time (s) for the fixed-Ts searches.
     pub ts: f64,
@@ -98,10 +99,13 @@ impl LpOptions {
 pub struct LpCall {
     /// Horizon `N·Ts` (s).
     pub tf: f64,
+    /// Number of steps `N` (`kf` in the spec) of this LP.
     pub steps: usize,
+    /// Sampling time `Ts` (s) of this LP.
     pub ts: f64,
     /// Clarabel's status ("Solved", "PrimalInfeasible", ...).
     pub status: String,
+    /// Interior-point iterations Clarabel took (0 when not run).
     pub iterations: u32,
     /// Optimal terminal slack ε (normalised units; NaN when not solved).
     pub epsilon: f64,
@@ -125,7 +129,9 @@ pub struct Prop2 {
 pub struct LpReport {
     /// Duration found `N·Ts` (s).
     pub tf: f64,
+    /// Sampling time `Ts` (s) of the returned profile.
     pub ts: f64,
+    /// Number of steps `N` of the returned profile.
     pub steps: usize,
     /// The steps `(Ts, u_k)` in physical units.
     pub segments: Vec<Segment>,
@@ -133,6 +139,7 @@ pub struct LpReport {
     pub calls: Vec<LpCall>,
     /// The jerk-only optimum (s): a lower bound of every discrete solution.
     pub lower_bound: f64,
+    /// Prop. 2 (spec §3.2, (1.37)–(1.43)) evaluated on the request.
     pub prop2: Prop2,
     /// Normalised terminal residual of the verified profile.
     pub terminal_error: f64,

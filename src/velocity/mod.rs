@@ -56,16 +56,21 @@ pub struct Segment {
 /// Kinematic state `(s, v, a)`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Kin {
+    /// Distance travelled along the path (m), from the start of the motion (`s(0) = 0`).
     pub s: f64,
+    /// Velocity `ṡ` (m/s), signed: negative means reversing.
     pub v: f64,
+    /// Acceleration `s̈` (m/s²), signed.
     pub a: f64,
 }
 
 impl Kin {
+    /// The state `(s, v, a)` (m, m/s, m/s²).
     pub fn new(s: f64, v: f64, a: f64) -> Self {
         Self { s, v, a }
     }
-    /// Exact propagation over `d` seconds of constant jerk `u`.
+    /// Exact propagation over `d` seconds of constant jerk `u` (m/s³): `x(d) = e^{A d} x + B_d u`
+    /// of the state-space form (1.8) / spec §3.3 (cubic `s`, quadratic `v`, linear `a`).
     pub fn step(self, d: f64, u: f64) -> Kin {
         Kin {
             s: self.s + self.v * d + self.a * d * d / 2.0 + u * d * d * d / 6.0,
@@ -179,17 +184,32 @@ pub enum Method {
 ///   Otherwise `steps` (LP only, default 100): fixed number of steps, bisection on `tf`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityRequest {
+    /// Path length `sf` (m), `> 0` (at least [`MIN_POSITIVE`]).
     pub distance: f64,
+    /// Initial velocity `v0` (m/s), signed.
     pub v0: f64,
+    /// Initial acceleration `a0` (m/s²), signed.
     pub a0: f64,
+    /// Final velocity `vf` (m/s), signed.
     pub vf: f64,
+    /// Final acceleration `af` (m/s²), signed.
     pub af: f64,
+    /// Jerk bound `jM` (m/s³), `> 0`: `|j(t)| <= jMax` (spec §2.1, (1.7)).
     pub j_max: f64,
+    /// Acceleration bound `aM` (m/s²), `> 0`: `|a(t)| <= aMax` (spec §3.1); `None` = unbounded.
     pub a_max: Option<f64>,
+    /// Upper velocity bound `vM` (m/s), `> 0`: `v(t) <= vMax` (spec §3.1); `None` = unbounded
+    /// (then `a_max` may still be given). Requires `a_max`.
     pub v_max: Option<f64>,
+    /// Lower velocity bound (m/s), `< vMax`: `v(t) >= vMin`; `None` = `-vMax` (spec §3.1:
+    /// `vmin ∈ [−vM, vM)`, `0` = no reversing). Requires `v_max`.
     pub v_min: Option<f64>,
+    /// Solver: exact (default) or the LP teaching mode.
     pub method: Method,
+    /// LP only: fixed sampling time `Ts` (s), `> 0`; selects the fixed-Ts search.
     pub ts: Option<f64>,
+    /// LP only (ignored when `ts` is given): number of steps `N` of the fixed-N search
+    /// (default [`lp::DEFAULT_STEPS`], range `2..=`[`lp::MAX_STEPS`]).
     pub steps: Option<usize>,
 }
 
@@ -212,14 +232,23 @@ impl VelocityRequest {
 /// Validated problem data in physical units. `a_max`, `v_max`, `-v_min` may be `+inf`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Problem {
+    /// Path length `sf` (m, or 1 when normalised), `> 0`.
     pub sf: f64,
+    /// Initial velocity `v0` (m/s), signed.
     pub v0: f64,
+    /// Initial acceleration `a0` (m/s²), signed.
     pub a0: f64,
+    /// Final velocity `vf` (m/s), signed.
     pub vf: f64,
+    /// Final acceleration `af` (m/s²), signed.
     pub af: f64,
+    /// Jerk bound `jM` (m/s³, or 1 when normalised), `> 0`.
     pub j_max: f64,
+    /// Acceleration bound `aM` (m/s²), `> 0`; `+inf` when unbounded.
     pub a_max: f64,
+    /// Upper velocity bound `vM` (m/s), `> 0`; `+inf` when unbounded.
     pub v_max: f64,
+    /// Lower velocity bound (m/s), `< v_max`; `-inf` when unbounded.
     pub v_min: f64,
 }
 
@@ -306,9 +335,11 @@ impl Problem {
         segs.iter().map(|g| Segment { duration: g.duration * t, jerk: g.jerk * js }).collect()
     }
 
+    /// The initial state `x(0) = (0, v0, a0)` (spec §2.1).
     pub fn start(&self) -> Kin {
         Kin::new(0.0, self.v0, self.a0)
     }
+    /// The target state `x(tf) = (sf, vf, af)` (spec §2.1).
     pub fn target(&self) -> Kin {
         Kin::new(self.sf, self.vf, self.af)
     }
