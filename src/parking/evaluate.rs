@@ -20,10 +20,13 @@ use crate::numeric::quadrature::gauss_legendre_8;
 /// Indices and constraint measures of one candidate.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Metrics {
+    /// κ_max = max |κ| over the samples of all paths (1/m), spec (2.7).
     pub kappa_max: f64,
+    /// κ̇_max = max |dκ/ds| over the samples of all paths (1/m²), spec (2.8).
     pub dkappa_max: f64,
+    /// s_tot, the summed arc length of all paths (m, 8-panel Gauss–Legendre), spec (2.9).
     pub length: f64,
-    /// Smallest separating-axis gap over the samples (< 0: penetration depth).
+    /// Smallest separating-axis gap over the samples (m; < 0: penetration depth).
     pub min_gap: f64,
     /// Obstacle (0-based, as given) at the smallest gap; `None` for the bounds or no obstacle.
     pub gap_obstacle: Option<usize>,
@@ -95,8 +98,11 @@ impl Horner {
 /// Sampling and margin settings of the kernel.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Sampling {
+    /// Requested largest body-point step ε between samples (m).
     pub eps: f64,
+    /// Fewest samples per spline.
     pub min_n: usize,
+    /// Most samples per spline (when reached, the achieved, larger ε sets the margin).
     pub max_n: usize,
     /// Extra clearance required beyond ε/2 (m).
     pub buffer: f64,
@@ -148,16 +154,24 @@ pub fn evaluate(car: &Car, scene: &Scene, paths: &[PathData], s: &Sampling) -> M
 /// What the dense verification found.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Verification {
+    /// The η³-spline of each path verified so far (all of them unless it stopped early).
     pub splines: Vec<EtaSpline>,
+    /// Max |κ| over the verification samples (1/m), spec (2.7).
     pub kappa_max: f64,
+    /// Max |dκ/ds| over the verification samples (1/m²), spec (2.8).
     pub dkappa_max: f64,
+    /// Summed arc length of the splines (m), spec (2.9).
     pub length: f64,
+    /// Smallest separating-axis gap between body and scene (m; < 0: penetration depth;
+    /// `+inf` with no obstacles and no bounds). Feasible needs ≥ ε/2.
     pub clearance: f64,
+    /// Obstacle (0-based, as given) at the smallest gap; `None` for the bounds or no obstacle.
     pub clearance_obstacle: Option<usize>,
     /// Samples per path.
     pub samples: Vec<usize>,
     /// Largest body-point displacement between verification samples (m).
     pub eps: f64,
+    /// Smallest parametric speed |p′(u)| over all splines (m per unit u); near 0: not regular.
     pub min_speed: f64,
     /// `None` when feasible, else why not.
     pub failure: Option<String>,

@@ -23,13 +23,18 @@ use std::f64::consts::PI;
 /// A car configuration q = (x, y, θ, δ): rear-axle midpoint, heading, steering angle.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Config {
+    /// Rear-axle midpoint x (m), world frame.
     pub x: f64,
+    /// Rear-axle midpoint y (m), world frame.
     pub y: f64,
+    /// Heading θ (rad): direction of the car's nose, counter-clockwise from +x (spec (2.2)).
     pub theta: f64,
+    /// Steering angle δ (rad), |δ| ≤ δM; > 0 steers left (κ = tan δ / l when driving forward).
     pub delta: f64,
 }
 
 impl Config {
+    /// The configuration (x, y, θ, δ) (m, m, rad, rad).
     pub const fn new(x: f64, y: f64, theta: f64, delta: f64) -> Self {
         Self { x, y, theta, delta }
     }
@@ -48,6 +53,7 @@ pub enum GoalMode {
 }
 
 impl GoalMode {
+    /// Whether a last path with direction `last` (+1 forward, −1 backward) satisfies the mode.
     pub fn allows(self, last: f64) -> bool {
         match self {
             GoalMode::Forward => last > 0.0,
@@ -60,11 +66,14 @@ impl GoalMode {
 /// h paths with alternating directions, the first one `first` (+1 forward, −1 backward).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Pattern {
+    /// Number of paths h (1 … [`super::MAX_PATHS`]); h − 1 cusps.
     pub h: usize,
+    /// Direction σ₁ of the first path: +1 forward, −1 backward.
     pub first: i8,
 }
 
 impl Pattern {
+    /// h paths starting in direction `first` (any negative value means −1, else +1).
     pub fn new(h: usize, first: i8) -> Self {
         Self { h, first: if first < 0 { -1 } else { 1 } }
     }
@@ -73,9 +82,11 @@ impl Pattern {
         let s = if i % 2 == 0 { self.first } else { -self.first };
         s as f64
     }
+    /// σᵢ for every path, in order.
     pub fn directions(&self) -> Vec<f64> {
         (0..self.h).map(|i| self.direction(i)).collect()
     }
+    /// σ_h, the direction of the last path.
     pub fn last(&self) -> f64 {
         self.direction(self.h - 1)
     }
@@ -108,9 +119,14 @@ impl Pattern {
 /// The interpolation data of one path: start and end of its spline, and (η_a, η_b).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PathData {
+    /// σᵢ: +1 forward, −1 backward.
     pub direction: f64,
+    /// Spline start (x, y, tangent angle, κ, κ̇, κ̈ = 0), in the spline's direction of travel:
+    /// tangent = car heading (+ π when backward), κ = σ tan δ / l.
     pub start: EndpointData,
+    /// Spline end, same conventions as `start`.
     pub end: EndpointData,
+    /// (η_a, η_b) = (η₁, η₂) of the simplified η³-spline (m), > 0 (η₃ … η₆ = 0).
     pub eta: [f64; 2],
 }
 

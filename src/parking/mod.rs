@@ -51,32 +51,41 @@ pub const MAX_PATHS: usize = 3;
 /// A previous result to start from: its direction pattern and z (Table 2.1 layout).
 #[derive(Debug, Clone, PartialEq)]
 pub struct WarmStart {
+    /// Direction σᵢ of each path (+1 forward, −1 backward, alternating), one per path (h ≤ 3).
     pub directions: Vec<f64>,
+    /// The optimiser's vector z ∈ R^{8h−4} in the Table 2.1 layout (see [`maneuver`]).
     pub z: Vec<f64>,
 }
 
 /// A parking request.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Request {
+    /// The vehicle: wheelbase, steering and curvature-rate bounds, body (default [`Car::default`]).
     pub car: Car,
     /// Obstacle polygons (convex or simple; non-convex ones are split).
     pub obstacles: Vec<Vec<[f64; 2]>>,
     /// Optional parking-area bounds (min corner, max corner) the body must stay inside.
     pub bounds: Option<([f64; 2], [f64; 2])>,
+    /// Start configuration q_A = (x, y, θ, δ) (m, m, rad, rad), rear-axle midpoint; |δ| ≤ δM.
     pub start: Config,
+    /// Goal configuration q_B = (x, y, θ, δ) (m, m, rad, rad); within [`MAX_DISTANCE`] of the start.
     pub goal: Config,
+    /// Direction the last path must have (spec §4.2; default [`GoalMode::Any`]).
     pub goal_mode: GoalMode,
     /// λ1, λ2, λ3 ≥ 0 (not all zero) of J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
     pub weights: [f64; 3],
     /// 1 … 3.
     pub max_paths: usize,
+    /// A previous result to re-plan from (skips the cold search when it still fits).
     pub warm_start: Option<WarmStart>,
+    /// Velocity, acceleration and jerk bounds used to time the maneuver ([`timing`]).
     pub speed: SpeedLimits,
     /// Body-point step of the optimiser's sampling (m).
     pub eps: f64,
     /// Body-point step of the verification (m); the verification also uses ≥ 10× the
     /// optimiser's samples.
     pub verify_eps: f64,
+    /// Budgets of the search (evaluations, work units, seeds); default [`Effort::default`].
     pub effort: Effort,
 }
 
@@ -119,28 +128,39 @@ pub struct Attempt {
 /// A verified maneuver.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Maneuver {
+    /// Number of paths h and the direction of the first (directions alternate at the cusps).
     pub pattern: Pattern,
     /// The optimal z (Table 2.1 layout).
     pub z: Vec<f64>,
+    /// Interpolation data (endpoints, η) of each path, in driving order.
     pub paths: Vec<PathData>,
+    /// The verified simplified η³-spline of each path (§4.3), in driving order.
     pub splines: Vec<EtaSpline>,
-    /// Indices on the verification grid.
+    /// κ_max = max |κ| over all paths (1/m) on the verification grid, ≤ κM (spec (2.7), (2.12)).
     pub kappa_max: f64,
+    /// κ̇_max = max |dκ/ds| over all paths (1/m²) on the verification grid, ≤ κ̇M
+    /// (spec (2.8), (2.13)).
     pub dkappa_max: f64,
+    /// s_tot, the summed arc length of all paths (m) (spec (2.9)).
     pub total_length: f64,
     /// J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
     pub cost: f64,
     /// Smallest separating-axis gap between the body and the scene on the verification grid
     /// (m); `None` when the scene has no obstacles and no bounds.
     pub clearance: Option<f64>,
+    /// Number of verification samples of each path (uniform in the spline parameter u).
     pub verify_samples: Vec<usize>,
     /// Largest body-point step of the verification grid (m).
     pub verify_eps: f64,
+    /// Objective evaluations the search spent (all patterns).
     pub evaluations: usize,
     /// Work units spent (see [`Effort::max_work`]); never more than the cap.
     pub work: u64,
+    /// Whether the result came from the request's warm start rather than the cold search.
     pub warm_started: bool,
+    /// Every pattern the search tried, in order, with its verdict.
     pub attempts: Vec<Attempt>,
+    /// The maneuver in time: minimum-time profile per path, stopping at cusps ([`timing`]).
     pub timing: Timing,
 }
 

@@ -13,9 +13,13 @@ use std::f64::consts::PI;
 /// A named scene.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Preset {
+    /// Stable identifier, e.g. "thesis-garage" (used by the playground and the tests).
     pub id: &'static str,
+    /// Display name.
     pub name: &'static str,
+    /// One sentence on where the scene comes from (which parts are placeholders).
     pub note: &'static str,
+    /// The ready-to-plan request.
     pub request: Request,
 }
 

@@ -20,18 +20,32 @@ pub enum Family {
     /// Parallel parking: the kerb-side gap between the two parked cars (bumper to bumper). The
     /// car starts in the lane beside the gap, side gap 0.8 m to the parked cars, heading +x,
     /// its rear axle `start_offset` ahead of the goal's.
-    Parallel { gap: f64 },
+    Parallel {
+        /// Gap between the parked cars, bumper to bumper (m).
+        gap: f64,
+    },
     /// Reversing into a perpendicular bay of width `bay` between two parked cars, from an aisle
     /// 6 m wide; the car starts in the aisle heading +x, rear axle at x = `start_offset`. Last
     /// move backward.
-    Perpendicular { bay: f64 },
+    Perpendicular {
+        /// Bay width between the two parked cars (m).
+        bay: f64,
+    },
     /// Nose-in into a garage `width` wide inside (depth: car length + 1 m) from a street
     /// `street` wide; the car starts in the street's middle heading +x at x = `start_offset`.
     /// Last move forward.
-    Garage { width: f64, street: f64 },
+    Garage {
+        /// Inside width of the garage (m).
+        width: f64,
+        /// Width of the street in front of it (m).
+        street: f64,
+    },
     /// A three-point turn between two kerbs `street` apart: from the right-hand half heading +x
     /// to the left-hand half heading −x, the body ending 2.5 m + `start_offset` further along.
-    ThreePointTurn { street: f64 },
+    ThreePointTurn {
+        /// Distance between the two kerbs (m).
+        street: f64,
+    },
 }
 
 impl Family {

@@ -43,15 +43,25 @@ pub type ProgressFn<'p> = dyn FnMut(&Progress) -> bool + 'p;
 
 /// Everything the objective needs.
 pub struct Context<'a, 'p> {
+    /// The vehicle (κM, κ̇M, body).
     pub car: &'a Car,
+    /// Obstacles and bounds, validated.
     pub scene: &'a Scene,
+    /// Start configuration q_A (m, m, rad, rad).
     pub start: Config,
+    /// Goal configuration q_B (m, m, rad, rad).
     pub goal: Config,
+    /// λ1, λ2, λ3 of J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot (spec (2.10)).
     pub weights: [f64; 3],
+    /// Sampling and margins of the optimiser's kernel.
     pub sampling: Sampling,
+    /// Start–goal midpoint (m, world frame): origin of the scaled cusp positions.
     pub center: DVec2,
+    /// R = start–goal distance + car length (m): unit of the scaled cusp positions and η.
     pub scale: f64,
+    /// Penalty weight μ = 100 (1 + J_ref) of the exact L1 penalty (J_ref = J at κM, κ̇M, R).
     pub mu: f64,
+    /// Objective evaluations so far.
     pub evaluations: usize,
     /// Evaluation cap of the whole search.
     pub limit: usize,
@@ -151,13 +161,19 @@ const REPORT_WORK: u64 = 1 << 22;
 /// A candidate after optimisation.
 #[derive(Debug, Clone)]
 pub struct Candidate {
+    /// The direction pattern optimised.
     pub pattern: Pattern,
+    /// The optimised z (Table 2.1 layout, physical units).
     pub z: Vec<f64>,
+    /// Penalised objective at z: J + μ·violation (`f64::MAX` when the search was stopped).
     pub f: f64,
+    /// The kernel's indices and constraint measures at z.
     pub metrics: Metrics,
 }
 
 impl<'a, 'p> Context<'a, 'p> {
+    /// A context with unlimited evaluation and work caps, no progress callback, centre and
+    /// scale R from the start and goal, and μ = 100 (1 + J_ref).
     pub fn new(car: &'a Car, scene: &'a Scene, start: Config, goal: Config, weights: [f64; 3], sampling: Sampling) -> Self {
         let a = DVec2::new(start.x, start.y);
         let b = DVec2::new(goal.x, goal.y);
@@ -209,6 +225,7 @@ impl<'a, 'p> Context<'a, 'p> {
         }
     }
 
+    /// The interpolation data of each path of pattern `p` for z ([`path_data`]).
     pub fn paths(&self, p: &Pattern, z: &[f64]) -> Vec<PathData> {
         path_data(self.car, &self.start, &self.goal, p, z)
     }
@@ -264,6 +281,8 @@ impl<'a, 'p> Context<'a, 'p> {
         (if f.is_finite() { f } else { f64::MAX }, m)
     }
 
+    /// z (physical) → scaled variables x: κ̇ / κ̇M, ln(η / R), cusp position relative to
+    /// `center` in units of R, Θ unchanged (rad), K / κM.
     pub fn to_x(&self, p: &Pattern, z: &[f64]) -> Vec<f64> {
         let mut x = z.to_vec();
         let (km, dkm, r) = (self.car.max_curvature(), self.car.max_curvature_rate, self.scale);
@@ -282,6 +301,8 @@ impl<'a, 'p> Context<'a, 'p> {
         x
     }
 
+    /// Scaled variables x → z (physical), the inverse of [`Context::to_x`], with ln(η / R)
+    /// clamped to [−6.9, 3] (η between 10⁻³ R and 20 R).
     pub fn to_z(&self, p: &Pattern, x: &[f64]) -> Vec<f64> {
         let mut z = x.to_vec();
         let (km, dkm, r) = (self.car.max_curvature(), self.car.max_curvature_rate, self.scale);

@@ -32,12 +32,15 @@ impl Default for SpeedLimits {
 pub struct Timing {
     /// Duration of each path (s); the car stops between them.
     pub durations: Vec<f64>,
+    /// Time since the start of the maneuver (s), increasing; one entry per sample.
     pub t: Vec<f64>,
     /// Signed speed of the rear axle (m/s): < 0 on backward paths.
     pub v: Vec<f64>,
     /// Distance travelled since the start (m).
     pub s: Vec<f64>,
+    /// Rear-axle midpoint x (m), world frame.
     pub x: Vec<f64>,
+    /// Rear-axle midpoint y (m), world frame.
     pub y: Vec<f64>,
     /// Car heading (rad), continuous.
     pub theta: Vec<f64>,
