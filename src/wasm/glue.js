@@ -10,7 +10,10 @@
 /** Marks a value that JSON cannot carry (`\u0001NaN`, `\u0001a function`, …). */
 const MARK = '\u0001';
 /** How many values the plain-data test visits before it gives up and marks instead. */
-const PLAIN_BUDGET = 1e5;
+const PLAIN_BUDGET = 1e6;
+/** Values nested deeper than this are refused before they are copied (serde_json reads at most
+ *  128 levels anyway). */
+const MAX_DEPTH = 200;
 /** Arrays and typed arrays longer than this are refused (as src/wasm/parse.rs says). */
 const MAX_ARRAY = 1e7;
 
@@ -27,14 +30,18 @@ export function copyOptions(value) {
   try {
     isPlain = plain(value);
   } catch (e) {
-    // A trap or getter that throws here is met again (and located) by the marking copy if
-    // `JSON.stringify` uses it too; the test itself decides nothing.
+    // A value too long or too deep is refused before any copy, whatever the caller's stack (a
+    // recursive copy of 4000 levels overflows when called from deep in a page's code). A trap
+    // or getter that throws here is met again (and located) by the copy if `JSON.stringify`
+    // uses it too: the test itself decides nothing.
     if (e === TOO_LONG) throw new RangeError('an array is too long to read');
+    if (e === TOO_DEEP) throw new RangeError('nested too deeply');
   }
   return isPlain ? JSON.stringify(value) : JSON.stringify(value, mark);
 }
 
 const TOO_LONG = Symbol('too long');
+const TOO_DEEP = Symbol('too deep');
 
 function mark(_key, v) {
   switch (typeof v) {
@@ -61,17 +68,23 @@ function mark(_key, v) {
   }
 }
 
-/** True when `JSON.stringify` copies `root` exactly as the marking copy would. */
+/**
+ * True when `JSON.stringify` copies `root` exactly as the marking copy would. Throws TOO_LONG
+ * or TOO_DEEP for what no copy should attempt (checked over the whole value, up to the budget).
+ */
 function plain(root) {
   const stack = [root];
+  const depths = [0];
   let budget = PLAIN_BUDGET;
+  let isPlain = true;
   const seen = new Set();
   while (stack.length > 0) {
     const v = stack.pop();
+    const depth = depths.pop();
     if (--budget < 0) return false;
     switch (typeof v) {
       case 'number':
-        if (v - v !== 0) return false;
+        if (v - v !== 0) isPlain = false;
         continue;
       case 'string':
       case 'boolean':
@@ -80,26 +93,41 @@ function plain(root) {
       case 'object':
         break;
       default:
-        return false;
+        isPlain = false;
+        continue;
     }
     if (v === null) continue;
-    // An object met twice (a cycle, or shared) is left to the marking copy.
-    if (seen.has(v)) return false;
+    if (depth > MAX_DEPTH) throw TOO_DEEP;
+    // An object met twice (a cycle, or shared) is left to the marking copy, and not entered
+    // again.
+    if (seen.has(v)) {
+      isPlain = false;
+      continue;
+    }
     seen.add(v);
-    if (typeof v.toJSON === 'function') return false;
+    if (typeof v.toJSON === 'function' || ArrayBuffer.isView(v)) {
+      isPlain = false;
+      continue;
+    }
     if (Array.isArray(v)) {
       // A sparse array can be billions of holes long: refuse it before copying it.
       if (v.length > MAX_ARRAY) throw TOO_LONG;
       if (v.length > budget) return false;
-      for (let i = 0; i < v.length; i++) stack.push(v[i]);
+      for (let i = 0; i < v.length; i++) {
+        stack.push(v[i]);
+        depths.push(depth + 1);
+      }
     } else {
       const proto = Object.getPrototypeOf(v);
-      if (proto !== Object.prototype && proto !== null) return false;
+      if (proto !== Object.prototype && proto !== null) isPlain = false;
       const keys = Object.keys(v);
-      for (let i = 0; i < keys.length; i++) stack.push(v[keys[i]]);
+      for (let i = 0; i < keys.length; i++) {
+        stack.push(v[keys[i]]);
+        depths.push(depth + 1);
+      }
     }
   }
-  return true;
+  return isPlain;
 }
 
 // ---- results ---------------------------------------------------------------------------------

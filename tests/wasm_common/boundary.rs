@@ -76,7 +76,16 @@ fn deep_nesting_long_strings_and_odd_types_give_short_clear_messages() {
     Reflect::set(&o, &"radius".into(), &deep).expect("set");
     let e = wasm::dubins_path(o).expect_err("deep");
     assert_eq!(kind(&e), "invalid-input");
-    assert_eq!(message(e), "options.radius: expected a finite number, got an array");
+    // Refused before any copy, so the message does not depend on the caller's stack (a copy of
+    // 4000 levels overflows when called from deep in a page's code).
+    assert_eq!(message(e), "options.radius: nested too deeply");
+    // 150 levels are copied, and then refused by their type.
+    let deep = Function::new_no_args("let v = 1; for (let i = 0; i < 150; i++) v = [v]; return v;")
+        .call0(&JsValue::UNDEFINED)
+        .expect("nested");
+    let o = js(PATH);
+    Reflect::set(&o, &"radius".into(), &deep).expect("set");
+    assert_eq!(message(wasm::dubins_path(o).expect_err("deep")), "options.radius: expected a finite number, got an array");
 
     // A 300,000-character string is described by its type, never echoed.
     let long = "x".repeat(300_000);
@@ -221,4 +230,47 @@ fn a_symbol_or_a_function_is_never_taken_as_not_given() {
     }
     // `undefined` still means "not given".
     assert!(wasm::dubins_path(with_value(PATH, &["samples"], "undefined")).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn the_one_call_copy_and_the_result_tape_give_the_plain_result() {
+    // The options copy (glue.js) takes one JSON.stringify for plain data and the marking copy
+    // otherwise; the result is rebuilt from one tape. Whatever path a value takes, the result
+    // must be the same as for plain options.
+    let plain = wasm::dubins_path(js(PATH)).expect("plain");
+    let length = num(&plain, "length");
+    // A forwarding Proxy, a throwing getPrototypeOf trap (JSON.stringify never calls it), and
+    // one object shared by two fields.
+    let forwarding = Proxy::new(&js(r#"{"x":4,"y":4,"theta":1.5707963267948966}"#), &Object::new());
+    let handler = Object::new();
+    Reflect::set(&handler, &"getPrototypeOf".into(), &Function::new_no_args("throw new Error('never read')")).expect("set");
+    let trapped = Proxy::new(&js(r#"{"x":0,"y":0,"theta":0}"#), &handler);
+    for (field, value) in [("goal", JsValue::from(forwarding)), ("start", JsValue::from(trapped))] {
+        let o = js(PATH);
+        Reflect::set(&o, &field.into(), &value).expect("set");
+        let r = wasm::dubins_path(o).unwrap_or_else(|e| panic!("{field}: {}", message(e)));
+        assert_eq!(num(&r, "length"), length, "{field}");
+    }
+    let shared = js(r#"{"x":1,"y":2,"theta":0.5}"#);
+    let o = js(PATH);
+    Reflect::set(&o, &"start".into(), &shared).expect("set");
+    Reflect::set(&o, &"goal".into(), &shared).expect("set");
+    assert!(num(&wasm::dubins_path(o).expect("shared object"), "length").abs() < 1e-9);
+    // A setter someone put on Object.prototype under a result key is never called: the key is
+    // still an own property of the result.
+    let pollute = Function::new_no_args(
+        "Object.defineProperty(Object.prototype, 'length', { set() { throw new Error('polluted'); }, configurable: true });",
+    );
+    pollute.call0(&JsValue::UNDEFINED).expect("pollute");
+    let r = wasm::dubins_path(js(PATH));
+    Function::new_no_args("delete Object.prototype.length;").call0(&JsValue::UNDEFINED).expect("clean");
+    let r = r.expect("a polluted prototype");
+    let own = Reflect::get_own_property_descriptor(r.unchecked_ref::<Object>(), &"length".into()).expect("descriptor");
+    assert!(!own.is_undefined(), "length is an own property");
+    assert_eq!(num(&r, "length"), length);
+    // Samples are Float64Arrays of the requested length, with the path's ends.
+    let r = wasm::dubins_path(with_value(PATH, &["samples"], "200")).expect("200 samples");
+    let x = get(&r, "x").dyn_into::<js_sys::Float64Array>().expect("Float64Array").to_vec();
+    assert_eq!(x.len(), 200);
+    assert!(x[0].abs() < 1e-12 && (x[199] - 4.0).abs() < 1e-9, "{} … {}", x[0], x[199]);
 }
