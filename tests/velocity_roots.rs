@@ -122,18 +122,7 @@ fn fast_isolation_finds_known_roots_including_near_double_ones() {
         assert!(covered(&c, &reference, &f) && covered(&c, &f, &reference), "{c:?}: reference {reference:?}, fast {f:?}");
         // Every true real root is found: simple well-separated ones to 1e-9, clustered ones
         // (near-multiple roots) to their attainable accuracy.
-        for (k, &x) in real.iter().enumerate() {
-            let near = real.iter().enumerate().filter(|&(m, &y)| m != k && (x - y).abs() < 1e-2).count()
-                + 2 * complex.iter().filter(|&&(re, im)| (x - re).abs() < 1e-2 && im < 1e-2).count();
-            // Forward error bound of a computed simple root: rounding level · Σ|c_i||x|^i / |p'(x)|,
-            // with p'(x) from the factored form (exact).
-            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
-            let dp = lead.abs()
-                * real.iter().enumerate().filter(|&(m, _)| m != k).map(|(_, &y)| (x - y).abs()).product::<f64>()
-                * complex.iter().map(|&(re, im)| (x - re).powi(2) + im * im).product::<f64>();
-            let tol = cluster_tol(near).max(1e3 * f64::EPSILON * mag / dp / (1.0 + x.abs()));
-            assert!(f.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {f:?}");
-        }
+        assert_every_root_found(i, &c, lead, &real, &complex, &f);
         // No invented roots: each found root is near a true real root (or a near-real pair).
         for &y in &f {
             let cnt = real.iter().filter(|&&x| (x - y).abs() < 1e-2).count()
@@ -252,16 +241,7 @@ fn closed_form_quartic_finds_the_roots_the_isolation_finds() {
             }
             continue;
         }
-        for (k, &x) in real.iter().enumerate() {
-            let near = real.iter().enumerate().filter(|&(m, &y)| m != k && (x - y).abs() < 1e-2).count()
-                + 2 * complex.iter().filter(|&&(re, im)| (x - re).abs() < 1e-2 && im < 1e-2).count();
-            let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
-            let dp = lead.abs()
-                * real.iter().enumerate().filter(|&(m, _)| m != k).map(|(_, &y)| (x - y).abs()).product::<f64>()
-                * complex.iter().map(|&(re, im)| (x - re).powi(2) + im * im).product::<f64>();
-            let tol = cluster_tol(near).max(1e3 * f64::EPSILON * mag / dp / (1.0 + x.abs()));
-            assert!(closed.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {closed:?}");
-        }
+        assert_every_root_found(i, &c, lead, &real, &complex, &closed);
     }
     assert!(declined[0] < 200 && declined[1] < 200 && declined[3] < 10_000, "declined {declined:?}");
     assert!(declined[4] > 19_000, "exact double roots are declined: {declined:?}");
@@ -272,5 +252,22 @@ fn closed_form_quartic_finds_the_roots_the_isolation_finds() {
     assert_eq!(n, 4);
     for (a, b) in q.iter().zip([1.0, 2.0, 3.0, 4.0]) {
         assert!((a - b).abs() < 1e-13, "{q:?}");
+    }
+}
+
+/// Every true real root of `c` (= `lead` · Π over `real` and the `complex` pairs) is in
+/// `found`: simple well-separated ones to their forward error bound (rounding level ·
+/// Σ|c_i||x|^i / |p'(x)|, with p'(x) from the factored form, exact), clustered ones (near-multiple
+/// roots) to their attainable accuracy.
+fn assert_every_root_found(i: usize, c: &[f64], lead: f64, real: &[f64], complex: &[(f64, f64)], found: &[f64]) {
+    for (k, &x) in real.iter().enumerate() {
+        let near = real.iter().enumerate().filter(|&(m, &y)| m != k && (x - y).abs() < 1e-2).count()
+            + 2 * complex.iter().filter(|&&(re, im)| (x - re).abs() < 1e-2 && im < 1e-2).count();
+        let mag: f64 = c.iter().enumerate().map(|(m, cm)| cm.abs() * x.abs().powi(m as i32)).sum();
+        let dp = lead.abs()
+            * real.iter().enumerate().filter(|&(m, _)| m != k).map(|(_, &y)| (x - y).abs()).product::<f64>()
+            * complex.iter().map(|&(re, im)| (x - re).powi(2) + im * im).product::<f64>();
+        let tol = cluster_tol(near).max(1e3 * f64::EPSILON * mag / dp / (1.0 + x.abs()));
+        assert!(found.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {found:?}");
     }
 }

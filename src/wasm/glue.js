@@ -150,8 +150,12 @@ export function decode(tape) {
   const text = () => {
     const n = tape[i++];
     let s = '';
-    for (let j = 0; j < n; j += 4096) {
-      s += String.fromCharCode.apply(null, tape.subarray(i + j, i + Math.min(n, j + 4096)));
+    if (n <= 64) {
+      for (let j = 0; j < n; j++) s += String.fromCharCode(tape[i + j]);
+    } else {
+      for (let j = 0; j < n; j += 4096) {
+        s += String.fromCharCode.apply(null, tape.subarray(i + j, i + Math.min(n, j + 4096)));
+      }
     }
     i += n;
     return s;

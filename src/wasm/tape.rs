@@ -5,18 +5,18 @@
 //! Each value is a tag and its payload (the tags are those of `glue.js`):
 //! - `NULL`, `FALSE`, `TRUE`; `NUM x` (finite; a non-finite number is `NULL`);
 //! - `STR n c₁…cₙ` (UTF-16 code units), `KEY id` (a static string: a struct field or an enum
-//!   variant, numbered once per instance and sent once with `addKey`);
+//!   variant, or a short string; numbered once per instance and sent once with `addKey`);
 //! - `F64 n x₁…xₙ` ([`Samples`](super::to_js::Samples): a `Float64Array`), `U8 n b₁…bₙ`
 //!   (bytes: a `Uint8Array`);
 //! - `ARR n v₁…vₙ`; `OBJ n (k v)…` where `k ≥ 0` is a key id and `k = −1` is followed by the
-//!   key's text (`n c₁…cₙ`, for map keys).
+//!   key's text (`n c₁…cₙ`, for long map keys).
 //!
 //! The mapping is the one of the API conventions (see `to_js`): absent optional fields, `null`
 //! for "no value", external enum tagging (`{ variant: data }`).
 
 use super::to_js::{SerError, SAMPLES};
 use serde::ser::{self, Serialize};
-use std::cell::RefCell;
+use std::cell::{Cell, RefCell};
 use std::collections::HashMap;
 use wasm_bindgen::prelude::*;
 
@@ -39,23 +39,60 @@ const U8: f64 = 7.0;
 const ARR: f64 = 8.0;
 const OBJ: f64 = 9.0;
 
+/// Short strings (word names, statuses, map keys such as "LSL") are numbered like the static
+/// keys, so that they cross once per instance: at most this many, of at most this many bytes.
+const MAX_TEXTS: usize = 4096;
+const MAX_TEXT_LEN: usize = 32;
+
 thread_local! {
     /// The static strings already sent to JS, by address and length.
     static KEYS: RefCell<HashMap<(usize, usize), u32>> = RefCell::new(HashMap::new());
+    /// The short strings already sent to JS.
+    static TEXTS: RefCell<HashMap<String, u32>> = RefCell::new(HashMap::new());
+    /// The next id (static keys and short strings share one numbering).
+    static NEXT: Cell<u32> = const { Cell::new(0) };
     /// The tape, kept between calls so that its memory is reused.
     static TAPE: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+}
+
+/// A new id for `text`, sent to JS.
+fn send(text: &str) -> Result<u32, SerError> {
+    let id = NEXT.with(|n| n.replace(n.get() + 1));
+    add_key(id, text).map_err(|_| SerError("a key could not be sent".into()))?;
+    Ok(id)
 }
 
 /// The id of a static string, sending it to JS the first time.
 fn key_id(k: &'static str) -> Result<f64, SerError> {
     KEYS.with(|keys| {
         let mut keys = keys.borrow_mut();
-        let n = keys.len();
-        let id = *keys.entry((k.as_ptr() as usize, k.len())).or_insert(n as u32);
-        if id as usize == n {
-            add_key(id, k).map_err(|_| SerError("a key could not be sent".into()))?;
+        let at = (k.as_ptr() as usize, k.len());
+        if let Some(&id) = keys.get(&at) {
+            return Ok(f64::from(id));
         }
+        let id = send(k)?;
+        keys.insert(at, id);
         Ok(f64::from(id))
+    })
+}
+
+/// The id of a short string (sent to JS the first time), or `None` for a long one or when the
+/// table is full: it is then written as text.
+fn text_id(s: &str) -> Result<Option<f64>, SerError> {
+    if s.len() > MAX_TEXT_LEN {
+        return Ok(None);
+    }
+    TEXTS.with(|texts| {
+        let mut texts = texts.borrow_mut();
+        if let Some(&id) = texts.get(s) {
+            return Ok(Some(f64::from(id)));
+        }
+        if texts.len() >= MAX_TEXTS {
+            return Ok(None);
+        }
+        let id = send(s)?;
+        texts.insert(s.to_string(), id);
+        Ok(Some(f64::from(id)))
     })
 }
 
@@ -153,8 +190,13 @@ impl<'a, 'b> ser::Serializer for &'b mut Tape<'a> {
         self.serialize_str(v.encode_utf8(&mut [0; 4]))
     }
     fn serialize_str(self, v: &str) -> Result<(), SerError> {
-        self.0.push(STR);
-        self.text(v);
+        match text_id(v)? {
+            Some(id) => self.0.extend([KEY, id]),
+            None => {
+                self.0.push(STR);
+                self.text(v);
+            }
+        }
         Ok(())
     }
     fn serialize_bytes(self, v: &[u8]) -> Result<(), SerError> {
@@ -306,8 +348,13 @@ impl ser::SerializeMap for Seq<'_, '_> {
     fn serialize_key<T: Serialize + ?Sized>(&mut self, k: &T) -> Result<(), SerError> {
         // A map key is written as text (`−1 n c₁…cₙ`): only strings are keys in JS.
         let text = k.serialize(KeyText)?;
-        self.tape.0.push(-1.0);
-        self.tape.text(&text);
+        match text_id(&text)? {
+            Some(id) => self.tape.0.push(id),
+            None => {
+                self.tape.0.push(-1.0);
+                self.tape.text(&text);
+            }
+        }
         Ok(())
     }
     fn serialize_value<T: Serialize + ?Sized>(&mut self, v: &T) -> Result<(), SerError> {
