@@ -274,3 +274,92 @@ fn the_one_call_copy_and_the_result_tape_give_the_plain_result() {
     assert_eq!(x.len(), 200);
     assert!(x[0].abs() < 1e-12 && (x[199] - 4.0).abs() < 1e-9, "{} … {}", x[0], x[199]);
 }
+
+/// The JS half of the boundary (`src/wasm/glue.js`), called directly: this test crate gets its
+/// own instance of the module, so the ids it sends do not touch the library's.
+mod glue {
+    use wasm_bindgen::prelude::*;
+
+    #[wasm_bindgen(module = "/src/wasm/glue.js")]
+    extern "C" {
+        #[wasm_bindgen(catch, js_name = copyOptions)]
+        pub fn test_copy_options(value: &JsValue) -> Result<JsValue, JsValue>;
+        #[wasm_bindgen(catch, js_name = addKey)]
+        pub fn test_add_key(id: u32, text: &str) -> Result<(), JsValue>;
+        #[wasm_bindgen(catch, js_name = decode)]
+        pub fn test_decode(tape: &[f64]) -> Result<JsValue, JsValue>;
+    }
+}
+
+/// `copyOptions` of a JS expression, as text (or the message of what it threw).
+fn copied(expr: &str) -> Result<String, String> {
+    let v = Function::new_no_args(&format!("return {expr};")).call0(&JsValue::UNDEFINED).expect(expr);
+    glue::test_copy_options(&v)
+        .map(|t| t.as_string().expect("a string"))
+        .map_err(|e| Reflect::get(&e, &"message".into()).ok().and_then(|m| m.as_string()).unwrap_or_default())
+}
+
+#[wasm_bindgen_test]
+fn copy_options_marks_what_json_would_lose_and_refuses_what_no_copy_should_try() {
+    // Plain data: exactly JSON.stringify.
+    assert_eq!(copied(r#"({ a: 1.5, b: [1, 2], c: { d: "x", e: true } })"#).unwrap(), r#"{"a":1.5,"b":[1,2],"c":{"d":"x","e":true}}"#);
+    // `undefined` is "not given", as in JSON.
+    assert_eq!(copied("({ a: undefined, b: 1 })").unwrap(), r#"{"b":1}"#);
+    // Non-finite numbers, functions, symbols and BigInts are marked, not turned into null or dropped.
+    assert_eq!(
+        copied("({ a: NaN, b: Infinity, c: -Infinity, d: () => 1, e: Symbol('s'), f: 1n })").unwrap(),
+        "{\"a\":\"\\u0001NaN\",\"b\":\"\\u0001Infinity\",\"c\":\"\\u0001-Infinity\",\"d\":\"\\u0001a function\",\"e\":\"\\u0001a symbol\",\"f\":\"\\u0001a BigInt\"}"
+    );
+    // Typed arrays become arrays; one whose iterator throws is marked.
+    assert_eq!(copied("({ eta: new Float64Array([11, 12.5]) })").unwrap(), r#"{"eta":[11,12.5]}"#);
+    let broken = "(() => { const a = new Float64Array(2); a[Symbol.iterator] = () => { throw new Error('no'); }; return { eta: a }; })()";
+    assert_eq!(copied(broken).unwrap(), "{\"eta\":\"\\u0001a typed array that could not be read\"}");
+    // A shared object is copied twice, as JSON does.
+    assert_eq!(copied("(() => { const p = { x: 1 }; return { a: p, b: p }; })()").unwrap(), r#"{"a":{"x":1},"b":{"x":1}}"#);
+    // A throwing getPrototypeOf trap (JSON never calls it) changes nothing.
+    assert_eq!(copied("({ p: new Proxy({ x: 2 }, { getPrototypeOf() { throw new Error('t'); } }) })").unwrap(), r#"{"p":{"x":2}}"#);
+    // What no copy should attempt is refused up front, whatever the caller's stack.
+    assert_eq!(copied("(() => { let v = 1; for (let i = 0; i < 4000; i++) v = [v]; return { r: v }; })()").unwrap_err(), "nested too deeply");
+    assert_eq!(copied("({ a: new Array(2 ** 32 - 1) })").unwrap_err(), "an array is too long to read");
+    // A cycle and a throwing getter come back as the exception JSON.stringify threw.
+    assert!(copied("(() => { const o = {}; o.self = o; return o; })()").unwrap_err().contains("circular"));
+    assert_eq!(copied("({ get x() { throw new Error('boom'); } })").unwrap_err(), "boom");
+}
+
+#[wasm_bindgen_test]
+fn decode_rebuilds_each_tape_value_and_refuses_a_corrupt_tape() {
+    use js_sys::{Array, Float64Array, Uint8Array};
+    // Ids far above any the tests' own serializer would use.
+    glue::test_add_key(100_000, "length").expect("addKey");
+    glue::test_add_key(100_001, "LSL").expect("addKey");
+    // { length: 2.5, word: "LSL", x: Float64Array [1, 2], ok: true, none: null, flags: Uint8Array [1, 0],
+    //   parts: [3, "ab"], "long key": false }
+    let tape = [
+        9.0, 8.0,
+        100_000.0, 3.0, 2.5,
+        -1.0, 4.0, 119.0, 111.0, 114.0, 100.0, 5.0, 100_001.0,
+        -1.0, 1.0, 120.0, 6.0, 2.0, 1.0, 2.0,
+        -1.0, 2.0, 111.0, 107.0, 2.0,
+        -1.0, 4.0, 110.0, 111.0, 110.0, 101.0, 0.0,
+        -1.0, 5.0, 102.0, 108.0, 97.0, 103.0, 115.0, 7.0, 2.0, 1.0, 0.0,
+        -1.0, 5.0, 112.0, 97.0, 114.0, 116.0, 115.0, 8.0, 2.0, 3.0, 3.0, 4.0, 2.0, 97.0, 98.0,
+        -1.0, 8.0, 108.0, 111.0, 110.0, 103.0, 32.0, 107.0, 101.0, 121.0, 1.0,
+    ];
+    let v = glue::test_decode(&tape).expect("decode");
+    assert_eq!(num(&v, "length"), 2.5);
+    assert_eq!(get(&v, "word").as_string().as_deref(), Some("LSL"));
+    let x = get(&v, "x").dyn_into::<Float64Array>().expect("Float64Array");
+    assert_eq!(x.to_vec(), vec![1.0, 2.0]);
+    // A copy, not a view of the tape.
+    assert_eq!(x.buffer().byte_length(), 16);
+    assert_eq!(get(&v, "ok"), JsValue::TRUE);
+    assert!(get(&v, "none").is_null());
+    assert_eq!(get(&v, "flags").dyn_into::<Uint8Array>().expect("Uint8Array").to_vec(), vec![1, 0]);
+    let parts: Array = get(&v, "parts").dyn_into().expect("array");
+    assert_eq!(parts.get(0).as_f64(), Some(3.0));
+    assert_eq!(parts.get(1).as_string().as_deref(), Some("ab"));
+    assert_eq!(get(&v, "long key"), JsValue::FALSE);
+    // An unknown tag is an error, never a half-built value.
+    let e = glue::test_decode(&[9.0, 1.0, 100_000.0, 42.0]).expect_err("corrupt");
+    assert!(message(e).contains("corrupt result tape"));
+}
