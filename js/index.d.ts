@@ -19,10 +19,12 @@ export function call<N extends Name>(name: N, options: OptionsOf<N>):
   | { ok: true; value: ResultOf<N>; ms: number }
   | { ok: false; error: Error & { kind?: 'invalid-input' | 'infeasible' | 'numerical' }; ms: number };
 
-/** A planner kept for repeated calls: fixed options merged with each call's changes. */
+/** A planner kept for repeated calls: fixed options merged with each call's changes. With
+ *  `reuse` (dubinsPath, dubinsAirplane, eta3Spline, planVelocity), each call writes its result
+ *  into the previous one (same object, same Float64Arrays while the sample count stays). */
 export interface Planner<N extends Name> {
   readonly options: Partial<OptionsOf<N>>;
   set(changes: Partial<OptionsOf<N>>): this;
   plan(changes?: Partial<OptionsOf<N>>): ResultOf<N>;
 }
-export function planner<N extends Name>(name: N, base?: Partial<OptionsOf<N>>): Planner<N>;
+export function planner<N extends Name>(name: N, base?: Partial<OptionsOf<N>>, settings?: { reuse?: boolean }): Planner<N>;

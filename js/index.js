@@ -4,9 +4,18 @@
 //
 // The raw exports already read their options strictly and safely (a copy through a catching
 // JSON.stringify, parsed in Rust), so this layer adds only what JS users want on top:
-// one idempotent `load`, a never-throwing `call` for pages, and planner objects that keep
-// fixed options for repeated calls.
+// one idempotent `load`, a never-throwing `call` for pages, planner objects that keep fixed
+// options for repeated calls (and can write each result into the previous one), and a fast
+// path (./fast.js) for the calls a page makes on every drag: `dubinsPath`, `dubinsAirplane`,
+// `eta3Spline` and `planVelocity` pass their numbers straight to wasm and read the result
+// from wasm memory, with the raw exports' results and errors.
 import init, * as raw from './kinolab.js';
+import * as fast from './fast.js';
+
+export { dubinsPath, dubinsAirplane, eta3Spline, planVelocity } from './fast.js';
+
+/** The planners as this layer offers them: the raw exports, with the fast ones in their place. */
+const api = { ...raw, ...fast };
 
 let loading = null;
 
@@ -26,7 +35,7 @@ export function load(source) {
  * @returns {{ ok: true, value: any, ms: number } | { ok: false, error: Error, ms: number }}
  */
 export function call(name, options) {
-  const fn = raw[name];
+  const fn = api[name];
   if (typeof fn !== 'function') throw new Error(`kinolab has no function ${name}`);
   const t0 = performance.now();
   try {
@@ -44,18 +53,30 @@ export function call(name, options) {
  * const dubins = planner('dubinsPath', { radius: 1, samples: 200 });
  * dubins.plan({ start, goal }).length;
  * ```
+ * With `{ reuse: true }` (for `dubinsPath`, `dubinsAirplane`, `eta3Spline`, `planVelocity`),
+ * each call writes its result into the previous one: the same object, its numbers and
+ * `Float64Array`s overwritten (new arrays only when the sample count changes), so that a drag
+ * allocates almost nothing. Copy what you keep (`r.x.slice()`). After an error the previous
+ * result is left as it was; a call the fast path does not take returns a new object.
  */
-export function planner(name, base = {}) {
-  const fn = raw[name];
+export function planner(name, base = {}, { reuse = false } = {}) {
+  const fn = api[name];
   if (typeof fn !== 'function') throw new Error(`kinolab has no function ${name}`);
+  const into = reuse && Object.hasOwn(fast, name);
   let options = { ...base };
+  let last = null;
   return {
     /** The options the next call starts from. */
     get options() { return options; },
     /** Change the kept options. */
     set(changes) { options = merge(options, changes); return this; },
     /** Plan with the kept options and `changes` (not kept); throws the core's `Error`. */
-    plan(changes) { return fn(changes ? merge(options, changes) : options); },
+    plan(changes) {
+      const o = changes ? merge(options, changes) : options;
+      if (!into) return fn(o);
+      last = fn(o, last);
+      return last;
+    },
   };
 }
 

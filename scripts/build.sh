@@ -26,7 +26,7 @@ gz=$(gzip -9 -c pkg/kinolab_bg.wasm | wc -c)
 printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes (%s before wasm-opt), %s bytes gzipped\n' "$size" "$raw" "$gz"
 
 # The JS layer above the raw exports (what pages and users import).
-cp js/index.js js/index.d.ts pkg/
+cp js/index.js js/fast.js js/index.d.ts pkg/
 
 # ---- pkg/ as an npm package ---------------------------------------------------------------------
 version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -n 1)
@@ -59,7 +59,7 @@ cat > pkg/package.json <<EOF
     "./kinolab_bg.wasm": "./kinolab_bg.wasm",
     "./package.json": "./package.json"
   },
-  "files": ["index.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "snippets", "README.md"],
+  "files": ["index.js", "fast.js", "index.d.ts", "kinolab.js", "kinolab_bg.wasm", "kinolab.d.ts", "kinolab_bg.wasm.d.ts", "node.js", "snippets", "README.md"],
   "sideEffects": ["./node.js"]
 }
 EOF

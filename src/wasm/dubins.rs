@@ -1,6 +1,6 @@
 //! `dubinsPath`, `dubinsAirplane`.
 
-use super::parse;
+use super::{fast, parse};
 use super::to_js::{to_js, Samples};
 use crate::dubins::{self, plan_airplane, AirplaneRequest, Family, HelixStyle, MediumMode, Method, Segment, MAX_SAMPLES};
 use crate::error::check;
@@ -226,17 +226,63 @@ pub fn dubins_path(
     #[wasm_bindgen(unchecked_param_type = "DubinsPathOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
     let o: DubinsPathOptions = parse(options)?;
+    to_js(&path_result(&o)?)
+}
+
+fn path_result(o: &DubinsPathOptions) -> Result<DubinsPathResult, crate::Error> {
     check::count("samples", o.samples, 2, MAX_SAMPLES)?;
     let p = dubins::shortest(o.start, o.goal, o.radius)?;
     let words = dubins::all_words(o.start, o.goal, o.radius)?.iter().map(|w| (w.word.as_str(), w.length())).collect();
     let smp = p.sample_uniform(o.samples);
-    to_js(&DubinsPathResult {
+    Ok(DubinsPathResult {
         length: p.length(),
         word: p.word.as_str(),
         segments: segments(&p.segments),
         params: p.params(),
         words,
         s: smp.s.into(), x: smp.x.into(), y: smp.y.into(), theta: smp.theta.into(), kappa: smp.kappa.into(),
+    })
+}
+
+impl DubinsPathResult {
+    /// The fast path's layout (read by `dubinsPath` in js/fast.js): length, word, the three
+    /// segments (kind, length, radius), params, the word count and (word, length) pairs, then
+    /// s, x, y, theta and kappa, `samples` each.
+    fn write_fast(&self, b: &mut Vec<f64>) -> Result<(), crate::Error> {
+        b.extend([self.length, fast::label(self.word)?]);
+        write_segments(b, &self.segments)?;
+        b.extend(self.params);
+        b.push(self.words.len() as f64);
+        for (w, l) in &self.words {
+            b.extend([fast::label(w)?, *l]);
+        }
+        for v in [&self.s, &self.x, &self.y, &self.theta, &self.kappa] {
+            b.extend_from_slice(&v.0);
+        }
+        Ok(())
+    }
+}
+
+/// Segments as their count, then (kind, length, radius) each.
+fn write_segments(b: &mut Vec<f64>, segs: &[DubinsSegment]) -> Result<(), crate::Error> {
+    b.push(segs.len() as f64);
+    for s in segs {
+        b.extend([fast::label(s.kind)?, s.length, s.radius]);
+    }
+    Ok(())
+}
+
+/// `dubinsPath` with numbers (the JS layer's fast path, src/wasm/fast.rs). Input area: the
+/// start and goal poses (x, y, θ), the radius and the sample count (NaN: the default). The
+/// result buffer's address, or 0.
+#[wasm_bindgen(js_name = dubinsPathFast)]
+pub fn dubins_path_fast() -> usize {
+    let [sx, sy, st, gx, gy, gt, radius, samples] = fast::input();
+    fast::finish(|b| {
+        let samples = fast::count(samples, default_path_samples(), 2, MAX_SAMPLES).filter(|_| fast::finite(&[sx, sy, st, gx, gy, gt, radius]));
+        let Some(samples) = samples else { return Err(crate::Error::invalid("")) };
+        let o = DubinsPathOptions { start: Pose::new(sx, sy, st), goal: Pose::new(gx, gy, gt), radius, samples };
+        path_result(&o)?.write_fast(b)
     })
 }
 
@@ -323,8 +369,12 @@ pub fn dubins_airplane(
     #[wasm_bindgen(unchecked_param_type = "DubinsAirplaneOptions")] options: JsValue,
 ) -> Result<JsValue, JsValue> {
     let o: DubinsAirplaneOptions = parse(options)?;
+    to_js(&airplane_result(&o)?)
+}
+
+fn airplane_result(o: &DubinsAirplaneOptions) -> Result<DubinsAirplaneResult, crate::Error> {
     check::count("samples", o.samples, 2, MAX_SAMPLES)?;
-    let req = airplane_request(&o)?;
+    let req = airplane_request(o)?;
     let p = plan_airplane(&req)?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
     let fw = p.fixed_wing(airspeed)?;
@@ -334,7 +384,7 @@ pub fn dubins_airplane(
     let (delta, rho, v) = (p.shortest_length, req.radius, req.speed);
     let (method, family) = method_label(&p.method);
     let smp = p.sample(o.samples);
-    to_js(&DubinsAirplaneResult {
+    Ok(DubinsAirplaneResult {
         duration: p.duration,
         ground_length: p.ground_length,
         regime: p.regime.as_str(),
@@ -367,5 +417,73 @@ pub fn dubins_airplane(
             flight_path_angle: fw.flight_path_angle,
         },
         t: smp.t.into(), x: smp.x.into(), y: smp.y.into(), z: smp.z.into(), theta: smp.theta.into(),
+    })
+}
+
+impl DubinsAirplaneResult {
+    /// The fast path's layout (read by `dubinsAirplane` in js/fast.js), the fields in their
+    /// order: numbers as they are, booleans 0/1, labels as ids, options as `[0]` or `[1, v]`,
+    /// segments as in [`write_segments`], the gap as `[0]` or `[1, lMax, l2]`, then t, x, y, z
+    /// and theta, `samples` each.
+    fn write_fast(&self, b: &mut Vec<f64>) -> Result<(), crate::Error> {
+        b.extend([self.duration, self.ground_length, fast::label(self.regime)?, self.climb]);
+        b.extend([f64::from(u8::from(self.saturated)), self.rate_limit, self.flight_path_angle]);
+        write_segments(b, &self.segments)?;
+        b.push(f64::from(self.helix_turns));
+        fast::push_opt(b, self.helix_radius);
+        match &self.gap {
+            Some(g) => b.extend([1.0, g.l_max, g.l2]),
+            None => b.push(0.0),
+        }
+        b.push(fast::label(&self.method)?);
+        fast::push_opt(b, self.family.as_deref().map(fast::label).transpose()?);
+        fast::push_opt(b, self.family_parameter);
+        b.extend([self.shortest_length, fast::label(self.shortest_word)?, self.required_length, self.lower_bound, self.bending]);
+        let t = &self.thresholds;
+        b.extend([t.climb_low, t.climb_high, t.sink_low, t.sink_high]);
+        let f = &self.fixed_wing;
+        b.extend([f.airspeed, f.length3d, f.duration, f.flight_path_angle]);
+        for v in [&self.t, &self.x, &self.y, &self.z, &self.theta] {
+            b.extend_from_slice(&v.0);
+        }
+        Ok(())
+    }
+}
+
+/// `dubinsAirplane` with numbers (the JS layer's fast path, src/wasm/fast.rs). Input area:
+/// the poses (x, y, z, θ), radius, speed, climb rate, sink rate (NaN: not given), helix
+/// (0 "single", 1 "owen"), medium (0 "smoothest", 1 "first"), prefer (the label id of an
+/// earlier result's family, NaN: none), warm start, airspeed (NaN: not given) and the sample
+/// count (NaN: the default). The result buffer's address, or 0.
+#[wasm_bindgen(js_name = dubinsAirplaneFast)]
+pub fn dubins_airplane_fast() -> usize {
+    let [sx, sy, sz, st, gx, gy, gz, gt, radius, speed, climb_rate, sink_rate, helix, medium, prefer, warm_start, airspeed, samples] =
+        fast::input();
+    fast::finish(|b| {
+        let given = [sx, sy, sz, st, gx, gy, gz, gt, radius, speed, climb_rate];
+        let optional = [sink_rate, warm_start, airspeed].iter().all(|v| v.is_nan() || v.is_finite());
+        let samples = fast::count(samples, default_airplane_samples(), 2, MAX_SAMPLES).filter(|_| fast::finite(&given) && optional);
+        let prefer = match fast::opt(prefer) {
+            None => Some(None),
+            Some(id) => super::tape::label_text(id).map(Some),
+        };
+        let (Some(samples), Some(prefer)) = (samples, prefer) else { return Err(crate::Error::invalid("")) };
+        let helix = match helix {
+            0.0 => HelixStyle::Single,
+            1.0 => HelixStyle::Owen,
+            _ => return Err(crate::Error::invalid("")),
+        };
+        let medium = match medium {
+            0.0 => MediumMode::Smoothest,
+            1.0 => MediumMode::First,
+            _ => return Err(crate::Error::invalid("")),
+        };
+        let o = DubinsAirplaneOptions {
+            start: dubins::Pose3 { x: sx, y: sy, z: sz, theta: st },
+            goal: dubins::Pose3 { x: gx, y: gy, z: gz, theta: gt },
+            radius, speed, climb_rate, sink_rate: fast::opt(sink_rate), helix, medium, prefer,
+            warm_start: fast::opt(warm_start), airspeed: fast::opt(airspeed), samples,
+        };
+        airplane_result(&o)?.write_fast(b)
     })
 }

@@ -10,7 +10,7 @@ use wasm_bindgen::prelude::*;
 
 /// Data at one end of an η-spline: position (m) and heading `theta` (rad); `kappa` = curvature
 /// κ (1/m), `dkappa` = dκ/ds (1/m²), `ddkappa` = d²κ/ds² (1/m³, η⁴ only), each default 0.
-#[derive(Deserialize, Tsify)]
+#[derive(Clone, Copy, Deserialize, Tsify)]
 #[serde(deny_unknown_fields)]
 #[tsify(rename = "EtaEnd")]
 struct EndOptions {
@@ -115,8 +115,7 @@ struct Eta4SplineResult {
 }
 
 /// The spline of `options`, sampled, and its d²κ/ds² samples.
-fn spline(order: EtaOrder, options: JsValue) -> Result<(EtaSplineResult, Samples), JsValue> {
-    let o: Eta3Options = parse(options)?;
+fn spline(order: EtaOrder, o: &Eta3Options) -> Result<(EtaSplineResult, Samples), crate::Error> {
     let sp = EtaSpline::new(order, o.start.into(), o.end.into(), &o.eta)?;
     let samples = sp.sample(o.samples)?;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
@@ -159,7 +158,50 @@ fn spline(order: EtaOrder, options: JsValue) -> Result<(EtaSplineResult, Samples
 /// Throws an `Error` with a readable message on bad input (η1 ≤ 0, non-finite values, …).
 #[wasm_bindgen(js_name = eta3Spline, unchecked_return_type = "EtaSplineResult")]
 pub fn eta3_spline(#[wasm_bindgen(unchecked_param_type = "Eta3Options")] options: JsValue) -> Result<JsValue, JsValue> {
-    to_js(&spline(EtaOrder::Eta3, options)?.0)
+    let o: Eta3Options = parse(options)?;
+    to_js(&spline(EtaOrder::Eta3, &o)?.0)
+}
+
+impl EtaSplineResult {
+    /// The fast path's layout (read by `eta3Spline` in js/fast.js): length; s, x, y, theta,
+    /// kappa, dkappa and u, `samples` each; the control-point count and their x and y;
+    /// kappaMax, dkappaMax, minSpeed, regular (0/1); the warning count and their label ids.
+    /// (`ddkappa` is η⁴'s, which has no fast path.)
+    fn write_fast(&self, b: &mut Vec<f64>) -> Result<(), crate::Error> {
+        b.push(self.length);
+        for v in [&self.s, &self.x, &self.y, &self.theta, &self.kappa, &self.dkappa, &self.u] {
+            b.extend_from_slice(&v.0);
+        }
+        b.push(self.control.x.0.len() as f64);
+        b.extend_from_slice(&self.control.x.0);
+        b.extend_from_slice(&self.control.y.0);
+        b.extend([self.kappa_max, self.dkappa_max, self.min_speed, f64::from(u8::from(self.regular))]);
+        b.push(self.warnings.len() as f64);
+        for w in &self.warnings {
+            b.push(super::fast::label(w)?);
+        }
+        Ok(())
+    }
+}
+
+/// `eta3Spline` with numbers (the JS layer's fast path, src/wasm/fast.rs). Input area: each
+/// end's x, y, θ, κ, κ̇, κ̈ (0 when not given), the number of η values (0 … 6), six η slots and
+/// the sample count (NaN: the default). The result buffer's address, or 0.
+#[wasm_bindgen(js_name = eta3SplineFast)]
+pub fn eta3_spline_fast() -> usize {
+    use super::fast;
+    let [x0, y0, t0, k0, dk0, ddk0, x1, y1, t1, k1, dk1, ddk1, n, e0, e1, e2, e3, e4, e5, samples] = fast::input();
+    let eta_all = [e0, e1, e2, e3, e4, e5];
+    fast::finish(|b| {
+        let Some(n) = fast::count(n, usize::MAX, 0, 6).filter(|&n| n <= 6) else { return Err(crate::Error::invalid("")) };
+        let eta = &eta_all[..n];
+        let ends = [x0, y0, t0, k0, dk0, ddk0, x1, y1, t1, k1, dk1, ddk1];
+        let samples = fast::count(samples, default_samples(), 0, usize::MAX >> 1).filter(|_| fast::finite(&ends) && fast::finite(eta));
+        let Some(samples) = samples else { return Err(crate::Error::invalid("")) };
+        let end = |x, y, theta, kappa, dkappa, ddkappa| EndOptions { x, y, theta, kappa, dkappa, ddkappa };
+        let o = Eta3Options { start: end(x0, y0, t0, k0, dk0, ddk0), end: end(x1, y1, t1, k1, dk1, ddk1), eta: eta.to_vec(), samples };
+        spline(EtaOrder::Eta3, &o)?.0.write_fast(b)
+    })
 }
 
 /// Build an η⁴-spline (G⁴, degree 9) between two poses with curvature data up to d²κ/ds²
@@ -172,6 +214,7 @@ pub fn eta3_spline(#[wasm_bindgen(unchecked_param_type = "Eta3Options")] options
 /// ```
 #[wasm_bindgen(js_name = eta4Spline, unchecked_return_type = "Eta4SplineResult")]
 pub fn eta4_spline(#[wasm_bindgen(unchecked_param_type = "Eta4Options")] options: JsValue) -> Result<JsValue, JsValue> {
-    let (spline, ddkappa) = spline(EtaOrder::Eta4, options)?;
+    let o: Eta3Options = parse(options)?;
+    let (spline, ddkappa) = spline(EtaOrder::Eta4, &o)?;
     to_js(&Eta4SplineResult { spline, ddkappa })
 }

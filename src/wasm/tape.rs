@@ -96,6 +96,32 @@ fn text_id(s: &str) -> Result<Option<f64>, SerError> {
     })
 }
 
+/// The id of a label of the fast path (src/wasm/fast.rs): a short text numbered once per
+/// instance as [`text_id`] does, for texts of up to 512 bytes (messages too); `None` when the
+/// table is full or JS could not be told.
+pub(super) fn label_id(s: &str) -> Option<f64> {
+    if s.len() > 512 {
+        return None;
+    }
+    TEXTS.with(|texts| {
+        let mut texts = texts.borrow_mut();
+        if let Some(&id) = texts.get(s) {
+            return Some(f64::from(id));
+        }
+        if texts.len() >= MAX_TEXTS {
+            return None;
+        }
+        let id = send(s).ok()?;
+        texts.insert(s.to_string(), id);
+        Some(f64::from(id))
+    })
+}
+
+/// The text of a short string's id (see [`label_id`]), if it is one.
+pub(super) fn label_text(id: f64) -> Option<String> {
+    TEXTS.with(|texts| texts.borrow().iter().find(|(_, &v)| f64::from(v) == id).map(|(k, _)| k.clone()))
+}
+
 /// `value` as a plain JS value, through the tape.
 pub(crate) fn encode<T: Serialize + ?Sized>(value: &T) -> Result<JsValue, SerError> {
     let mut tape = TAPE.with(|t| std::mem::take(&mut *t.borrow_mut()));

@@ -298,7 +298,11 @@ pub(super) fn core(options: JsValue) -> Result<impl FnMut() -> Result<(), Error>
 }
 
 fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
-    let req = request(&o)?;
+    to_js(&result(&o)?)
+}
+
+fn result(o: &PlanVelocityOptions) -> Result<VelocityPlanResult, Error> {
+    let req = request(o)?;
     let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
     let p = Problem::from_request(&req)?;
     let plan = velocity::plan(&req)?;
@@ -322,7 +326,7 @@ fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
     if let Some(r) = &plan.lp {
         warnings.extend(r.warnings.iter().cloned());
     }
-    to_js(&VelocityPlanResult {
+    Ok(VelocityPlanResult {
         tf: plan.tf,
         method: if exact { "exact" } else { "lp" },
         segments: segments(&plan.segments),
@@ -334,6 +338,56 @@ fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
         lp: plan.lp.as_ref().map(LpReportResult::from),
         family: plan.family,
         warnings,
+    })
+}
+
+impl VelocityPlanResult {
+    /// The fast path's layout (read by `planVelocity` in js/fast.js): tf, method, family, the
+    /// segment count and (duration, jerk) each, the sample count n, then t, s, v, a and j (n
+    /// each), the switch count and the switch times, t1 and t2 as `[0]` or `[1, v]`. Only for
+    /// results without a teaching table, LP report or warning (the fast path does not ask for
+    /// the first two; a warning's text carries numbers, so it is not made a label).
+    fn write_fast(&self, b: &mut Vec<f64>) -> Result<(), Error> {
+        if self.jerk_only.is_some() || self.lp.is_some() || !self.warnings.is_empty() {
+            return Err(Error::invalid(""));
+        }
+        b.extend([self.tf, super::fast::label(self.method)?, super::fast::label(&self.family)?]);
+        b.push(self.segments.len() as f64);
+        for g in &self.segments {
+            b.extend([g.duration, g.jerk]);
+        }
+        b.push(self.t.0.len() as f64);
+        for v in [&self.t, &self.s, &self.v, &self.a, &self.j] {
+            b.extend_from_slice(&v.0);
+        }
+        b.push(self.switches.0.len() as f64);
+        b.extend_from_slice(&self.switches.0);
+        super::fast::push_opt(b, self.t1);
+        super::fast::push_opt(b, self.t2);
+        Ok(())
+    }
+}
+
+/// `planVelocity` with numbers (the JS layer's fast path, src/wasm/fast.rs), for the exact
+/// method without the teaching table. Input area: distance, v0, a0, vf, af, jMax, aMax, vMax,
+/// vMin (NaN: not given) and the sample count (NaN: the default). The result buffer's address,
+/// or 0.
+#[wasm_bindgen(js_name = planVelocityFast)]
+pub fn plan_velocity_fast() -> usize {
+    use super::fast;
+    let [distance, v0, a0, vf, af, j_max, a_max, v_max, v_min, samples] = fast::input();
+    fast::finish(|b| {
+        let optional = [a_max, v_max, v_min].iter().all(|v| v.is_nan() || v.is_finite());
+        if !fast::finite(&[distance, v0, a0, vf, af, j_max]) || !optional {
+            return Err(Error::invalid(""));
+        }
+        let samples = if samples.is_nan() { None } else { Some(fast::count(samples, 0, 0, usize::MAX >> 1).ok_or_else(|| Error::invalid(""))?) };
+        let o = PlanVelocityOptions {
+            distance, v0, a0, vf, af, j_max,
+            a_max: fast::opt(a_max), v_max: fast::opt(v_max), v_min: fast::opt(v_min),
+            method: None, ts: None, steps: None, samples, teaching: false,
+        };
+        result(&o)?.write_fast(b)
     })
 }
 

@@ -299,8 +299,48 @@ export function families(api) {
     { name: 'parkingScene', cost: 'cheap', seeds: PARKING_SCENES },
     { name: 'version', cost: 'cheap', seeds: [{ x: 1 }], call: (fn, arg) => fn(arg),
       contract: (r) => (typeof r === 'string' && /^\d+\.\d+\.\d+/.test(r) ? null : `version ${r}`) },
+    // The fast path under the JS layer (src/wasm/fast.rs): the `…Fast` exports take no
+    // argument and read the input area, which the campaign fills with the mutated numbers
+    // first (NaN for anything else); whatever is there, they return an address or 0.
+    ...FAST.map(([name, seed]) => ({
+      name, cost: 'cheap', seeds: [{ input: seed }],
+      call: (fn, arg) => { fillInput(api, safeGet(arg, 'input')); return fn(arg); },
+      contract: addressContract,
+    })),
+    { name: 'fastInput', cost: 'cheap', seeds: [{ x: 1 }], call: (fn, arg) => fn(arg), contract: addressContract },
+    { name: 'fastMemory', cost: 'cheap', seeds: [{ x: 1 }], call: (fn, arg) => fn(arg),
+      contract: (r) => (r instanceof WebAssembly.Memory ? null : `fastMemory gives ${r}`) },
+    // A label id, or anything else: its text, or null.
+    { name: 'fastLabel', cost: 'cheap', seeds: [{ id: 0 }, { id: 3 }], call: (fn, arg) => fn(safeGet(arg, 'id')),
+      contract: (r) => (r === null || typeof r === 'string' ? null : `fastLabel gives ${r}`) },
   ];
 }
+
+/** Seeds of the `…Fast` exports: their input areas (see src/wasm/fast.rs). */
+const FAST = [
+  ['dubinsPathFast', [0, 0, 0, 4, 4, 1.57, 1, 200]],
+  ['dubinsAirplaneFast', [0, 0, 0, 0, 400, 300, 250, 3.14, 80, 20, 2, NaN, 0, 0, NaN, NaN, NaN, 200]],
+  ['eta3SplineFast', [0, 0, 0, 0, 0, 0, 12, 5, 0.6, 0, 0, 0, 6, 13, 13, 0, 0, 0, 0, 200]],
+  ['planVelocityFast', [10, 0, 0, 0, 0, 1, 1, 2, NaN, 200]],
+];
+
+/** The mutated numbers into the input area (NaN for what is not a number). */
+function fillInput(api, values) {
+  const m = new Float64Array(api.fastMemory().buffer);
+  const at = api.fastInput() / 8;
+  let n = 0;
+  try {
+    n = Array.isArray(values) ? Math.min(values.length, 64) : 0; // a revoked Proxy throws here
+  } catch {
+    n = 0;
+  }
+  for (let j = 0; j < 64; j++) {
+    const v = j < n ? safeGet(values, j) : NaN;
+    m[at + j] = typeof v === 'number' ? v : NaN;
+  }
+}
+
+const addressContract = (r) => (Number.isInteger(r) && r >= 0 && r % 8 === 0 ? null : `gives ${r}, not an address or 0`);
 
 const TRACKING = [
   { model: 'unicycle', reference: { kind: 'circle', radius: 5, speed: 1 }, method: 'convex', period: 0.1, duration: 5 },

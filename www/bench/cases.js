@@ -37,9 +37,13 @@ export const MORE_CASES = {
   'planParking, first preset (cold)': ['planParking', 'parkingPreset0', 2],
 };
 
-/** Median µs per call (full call and core only) of every case; `k` is the loaded module
- *  (or any object with the planner functions and `benchCore`). */
-export function measure(k, cases, { batches = 15, n = 300, layer = null } = {}) {
+/** Median µs per call of every case: the raw export (`full`), the core only (`core`, where
+ *  `benchCore` can time it) and their difference (`overhead`); with `layer`, the same call
+ *  through the JS layer (`layer`, `layerOverhead`); with `planner` (the layer's), a planner
+ *  kept with `{ reuse: true }` that writes each result into the last (`reuse`,
+ *  `reuseOverhead`). `k` is the raw module (or any object with the planner functions and
+ *  `benchCore`). */
+export function measure(k, cases, { batches = 15, n = 300, layer = null, planner = null } = {}) {
   const out = {};
   const med = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
   for (const [label, [fn, given, calls]] of Object.entries(cases)) {
@@ -58,7 +62,10 @@ export function measure(k, cases, { batches = 15, n = 300, layer = null } = {}) 
     const full = time(k[fn]);
     const core = CORE_TIMED.has(fn) ? med(Array.from({ length: rounds }, () => k.benchCore(fn, opts, count))) : null;
     const viaLayer = layer ? time((o) => layer(fn, o)) : null;
-    out[label] = { full, core, overhead: core === null ? null : full - core, layer: viaLayer };
+    const kept = planner ? planner(fn, opts, { reuse: true }) : null;
+    const reuse = kept ? time(() => kept.plan()) : null;
+    const minus = (v) => (core === null || v === null ? null : v - core);
+    out[label] = { full, core, overhead: minus(full), layer: viaLayer, layerOverhead: minus(viaLayer), reuse, reuseOverhead: minus(reuse) };
   }
   return out;
 }

@@ -1,5 +1,5 @@
 // The benchmark page: times every exported planner on the user's machine (see cases.js).
-import { ready, wasm, call } from '../lib/kinolab.js';
+import { ready, wasm, call, planner } from '../lib/kinolab.js';
 import { CASES, MORE_CASES, measure } from './cases.js';
 
 const run = document.getElementById('run');
@@ -13,7 +13,7 @@ const settings = quick ? { batches: 1, n: 5 } : {};
 
 function row(label, r) {
   const tr = document.createElement('tr');
-  for (const v of [label, fmt(r.full), fmt(r.layer), fmt(r.core), fmt(r.overhead)]) {
+  for (const v of [label, fmt(r.full), fmt(r.layer), fmt(r.reuse), fmt(r.core), fmt(r.overhead), fmt(r.layerOverhead), fmt(r.reuseOverhead)]) {
     const td = document.createElement('td');
     td.textContent = v;
     tr.append(td);
@@ -32,7 +32,7 @@ async function runAll() {
     await new Promise((ok) => setTimeout(ok, 0)); // let the page paint between rows
     const [fn, opts, calls] = all[label];
     const one = { [label]: quick && calls ? [fn, opts, 1] : all[label] };
-    const r = measure(wasm, one, { ...settings, layer: (name, o) => call(name, o) })[label];
+    const r = measure(wasm, one, { ...settings, layer: (name, o) => call(name, o), planner })[label];
     results[label] = r;
     row(label, r);
   }

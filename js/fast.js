@@ -1,0 +1,378 @@
+// The typed fast path of kinolab's JS layer, for the calls a page makes on every drag
+// (`dubinsPath`, `dubinsAirplane`, `eta3Spline`, `planVelocity`). Each function takes the same
+// options object as the raw export, reads the fields it knows directly, writes their numbers
+// into wasm memory, calls the numbers-only `…Fast` export (src/wasm/fast.rs) and builds the
+// same plain result from the numbers that export wrote back. Given `into` (a previous result of the same
+// function), it writes into that object and its `Float64Array`s instead of allocating new ones.
+//
+// Anything the fast path does not take as it is (an unknown key, a value of another type, a
+// Proxy, a getter that throws, an error of the core) goes to the raw export with the caller's
+// own options: the raw export reads them strictly and throws the ordinary error, so both paths
+// accept, reject and answer exactly alike (tests/e2e/fast-layer.test.mjs compares them).
+import * as raw from './kinolab.js';
+
+let memory = null;
+let buffer = null;
+let mem = null;
+/** The input area's index in `mem` (see `fastInput`). */
+let input = -1;
+/** How many calls took the fast path, and how many went to the raw export (for tests). */
+export const counts = { fast: 0, raw: 0 };
+/** Label texts by id (see `fastLabel`), and ids by text (for `prefer`). */
+const labels = [];
+const labelIds = new Map();
+
+/** The wasm memory as `Float64Array`, renewed when the memory has grown. */
+function heap() {
+  memory ??= raw.fastMemory();
+  if (memory.buffer !== buffer) {
+    buffer = memory.buffer;
+    mem = new Float64Array(buffer);
+  }
+  return mem;
+}
+
+function label(id) {
+  let s = labels[id];
+  if (s === undefined) {
+    s = raw.fastLabel(id);
+    if (typeof s !== 'string') throw new Error(`kinolab: unknown label ${id}`);
+    labels[id] = s;
+    labelIds.set(s, id);
+  }
+  return s;
+}
+
+// ---- reading the options ------------------------------------------------------------------
+// Each test answers "the fast path takes this as it is"; `false` (or `undefined` for a number)
+// sends the call to the raw export. -0 is passed as 0, as the raw export's JSON copy does.
+
+const OBJECT = Object.prototype;
+const isNumber = (v) => typeof v === 'number' && v - v === 0;
+/** A plain object whose own enumerable keys are all in `allowed`. */
+function plainWith(o, allowed) {
+  if (o === null || typeof o !== 'object' || Object.getPrototypeOf(o) !== OBJECT) return false;
+  const keys = Object.keys(o);
+  for (let i = 0; i < keys.length; i++) if (!allowed.has(keys[i])) return false;
+  return true;
+}
+/** A required number (or `undefined` for a bad one). */
+const need = (v) => (isNumber(v) ? v + 0 : undefined);
+/** An optional number: NaN when not given, `undefined` for a bad one. */
+const maybe = (v) => (v === undefined ? NaN : isNumber(v) ? v + 0 : undefined);
+
+/** Writing the input area: `put` each number, then `done()` tells whether all were good. */
+let w = 0;
+let good = true;
+function begin() {
+  const m = heap();
+  if (input < 0) input = raw.fastInput() / 8;
+  w = input;
+  good = true;
+  return m;
+}
+function put(v) {
+  if (v === undefined) good = false;
+  else mem[w++] = v;
+}
+
+// ---- writing the result -------------------------------------------------------------------
+// A cursor over the numbers the export wrote.
+
+let at = 0;
+let h = null;
+const num = () => {
+  const v = h[at++];
+  return v - v === 0 ? v : null; // as the raw export, which writes non-finite numbers as null
+};
+const bool = () => h[at++] === 1;
+const text = () => label(h[at++]);
+const optional = (read) => (h[at++] === 1 ? read() : null);
+/** `n` numbers as a `Float64Array`: `old`, refilled, when it has that length. */
+function floats(n, old) {
+  let out = old;
+  if (!(out instanceof Float64Array) || out.length !== n) out = new Float64Array(n);
+  for (let j = 0; j < n; j++) out[j] = h[at + j];
+  at += n;
+  return out;
+}
+/** The segments (count, then kind, length, radius each), reusing `old`'s objects. */
+function segments(old) {
+  const n = h[at++];
+  const out = Array.isArray(old) && old.length === n ? old : new Array(n);
+  for (let j = 0; j < n; j++) {
+    const kind = text(), length = num(), radius = num();
+    const s = out[j];
+    if (s !== null && typeof s === 'object' && out === old) {
+      s.kind = kind;
+      s.length = length;
+      s.radius = radius;
+    } else out[j] = { kind, length, radius };
+  }
+  return out;
+}
+/** `into` when it is a result object to write into, else a new object. */
+const target = (into) => (into !== null && typeof into === 'object' ? into : null);
+
+/** Start reading at the address `ptr` returned by a `…Fast` export. */
+function open(ptr) {
+  h = heap();
+  at = ptr / 8;
+}
+
+// ---- dubinsPath ---------------------------------------------------------------------------
+
+const POSE = new Set(['x', 'y', 'theta']);
+const DUBINS_PATH = new Set(['start', 'goal', 'radius', 'samples']);
+
+/** `dubinsPath(options)`, as the raw export (see its documentation). */
+export function dubinsPath(options, into) {
+  let ptr = 0, n = 0;
+  try {
+    const o = options;
+    if (plainWith(o, DUBINS_PATH) && plainWith(o.start, POSE) && plainWith(o.goal, POSE)) {
+      const s = o.start, g = o.goal;
+      begin();
+      put(need(s.x)); put(need(s.y)); put(need(s.theta));
+      put(need(g.x)); put(need(g.y)); put(need(g.theta));
+      put(need(o.radius));
+      const samples = maybe(o.samples);
+      put(samples);
+      if (good) {
+        n = Number.isNaN(samples) ? 200 : samples;
+        ptr = raw.dubinsPathFast();
+      }
+    }
+  } catch {
+    ptr = 0;
+  }
+  if (ptr === 0) {
+    counts.raw++;
+    return raw.dubinsPath(options);
+  }
+  counts.fast++;
+  open(ptr);
+  const r = target(into) ?? {};
+  r.length = num();
+  r.word = text();
+  r.segments = segments(r.segments);
+  const params = Array.isArray(r.params) && r.params.length === 3 ? r.params : [0, 0, 0];
+  for (let j = 0; j < 3; j++) params[j] = num();
+  r.params = params;
+  const words = {};
+  for (let j = 0, m = h[at++]; j < m; j++) {
+    const w = text();
+    words[w] = num();
+  }
+  r.words = words;
+  r.s = floats(n, r.s);
+  r.x = floats(n, r.x);
+  r.y = floats(n, r.y);
+  r.theta = floats(n, r.theta);
+  r.kappa = floats(n, r.kappa);
+  return r;
+}
+
+// ---- dubinsAirplane -----------------------------------------------------------------------
+
+const POSE3 = new Set(['x', 'y', 'z', 'theta']);
+const DUBINS_AIRPLANE = new Set(['start', 'goal', 'radius', 'speed', 'climbRate', 'sinkRate', 'helix', 'medium', 'prefer', 'warmStart', 'airspeed', 'samples']);
+const HELIX = { single: 0, owen: 1 };
+const MEDIUM = { smoothest: 0, first: 1 };
+
+/** `dubinsAirplane(options)`, as the raw export (see its documentation). */
+export function dubinsAirplane(options, into) {
+  let ptr = 0, n = 0;
+  try {
+    const o = options;
+    if (plainWith(o, DUBINS_AIRPLANE) && plainWith(o.start, POSE3) && plainWith(o.goal, POSE3)) {
+      const s = o.start, g = o.goal;
+      const helix = o.helix === undefined ? 0 : typeof o.helix === 'string' && Object.hasOwn(HELIX, o.helix) ? HELIX[o.helix] : undefined;
+      const medium = o.medium === undefined ? 0 : typeof o.medium === 'string' && Object.hasOwn(MEDIUM, o.medium) ? MEDIUM[o.medium] : undefined;
+      const p = o.prefer;
+      // A family the fast path has written before (the page passes back `family`).
+      const prefer = p === undefined || p === null || p === '' ? NaN : typeof p === 'string' && labelIds.has(p) ? labelIds.get(p) : undefined;
+      const warm = o.warmStart === null ? NaN : maybe(o.warmStart);
+      begin();
+      put(need(s.x)); put(need(s.y)); put(need(s.z)); put(need(s.theta));
+      put(need(g.x)); put(need(g.y)); put(need(g.z)); put(need(g.theta));
+      put(need(o.radius)); put(need(o.speed)); put(need(o.climbRate)); put(maybe(o.sinkRate));
+      put(helix); put(medium); put(prefer); put(warm); put(maybe(o.airspeed));
+      const samples = maybe(o.samples);
+      put(samples);
+      if (good) {
+        n = Number.isNaN(samples) ? 400 : samples;
+        ptr = raw.dubinsAirplaneFast();
+      }
+    }
+  } catch {
+    ptr = 0;
+  }
+  if (ptr === 0) {
+    counts.raw++;
+    return raw.dubinsAirplane(options);
+  }
+  counts.fast++;
+  open(ptr);
+  const r = target(into) ?? {};
+  r.duration = num();
+  r.groundLength = num();
+  r.regime = text();
+  r.climb = num();
+  r.saturated = bool();
+  r.rateLimit = num();
+  r.flightPathAngle = num();
+  r.segments = segments(r.segments);
+  r.helixTurns = num();
+  r.helixRadius = optional(num);
+  if (h[at++] === 1) {
+    const lMax = num(), l2 = num();
+    // `gap` comes here in the raw result's key order only on a new object (a kept one keeps
+    // its own order).
+    r.gap = { lMax, l2 };
+  } else delete r.gap;
+  r.method = text();
+  r.family = optional(text);
+  r.familyParameter = optional(num);
+  r.shortestLength = num();
+  r.shortestWord = text();
+  r.requiredLength = num();
+  r.lowerBound = num();
+  r.bending = num();
+  const th = r.thresholds ?? {};
+  th.climbLow = num();
+  th.climbHigh = num();
+  th.sinkLow = num();
+  th.sinkHigh = num();
+  r.thresholds = th;
+  const fw = r.fixedWing ?? {};
+  fw.airspeed = num();
+  fw.length3d = num();
+  fw.duration = num();
+  fw.flightPathAngle = num();
+  r.fixedWing = fw;
+  r.t = floats(n, r.t);
+  r.x = floats(n, r.x);
+  r.y = floats(n, r.y);
+  r.z = floats(n, r.z);
+  r.theta = floats(n, r.theta);
+  return r;
+}
+
+// ---- eta3Spline ---------------------------------------------------------------------------
+
+const ETA_END = new Set(['x', 'y', 'theta', 'kappa', 'dkappa', 'ddkappa']);
+const ETA3 = new Set(['start', 'end', 'eta', 'samples']);
+/** An optional end value: 0 when not given. */
+const zero = (v) => (v === undefined ? 0 : isNumber(v) ? v + 0 : undefined);
+function putEnd(e) {
+  put(need(e.x)); put(need(e.y)); put(need(e.theta)); put(zero(e.kappa)); put(zero(e.dkappa)); put(zero(e.ddkappa));
+}
+
+/** `eta3Spline(options)`, as the raw export (see its documentation). */
+export function eta3Spline(options, into) {
+  let ptr = 0, n = 0;
+  try {
+    const o = options;
+    const eta = o?.eta;
+    if (plainWith(o, ETA3) && plainWith(o.start, ETA_END) && plainWith(o.end, ETA_END) && Array.isArray(eta) && eta.length <= 6) {
+      begin();
+      putEnd(o.start);
+      putEnd(o.end);
+      put(eta.length);
+      for (let j = 0; j < 6; j++) put(j < eta.length ? need(eta[j]) : 0);
+      const samples = maybe(o.samples);
+      put(samples);
+      if (good) {
+        n = Number.isNaN(samples) ? 200 : samples;
+        ptr = raw.eta3SplineFast();
+      }
+    }
+  } catch {
+    ptr = 0;
+  }
+  if (ptr === 0) {
+    counts.raw++;
+    return raw.eta3Spline(options);
+  }
+  counts.fast++;
+  open(ptr);
+  const r = target(into) ?? {};
+  r.length = num();
+  r.s = floats(n, r.s);
+  r.x = floats(n, r.x);
+  r.y = floats(n, r.y);
+  r.theta = floats(n, r.theta);
+  r.kappa = floats(n, r.kappa);
+  r.dkappa = floats(n, r.dkappa);
+  r.u = floats(n, r.u);
+  const m = h[at++];
+  const control = r.control ?? {};
+  control.x = floats(m, control.x);
+  control.y = floats(m, control.y);
+  r.control = control;
+  r.kappaMax = num();
+  r.dkappaMax = num();
+  r.minSpeed = num();
+  r.regular = bool();
+  const warnings = [];
+  for (let j = 0, k = h[at++]; j < k; j++) warnings.push(text());
+  r.warnings = warnings;
+  return r;
+}
+
+// ---- planVelocity -------------------------------------------------------------------------
+
+const VELOCITY = new Set(['distance', 'v0', 'a0', 'vf', 'af', 'jMax', 'aMax', 'vMax', 'vMin', 'method', 'ts', 'steps', 'samples', 'teaching']);
+
+/** `planVelocity(options)`, as the raw export (see its documentation); the fast path takes
+ *  the exact method without the teaching table. */
+export function planVelocity(options, into) {
+  let ptr = 0;
+  try {
+    const o = options;
+    if (plainWith(o, VELOCITY) && (o.method === undefined || o.method === 'exact') && (o.teaching === undefined || o.teaching === false)
+      && o.ts === undefined && o.steps === undefined) {
+      begin();
+      put(need(o.distance)); put(need(o.v0)); put(need(o.a0)); put(need(o.vf)); put(need(o.af)); put(need(o.jMax));
+      put(maybe(o.aMax)); put(maybe(o.vMax)); put(maybe(o.vMin)); put(maybe(o.samples));
+      if (good) ptr = raw.planVelocityFast();
+    }
+  } catch {
+    ptr = 0;
+  }
+  if (ptr === 0) {
+    counts.raw++;
+    return raw.planVelocity(options);
+  }
+  counts.fast++;
+  open(ptr);
+  const r = target(into) ?? {};
+  r.tf = num();
+  r.method = text();
+  r.family = text();
+  const m = h[at++];
+  const segs = Array.isArray(r.segments) && r.segments.length === m ? r.segments : new Array(m);
+  for (let j = 0; j < m; j++) {
+    const duration = num(), jerk = num();
+    const g = segs[j];
+    if (g !== null && typeof g === 'object' && segs === r.segments) {
+      g.duration = duration;
+      g.jerk = jerk;
+    } else segs[j] = { duration, jerk };
+  }
+  r.segments = segs;
+  const n = h[at++];
+  r.t = floats(n, r.t);
+  r.s = floats(n, r.s);
+  r.v = floats(n, r.v);
+  r.a = floats(n, r.a);
+  r.j = floats(n, r.j);
+  r.switches = floats(h[at++], r.switches);
+  r.t1 = optional(num);
+  r.t2 = optional(num);
+  r.jerkOnly = null;
+  r.lp = null;
+  r.warnings = r.warnings?.length === 0 ? r.warnings : [];
+  return r;
+}
