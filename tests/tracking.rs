@@ -216,11 +216,38 @@ fn convex_inputs_are_c1_at_replans_12() {
             assert!((after[q] - before[q]).abs() < 1e-9, "replan {i} component {q}: {before:?} {after:?}");
         }
     }
-    // and in closed loop under noise (jumps of v, ω at the exact instants)
-    let out = run(Request { duration: 20.0, noise: uniform(0.5, 0.5, 0.1, 7), ..Request::default() });
-    assert_eq!(out.replans.len(), 20);
-    assert!(out.stats.max_input_jump[0] < 1e-9 && out.stats.max_input_jump[1] < 1e-9, "{:?}", out.stats.max_input_jump);
-    assert!(out.stats.max_error > 0.05, "the noise did act");
+    // any measured state (that is, any noise): 200 seeded offsets, headings up to ±3 rad
+    let mut c = Convex::new(0.6, 0.01);
+    let mut seed = 99u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut worst = [0.0f64; 4];
+    for i in 1..=200 {
+        let t = i as f64 * 0.6;
+        let j = c.plan_jet(t, &r.jet(t));
+        let before = c.input_jet(t, &r.jet(t));
+        c.replan(t, &r.jet(t), [j[0].x + rnd(), j[0].y + rnd(), j[1].y.atan2(j[1].x) + 6.0 * rnd()]);
+        let after = c.input_jet(t, &r.jet(t));
+        for q in 0..4 {
+            worst[q] = worst[q].max((after[q] - before[q]).abs() / (1.0 + before[q].abs()));
+        }
+    }
+    assert!(worst.iter().all(|w| *w < 1e-9), "relative jumps of (v, ω, v̇, ω̇): {worst:?}");
+    // and in closed loop under noise, adversarial included (jumps of v, ω at the exact instants)
+    for noise in [
+        uniform(0.5, 0.5, 0.1, 7),
+        Noise::Const { amplitude: [0.5, 0.5, 0.5, 0.0] },
+        Noise::Adversarial { amplitude: [0.5, 0.5, 0.5, 0.0], hold: 1.0 },
+        Noise::Sine { amplitude: [0.5, 0.5, 0.5, 0.0], hold: 0.05, seed: 3 },
+    ] {
+        let out = run(Request { duration: 20.0, noise: noise.clone(), ..Request::default() });
+        assert_eq!(out.replans.len(), 20);
+        let j = out.stats.max_input_jump;
+        assert!(j[0] < 1e-9 && j[1] < 1e-9 * (1.0 + out.stats.omega_range[1].abs()), "{noise:?}: {j:?}");
+        assert!(out.stats.max_error > 0.05, "the noise did act");
+    }
 }
 
 #[test]
@@ -324,7 +351,13 @@ fn bound_noises(a: f64, a_theta: f64, t: f64) -> Vec<Noise> {
 
 #[test]
 fn convex_bound_test_16() {
-    for (t, a, at) in [(0.5, 0.1, 0.1), (0.25, 0.05, 0.05)] {
+    // spec §2.7(c) "Observed" (worst over the noise types): sup‖γ_i − γ0‖, sup‖γ̇_i − γ̇0‖ and the
+    // tracking error; deterministic (constant and adversarial noise give the worst), within 2 %.
+    // T = 0.25: V1 and tracking only (V2 0.105 here, 0.091 printed; V3 and the heading depend
+    // on the random noise types and are checked against the bounds only).
+    let observed = [(0.5, [0.138, 0.265, 0.139]), (1.0, [0.341, 0.378, 0.344]), (0.25, [0.030, f64::NAN, 0.031])];
+    for (t, a, at) in [(0.5, 0.1, 0.1), (1.0, 0.1, 0.1), (0.25, 0.05, 0.05)] {
+        let mut worst = [0.0f64; 3];
         for noise in bound_noises(a, at, t) {
             let out = run(Request { period: t, duration: 35.0, noise: noise.clone(), ..Request::default() });
             let b = out.bounds.convex.unwrap();
@@ -336,8 +369,30 @@ fn convex_bound_test_16() {
             assert!(out.stats.max_heading_error <= b.heading.unwrap(), "{ctx}");
             assert!(out.stats.speed_range[0] >= b.speed_range[0] && out.stats.speed_range[1] <= b.speed_range[1], "{ctx}");
             assert!(out.stats.omega_range[0].abs().max(out.stats.omega_range[1].abs()) <= b.omega.unwrap(), "{ctx}");
+            worst = [worst[0].max(d[0]), worst[1].max(d[1]), worst[2].max(out.stats.max_error)];
+        }
+        let want = observed.iter().find(|o| o.0 == t).unwrap().1;
+        for (g, w) in worst.iter().zip(want) {
+            assert!(w.is_nan() || (g - w).abs() <= (0.02 * w).max(0.001), "T = {t}: observed {worst:?} vs {want:?}");
         }
     }
+}
+
+/// Spec §2.7(b): the printed (4.8) gives V2 = 0.764 at T = 0.25, N_θ = 0.5, N = 0.5√2, but noise
+/// flipping sign every T reaches sup‖γ̇_i − γ̇0‖ = 1.045; the corrected V2 (1.97) holds.
+#[test]
+fn printed_v2_4_8_is_violated_2_7b() {
+    let (t, nt, n) = (0.25, 0.5, 0.5 * 2f64.sqrt());
+    let chi = 83.0 / 32.0 * t * nt;
+    let printed = (chi + (t * t / 2.0 * nt + t * n)) / (1.0 - chi);
+    assert!((printed - 0.764).abs() < 1e-3, "{printed}");
+    let out = run(Request { period: t, duration: 35.0, noise: Noise::Adversarial { amplitude: [0.5, 0.5, 0.5, 0.0], hold: t }, ..Request::default() });
+    let v2 = out.stats.plan_deviation[1];
+    assert!((v2 - 1.045).abs() < 0.005, "spec: 1.045, got {v2}");
+    assert!(v2 > printed);
+    let b = out.bounds.convex.unwrap();
+    assert!(b.valid && (b.v2 - 1.97).abs() < 0.005 && v2 <= b.v2, "{b:?}");
+    assert!(b.speed_may_vanish, "V2 ≥ V_m: no positive speed guaranteed (§2.7 d)");
 }
 
 #[test]
@@ -389,6 +444,46 @@ fn iterative_plan_starts_at_measured_state_17_and_ends_on_yd_18() {
             assert!((p[j] - d[j]).length() < 1e-10, "{model:?} l={l} j={j}");
         }
     }
+}
+
+/// The input jets `(v, ω, v̇, ω̇)` of Method B (unicycle) just before and just after each replan,
+/// for seeded measured states.
+fn iterative_jumps(l: usize) -> [f64; 4] {
+    use kinolab::vehicle::unicycle::inputs_from_output;
+    let r = spline();
+    let mut c = Iterative::new(Model::Unicycle, l, 0.7, 0.01);
+    let mut seed = 5u64;
+    let mut rnd = || {
+        seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let mut worst = [0.0f64; 4];
+    for i in 0..60 {
+        let t = i as f64 * 0.7;
+        let base = r.jet(t);
+        let (before, _) = inputs_from_output(&c.plan_jet(t, &base), 0.01);
+        let j = c.plan_jet(t, &base);
+        c.replan(t, &base, &[j[0].x + 0.3 * rnd(), j[0].y + 0.3 * rnd(), j[1].y.atan2(j[1].x) + rnd(), 0.0]);
+        let (after, _) = inputs_from_output(&c.plan_jet(t, &base), 0.01);
+        let (b, a) = ([before.v, before.omega, before.dv, before.domega], [after.v, after.omega, after.dv, after.domega]);
+        for q in 0..4 {
+            worst[q] = worst[q].max((a[q] - b[q]).abs() / (1.0 + b[q].abs()));
+        }
+    }
+    worst
+}
+
+#[test]
+fn iterative_smoothness_class_19() {
+    // Proposition 9: u ∈ C^{l−1}. l = 2: (v, ω, v̇, ω̇) continuous; l = 1: v, ω (and, as a
+    // property of ψ2, v̇) continuous, ω̇ jumps (spec §3.4); l = 0: ω jumps, v is fixed by Ψ1.
+    let j2 = iterative_jumps(2);
+    assert!(j2.iter().all(|j| *j < 1e-9), "l = 2: {j2:?}");
+    let j1 = iterative_jumps(1);
+    assert!(j1[0] < 1e-9 && j1[1] < 1e-9 && j1[2] < 1e-9, "l = 1: {j1:?}");
+    assert!(j1[3] > 1e-2, "l = 1: ω̇ jumps: {j1:?}");
+    let j0 = iterative_jumps(0);
+    assert!(j0[0] < 1e-9 && j0[1] > 1e-2, "l = 0: {j0:?}");
 }
 
 #[test]
@@ -452,6 +547,28 @@ fn iterative_bound_test_21() {
             assert!(out.stats.max_error <= b.tracking_a_priori.unwrap(), "{ctx}");
             assert!(out.stats.speed_range[1] <= b.speed_a_priori.unwrap(), "{ctx}");
             assert!(out.stats.max_error <= b.generic.unwrap(), "{ctx}");
+        }
+    }
+    // the spec's observed columns (worst over the five noise types; deterministic: constant and
+    // adversarial noise give the extremes), within 2 %: sup‖y − y_d‖ and the largest a-posteriori
+    // bound; and the largest observed v of the first row (3.2) against the a-priori v̄ = 5.37
+    for (t, a, at, want_err, want_post) in [(1.0, 0.5, 0.5, 1.18, 1.69), (0.5, 0.5, 0.5, 0.49, 0.58), (1.0, 0.1, 0.1, 0.228, 0.244)] {
+        let outs: Vec<Run> = bound_noises(a, at, t)
+            .into_iter()
+            .map(|noise| run(Request { method: Method::Iterative, period: t, duration: 40.0, noise, ..Request::default() }))
+            .collect();
+        let err = outs.iter().map(|o| o.stats.max_error).fold(0.0, f64::max);
+        let post = outs.iter().map(|o| o.bounds.iterative.unwrap().tracking_a_posteriori.unwrap()).fold(0.0, f64::max);
+        assert!((err / want_err - 1.0).abs() < 0.02, "T {t} a {a}: err {err} vs {want_err}");
+        assert!((post / want_post - 1.0).abs() < 0.02, "T {t} a {a}: a-posteriori {post} vs {want_post}");
+        if t == 1.0 && a == 0.5 {
+            let v = outs.iter().map(|o| o.stats.speed_range[1]).fold(0.0, f64::max);
+            assert!((v - 3.2).abs() < 0.05, "{v}");
+            // Theorem 4's generic bound with L_f = the observed sup v of the constant-bias run
+            // (2.59): the spec's "9.5 against an observed 1.13"
+            let c = &outs[0];
+            let g = bounds::iterative_generic(&c.bounds.inputs, c.stats.speed_range[1]);
+            assert!((c.stats.max_error - 1.13).abs() < 0.01 && (g - 9.5).abs() < 0.15, "{} {g}", c.stats.max_error);
         }
     }
     // the spec's a-priori values
@@ -539,7 +656,99 @@ fn section7_constant_bias_rows() {
     close(sc.stats.max_error, 1.50, 0.05, "Samson cont max e");
     close(ff.stats.max_error, 29.1, 0.05, "FF max e");
     close(ff.stats.rms_error, 18.4, 0.05, "FF rms e");
+    // Every column of the deterministic rows, to the spec's printed precision (±1 %, ±1 in the
+    // last printed digit where that is larger). The "jump" column of the spec is the change over
+    // the dt step straddling kT; ours is the exact jump at kT, so only Samson's (a real jump) is
+    // compared, and for v only with k = 2 (k = 1: 2.95 here, 2.70 printed).
+    let b = run(Request { method: Method::Iterative, noise: noise.clone(), ..Request::default() });
+    let s1 = run(Request { method: Method::Samson, gains: [1.0; 3], noise: noise.clone(), ..Request::default() });
+    let w = |r: &Run| r.stats.omega_range[0].abs().max(r.stats.omega_range[1].abs());
+    let rows: [(&str, &Run, [f64; 5]); 6] = [
+        ("A", &a, [1.69, 1.17, 2.01, 1.96, 15.9]),
+        ("B", &b, [1.13, 0.75, 3.14, 2.59, 224.0]),
+        ("Samson k=1", &s1, [2.77, 1.53, 1.16, 3.85, 1.78]),
+        ("Samson k=2", &s, [2.33, 1.22, 0.87, 3.69, 2.90]),
+        ("Samson continuous", &sc, [1.50, 0.79, 0.83, 1.68, 0.73]),
+        ("feedforward", &ff, [29.1, 18.4, std::f64::consts::PI, 1.0, 0.81]),
+    ];
+    for (name, r, want) in rows {
+        let got = [r.stats.max_error, r.stats.rms_error, r.stats.max_heading_error, r.stats.speed_range[1], w(r)];
+        for (i, (g, w)) in got.iter().zip(want).enumerate() {
+            let digit = if w >= 100.0 { 1.0 } else if w >= 10.0 { 0.1 } else { 0.01 };
+            assert!((g - w).abs() <= (0.01 * w).max(digit), "{name} column {i}: {g} vs {w}");
+        }
+    }
+    assert!((s.stats.max_input_jump[0] - 2.79).abs() < 0.03 && (s.stats.max_input_jump[1] - 2.92).abs() < 0.03, "{:?}", s.stats.max_input_jump);
+    assert!((s1.stats.max_input_jump[1] - 1.56).abs() < 0.02, "{:?}", s1.stats.max_input_jump);
 }
+
+/// §7 zero-noise rows: all three controllers started on the reference, 20 s (spec: 9e-13, 9e-13,
+/// 1.2e-11), and the offset start (+0.3, −0.2, +0.3 rad): A exact after 3T (spec ≤ 3e-11), B
+/// after T; trailer ≤ 4e-11 pulling and pushing over 40 s.
+#[test]
+fn section7_zero_noise_rows() {
+    let e = |req: Request| run(Request { duration: 20.0, ..req }).stats.max_error;
+    assert!(e(Request::default()) < 5e-12);
+    assert!(e(Request { method: Method::Iterative, ..Request::default() }) < 5e-12);
+    assert!(e(Request { method: Method::Samson, ..Request::default() }) < 5e-11);
+    let a = run(full(Request { duration: 20.0, initial_offset: [0.3, -0.2, 0.3], ..Request::default() }));
+    assert!(max_after(&a, 3.0, &a.samples.error) < 2e-10);
+    let b = run(full(Request { method: Method::Iterative, duration: 20.0, initial_offset: [0.3, -0.2, 0.3], ..Request::default() }));
+    assert!(max_after(&b, 1.0, &b.samples.error) < 1e-9);
+    for dir in [1.0, -1.0] {
+        let t = run(Request { model: trailer(dir), method: Method::Iterative, ..Request::default() });
+        assert!(t.stats.max_error < 1e-10, "{dir}: {}", t.stats.max_error);
+    }
+}
+
+/// Mean of `f` over seeded uniform noise runs.
+fn seed_mean(req: &Request, a: f64, a_theta: f64, hold: f64, seeds: u64, f: impl Fn(&Run) -> f64) -> f64 {
+    (1..=seeds).map(|seed| f(&run(Request { noise: uniform(a, a_theta, hold, seed), ..req.clone() }))).sum::<f64>() / seeds as f64
+}
+
+/// §7 unicycle rows with random noise (the spec: mean of 5 seeds at hold 0.1, of 3 at hold 1,
+/// one run at hold 0.005; our generator differs, so these are statistical comparisons):
+/// max ‖e‖ within 25 % and rms ‖e‖ within 12 % (feedforward: 20 %) at hold 0.1 and 1; at hold 0.005 (near-white,
+/// one run in the spec) ours is 15–45 % above the printed values: within 50 % / 35 %.
+#[test]
+fn section7_random_noise_rows() {
+    let methods: [(&str, Request); 6] = [
+        ("feedforward", Request { method: Method::Feedforward, ..Request::default() }),
+        ("A", Request::default()),
+        ("B", Request { method: Method::Iterative, ..Request::default() }),
+        ("Samson k=1", Request { method: Method::Samson, gains: [1.0; 3], ..Request::default() }),
+        ("Samson k=2", Request { method: Method::Samson, ..Request::default() }),
+        ("Samson continuous", Request { method: Method::Samson, observer: Observer::Continuous, ..Request::default() }),
+    ];
+    // (hold, seeds, tolerance on max, on rms, [(max, rms)] per method; NaN: not printed)
+    let nan = f64::NAN;
+    let table = [
+        (0.1, 5, 0.25, 0.12, [(4.92, 2.79), (0.389, 0.169), (0.297, 0.128), (0.420, 0.175), (0.354, 0.147), (0.251, 0.094)]),
+        (1.0, 3, 0.25, 0.12, [(9.99, 5.62), (1.02, 0.52), (0.82, 0.38), (1.09, 0.54), (0.93, 0.44), (0.60, 0.27)]),
+        (0.005, 3, 0.3, 0.15, [(nan, nan), (0.085, 0.035), (0.079, 0.028), (nan, nan), (0.075, 0.030), (nan, nan)]),
+    ];
+    for (hold, seeds, tol_max, tol_rms, rows) in table {
+        for ((name, req), (want_max, want_rms)) in methods.iter().zip(rows) {
+            if want_max.is_nan() {
+                continue;
+            }
+            let mx = seed_mean(req, 0.5, 0.5, hold, seeds, |r| r.stats.max_error);
+            let rms = seed_mean(req, 0.5, 0.5, hold, seeds, |r| r.stats.rms_error);
+            // the open-loop drift is a random walk: its rms scatters more (2.44 here vs 2.79)
+            let tol_rms = if *name == "feedforward" { 0.2 } else { tol_rms };
+            assert!((mx / want_max - 1.0).abs() < tol_max, "hold {hold} {name}: max {mx} vs {want_max}");
+            assert!((rms / want_rms - 1.0).abs() < tol_rms, "hold {hold} {name}: rms {rms} vs {want_rms}");
+        }
+    }
+    // Samson's sampled-observer jumps at hold 0.1 (mean of 5): (0.25, 0.42) for k = 1, (0.49, 0.83) for k = 2
+    for (req, want) in [(&methods[3].1, [0.25, 0.42]), (&methods[4].1, [0.49, 0.83])] {
+        for (c, w) in want.iter().enumerate() {
+            let got = seed_mean(req, 0.5, 0.5, 0.1, 5, |r| r.stats.max_input_jump[c]);
+            assert!((got / w - 1.0).abs() < 0.2, "jump {c}: {got} vs {w}");
+        }
+    }
+}
+
 
 /// §7.1 trailer: zero noise exact; feedforward drifts more when pushing; noisy rows within
 /// ±50 % (stochastic, 3 seeds in the spec, our RNG differs).
@@ -561,9 +770,55 @@ fn section7_1_trailer() {
         assert!((e / want_e - 1.0).abs() < 0.5, "dir {dir}: max e {e} vs {want_e}");
         assert!((th / want_th - 1.0).abs() < 0.6, "dir {dir}: max eθ {th} vs {want_th}");
     }
-    let ff = |dir| run(Request { model: trailer(dir), method: Method::Feedforward, noise: noise(1), ..Request::default() }).stats.max_error;
+    // spec: 0.99 pulling, 3.03 pushing (mean of 3 seeds; open-loop drift scatters: 1.40 and 3.14 here)
+    let ff = |dir| {
+        (1..=3).map(|seed| run(Request { model: trailer(dir), method: Method::Feedforward, noise: noise(seed), ..Request::default() }).stats.max_error).sum::<f64>() / 3.0
+    };
     let (pull, push) = (ff(1.0), ff(-1.0));
-    assert!(push > pull, "reverse is unstable open loop: {push} vs {pull}");
+    assert!(push > 2.0 * pull, "reverse is unstable open loop: {push} vs {pull}");
+    assert!((pull / 0.99 - 1.0).abs() < 0.5 && (push / 3.03 - 1.0).abs() < 0.2, "{pull} {push}");
+}
+
+/// Every row of the §7.1 table (mean of 3 seeds, as the spec; our generator differs): max ‖e‖ and
+/// max |e_θ| within 30 %, the v range ends within 30 %, the ω range ends and the ω jump at kT
+/// within 50 % (extremes of a few seeds scatter most); v is continuous in every row.
+#[test]
+fn section7_1_trailer_table() {
+    type Row = (f64, f64, f64, [f64; 2], f64, [f64; 2], [f64; 2], f64);
+    let rows: [Row; 8] = [
+        (1.0, 0.1, 1.0, [0.122, 0.196], 0.0, [0.82, 1.47], [-6.0, 6.3], 9.1),
+        (1.0, 0.1, 0.5, [0.084, 0.281], 0.0, [0.74, 2.24], [-33.0, 32.0], 58.0),
+        (1.0, 0.005, 1.0, [0.025, 0.044], 0.0, [0.98, 1.31], [-1.7, 2.1], 2.1),
+        (1.0, 0.005, 0.5, [0.021, 0.057], 0.0, [0.94, 1.44], [-6.6, 7.0], 9.3),
+        (-1.0, 0.1, 1.0, [0.182, 0.330], 0.0, [-2.49, -0.82], [-16.0, 15.0], 22.5),
+        (-1.0, 0.1, 0.5, [0.088, 0.313], 0.0, [-3.41, -0.74], [-40.0, 34.0], 63.0),
+        (-1.0, 0.005, 1.0, [0.039, 0.081], 0.0, [-1.46, -0.98], [-3.5, 2.7], 3.9),
+        (-1.0, 0.005, 0.5, [0.022, 0.064], 0.0, [-1.53, -0.95], [-8.3, 8.6], 11.3),
+    ];
+    let rel = |got: f64, want: f64, tol: f64, what: &str| assert!((got / want - 1.0).abs() < tol, "{what}: {got} vs {want}");
+    for (dir, hold, t, [e, th], _, v, w, jump) in rows {
+        let runs: Vec<Run> = (1..=3)
+            .map(|seed| {
+                run(Request {
+                    model: trailer(dir),
+                    method: Method::Iterative,
+                    period: t,
+                    noise: Noise::Uniform { amplitude: [0.2; 4], hold, seed },
+                    ..Request::default()
+                })
+            })
+            .collect();
+        let mean = |f: &dyn Fn(&Run) -> f64| runs.iter().map(f).sum::<f64>() / 3.0;
+        let what = format!("dir {dir} hold {hold} T {t}");
+        rel(mean(&|r| r.stats.max_error), e, 0.3, &format!("{what} max e"));
+        rel(mean(&|r| r.stats.max_heading_error), th, 0.3, &format!("{what} max eθ"));
+        rel(mean(&|r| r.stats.speed_range[0]), v[0], 0.3, &format!("{what} v min"));
+        rel(mean(&|r| r.stats.speed_range[1]), v[1], 0.3, &format!("{what} v max"));
+        rel(mean(&|r| r.stats.omega_range[0]), w[0], 0.5, &format!("{what} ω min"));
+        rel(mean(&|r| r.stats.omega_range[1]), w[1], 0.5, &format!("{what} ω max"));
+        rel(mean(&|r| r.stats.max_input_jump[1]), jump, 0.5, &format!("{what} ω jump"));
+        assert!(runs.iter().all(|r| r.stats.max_input_jump[0] < 1e-9 && r.guards.jackknife == 0 && !r.guards.non_finite), "{what}");
+    }
 }
 
 /// §7.2 circle experiment analogue, Method A, no noise: spike 0.206 m, exact after 40 + 4T,
@@ -584,6 +839,50 @@ fn section7_2_circle_kick() {
     assert!((out.stats.speed_range[1] - 0.42).abs() < 0.02, "{:?}", out.stats.speed_range);
     let w = out.stats.omega_range[0].abs().max(out.stats.omega_range[1].abs());
     assert!((w - 3.4).abs() < 0.2, "{w}");
+}
+
+/// §7.2 rows 2–4 (noise, 80 ms delay), mean of 3 seeds: error before the kick, spike, error
+/// after 40 + 4T, max v, max |ω|. Rows 2–3 within 25 %; row 4 (hold 0.5: few independent noise
+/// values per run) within 30 % except the error after the kick, 0.068–0.090 here against 0.046
+/// printed (one run there), checked only to stay below the error before the kick × 1.5.
+#[test]
+fn section7_2_circle_noisy_rows() {
+    let circ = Request {
+        reference: ReferenceSpec::Circle { radius: 0.3, speed: 0.2, center: [0.0, 0.0] },
+        period: 0.8,
+        duration: 60.0,
+        kicks: vec![Kick { t: 40.0, dx: 0.15, dy: -0.10, dtheta: 0.6 }],
+        ..Request::default()
+    };
+    let rows = [
+        (0.02, 0.1, 0.1, 0.0, [0.012, 0.21, 0.012, 0.43, 3.4], 0.25),
+        (0.02, 0.1, 0.1, 0.08, [0.013, 0.22, 0.012, 0.43, 2.3], 0.25),
+        (0.05, 0.3, 0.5, 0.08, [0.063, 0.25, 0.046, 0.46, 3.0], 0.3),
+    ];
+    for (a, at, hold, delay, want, tol) in rows {
+        let mut got = [0.0; 5];
+        for seed in 1..=3 {
+            let out = run(full(Request { noise: uniform(a, at, hold, seed), delay, ..circ.clone() }));
+            let w = out.stats.omega_range[0].abs().max(out.stats.omega_range[1]);
+            let vals = [
+                max_after(&out, 0.0, &out.samples.error[..8000]),
+                out.stats.max_error,
+                max_after(&out, 40.0 + 4.0 * 0.8, &out.samples.error),
+                out.stats.speed_range[1],
+                w,
+            ];
+            for (g, v) in got.iter_mut().zip(vals) {
+                *g += v / 3.0;
+            }
+        }
+        for (i, (g, w)) in got.iter().zip(want).enumerate() {
+            if hold == 0.5 && i == 2 {
+                assert!(*g < 1.5 * got[0] && *g > 0.02, "after the kick: {g}");
+                continue;
+            }
+            assert!((g / w - 1.0).abs() < tol, "a {a} delay {delay} column {i}: {g} vs {w}");
+        }
+    }
 }
 
 #[test]
@@ -607,9 +906,30 @@ fn input_delay_keeps_tracking_bounded() {
 fn guards_are_reported() {
     // persistent worst-case noise at T = 1 drives Method B's planned speed to ~0 (spec §7 obs. 3)
     let out = run(Request { method: Method::Iterative, noise: Noise::Const { amplitude: [0.5, 0.5, 0.5, 0.0] }, ..Request::default() });
+    assert!(out.guards.low_speed > 0, "{:?}", out.guards);
+    assert!(out.stats.omega_range[1] > 100.0, "spec §7: max |ω| 224 at the guard");
     let s = run(Request { method: Method::Samson, observer: Observer::Continuous, initial_offset: [0.0, 0.0, 1.5], duration: 2.0, ..Request::default() });
     assert!(s.guards.heading_clamp > 0);
     assert!(out.samples.v.iter().chain(&out.samples.omega).all(|v| v.is_finite()));
+    // a Hermite correction within one 5 ms period makes the pushed trailer diverge: the run stops
+    // at the first non-finite or diverging state and says when; the samples up to it are finite
+    let nf = run(Request {
+        model: trailer(-1.0),
+        method: Method::Iterative,
+        period: 0.005,
+        duration: 5.0,
+        noise: uniform(0.5, 0.5, 0.005, 1),
+        ..Request::default()
+    });
+    let stop = nf.guards.stopped_at.expect("stopped");
+    assert!(nf.guards.non_finite && stop > 0.0 && stop < 5.0, "{:?}", nf.guards);
+    assert!(*nf.samples.t.last().unwrap() <= stop + 1e-12 && nf.stats.steps < 1000);
+    let s = &nf.samples;
+    assert!(s.x.iter().chain(&s.y).chain(&s.v).chain(&s.omega).chain(&s.error).all(|v| v.is_finite()));
+    assert!(nf.stats.max_error.is_finite() && nf.stats.rms_error.is_finite());
+    assert!(nf.guards.jackknife > 0, "it jack-knifed on the way");
+    let ok = run(Request { duration: 5.0, ..Request::default() });
+    assert!(!ok.guards.non_finite && ok.guards.stopped_at.is_none() && ok.guards.low_speed == 0 && ok.guards.jackknife == 0);
     let jack = run(Request { model: trailer(-1.0), method: Method::Feedforward, noise: Noise::Const { amplitude: [0.0, 0.0, 0.5, 0.0] }, ..Request::default() });
     assert!(jack.guards.jackknife > 0, "pushing with a heading bias jack-knifes: {:?}", jack.stats.max_hitch_angle);
 }

@@ -174,24 +174,34 @@ pub fn iterative_tracking(b: &BoundInputs, vbar: f64) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// Theorem 4's generic bound of spec §3.5 for the unicycle (n = 2):
+/// `(L_ψ0 + C(T) L_ψ)(e^{L_f T} − 1) N_full / L_f` with L_ψ0 = 1, `C(T) = sup ‖(A_{T,0}, A_{T,1},
+/// A_{T,2})‖₂`, `L_ψ = max(1, √(V_M² + A_M²))`, `N_full = √(N² + N_θ²)` (the full state-noise
+/// bound, erratum 25) and the Lipschitz constant `L_f = sup |v|` given as `lf`. With the observed
+/// sup |v| = 2.59 of the constant-bias run at the thesis's parameters this is the spec's 9.5
+/// (9.4); the panel's a-priori form uses the a-priori v̄ (5.37 there: 78.8).
+pub fn iterative_generic(b: &BoundInputs, lf: f64) -> f64 {
+    let t = b.period;
+    let basis = HermiteBasis::new(2, t);
+    let c_t = (0..=200)
+        .map(|i| {
+            let tau = t * i as f64 / 200.0;
+            (0..=2).map(|k| basis.eval(k, 0, tau).powi(2)).sum::<f64>().sqrt()
+        })
+        .fold(0.0, f64::max);
+    let l_psi = 1f64.max(b.v_max.hypot(b.a_max));
+    let n_full = b.n.hypot(b.n_theta);
+    let lf = lf.max(1e-12);
+    (1.0 + c_t * l_psi) * ((lf * t).exp_m1()) * n_full / lf
+}
+
 /// Method B's a-priori bounds (the a-posteriori one needs the run's speed).
 pub fn iterative(b: &BoundInputs) -> IterativeBounds {
     let (n, nt, t) = (b.n, b.n_theta, b.period);
     let den = 1.0 - 0.9375 * nt * t;
     let vbar = (den > 0.0)
         .then(|| (b.v_max + 1.875 * n + b.v_max * nt * t + 0.0678 * b.a_max * nt * t * t) / den);
-    let generic = vbar.map(|lf| {
-        let basis = HermiteBasis::new(2, t);
-        let c_t = (0..=200)
-            .map(|i| {
-                let tau = t * i as f64 / 200.0;
-                (0..=2).map(|k| basis.eval(k, 0, tau).powi(2)).sum::<f64>().sqrt()
-            })
-            .fold(0.0, f64::max);
-        let l_psi = 1f64.max(b.v_max.hypot(b.a_max));
-        let n_full = n.hypot(nt);
-        (1.0 + c_t * l_psi) * ((lf * t).exp_m1()) * n_full / lf.max(1e-12)
-    });
+    let generic = vbar.map(|lf| iterative_generic(b, lf));
     IterativeBounds {
         speed_a_priori: vbar,
         tracking_a_priori: vbar.map(|v| iterative_tracking(b, v)),

@@ -58,8 +58,15 @@ pub const DEFAULT_POINTS: [[f64; 2]; 13] = [
     [-2.0, 1.0],
 ];
 
-/// Largest number of integration steps of one run (duration / dt).
-pub const MAX_STEPS: usize = 200_000;
+/// Largest number of integration steps of one run (duration / dt): 500 s at the default 5 ms.
+/// With a measurement at every step (period = dt), the costliest case, a run stays near a
+/// second natively and in the browser.
+pub const MAX_STEPS: usize = 100_000;
+/// Largest number of replanned-curve points of one run, over all replans: beyond
+/// `MAX_PLAN_POINTS / plan_points` replans each curve gets fewer points, and none (an empty
+/// `curve`) beyond `MAX_PLAN_POINTS / 2`. The curves are for drawing; they cost a reference
+/// evaluation per point, which would otherwise dominate runs with a short period.
+pub const MAX_PLAN_POINTS: usize = 65_536;
 /// Largest number of output samples.
 pub const MAX_SAMPLES: usize = 20_001;
 /// Largest number of explicit noise rows or kicks.
@@ -153,7 +160,8 @@ pub struct Request {
     pub samples: Option<usize>,
     /// Method A: replan at t = 0 too (an extension: allows an off-reference start).
     pub replan_at_zero: bool,
-    /// Points drawn per replanned curve (the next 2T for A, T for B).
+    /// Points drawn per replanned curve (the next 2T for A, T for B), 2 … 256; thinned so that
+    /// a run has at most [`MAX_PLAN_POINTS`] in all.
     pub plan_points: usize,
 }
 
@@ -191,7 +199,8 @@ pub struct ReplanRecord {
     pub jump: [f64; 2],
     /// How far the new plan's start state is from the measurement (invariants 9 and 17).
     pub mismatch: f64,
-    /// The new plan drawn from kT over its active horizon (x, y pairs).
+    /// The new plan drawn from kT over its active horizon (x, y pairs; the same number of
+    /// points for every replan of a run, possibly none: see [`MAX_PLAN_POINTS`]).
     pub curve: Vec<[f64; 2]>,
     /// Method A: e_θ and ‖c‖ of this replan; Method B: ‖Ψ_k‖, k = 0..n.
     pub correction: Vec<f64>,

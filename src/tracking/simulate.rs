@@ -15,7 +15,7 @@ use super::reference::{Jet, Reference, SplineReference, MAX_COORD};
 use super::samson::{self, Observer};
 use super::{
     feedforward, Bounds, Guards, Method, ReferenceSpec, ReplanRecord, Request, Run, Samples, Stats, TrailerSamples,
-    MAX_ROWS, MAX_SAMPLES, MAX_STEPS,
+    MAX_PLAN_POINTS, MAX_ROWS, MAX_SAMPLES, MAX_STEPS,
 };
 use crate::error::{check, Error, Result};
 use crate::geometry::{wrap_angle, DVec2};
@@ -110,6 +110,8 @@ fn build_reference(spec: &ReferenceSpec) -> Result<Reference> {
 struct Validated {
     steps: usize,
     per: usize,
+    /// Points per replanned curve after the [`MAX_PLAN_POINTS`] cap (0: no curves).
+    plan_points: usize,
     stride: usize,
     delay_half_steps: usize,
     smoothness: usize,
@@ -143,8 +145,8 @@ fn validate(req: &Request) -> Result<Validated> {
         check::named(|| format!("gains[{i}]"), |n| check::positive(n, *g))?;
         check::named(|| format!("gains[{i}]"), |n| check::bounded(n, *g, 1e4))?;
     }
-    for (i, o) in req.initial_offset.iter().enumerate() {
-        check::named(|| format!("initialOffset[{i}]"), |n| check::bounded(n, *o, MAX_COORD))?;
+    for (o, name) in req.initial_offset.iter().zip(["initialOffset.x", "initialOffset.y", "initialOffset.theta"]) {
+        check::bounded(name, *o, MAX_COORD)?;
     }
     if req.kicks.len() > 10_000 {
         return Err(Error::invalid(format!("kicks has {} entries; at most 10000 are accepted", req.kicks.len())));
@@ -169,6 +171,11 @@ fn validate(req: &Request) -> Result<Validated> {
         None => steps.div_ceil(4000).max(1),
     };
     check::count("planPoints", req.plan_points, 2, 256)?;
+    let replans = steps / per + 1;
+    let plan_points = match req.plan_points.min(MAX_PLAN_POINTS / replans) {
+        p if p < 2 => 0,
+        p => p,
+    };
     let smoothness = match (req.model, req.smoothness) {
         (Model::Unicycle, None) => 1,
         (Model::Unicycle, Some(l)) if l <= 2 => l,
@@ -194,7 +201,7 @@ fn validate(req: &Request) -> Result<Validated> {
             _ => {}
         }
     }
-    Ok(Validated { steps, per, stride, delay_half_steps, smoothness })
+    Ok(Validated { steps, per, plan_points, stride, delay_half_steps, smoothness })
 }
 
 fn finite_state(x: &[f64; 4], obs: &[f64; 3]) -> bool {
@@ -311,9 +318,9 @@ pub fn simulate(req: &Request) -> Result<Run> {
                 guards.plan_mismatch += 1;
             }
             let curve = match ctl.plan_jet(t, &r_start) {
-                Some(_) => (0..req.plan_points)
+                Some(_) => (0..val.plan_points)
                     .map(|i| {
-                        let ti = t + horizon * i as f64 / (req.plan_points - 1) as f64;
+                        let ti = t + horizon * i as f64 / (val.plan_points - 1) as f64;
                         let p = ctl.plan_jet(ti, &reference.jet(ti)).map_or(DVec2::ZERO, |j| j[0]);
                         [p.x, p.y]
                     })

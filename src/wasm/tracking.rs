@@ -125,7 +125,7 @@ struct TrackingOptions {
     method: TrackingMethod,
     /// Measurement / replanning period T (s), > 0, a multiple of dt.
     period: f64,
-    /// Simulated time (s), > 0; duration / dt ≤ 200000 steps.
+    /// Simulated time (s), > 0; duration / dt ≤ 100000 steps.
     duration: f64,
     /// RK4 step (s), default 0.005.
     #[tsify(optional)]
@@ -353,7 +353,8 @@ struct TrackingPoses {
     x: Samples, y: Samples, theta: Samples,
 }
 
-/// The replanned curves: `points` per replan, concatenated in `x`, `y`.
+/// The replanned curves: `points` per replan, concatenated in `x`, `y` (16 per replan, fewer
+/// beyond 4096 replans so that there are at most 65536 in all, and none beyond 32768 replans).
 #[derive(Serialize, Tsify)]
 struct TrackingPlans {
     points: usize,

@@ -158,6 +158,92 @@ fn bad_input_throws_and_the_module_keeps_working() {
     let row: js_sys::Array = rows.get(0).unchecked_into();
     row.set(0, JsValue::from_f64(f64::NAN));
     assert!(message(wasm::simulate_tracking(o).expect_err("NaN noise")).contains("noise.values[0][0] must be finite"));
+    // every numeric option, one at a time: NaN and ±Infinity are refused with the field's name
+    let set_path = |o: &JsValue, path: &[&str], v: f64| {
+        let mut obj = o.clone();
+        for k in &path[..path.len() - 1] {
+            obj = match k.parse::<u32>() {
+                Ok(i) => obj.unchecked_ref::<js_sys::Array>().get(i),
+                Err(_) => get(&obj, k),
+            };
+        }
+        let last = path[path.len() - 1];
+        match last.parse::<u32>() {
+            Ok(i) => obj.unchecked_ref::<js_sys::Array>().set(i, JsValue::from_f64(v)),
+            Err(_) => {
+                Reflect::set(&obj, &last.into(), &JsValue::from_f64(v)).expect("set");
+            }
+        }
+    };
+    let full = r#","dt":0.005,"gains":[2,2,2],"noise":{"kind":"uniform","amplitude":[0.1,0.1,0.1],"hold":0.1,"seed":1},
+        "initialOffset":{"x":0,"y":0,"theta":0},"kicks":[{"t":1,"dx":0,"dy":0,"dtheta":0}],"delay":0,"duration":5"#;
+    let fields: &[(&[&str], &str)] = &[
+        (&["period"], "period"),
+        (&["duration"], "duration"),
+        (&["dt"], "dt"),
+        (&["delay"], "delay"),
+        (&["reference", "speed"], "reference.speed"),
+        (&["reference", "points", "0", "0"], "reference.points[0][0]"),
+        (&["gains", "2"], "gains[2]"),
+        (&["noise", "amplitude", "1"], "noise.amplitude[1]"),
+        (&["noise", "hold"], "noise.hold"),
+        (&["initialOffset", "theta"], "initialOffset.theta"),
+        (&["kicks", "0", "t"], "kicks[0].t"),
+        (&["kicks", "0", "dy"], "kicks[0].dy"),
+    ];
+    for (path, name) in fields {
+        for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            let o = opts(full);
+            set_path(&o, path, v);
+            let msg = message(wasm::simulate_tracking(o).expect_err(name));
+            assert!(msg.contains(name) && msg.contains("finite"), "{path:?} = {v}: {msg:?}");
+        }
+    }
+    let circle = |extra: &str| js(&format!(r#"{{"model":"unicycle","reference":{{"kind":"circle","radius":1,"speed":1,"center":[0,0]}},"method":"samson","period":1,"duration":5{extra}}}"#));
+    for (path, name) in [(&["reference", "radius"][..], "reference.radius"), (&["reference", "center", "1"][..], "reference.center[1]")] {
+        let o = circle("");
+        set_path(&o, path, f64::NAN);
+        let msg = message(wasm::simulate_tracking(o).expect_err(name));
+        assert!(msg.contains(name) && msg.contains("finite"), "{msg:?}");
+    }
+    let trailer = js(&format!(r#"{{"model":"trailer","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"iterative","period":1,"duration":5,"hitch":1}}"#));
+    set_path(&trailer, &["hitch"], f64::NAN);
+    assert!(message(wasm::simulate_tracking(trailer).expect_err("hitch")).contains("hitch must be finite"));
+    // negative and zero values of the other positive quantities
+    bad(r#","duration":-2"#, "duration must be > 0 (got -2)");
+    bad(r#","dt":0"#, "dt must be > 0 (got 0)");
+    bad(r#","dt":-0.005"#, "dt must be > 0 (got -0.005)");
+    bad(r#","dt":0.00001"#, "steps is more than the limit");
+    bad(r#","period":0.0123"#, "multiple of dt");
+    bad(r#","reference":{"kind":"bspline","points":[[0,0],[1,0],[2,1],[1,2],[0,2]],"speed":1}"#, "must be between 6 and 256 (got 5)");
+    bad(r#","reference":{"kind":"bspline","points":[[-4,-2],[-3,-5],[0,-5.5],[3,-5],[4.2,-2],[2,0.5]],"speed":-1}"#, "reference.speed must be > 0 (got -1)");
+    bad(r#","reference":{"kind":"circle","radius":-1,"speed":1}"#, "reference.radius must be > 0 (got -1)");
+    bad(r#","reference":{"kind":"circle","radius":1,"speed":-0.5}"#, "reference.speed must be > 0 (got -0.5)");
+    bad(r#","noise":{"hold":0.1,"values":[[0.1,0.1,0.1,0.1]]}"#, "noise.values[0] must have 3 components");
+    bad(r#","noise":{"hold":0,"values":[[0.1,0.1,0.1]]}"#, "noise.hold must be > 0");
+    bad(r#","noise":{"values":[[0.1,0.1,0.1]]}"#, "noise.hold is required");
+    bad(r#","noise":{"hold":0.1,"values":[0.1,0.1,0.1]}"#, "noise.values");
+    bad(r#","noise":{"kind":"uniform","amplitude":[-0.1,0.1,0.1]}"#, "noise.amplitude[0] must be >= 0");
+    bad(r#","samples":1"#, "samples");
+    bad(r#","samples":1000000"#, "samples");
+    bad(r#","gains":[1,-1,1]"#, "gains[1] must be > 0 (got -1)");
+    bad(r#","delay":-0.1"#, "delay");
+    bad(r#","direction":-1"#, "trailer");
+    let msg = message(
+        wasm::simulate_tracking(js(&format!(
+            r#"{{"model":"trailer","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"iterative","period":1,"duration":5,"direction":0}}"#
+        )))
+        .expect_err("direction 0"),
+    );
+    assert!(msg.contains("direction"), "{msg}");
+    let msg = message(
+        wasm::simulate_tracking(js(&format!(
+            r#"{{"model":"trailer","reference":{{"kind":"bspline","points":{POINTS},"speed":1}},"method":"iterative","period":1,"duration":5,
+                "noise":{{"kind":"const","amplitude":[0.1,0.1,0.1]}}}}"#
+        )))
+        .expect_err("trailer noise rows have 4 components"),
+    );
+    assert!(msg.contains("noise.amplitude must have 4 components"), "{msg}");
     let err = wasm::simulate_tracking(opts(r#","period":-1"#)).expect_err("kind");
     assert_eq!(get(&err, "kind").as_string().as_deref(), Some("invalid-input"));
     assert_eq!(message(wasm::simulate_tracking(JsValue::UNDEFINED).expect_err("undefined")), "an options object is required");

@@ -185,10 +185,10 @@ export default defineDemo({
     const plotsEl = ctx.$('plots');
     const two = (what, unit) => [0, 1].map((i) => ({ label: `${i ? 'compare' : 'primary'} ${what} [${unit}]`, color: COLORS[i] }));
     const plots = {
-      error: new SignalPlot(plotsEl, { title: 'tracking error ‖e(t)‖ (dashed: bound V1 + Ep)', xLabel: 't [s]', series: two('‖e‖', 'm') }),
+      error: new SignalPlot(plotsEl, { title: 'tracking error ‖e(t)‖ (dashed: the primary method\'s bound, A: V1 + Ep, B: §3.5)', xLabel: 't [s]', series: two('‖e‖', 'm') }),
       heading: new SignalPlot(plotsEl, { title: 'heading error e_θ(t) (dashed: ± heading bound)', xLabel: 't [s]', series: two('e_θ', 'rad') }),
       v: new SignalPlot(plotsEl, { title: 'speed v(t) (dashed: input bounds)', xLabel: 't [s]', series: two('v', 'm/s') }),
-      omega: new SignalPlot(plotsEl, { title: 'angular speed ω(t)', xLabel: 't [s]', series: two('ω', 'rad/s') }),
+      omega: new SignalPlot(plotsEl, { title: 'angular speed ω(t) (dashed: |ω| bound)', xLabel: 't [s]', series: two('ω', 'rad/s') }),
     };
     const summaryEl = ctx.$('summary');
 
@@ -291,12 +291,17 @@ export default defineDemo({
       plots.omega.setData(...withT('omega'));
       const marks = a.replanTimes.length <= 80 ? Array.from(a.replanTimes, (x) => ({ x })) : [];
       for (const p of Object.values(plots)) p.setMarks(marks);
+      // The primary method's a-priori bounds as dashed lines: Method A's hold when K N_θ T < 1
+      // (spec §2.7(c)); Method B's sharper bound (§3.5) has its own condition 0.9375 N_θ T < 1
+      // (null otherwise), and its a-posteriori form uses the run's observed speed.
       const cb = a.bounds.convex;
-      const boundFor = (m) => (m === 'convex' ? cb?.tracking : m === 'iterative' ? a.bounds.iterative?.trackingAPriori : null);
-      const tb = boundFor(state.primary);
-      plots.error.setBounds(cb?.valid && Number.isFinite(tb) ? [tb] : []);
-      plots.heading.setBounds(cb?.valid && cb.heading !== null && state.primary === 'convex' ? [-cb.heading, cb.heading] : []);
-      plots.v.setBounds(cb?.valid && !cb.speedMayVanish && state.primary === 'convex' ? [cb.speedMin, cb.speedMax] : []);
+      const ib = a.bounds.iterative;
+      const primaryA = state.primary === 'convex' && cb?.valid;
+      const tb = primaryA ? cb.tracking : state.primary === 'iterative' && ib ? (ib.trackingAPosteriori ?? ib.trackingAPriori) : null;
+      plots.error.setBounds(Number.isFinite(tb) ? [tb] : []);
+      plots.heading.setBounds(primaryA && cb.heading !== null ? [-cb.heading, cb.heading] : []);
+      plots.v.setBounds(primaryA && !cb.speedMayVanish ? [cb.speedMin, cb.speedMax] : []);
+      plots.omega.setBounds(primaryA && cb.omega !== null ? [-cb.omega, cb.omega] : []);
       // summary
       const rows = [['', 'max ‖e‖ [m]', 'rms ‖e‖', 'max |e_θ|', 'v range', 'ω range', 'jump v, ω at kT', 'guards']];
       [a, b].forEach((r, i) => {
@@ -309,25 +314,47 @@ export default defineDemo({
           `${format(r.maxInputJump.v)}, ${format(r.maxInputJump.omega)}`, gtext]);
       });
       summaryEl.innerHTML = rows.map((row, i) => `<tr>${row.map((c) => (i ? `<td>${c}</td>` : `<th>${c}</th>`)).join('')}</tr>`).join('');
-      // bound panel
+      // bound panel (every row is written on every run, so that no stale value survives a switch
+      // of model); a failing condition gets the red badge of spec §9
       const badge = (ok, yes = 'valid', no = 'not valid') => `${ok ? '✔' : '✘'} ${ok ? yes : no}`;
-      const ib = a.bounds.iterative;
+      const dash = '—';
+      const rowsB = {
+        'N, N<sub>θ</sub>': dash, 'χ (printed Cor. 1)': dash, 'K N<sub>θ</sub> T (corrected)': dash, 'V1, V2, V3': dash,
+        'tracking bound (A)': dash, 'heading bound (A)': dash, 'v range bound (A)': dash, '|ω| bound (A)': dash,
+        'speed may reach 0': dash, 'B bound a-priori / a-post.': dash, 'max |θ0 − θ1| (trailer)': dash,
+      };
+      const bad = new Set();
       if (cb) {
-        boundReadout.set({
+        Object.assign(rowsB, {
           'N, N<sub>θ</sub>': `${format(a.bounds.n)} m/s, ${format(a.bounds.nTheta)} rad/s`,
           'χ (printed Cor. 1)': `${format(cb.chi)} ${badge(cb.chi < 1, '< 1', '≥ 1')}`,
           'K N<sub>θ</sub> T (corrected)': `${format(cb.kNT)} ${badge(cb.valid)}`,
-          'V1, V2, V3': cb.valid ? `${format(cb.v1)}, ${format(cb.v2)}, ${format(cb.v3)}` : '—',
-          'tracking bound (A)': cb.valid ? `${format(cb.tracking)} m` : '—',
-          'heading bound (A)': cb.heading !== null ? `${format(cb.heading)} rad` : '—',
-          'v range bound (A)': cb.valid && cb.speedMin !== null ? `${format(cb.speedMin)} … ${format(cb.speedMax)}` : '—',
-          '|ω| bound (A)': cb.omega !== null ? `${format(cb.omega)} rad/s` : '—',
+          'V1, V2, V3': cb.valid ? `${format(cb.v1)}, ${format(cb.v2)}, ${format(cb.v3)}` : dash,
+          'tracking bound (A)': cb.valid ? `${format(cb.tracking)} m` : dash,
+          'heading bound (A)': cb.heading !== null ? `${format(cb.heading)} rad` : dash,
+          'v range bound (A)': cb.valid && cb.speedMin !== null ? `${format(cb.speedMin)} … ${format(cb.speedMax)}` : dash,
+          '|ω| bound (A)': cb.omega !== null ? `${format(cb.omega)} rad/s` : dash,
           'speed may reach 0': cb.speedMayVanish ? '✘ yes (V2 ≥ V_m)' : '✔ no',
-          'B bound a-priori / a-post.': ib ? `${ib.trackingAPriori !== null ? format(ib.trackingAPriori) : '—'} / ${ib.trackingAPosteriori !== null ? format(ib.trackingAPosteriori) : '—'} m` : '— (l = 1 only)',
+          'B bound a-priori / a-post.': ib ? `${ib.trackingAPriori !== null ? format(ib.trackingAPriori) : dash} / ${ib.trackingAPosteriori !== null ? format(ib.trackingAPosteriori) : dash} m` : `${dash} (l = 1 only)`,
         });
+        if (cb.chi >= 1) bad.add('χ (printed Cor. 1)');
+        if (!cb.valid) bad.add('K N<sub>θ</sub> T (corrected)');
+        if (cb.speedMayVanish) bad.add('speed may reach 0');
       } else {
-        boundReadout.set({ 'N, N<sub>θ</sub>': 'trailer: no a-priori bound', 'K N<sub>θ</sub> T (corrected)': '—' });
+        rowsB['N, N<sub>θ</sub>'] = 'trailer: no a-priori bound';
       }
+      if (a.theta0) {
+        let hmax = 0;
+        for (let i = 0; i < a.theta0.length; i++) {
+          const d = Math.atan2(Math.sin(a.theta0[i] - a.theta1[i]), Math.cos(a.theta0[i] - a.theta1[i]));
+          hmax = Math.max(hmax, Math.abs(d));
+        }
+        const jack = a.guards.jackknife > 0 || hmax > 1.4;
+        rowsB['max |θ0 − θ1| (trailer)'] = `${format(hmax)} rad ${badge(!jack, 'no jack-knife', 'jack-knife (→ π/2)')}`;
+        if (jack) bad.add('max |θ0 − θ1| (trailer)');
+      }
+      boundReadout.set(rowsB);
+      for (const [k, dd] of boundReadout.rows) dd.classList.toggle('bad', bad.has(k));
       const warn = [];
       for (const r of results) {
         if (!r) continue;
