@@ -139,6 +139,14 @@ fn default_spline_matches_spec_6_4() {
     let r = spline();
     let j = r.jet(0.0);
     assert!((j[0].x - 0.0017).abs() < 1e-4 && (j[0].y + 5.225).abs() < 1e-3, "{:?}", j[0]);
+    // u = 0 is segment 0, which uses P_0 … P_5: p(0) = (P0 + 26 P1 + 66 P2 + 26 P3 + P4) / 120
+    let p = |i: usize| DVec2::new(DEFAULT_POINTS[i][0], DEFAULT_POINTS[i][1]);
+    let start = (p(0) + 26.0 * p(1) + 66.0 * p(2) + 26.0 * p(3) + p(4)) / 120.0;
+    assert!((j[0] - start).length() < 1e-12, "{:?} vs {start:?}", j[0]);
+    // and u = 1 (segment 1: P_1 … P_6) is reached after the arc length of segment 0
+    let p1 = (p(1) + 26.0 * p(2) + 66.0 * p(3) + 26.0 * p(4) + p(5)) / 120.0;
+    let t1 = (0..=20_000).map(|i| i as f64 * 1e-3).min_by(|a, b| (r.jet(*a)[0] - p1).length().total_cmp(&(r.jet(*b)[0] - p1).length())).unwrap();
+    assert!((r.jet(t1)[0] - p1).length() < 1e-3 && t1 > 1.0 && t1 < 6.0, "t1 = {t1}");
     assert!(j[1].y.abs() < 1e-12 && (j[1].x - 1.0).abs() < 1e-12, "heading +x");
     assert!((r.lap_length() - 34.439).abs() < 1e-3);
     assert!((r.accel_bound() - 0.805).abs() < 2e-3);

@@ -1,6 +1,7 @@
 // End-to-end: the tracking page loads the thesis §4.1.4 preset (Method A vs Samson on the same
 // noise), dragging a control point re-simulates (reference, error plot and table change),
-// switching the primary method and pressing "kick now" update the plots; no console errors.
+// switching the primary method and pressing "kick now" update the plots; the trailer-pushing
+// preset shows finite numbers and no stale bounds; no console errors.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { launch, openPage } from './harness.mjs';
@@ -73,6 +74,27 @@ test('tracking page: drag a control point, switch method, kick; no console probl
   const i10 = 500; // 2001 samples over 40 s: t = 10 s is sample 500
   assert.ok(Math.abs(d.err[i10 + 1] - c.err[i10 + 1]) > 0.1, `kick visible: ${c.err[i10 + 1]} -> ${d.err[i10 + 1]}`);
   assert.ok(differs(c.err.slice(0, i10 - 1), d.err.slice(0, i10 - 1)) === false, 'nothing changes before the kick');
+
+  // The trailer-pushing preset of spec §9: reverse speed, both headings sampled, finite numbers,
+  // the bound panel has no stale unicycle bounds and reports the hitch angle.
+  await page.evaluate(() => window.kinolab.loadPreset('Trailer pushing (B, l = 0)'));
+  await settled(page, d.version);
+  const e = await page.evaluate(() => {
+    const [a, b] = window.kinolab.results;
+    const all = (r) => ['x', 'y', 'v', 'omega', 'error', 'headingError', 'theta0', 'theta1'].every((k) => Array.from(r[k]).every(Number.isFinite));
+    return {
+      vmax: a.inputRange.vMax, n0: a.theta0.length, finite: all(a) && all(b), maxA: a.maxError, maxB: b.maxError,
+      table: document.querySelector('#summary').textContent, bounds: document.querySelector('dl.readout').textContent,
+    };
+  });
+  assert.ok(e.vmax < 0, `pushing: v < 0 (${e.vmax})`);
+  assert.equal(e.n0, 2001);
+  assert.ok(e.finite);
+  assert.ok(e.maxA < 0.4 && e.maxB > 3 * e.maxA, `B ${e.maxA} vs feedforward ${e.maxB} (spec §7.1: 0.18 vs 3.0)`);
+  assert.doesNotMatch(e.table + e.bounds, /NaN|undefined|Infinity/);
+  assert.match(e.bounds, /trailer: no a-priori bound/);
+  assert.match(e.bounds, /max \|θ0 − θ1\| \(trailer\)1\.\d+ rad ✔ no jack-knife \/ [\d.]+ rad ✘ jack-knife/, 'B keeps the hitch angle < 1.4; feedforward jack-knifes');
+  assert.doesNotMatch(e.bounds, /V1, V2, V3\d/, 'no stale unicycle bound values');
 
   assert.deepEqual(problems, []);
 });

@@ -185,7 +185,7 @@ export default defineDemo({
     const plotsEl = ctx.$('plots');
     const two = (what, unit) => [0, 1].map((i) => ({ label: `${i ? 'compare' : 'primary'} ${what} [${unit}]`, color: COLORS[i] }));
     const plots = {
-      error: new SignalPlot(plotsEl, { title: 'tracking error ‖e(t)‖ (dashed: the primary method\'s bound, A: V1 + Ep, B: §3.5)', xLabel: 't [s]', series: two('‖e‖', 'm') }),
+      error: new SignalPlot(plotsEl, { title: 'tracking error ‖e(t)‖ (dashed: bound)', xLabel: 't [s]', series: two('‖e‖', 'm') }),
       heading: new SignalPlot(plotsEl, { title: 'heading error e_θ(t) (dashed: ± heading bound)', xLabel: 't [s]', series: two('e_θ', 'rad') }),
       v: new SignalPlot(plotsEl, { title: 'speed v(t) (dashed: input bounds)', xLabel: 't [s]', series: two('v', 'm/s') }),
       omega: new SignalPlot(plotsEl, { title: 'angular speed ω(t) (dashed: |ω| bound)', xLabel: 't [s]', series: two('ω', 'rad/s') }),
@@ -344,14 +344,17 @@ export default defineDemo({
         rowsB['N, N<sub>θ</sub>'] = 'trailer: no a-priori bound';
       }
       if (a.theta0) {
-        let hmax = 0;
-        for (let i = 0; i < a.theta0.length; i++) {
-          const d = Math.atan2(Math.sin(a.theta0[i] - a.theta1[i]), Math.cos(a.theta0[i] - a.theta1[i]));
-          hmax = Math.max(hmax, Math.abs(d));
-        }
-        const jack = a.guards.jackknife > 0 || hmax > 1.4;
-        rowsB['max |θ0 − θ1| (trailer)'] = `${format(hmax)} rad ${badge(!jack, 'no jack-knife', 'jack-knife (→ π/2)')}`;
-        if (jack) bad.add('max |θ0 − θ1| (trailer)');
+        // the hitch angle of each run (primary / comparison) against the jack-knife guard (1.4 rad)
+        const parts = results.filter((r) => r?.theta0).map((r) => {
+          let hmax = 0;
+          for (let i = 0; i < r.theta0.length; i++) {
+            hmax = Math.max(hmax, Math.abs(Math.atan2(Math.sin(r.theta0[i] - r.theta1[i]), Math.cos(r.theta0[i] - r.theta1[i]))));
+          }
+          const jack = r.guards.jackknife > 0 || hmax > 1.4;
+          if (jack) bad.add('max |θ0 − θ1| (trailer)');
+          return `${format(hmax)} rad ${badge(!jack, 'no jack-knife', 'jack-knife')}`;
+        });
+        rowsB['max |θ0 − θ1| (trailer)'] = parts.join(' / ');
       }
       boundReadout.set(rowsB);
       for (const [k, dd] of boundReadout.rows) dd.classList.toggle('bad', bad.has(k));
