@@ -354,6 +354,7 @@ fn bound_noises(a: f64, a_theta: f64, t: f64) -> Vec<Noise> {
         uniform(a, a_theta, 0.1, 4),
         Noise::Adversarial { amplitude: [a, a, a_theta, 0.0], hold: 1e6 },
         Noise::Adversarial { amplitude: [a, a, a_theta, 0.0], hold: t },
+        Noise::Sine { amplitude: [a, a, a_theta, 0.0], hold: 0.05, seed: 8 },
     ]
 }
 
