@@ -121,6 +121,67 @@ fn hermite_interpolation_conditions_degree_and_sign_5_6_7_8() {
     }
 }
 
+/// Spec §2.2's extremes of λ: max|λ′| = 35/(32T) at T, max|λ″| = (21√5/25)/T² at T(1 ∓ √5/5),
+/// max|λ‴| = 105/(16T³) at T; λ⁽⁴⁾(0) = −105/(2T⁴) ≠ 0 (λ is not C⁴).
+#[test]
+fn lambda_extremes_2_2() {
+    for t in [0.5, 1.0, 2.0] {
+        let h = 2.0 * t;
+        let n = 200_000;
+        let mut m = [0.0f64; 4];
+        let mut arg2 = 0.0;
+        for i in 0..=n {
+            let x = h * i as f64 / n as f64;
+            let l = lambda_jet(x, h);
+            for k in 1..4 {
+                if l[k].abs() > m[k] {
+                    m[k] = l[k].abs();
+                    if k == 2 {
+                        arg2 = x;
+                    }
+                }
+            }
+        }
+        assert!((m[1] - 35.0 / (32.0 * t)).abs() < 1e-9 / t);
+        assert!((m[2] - 21.0 * 5f64.sqrt() / 25.0 / (t * t)).abs() < 1e-8 / (t * t));
+        let s5 = 5f64.sqrt() / 5.0;
+        assert!((arg2 - t * (1.0 - s5)).abs() < 1e-4 || (arg2 - t * (1.0 + s5)).abs() < 1e-4, "{arg2}");
+        assert!((m[3] - 105.0 / (16.0 * t.powi(3))).abs() < 1e-8 / t.powi(3));
+        // λ‴ near 0 is λ⁽⁴⁾(0)·δ
+        let d = 1e-6 * t;
+        let l4 = lambda_jet(d, h)[3] / d;
+        assert!((l4 + 105.0 / (2.0 * t.powi(4))).abs() < 1e-3 / t.powi(4), "{l4}");
+    }
+}
+
+/// Spec §3.2's table of max |a_k| on [0, 1] for n = 1 … 4.
+#[test]
+fn hermite_maxima_table_3_2() {
+    let table: [&[f64]; 4] = [
+        &[1.0, 0.14815],
+        &[1.0, 0.19753, 0.01728],
+        &[1.0, 0.22684, 0.02697, 0.00140],
+        &[1.0, 0.24740, 0.03361, 0.00251, 0.000086],
+    ];
+    for (n, row) in table.iter().enumerate().map(|(i, r)| (i + 1, r)) {
+        let b = HermiteBasis::new(n, 1.0);
+        for (k, want) in row.iter().enumerate() {
+            let got = (0..=20_000).map(|i| b.eval(k, 0, i as f64 / 20_000.0).abs()).fold(0.0, f64::max);
+            // the table's printed digits: 5 significant, or 2 for the last entry
+            assert!((got - want).abs() <= 0.5e-5f64.max(0.006 * want), "n = {n}, k = {k}: {got} vs {want}");
+        }
+    }
+    // C(T) = sup ‖(A_{T,0}, A_{T,1}, A_{T,2})‖₂ ≈ 1.0002 for n = 2, T = 1
+    let b = HermiteBasis::new(2, 1.0);
+    let c = (0..=20_000)
+        .map(|i| {
+            let s = i as f64 / 20_000.0;
+            (0..=2).map(|k| b.eval(k, 0, s).powi(2)).sum::<f64>().sqrt()
+        })
+        .fold(0.0, f64::max);
+    assert!((c - 1.0002).abs() < 1e-4, "{c}");
+}
+
 #[test]
 fn hermite_suprema_n2_match_spec() {
     let b = HermiteBasis::new(2, 1.0);
