@@ -151,7 +151,15 @@ export default defineDemo({
     selects.observer = select('Samson state', { sampled: 'sampled observer (thesis)', continuous: 'continuous measurement' }, state.observer, (v) => { state.observer = v; simulate(); }, 'observer');
 
     h('Vehicle and reference');
-    selects.model = select('model', { unicycle: 'unicycle', trailer: 'truck + trailer (d = 1 m)' }, state.model, (v) => { state.model = v; simulate(); }, 'model');
+    selects.model = select('model', { unicycle: 'unicycle', trailer: 'truck + trailer (d = 1 m)' }, state.model, (v) => {
+      state.model = v;
+      if (v === 'trailer') {
+        // Method A and Samson's law are for the unicycle: switch to what the trailer supports
+        if (state.primary === 'convex' || state.primary === 'samson') selects.primary.value = state.primary = 'iterative';
+        if (state.compare === 'convex' || state.compare === 'samson') selects.compare.value = state.compare = 'feedforward';
+      }
+      simulate();
+    }, 'model');
     selects.direction = select('trailer', { 1: 'pulling', '-1': 'pushing (reverse)' }, state.direction, (v) => { state.direction = Number(v); simulate(); }, 'direction');
     selects.reference = select('reference', { bspline: 'B-spline (drag its points)', circle: 'circle' }, state.reference, (v) => { state.reference = v; fitView(); simulate(); }, 'reference');
     const sliders = {};
@@ -308,7 +316,7 @@ export default defineDemo({
         if (!r) return;
         const g = r.guards;
         const gtext = [g.lowSpeed && `speed≈0 ×${g.lowSpeed}`, g.headingClamp && `|θ̃| clamp ×${g.headingClamp}`, g.jackknife && `jack-knife ×${g.jackknife}`,
-          g.planMismatch && `plan check ×${g.planMismatch}`, g.nonFinite && `stopped at ${g.stoppedAt}`].filter(Boolean).join(', ') || 'none';
+          g.planMismatch && `plan check ×${g.planMismatch}`, g.nonFinite && `stopped at ${format(g.stoppedAt)} s`].filter(Boolean).join(', ') || 'none';
         rows.push([METHODS[i ? state.compare : state.primary], format(r.maxError), format(r.rmsError), format(r.maxHeadingError),
           `${format(r.inputRange.vMin)} … ${format(r.inputRange.vMax)}`, `${format(r.inputRange.omegaMin)} … ${format(r.inputRange.omegaMax)}`,
           `${format(r.maxInputJump.v)}, ${format(r.maxInputJump.omega)}`, gtext]);
