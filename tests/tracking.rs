@@ -712,6 +712,7 @@ fn identical_explicit_noise_for_every_method() {
 
 /// §7 unicycle, const (+0.5 bias): deterministic rows.
 #[test]
+#[allow(clippy::approx_constant)] // 3.14 is the spec's printed max |e_θ| of Method B, not π
 fn section7_constant_bias_rows() {
     let noise = Noise::Const { amplitude: [0.5, 0.5, 0.5, 0.0] };
     let a = run(Request { noise: noise.clone(), ..Request::default() });
