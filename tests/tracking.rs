@@ -705,9 +705,30 @@ fn identical_explicit_noise_for_every_method() {
     let values: Vec<[f64; 4]> = (0..400).map(|i| [0.3 * ((i as f64) * 0.7).sin(), 0.2, -0.1, 0.0]).collect();
     let noise = Noise::Explicit { hold: 0.1, values };
     let a = run(Request { method: Method::Feedforward, duration: 10.0, noise: noise.clone(), ..Request::default() });
-    let b = run(Request { method: Method::Feedforward, duration: 10.0, noise, ..Request::default() });
+    let b = run(Request { method: Method::Feedforward, duration: 10.0, noise: noise.clone(), ..Request::default() });
     assert_eq!(a.samples.x, b.samples.x);
     assert!(a.stats.max_error > 0.1);
+    // values[i] acts on [i·hold, (i+1)·hold), on the step grid k·dt despite rounding, and 0 after
+    if let Noise::Explicit { values, .. } = &noise {
+        for k in 0..=8400 {
+            let t = k as f64 * 0.005;
+            let i = k / 20;
+            let want = values.get(i).copied().unwrap_or([0.0; 4]);
+            assert_eq!(noise.at(t, 0.7), want, "k = {k}");
+        }
+    }
+    // The seeded noise written out as explicit rows is the same disturbance for every method:
+    // each controller's run is identical, step for step.
+    let seeded = uniform(0.5, 0.5, 0.1, 17);
+    let rows: Vec<[f64; 4]> = (0..200).map(|i| seeded.at(i as f64 * 0.1, 0.0)).collect();
+    let explicit = Noise::Explicit { hold: 0.1, values: rows };
+    for method in [Method::Convex, Method::Iterative, Method::Samson, Method::Feedforward] {
+        let p = run(Request { method, duration: 20.0, noise: seeded.clone(), ..Request::default() });
+        let q = run(Request { method, duration: 20.0, noise: explicit.clone(), ..Request::default() });
+        assert_eq!(p.samples.x, q.samples.x, "{method:?}");
+        assert_eq!(p.samples.omega, q.samples.omega, "{method:?}");
+        assert!(p.stats.max_error > 0.05);
+    }
 }
 
 /// §7 unicycle, const (+0.5 bias): deterministic rows.
