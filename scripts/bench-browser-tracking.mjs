@@ -1,6 +1,7 @@
 // Time simulateTracking in headless Chromium: node scripts/bench-browser-tracking.mjs (after
 // scripts/build.sh). A 40 s unicycle run (8000 RK4 steps, dt = 5 ms, 2001 samples as the page
-// asks) on the §6.4 spline at the thesis's noise level, per method; median ms per call.
+// asks) on the §6.4 spline at the thesis's noise level, per method, and the trailer pushing;
+// median ms per call (all cases warmed up first, then timed interleaved).
 import { launch, openPage } from '../tests/e2e/harness.mjs';
 
 const POINTS = [[-4, -2], [-3, -5], [0, -5.5], [3, -5], [4.2, -2], [2, 0.5], [2.5, 3.5], [4, 6.5], [1, 8], [-1.5, 6], [-4, 7], [-4.5, 3.5], [-2, 1]];
@@ -19,17 +20,23 @@ try {
   const results = await page.evaluate(async (cases) => {
     const k = await import('/pkg/kinolab.js');
     await k.default();
-    const out = {};
-    for (const [label, opts] of Object.entries(cases)) {
-      for (let i = 0; i < 3; i++) k.simulateTracking(opts); // warm up
-      const times = [];
-      for (let b = 0; b < 15; b++) {
+    // V8 runs wasm on its baseline tier first and swaps in optimised code when the background
+    // compilation is done (seconds on a loaded machine): warm every case up before timing any,
+    // then time the cases interleaved, so that no case pays for the tier-up by its position.
+    const entries = Object.entries(cases);
+    for (let i = 0; i < 5; i++) for (const [, opts] of entries) k.simulateTracking(opts);
+    const times = Object.fromEntries(entries.map(([label]) => [label, []]));
+    for (let b = 0; b < 15; b++) {
+      for (const [label, opts] of entries) {
         const t0 = performance.now();
         k.simulateTracking(opts);
-        times.push(performance.now() - t0);
+        times[label].push(performance.now() - t0);
       }
-      times.sort((a, b) => a - b);
-      out[label] = times[Math.floor(times.length / 2)];
+    }
+    const out = {};
+    for (const [label, ts] of Object.entries(times)) {
+      ts.sort((a, b) => a - b);
+      out[label] = ts[Math.floor(ts.length / 2)];
     }
     return out;
   }, CASES);
