@@ -26,8 +26,8 @@ fn bench(c: &mut Criterion) {
     let p = presets::lanes();
     let g = Grid::new(p.cols, p.rows, p.cell_size, p.cells.clone()).unwrap();
     let s = Settings { dt: 0.25, margin: 1, wall_margin: 0.02, resolution: Resolution::default(), passes: 2 };
-    let tile = Tile { entry: Some(Cell::new(2, 8)), cells: (3..7).map(|c| Cell::new(c, 8)).collect() };
-    let x0 = [12.0, 34.0, 0.0, 1.2];
+    let tile = Tile { entry: Some(Cell::new(8, 2)), cells: (9..13).map(|c| Cell::new(c, 2)).collect() };
+    let x0 = [36.0, 10.0, 0.0, 1.2];
     let mut group = c.benchmark_group("tiles");
     group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
     // A fresh planner each time (the outcome memo would answer a repeated call).

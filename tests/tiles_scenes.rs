@@ -199,7 +199,18 @@ struct RrtRun {
     success: bool,
     cost: f64,
     mean_speed: f64,
+    length: f64,
     shortcut: bool,
+}
+
+/// Length of the planar path and the time-averaged speed of a trajectory.
+fn length_and_speed(tr: &tiles::Trajectory) -> (f64, f64) {
+    let n = tr.t.len();
+    if n < 2 {
+        return (0.0, 0.0);
+    }
+    let len = (1..n).map(|i| (tr.x[i] - tr.x[i - 1]).hypot(tr.y[i] - tr.y[i - 1])).sum();
+    (len, (1..n).map(|i| tr.v[i] * (tr.t[i] - tr.t[i - 1])).sum::<f64>() / tr.t[n - 1])
 }
 
 fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, nodes: usize, shortcut: impl Fn(&Cell) -> bool) -> Vec<(f64, RrtRun)> {
@@ -212,13 +223,8 @@ fn rrt_runs(p: &presets::Preset, kind: PlannerKind, deltas: &[f64], seeds: u64, 
             r.seed = seed;
             r.max_nodes = Some(nodes);
             let pl = tiles::plan(&r).unwrap();
-            let tr = &pl.trajectory;
-            let mean_speed = if pl.success && tr.t.len() > 1 {
-                (1..tr.t.len()).map(|i| tr.v[i] * (tr.t[i] - tr.t[i - 1])).sum::<f64>() / tr.t[tr.t.len() - 1]
-            } else {
-                0.0
-            };
-            out.push((delta, RrtRun { success: pl.success, cost: pl.cost, mean_speed, shortcut: pl.channel.iter().any(&shortcut) }));
+            let (length, mean_speed) = if pl.success { length_and_speed(&pl.trajectory) } else { (0.0, 0.0) };
+            out.push((delta, RrtRun { success: pl.success, cost: pl.cost, mean_speed, length, shortcut: pl.channel.iter().any(&shortcut) }));
         }
     }
     out
@@ -269,28 +275,51 @@ fn t2_t4_rrt_on_the_maze_costs_more_and_some_runs_miss_the_shortcut() {
     assert!(cluster, "T4: the runs missing the short-cut ({miss:?}) are not a higher cluster (others' mean {}, max {take_max})", mean(&take));
 }
 
+/// A cell of the lanes preset above the direct lane between the walls (the long way round).
+fn lanes_detour(c: &Cell) -> bool {
+    (8..=15).contains(&c.col) && c.row >= 5
+}
+
 #[test]
 fn t3_trrt_on_the_lanes_is_faster_but_takes_longer() {
+    // The paper (§V, Fig. 3(c)): along the T-RRT path "the vehicle achieves higher speeds but the
+    // travel time is 5.2 % higher" than the proposed planner's, because (14) forces lower
+    // curvature at higher speeds, "thus producing longer geometric paths". Measured here as the
+    // time-averaged speed, the travel time and the path length, means over seeded T-RRT runs
+    // (2 per δ ∈ {0.5, 1, 1.5}; 20 with KINOLAB_LONG=1) against the tile planner.
     let p = presets::lanes();
     let r = Request::from_preset(&p).unwrap();
     let tp = tiles::plan(&r).unwrap();
     check(&r, &tp, "lanes");
-    let tr = &tp.trajectory;
-    let tiles_speed = (1..tr.t.len()).map(|i| tr.v[i] * (tr.t[i] - tr.t[i - 1])).sum::<f64>() / tr.t[tr.t.len() - 1];
-    let seeds = if long() { 20 } else { 4 };
-    let runs = rrt_runs(&p, PlannerKind::TRrt, &[0.5, 1.0, 1.5], seeds, 6000, |_| false);
+    assert!(!tp.channel.iter().any(lanes_detour), "the tile planner takes the direct lane: {:?}", tp.channel);
+    let (tiles_len, tiles_speed) = length_and_speed(&tp.trajectory);
+    let seeds = if long() { 20 } else { 2 };
+    let deltas = [0.5, 1.0, 1.5];
+    let runs = rrt_runs(&p, PlannerKind::TRrt, &deltas, seeds, 20_000, lanes_detour);
     let ok: Vec<&RrtRun> = runs.iter().map(|(_, r)| r).filter(|r| r.success).collect();
     assert!(ok.len() * 4 >= runs.len() * 3, "only {} of {} T-RRT runs reached the goal", ok.len(), runs.len());
     let cost = mean(&ok.iter().map(|r| r.cost).collect::<Vec<_>>());
     let speed = mean(&ok.iter().map(|r| r.mean_speed).collect::<Vec<_>>());
+    let len = mean(&ok.iter().map(|r| r.length).collect::<Vec<_>>());
+    let detours = ok.iter().filter(|r| r.shortcut).count();
+    // Plain RRT on the same seeds, for the share of runs going round.
+    let rrt = rrt_runs(&p, PlannerKind::Rrt, &deltas, seeds, 20_000, lanes_detour);
+    let rrt_ok: Vec<&RrtRun> = rrt.iter().map(|(_, r)| r).filter(|r| r.success).collect();
+    let rrt_detours = rrt_ok.iter().filter(|r| r.shortcut).count();
     eprintln!(
-        "T3 lanes: tiles {:.3} s at a mean speed {tiles_speed:.3}; T-RRT mean {cost:.3} s (+{:.1} %) at a mean speed {speed:.3} over {} runs",
+        "T3 lanes: tiles {:.3} s, {tiles_len:.1} long, mean speed {tiles_speed:.3}; T-RRT mean {cost:.2} s (+{:.1} %), {len:.1} long (+{:.0} %), mean speed {speed:.3} (+{:.0} %) over {} runs, {detours} round the fast lane; RRT {rrt_detours} of {} round",
         tp.cost,
         100.0 * (cost / tp.cost - 1.0),
-        ok.len()
+        100.0 * (len / tiles_len - 1.0),
+        100.0 * (speed / tiles_speed - 1.0),
+        ok.len(),
+        rrt_ok.len()
     );
-    // The speed half of T3 is not reproduced: both drive the 2.5 lane near its limit (printed).
+    assert!(speed > tiles_speed, "T3: T-RRT mean speed {speed} vs tiles {tiles_speed}");
     assert!(cost > tp.cost, "T3: T-RRT mean time {cost} vs tiles {}", tp.cost);
+    assert!(len > tiles_len, "T3: T-RRT mean length {len} vs tiles {tiles_len}");
+    // The cost map's doing: T-RRT goes round more often than RRT on the same seeds.
+    assert!(detours * rrt_ok.len() > rrt_detours * ok.len(), "T-RRT {detours}/{} vs RRT {rrt_detours}/{} round the fast lane", ok.len(), rrt_ok.len());
 }
 
 #[test]

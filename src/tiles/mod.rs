@@ -21,7 +21,7 @@
 //! states the next cell cannot be crossed from (no path on an open grid even with exact
 //! pricing). For the particle a tile without look-ahead therefore ends in the states from
 //! which every continuation is feasible ([`tileplan::Planner::with_goal`], design, conservative:
-//! on the page's lanes H = 1 costs 52.3 s against 34.4 s at H = 4). The aircraft keeps the
+//! on the page's lanes H = 1 costs 52.3 s against 39.4 s at H = 4). The aircraft keeps the
 //! paper's set; on its preset H = 1 finds no path (the lane's corner, T5).
 //!
 //! The baselines are kinodynamic RRT and T-RRT from [`crate::sampling`], on the same world

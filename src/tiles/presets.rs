@@ -1,8 +1,8 @@
 //! Look-alike worlds of the paper's Fig. 3 and Fig. 5 (spec §5.3; the originals are lost, Q10).
 //!
-//! * `lanes`: 24×24 cells of side 4, horizontal corridors of speed limits 1.25, 2, 2.5 and 3.5
-//!   separated by walls with slow gaps at both ends; the start and the goal lie in the 2.5 lane,
-//!   the fastest lane is the long way round.
+//! * `lanes`: 24×24 cells of side 4, horizontal lanes of speed limits 2 (direct, start and
+//!   goal), 1.25, 3.5 and 2.5 separated by walls, joined by 3.5 zones at both ends: the fastest
+//!   lane is the long way round (T3).
 //! * `maze`: 24×24 cells of side 4, a wall splits the map; a one-cell-wide, slow (1.25)
 //!   short-cut crosses it one row below the start–goal line (so that a sampling planner finds
 //!   its mouth only sometimes, T4), and a long, wide, fast (3.5) detour goes over the top.
@@ -48,25 +48,27 @@ fn border(cols: usize, rows: usize, fill: f64) -> Vec<f64> {
     c
 }
 
-/// The "lanes" preset.
+/// The "lanes" preset (T3: a slow direct corridor, a fast lane the long way round).
+///
+/// Rows 1–4 are the direct lane from the start (2.5, 2.5)·d to the goal cell (21, 2): a 2 lane
+/// (cols 8–15) between two 3.5 run-up zones (cols 1–7 and 16–22, the full height). Above it,
+/// behind walls (rows 5, 10, 18 of cols 8–15), a 1.25 lane (rows 6–9), the 3.5 fast lane
+/// (rows 11–17) and a 2.5 lane (rows 19–22). The minimum-time route is the direct lane, braking
+/// to 2 (the tile planner: 39.4 s); the fast lane is ≈ 70 units longer. A "go fast" T-RRT (cost
+/// 1/v) accelerates in the run-up, and braking to enter the 2 lane is an uphill transition, so its
+/// tree grows round through the 3.5 lane: higher speeds, a longer path, a longer travel time.
 pub fn lanes() -> Preset {
     let (cols, rows) = (24, 24);
-    let mut c = border(cols, rows, 2.5);
-    let set = |c: &mut Vec<f64>, k: usize, r: usize, v: f64| c[r * cols + k] = v;
-    // Lanes (rows): 1–4 at 2, 6–10 at 2.5 (start and goal), 12–16 at 1.25, 18–22 at 3.5.
-    for k in 1..cols - 1 {
-        for r in 1..=4 {
-            set(&mut c, k, r, 2.0);
-        }
-        for r in 12..=16 {
-            set(&mut c, k, r, 1.25);
-        }
-        for r in 18..=22 {
-            set(&mut c, k, r, 3.5);
-        }
-        for r in [5, 11, 17] {
-            let gap = k <= 2 || k >= cols - 3;
-            set(&mut c, k, r, if gap { 1.25 } else { 0.0 });
+    let mut c = border(cols, rows, 3.5);
+    for k in 8..=15 {
+        for r in 1..rows - 1 {
+            c[r * cols + k] = match r {
+                1..=4 => 2.0,
+                5 | 10 | 18 => 0.0,
+                6..=9 => 1.25,
+                11..=17 => 3.5,
+                _ => 2.5,
+            };
         }
     }
     Preset {
@@ -75,8 +77,8 @@ pub fn lanes() -> Preset {
         rows,
         cell_size: 4.0,
         cells: c,
-        start: [2.5 * 4.0, 8.5 * 4.0, 0.0, 1.25],
-        goal: Cell::new(21, 8),
+        start: [2.5 * 4.0, 2.5 * 4.0, 0.0, 1.25],
+        goal: Cell::new(21, 2),
         vehicle: Vehicle::Particle(Particle::default()),
         dt: 0.25,
     }

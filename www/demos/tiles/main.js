@@ -18,14 +18,15 @@ function preset(name) {
   });
   const set = (c, k, r, v) => { c[r * cols + k] = v; };
   if (name === 'lanes') {
-    const c = border(2.5);
-    for (let k = 1; k < cols - 1; k++) {
-      for (let r = 1; r <= 4; r++) set(c, k, r, 2);
-      for (let r = 12; r <= 16; r++) set(c, k, r, 1.25);
-      for (let r = 18; r <= 22; r++) set(c, k, r, 3.5);
-      for (const r of [5, 11, 17]) set(c, k, r, k <= 2 || k >= cols - 3 ? 1.25 : 0);
+    // The direct 2 lane (rows 1–4) between 3.5 run-ups; behind walls a 1.25 lane, the 3.5 fast
+    // lane (the long way round, T3) and a 2.5 lane.
+    const c = border(3.5);
+    for (let k = 8; k <= 15; k++) {
+      for (let r = 1; r < rows - 1; r++) {
+        set(c, k, r, r <= 4 ? 2 : r === 5 || r === 10 || r === 18 ? 0 : r <= 9 ? 1.25 : r <= 17 ? 3.5 : 2.5);
+      }
     }
-    return { grid: { cols, rows, cellSize: 4, cells: c }, start: { x: 10, y: 34, theta: 0, v: 1.25 }, goal: { col: 21, row: 8 }, vehicle: { model: 'particle' } };
+    return { grid: { cols, rows, cellSize: 4, cells: c }, start: { x: 10, y: 10, theta: 0, v: 1.25 }, goal: { col: 21, row: 2 }, vehicle: { model: 'particle' } };
   }
   if (name === 'maze') {
     const c = border(2);
