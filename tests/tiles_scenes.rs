@@ -5,7 +5,7 @@
 
 use kinolab::tiles::grid::{Cell, Grid};
 use kinolab::tiles::model::{self, Vehicle};
-use kinolab::tiles::{self, geometric_channel, presets, Plan, PlannerKind, Request};
+use kinolab::tiles::{self, geometric_channel, presets, Plan, PlannerKind, Request, SearchMode};
 
 fn long() -> bool {
     std::env::var("KINOLAB_LONG").is_ok_and(|v| v == "1")
@@ -119,6 +119,36 @@ fn the_page_presets_plan_with_the_page_options() {
             check(&r, &plan, &format!("page {name}, H = {h}"));
         }
     }
+}
+
+#[test]
+fn exact_pricing_costs_no_more_than_the_estimate_on_the_page_presets() {
+    // SearchMode::Exact (lazy: the estimate orders the queue, the closed-loop TILEPLAN prices the
+    // popped edges) against the default estimate pricing, H = 4: every plan checked, the exact
+    // plan re-executed bit for bit (plan() errors otherwise), its cost ≤ the estimate's. The
+    // open "empty" grid (ties between many channels: ≈ 380 edges priced, 7500 solves) only with
+    // KINOLAB_LONG=1.
+    let mut scenes: Vec<(String, Request)> = if long() { vec![("empty".into(), page_empty())] } else { Vec::new() };
+    for p in presets::all() {
+        scenes.push((p.name.into(), page_preset(&p)));
+    }
+    let mut cheaper = 0;
+    for (name, r) in &scenes {
+        let fast = tiles::plan(r).unwrap();
+        check(r, &fast, name);
+        let mut re = r.clone();
+        re.search = SearchMode::Exact;
+        let exact = tiles::plan(&re).unwrap();
+        check(&re, &exact, &format!("{name}, exact"));
+        eprintln!(
+            "pricing {name}: estimate {:.3} s ({} solves), exact {:.3} s ({} solves, {} of {} expansions' edges priced)",
+            fast.cost, fast.stats.counters.solves, exact.cost, exact.stats.counters.solves, exact.stats.evaluated, exact.stats.expanded
+        );
+        assert!(exact.cost <= fast.cost + 1e-9, "{name}: exact {} above the estimate's {}", exact.cost, fast.cost);
+        assert!(exact.stats.counters.solves < tiles::MAX_SOLVES);
+        cheaper += usize::from(exact.cost < 0.99 * fast.cost);
+    }
+    assert!(cheaper >= 1, "exact pricing found no cheaper plan on any preset");
 }
 
 #[test]

@@ -78,6 +78,11 @@ pub struct SearchResult<L> {
     pub order: Vec<Cell>,
 }
 
+/// No estimate: [`search`] prices every edge exactly when it is generated.
+pub fn eager<L>() -> Option<fn(&Tile, &L) -> Option<f64>> {
+    None
+}
+
 /// Cap on the recorded expansion order.
 pub const MAX_ORDER: usize = 100_000;
 const BOTTOM: u32 = u32::MAX;
@@ -96,7 +101,25 @@ struct Entry {
     f: f64,
     g: f64,
     seq: usize,
-    id: usize,
+    /// A vertex (exact cost-to-come) or, with lazy pricing, a pending edge (estimated).
+    id: Item,
+}
+
+/// What a heap entry stands for.
+#[derive(PartialEq, Clone, Copy)]
+enum Item {
+    /// A vertex whose cost-to-come and label are exact: expanded when popped.
+    Vertex(usize),
+    /// A lifted edge priced by the estimate only: priced exactly when popped.
+    Pending(usize),
+}
+
+/// A lifted edge waiting for its exact price: from vertex `from` along tile key `tile` to the
+/// successor key `to`.
+struct Pending {
+    from: usize,
+    to: Vec<u32>,
+    tile: Vec<u32>,
 }
 impl Eq for Entry {}
 impl Ord for Entry {
@@ -127,7 +150,18 @@ fn history(grid: &Grid, key: &[u32]) -> (Option<Cell>, Vec<Cell>) {
 ///
 /// `cost(tile, label)` is the local planner: `Some((A, label′))` for a feasible tile, `None` for
 /// A = ∞. `heuristic(j0, &[j1, …, j_H])` is a lower bound of the cost still to go from the
-/// entry of `j1` along that history (0 for Dijkstra; j0 is `None` at the start). `h` ≥ 1 is the number of cells traversed per tile.
+/// entry of `j1` along that history (0 for Dijkstra; j0 is `None` at the start). `h` ≥ 1 is the
+/// number of cells traversed per tile.
+///
+/// Lazy pricing (lazy weighted A*, Cohen, Phillips & Likhachev 2014): with an
+/// `estimate(tile, label)` (a cheap price, `None` for a tile its screens reject), an expansion
+/// pushes each successor edge at g + estimate without calling `cost`; the exact `cost` is called
+/// only when such a pending edge is popped, and the successor re-enters the queue at its exact
+/// g. Vertices are expanded (and the goal accepted) only with exact costs and labels, so the
+/// path found is priced exactly; `cost` runs on the popped edges only (`evaluated` counts them),
+/// not on every generated one. Without `estimate` ([`eager`]) every edge is priced exactly
+/// when generated.
+/// When the estimate is a lower bound of `cost` the result is the eager search's.
 #[allow(clippy::too_many_arguments)]
 pub fn search<L: Clone>(
     grid: &Grid,
@@ -137,6 +171,7 @@ pub fn search<L: Clone>(
     start_label: L,
     budget: Budget,
     mut cost: impl FnMut(&Tile, &L) -> Option<(f64, L)>,
+    mut estimate: Option<impl FnMut(&Tile, &L) -> Option<f64>>,
     heuristic: impl Fn(Option<Cell>, &[Cell]) -> f64,
 ) -> SearchResult<L> {
     let mut out = SearchResult {
@@ -176,7 +211,7 @@ pub fn search<L: Clone>(
             let (e, hist) = history(grid, &k);
             let f = heuristic(e, &hist);
             verts.push(Vertex { key: k, g: 0.0, label: start_label.clone(), parent: None, tile_cost: 0.0, closed: false });
-            heap.push(Entry { f, g: 0.0, seq, id });
+            heap.push(Entry { f, g: 0.0, seq, id: Item::Vertex(id) });
             seq += 1;
             continue;
         }
@@ -190,8 +225,64 @@ pub fn search<L: Clone>(
         }
     }
 
+    let mut pending: Vec<Pending> = Vec::new();
     let mut found: Option<usize> = None;
-    while let Some(Entry { id, .. }) = heap.pop() {
+    // Prices the edge `from` → `skey` (tile `tkey`) exactly and relaxes the successor.
+    let mut relax = |verts: &mut Vec<Vertex<L>>,
+                     index: &mut HashMap<Vec<u32>, usize>,
+                     heap: &mut BinaryHeap<Entry>,
+                     seq: &mut usize,
+                     out: &mut SearchResult<L>,
+                     from: usize,
+                     skey: Vec<u32>,
+                     tkey: &[u32]| {
+        if let Some(&sid) = index.get(&skey) {
+            if verts[sid].closed {
+                return;
+            }
+        }
+        out.evaluated += 1;
+        let tile = tile_of(grid, tkey);
+        let Some((a, label)) = cost(&tile, &verts[from].label) else { return };
+        if !(a.is_finite() && a >= 0.0) {
+            return;
+        }
+        let g = verts[from].g + a;
+        let (e, hist) = history(grid, &skey);
+        let sid = match index.get(&skey) {
+            Some(&sid) => {
+                if g >= verts[sid].g {
+                    return;
+                }
+                verts[sid].g = g;
+                verts[sid].label = label;
+                verts[sid].parent = Some(from);
+                verts[sid].tile_cost = a;
+                sid
+            }
+            None => {
+                let sid = verts.len();
+                index.insert(skey.clone(), sid);
+                verts.push(Vertex { key: skey, g, label, parent: Some(from), tile_cost: a, closed: false });
+                sid
+            }
+        };
+        heap.push(Entry { f: g + heuristic(e, &hist), g, seq: *seq, id: Item::Vertex(sid) });
+        *seq += 1;
+    };
+    while let Some(Entry { id: item, .. }) = heap.pop() {
+        let id = match item {
+            Item::Vertex(id) => id,
+            Item::Pending(p) => {
+                if out.evaluated >= budget.max_evaluations {
+                    out.status = SearchStatus::BudgetExhausted;
+                    break;
+                }
+                let Pending { from, to, tile } = std::mem::replace(&mut pending[p], Pending { from: 0, to: Vec::new(), tile: Vec::new() });
+                relax(&mut verts, &mut index, &mut heap, &mut seq, &mut out, from, to, &tile);
+                continue;
+            }
+        };
         if verts[id].closed {
             continue;
         }
@@ -234,38 +325,24 @@ pub fn search<L: Clone>(
                     continue;
                 }
             }
+            if let Some(est) = estimate.as_mut() {
+                // Lazy: the estimate orders the edge; its exact price waits until it is popped.
+                let Some(a) = est(&tile_of(grid, &tkey), &verts[id].label) else { continue };
+                if !(a.is_finite() && a >= 0.0) {
+                    continue;
+                }
+                let g = verts[id].g + a;
+                let (e, hist) = history(grid, &skey);
+                heap.push(Entry { f: g + heuristic(e, &hist), g, seq, id: Item::Pending(pending.len()) });
+                seq += 1;
+                pending.push(Pending { from: id, to: skey, tile: tkey });
+                continue;
+            }
             if out.evaluated >= budget.max_evaluations {
                 out.status = SearchStatus::BudgetExhausted;
                 break;
             }
-            out.evaluated += 1;
-            let tile = tile_of(grid, &tkey);
-            let Some((a, label)) = cost(&tile, &verts[id].label) else { continue };
-            if !(a.is_finite() && a >= 0.0) {
-                continue;
-            }
-            let g = verts[id].g + a;
-            let (e, hist) = history(grid, &skey);
-            let sid = match index.get(&skey) {
-                Some(&sid) => {
-                    if g >= verts[sid].g {
-                        continue;
-                    }
-                    verts[sid].g = g;
-                    verts[sid].label = label;
-                    verts[sid].parent = Some(id);
-                    verts[sid].tile_cost = a;
-                    sid
-                }
-                None => {
-                    let sid = verts.len();
-                    index.insert(skey.clone(), sid);
-                    verts.push(Vertex { key: skey, g, label, parent: Some(id), tile_cost: a, closed: false });
-                    sid
-                }
-            };
-            heap.push(Entry { f: g + heuristic(e, &hist), g, seq, id: sid });
-            seq += 1;
+            relax(&mut verts, &mut index, &mut heap, &mut seq, &mut out, id, skey, &tkey);
         }
         if out.status == SearchStatus::BudgetExhausted {
             break;

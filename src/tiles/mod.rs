@@ -73,10 +73,13 @@ pub const MAX_NODES: usize = 200_000;
 /// trajectory is still the MPC's and is checked; the exact mode stays available.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SearchMode {
-    /// Closed-loop TILEPLAN on every lifted edge (the paper, §1.4: "the transition cost of an
-    /// H-history is assigned by solving" TILEPLAN). The state labels of the search are the
+    /// Closed-loop TILEPLAN prices every lifted edge the search relies on (the paper, §1.4:
+    /// "the transition cost of an H-history is assigned by solving" TILEPLAN), lazily
+    /// ([`lifted::search`]): an expansion pushes its successor edges at the price of
+    /// [`tileplan::Planner::estimate`], and TILEPLAN (memoised) runs only on the edges popped,
+    /// so the edges never reached are never solved. The state labels of the search are the
     /// executed states, so the path found is executed exactly as priced. Capped by
-    /// [`MAX_SOLVES`]; practical on small grids only.
+    /// [`MAX_SOLVES`].
     Exact,
     /// The §7 "fast search" guard: the search prices tiles with a single open-loop MPC
     /// ([`tileplan::Planner::plan_tile_open_loop`]: t1 where the N_min prediction crosses the
@@ -364,7 +367,7 @@ pub fn geometric_channel(grid: &Grid, vehicle: &Vehicle, start: Cell, goal: Cell
         Vehicle::Particle(_) => d / grid.value(c),
         Vehicle::Aircraft(a) => grid.value(c) * d / a.v_cr,
     };
-    let r = lifted::search(grid, start, goal, 1, (), Budget { max_expansions: usize::MAX, max_evaluations: usize::MAX }, |t, _| Some((cost(t.cells[0]), ())), |_, _: &[Cell]| 0.0);
+    let r = lifted::search(grid, start, goal, 1, (), Budget { max_expansions: usize::MAX, max_evaluations: usize::MAX }, |t, _| Some((cost(t.cells[0]), ())), lifted::eager(), |_, _: &[Cell]| 0.0);
     (r.status == SearchStatus::Found).then_some((r.channel, r.cost))
 }
 
@@ -503,14 +506,10 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
     let mut attempt = 0;
     let (res, mut traj, records, cost) = loop {
         let mode = r.search;
-        let res = lifted::search(
-            grid,
-            start_cell,
-            r.goal,
-            r.h,
-            start,
-            budget,
-            |tile, x| {
+        let res = {
+            let tpc = std::cell::RefCell::new(&mut tp);
+            let price = |tile: &Tile, x: &State| {
+                let mut tp = tpc.borrow_mut();
                 if banned.contains(tile) || tp.counters.solves >= MAX_SOLVES {
                     return None;
                 }
@@ -519,9 +518,16 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
                     SearchMode::OpenLoop => tp.plan_tile_open_loop(tile, x).ok().map(|o| (o.cost, o.end)),
                     SearchMode::Fast => tp.estimate(tile, x).ok(),
                 }
-            },
-            heuristic,
-        );
+            };
+            // Exact: lazy pricing, the estimate orders the queue and TILEPLAN prices the popped edges.
+            let estimate = (mode == SearchMode::Exact).then_some(|tile: &Tile, x: &State| {
+                if banned.contains(tile) {
+                    return None;
+                }
+                tpc.borrow_mut().estimate(tile, x).ok().map(|(a, _)| a)
+            });
+            lifted::search(grid, start_cell, r.goal, r.h, start, budget, price, estimate, heuristic)
+        };
         stats.expanded += res.expanded;
         stats.evaluated += res.evaluated;
         if stats.order.len() < lifted::MAX_ORDER {

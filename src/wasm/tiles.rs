@@ -6,7 +6,7 @@ use super::to_js::{to_js, Samples};
 use crate::error::Error;
 use crate::tiles::grid::{Cell, Grid};
 use crate::tiles::model::{Aircraft, Particle, Vehicle};
-use crate::tiles::{self, PlannerKind, Request};
+use crate::tiles::{self, PlannerKind, Request, SearchMode};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
@@ -69,6 +69,17 @@ enum TilesPlanner {
     TRrt,
 }
 
+/// How the tile planner prices the lifted edges of {@link planTiles}.
+#[derive(Deserialize, Tsify, Clone, Copy)]
+#[serde(rename_all = "lowercase")]
+enum TilesPricing {
+    /// A kinematic estimate during the search, TILEPLAN on the path found (default, fast).
+    Estimate,
+    /// TILEPLAN on every edge the search pops (lazy: the estimate orders the queue); slower,
+    /// never costlier than the estimate on the presets.
+    Exact,
+}
+
 /// Options of {@link planTiles}.
 #[derive(Deserialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -99,6 +110,9 @@ struct TilesOptions {
     /// Budget: lifted vertices expanded (tiles, default 3000) or tree nodes (RRT, default 20000).
     #[tsify(optional)]
     max_nodes: Option<usize>,
+    /// Edge pricing of the tile planner (default "estimate").
+    #[tsify(optional)]
+    pricing: Option<TilesPricing>,
 }
 
 /// A cell as [col, row].
@@ -151,6 +165,10 @@ fn request(o: TilesOptions) -> Result<Request, Error> {
         r.seed = s as u64;
     }
     r.max_nodes = o.max_nodes;
+    r.search = match o.pricing.unwrap_or(TilesPricing::Estimate) {
+        TilesPricing::Estimate => SearchMode::Fast,
+        TilesPricing::Exact => SearchMode::Exact,
+    };
     Ok(r)
 }
 

@@ -1,6 +1,7 @@
 //! `planTiles` through the JS boundary: a small corridor plan, the result's shape, the RRT
 //! tree, "no path" as a result, and bad input (wrong cell count, start in an obstacle, NaN,
-//! H < 1, unknown planner) as errors after which the module keeps working.
+//! H < 1, unknown planner or pricing) as errors after which the module keeps working; exact
+//! pricing.
 
 use super::{arr, get, js, message, num};
 use js_sys::Reflect;
@@ -52,6 +53,20 @@ fn rrt_returns_a_tree_and_no_path_is_a_result() {
         "start":{"x":2,"y":2,"theta":0,"v":1},"goal":{"col":2,"row":0}}"#)).expect("no path is not an error");
     assert_eq!(get(&r, "success").as_bool(), Some(false));
     assert!(get(&r, "reason").as_string().unwrap().contains("cannot be reached"));
+}
+
+#[wasm_bindgen_test]
+fn exact_pricing_plans_the_corridor_no_costlier_than_the_estimate() {
+    let fast = wasm::plan_tiles(js(CORRIDOR)).expect("valid options");
+    let o = js(CORRIDOR);
+    Reflect::set(&o, &"pricing".into(), &"exact".into()).unwrap();
+    let exact = wasm::plan_tiles(o).expect("valid options");
+    assert_eq!(get(&exact, "success").as_bool(), Some(true));
+    assert!(num(&exact, "cost") <= num(&fast, "cost") + 1e-9, "exact {} vs estimate {}", num(&exact, "cost"), num(&fast, "cost"));
+    assert!((num(&exact, "cost") - arr(&exact, "t").last().unwrap()).abs() < 1e-9);
+    let o = js(CORRIDOR);
+    Reflect::set(&o, &"pricing".into(), &"guess".into()).unwrap();
+    assert!(message(wasm::plan_tiles(o).expect_err("unknown pricing")).contains("options.pricing"));
 }
 
 #[wasm_bindgen_test]

@@ -86,7 +86,8 @@ export default defineDemo({
       </select></label></div>
       <h2>Planner</h2>
       <div class="row"><label>planner <select id="planner" aria-label="planner"><option>tiles</option><option>rrt</option><option>t-rrt</option></select></label>
-        <label>H <select id="H" aria-label="H"><option>1</option><option>2</option><option>3</option><option>4</option><option>5</option><option>6</option></select></label></div>
+        <label>H <select id="H" aria-label="H"><option>1</option><option>2</option><option>3</option><option>4</option><option>5</option><option>6</option></select></label>
+        <label title="estimate: a kinematic price during the search, TILEPLAN on the path found; exact: TILEPLAN prices every edge the search pops (slower)">pricing <select id="pricing" aria-label="pricing"><option>estimate</option><option>exact</option></select></label></div>
       <div class="row"><label>δ <input id="delta" type="number" step="0.5" min="0.1" style="width:4em" aria-label="delta"></label>
         <label>seed <input id="seed" type="number" min="0" style="width:4em" aria-label="seed"></label></div>
       <div class="row"><button type="button" id="plan">plan</button><button type="button" id="table">cost table</button><button type="button" id="cancel">cancel</button>
@@ -98,7 +99,7 @@ export default defineDemo({
   </main>`,
   keys: ['success', 'cost', 'channel.length', 'stats.expanded', 'stats.solves', 'stats.nodes'],
   samples: (r) => ({ t: r.t, x: r.x, y: r.y, theta: r.theta, v: r.v, a: r.a, omega: r.omega }),
-  state: () => ({ ...world(DEFAULT_PRESET), planner: 'tiles', H: 4, delta: 1, seed: 1 }),
+  state: () => ({ ...world(DEFAULT_PRESET), planner: 'tiles', H: 4, pricing: 'estimate', delta: 1, seed: 1 }),
   async setup(ctx) {
     const { state, banner } = ctx;
     const $ = ctx.$;
@@ -207,6 +208,7 @@ export default defineDemo({
     function options(extra = {}) {
       const o = { grid: state.grid, start: state.start, goal: state.goal, vehicle: state.vehicle, planner: state.planner, H: state.H, delta: state.delta, seed: state.seed, ...extra };
       if (state.dt !== null) o.dt = state.dt;
+      if (o.planner === 'tiles' && state.pricing === 'exact') o.pricing = 'exact';
       if (state.vehicle.model === 'aircraft' && o.planner === 'tiles' && o.maxNodes === undefined) o.maxNodes = 3000;
       return JSON.parse(JSON.stringify(o));
     }
@@ -313,10 +315,11 @@ export default defineDemo({
     });
 
     // ---- controls -------------------------------------------------------------------------------
-    const sel = { preset: $('preset'), planner: $('planner'), H: $('H') };
+    const sel = { preset: $('preset'), planner: $('planner'), H: $('H'), pricing: $('pricing') };
     sel.preset.value = state.preset;
     sel.planner.value = state.planner;
     sel.H.value = String(state.H);
+    sel.pricing.value = state.pricing ?? 'estimate';
     $('delta').value = String(state.delta);
     $('seed').value = String(state.seed);
     function setPreset(name) {
@@ -329,6 +332,7 @@ export default defineDemo({
     sel.preset.addEventListener('change', () => setPreset(sel.preset.value));
     sel.planner.addEventListener('change', () => { state.planner = sel.planner.value; plan(); });
     sel.H.addEventListener('change', () => { state.H = Number(sel.H.value); plan(); });
+    sel.pricing.addEventListener('change', () => { state.pricing = sel.pricing.value; plan(); });
     for (const k of ['delta', 'seed']) $(k).addEventListener('change', () => { state[k] = Number($(k).value); plan(); });
     $('plan').addEventListener('click', plan);
     $('table').addEventListener('click', table);
