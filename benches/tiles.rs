@@ -8,7 +8,7 @@ use kinolab::tiles::grid::{Cell, Grid};
 use kinolab::tiles::lifted::Tile;
 use kinolab::tiles::target::Resolution;
 use kinolab::tiles::tileplan::{Planner, Settings};
-use kinolab::tiles::{self, presets, PlannerKind, Request};
+use kinolab::tiles::{self, presets, PlannerKind, Request, SearchMode};
 use std::time::Duration;
 
 fn scenes() -> Vec<(&'static str, Request)> {
@@ -47,6 +47,12 @@ fn bench(c: &mut Criterion) {
             };
             group.bench_function(format!("whole plan, {name}, {label}"), |b| b.iter(|| tiles::plan(&r).unwrap()));
         }
+        if name == "empty" {
+            continue; // exact pricing prices ≈ 380 edges there (ties between many channels)
+        }
+        let mut r = r.clone();
+        r.search = SearchMode::Exact;
+        group.bench_function(format!("whole plan, {name}, tiles H=4 exact pricing"), |b| b.iter(|| tiles::plan(&r).unwrap()));
     }
     group.finish();
 }

@@ -1,5 +1,6 @@
 // Time planTiles in headless Chromium: node scripts/bench-browser-tiles.mjs (needs pkg/:
-// bash scripts/build.sh). A whole plan on the 24×24 maze (target ≤ 1 s) and a one-tile corridor.
+// bash scripts/build.sh). A whole plan on the 24×24 maze (target ≤ 1 s), with the estimate and with
+// exact pricing, and a one-tile corridor.
 // Prints the median over 5 runs.
 import { launch, openPage } from '../tests/e2e/harness.mjs';
 
@@ -15,7 +16,7 @@ try {
     const maze = { ...window.kinolab.world(), H: 4 };
     const corridor = { grid: { cols: 3, rows: 1, cellSize: 4, cells: [2, 2, 2] }, start: { x: 2, y: 2, theta: 0, v: 1 }, goal: { col: 2, row: 0 }, H: 1 };
     const out = [];
-    for (const [label, opts] of [['whole plan, 24×24 maze, H = 4', maze], ['two-tile corridor', corridor]]) {
+    for (const [label, opts] of [['whole plan, 24×24 maze, H = 4', maze], ['the same, exact pricing', { ...maze, pricing: 'exact' }], ['two-tile corridor', corridor]]) {
       const times = [];
       let cost = 0;
       for (let i = 0; i < 5; i++) {

@@ -58,8 +58,18 @@ test('the page plans the maze on load, then RRT on the same map, then the aircra
   assert.equal(a.tree, null);
   const inGoal = (r) => Math.floor(r.end[0] / 4) === r.goal.col && Math.floor(r.end[1] / 4) === r.goal.row;
   assert.ok(inGoal(a), `ends in the goal cell: ${a.end}`);
-  // The planner choice: a seeded RRT on the same map (slower than the tiles' plan, with its tree).
+  // Exact pricing (the closed-loop TILEPLAN on every edge the search pops): a cheaper maze plan
+  // (32.026 s natively, tests/tiles_scenes.rs), then back to the estimate.
   let n = await page.evaluate(() => window.kinolab.plans);
+  await page.selectOption('select[aria-label="pricing"]', 'exact');
+  await settle(n);
+  const e = await result();
+  assert.ok(e.success && Math.abs(e.cost - 32.026) < 2e-3 && e.cost < a.cost, `exact ${e.cost} vs estimate ${a.cost}`);
+  n = await page.evaluate(() => window.kinolab.plans);
+  await page.selectOption('select[aria-label="pricing"]', 'estimate');
+  await settle(n);
+  // The planner choice: a seeded RRT on the same map (slower than the tiles' plan, with its tree).
+  n = await page.evaluate(() => window.kinolab.plans);
   await page.selectOption('select[aria-label="planner"]', 'rrt');
   await settle(n);
   const b = await result();
