@@ -693,7 +693,7 @@ fn invariant_23_recursive_feasibility_along_random_tile_chains() {
         let mut walk = vec![Cell::new(1 + (rnd() * 8.0) as usize % 8, 1 + (rnd() * 8.0) as usize % 8)];
         while walk.len() < 14 {
             let last = *walk.last().unwrap();
-            let next: Vec<Cell> = g.free_neighbors(last).into_iter().filter(|c| !walk.contains(c)).collect();
+            let next: Vec<Cell> = g.free_neighbors(last).filter(|c| !walk.contains(c)).collect();
             if next.is_empty() {
                 break;
             }
