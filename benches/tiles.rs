@@ -8,7 +8,7 @@ use kinolab::tiles::grid::{Cell, Grid};
 use kinolab::tiles::lifted::Tile;
 use kinolab::tiles::target::Resolution;
 use kinolab::tiles::tileplan::{Planner, Settings};
-use kinolab::tiles::{self, presets, PlannerKind, Request};
+use kinolab::tiles::{self, presets, PlannerKind, Request, SearchMode};
 use std::time::Duration;
 
 fn scenes() -> Vec<(&'static str, Request)> {
@@ -26,8 +26,8 @@ fn bench(c: &mut Criterion) {
     let p = presets::lanes();
     let g = Grid::new(p.cols, p.rows, p.cell_size, p.cells.clone()).unwrap();
     let s = Settings { dt: 0.25, margin: 1, wall_margin: 0.02, resolution: Resolution::default(), passes: 2 };
-    let tile = Tile { entry: Some(Cell::new(2, 8)), cells: (3..7).map(|c| Cell::new(c, 8)).collect() };
-    let x0 = [12.0, 34.0, 0.0, 1.2];
+    let tile = Tile { entry: Some(Cell::new(8, 2)), cells: (9..13).map(|c| Cell::new(c, 2)).collect() };
+    let x0 = [36.0, 10.0, 0.0, 1.2];
     let mut group = c.benchmark_group("tiles");
     group.sample_size(10).warm_up_time(Duration::from_millis(500)).measurement_time(Duration::from_secs(3));
     // A fresh planner each time (the outcome memo would answer a repeated call).
@@ -47,6 +47,12 @@ fn bench(c: &mut Criterion) {
             };
             group.bench_function(format!("whole plan, {name}, {label}"), |b| b.iter(|| tiles::plan(&r).unwrap()));
         }
+        if name == "empty" {
+            continue; // exact pricing prices ≈ 380 edges there (ties between many channels)
+        }
+        let mut r = r.clone();
+        r.search = SearchMode::Exact;
+        group.bench_function(format!("whole plan, {name}, tiles H=4 exact pricing"), |b| b.iter(|| tiles::plan(&r).unwrap()));
     }
     group.finish();
 }
