@@ -670,10 +670,11 @@ fn invariant_23_recursive_feasibility_along_random_tile_chains() {
     // target sets) is a recursive-feasibility check; the spec asks ≥ 99 % of ≥ 200 (the default
     // run makes ≥ 60 checks; KINOLAB_LONG=1 ≥ 1000). Exceptions are printed.
     //
-    // Not met: 203 of 208 (97.6 %) at 200 checks. Every exception starts the next tile at the
-    // turn-speed cap (v ≈ 1.405 ≈ √(f_lat√(1−ε²)·d/2) = 1.4107) about 22° off the exit normal,
-    // i.e. just out of a turn, and no horizon up to the cap reaches X̂1 of the next cell (the
-    // linearised MPC; the box X̂1 holds the state). The assertion guards the measured rate.
+    // Measured: the default run 63 of 63; KINOLAB_LONG=1 1004 of 1006 (99.8 %). The exceptions
+    // used to start the next tile at the turn-speed cap (v ≈ 1.405) about 22° off the exit normal
+    // near a side wall, where neither the largest box of Ĉ_1 (clipped to ±25°) nor the boxes
+    // around x0's projection were reachable; X̂1 now falls back to boxes around witness exits
+    // from x0 (tileplan.rs). The two left start at v ≈ 2.1.
     let long = std::env::var("KINOLAB_LONG").is_ok_and(|v| v == "1");
     let want = if long { 1000 } else { 60 };
     let settings = Settings { dt: 0.25, margin: 1, wall_margin: 0.02, resolution: Resolution::default(), passes: 2 };
@@ -729,5 +730,5 @@ fn invariant_23_recursive_feasibility_along_random_tile_chains() {
         }
     }
     eprintln!("invariant 23: {} of {checks} next-tile MPCs feasible over {chains} chains; exceptions {failures:?}", checks - failures.len());
-    assert!(100 * (checks - failures.len()) >= 97 * checks, "{} of {checks} failed: {failures:?}", failures.len());
+    assert!(100 * (checks - failures.len()) >= 99 * checks, "{} of {checks} failed: {failures:?}", failures.len());
 }

@@ -341,6 +341,21 @@ pub fn witness(d: f64, kappa_max: f64, turn: Turn, next: &TargetSet, w: f64, alp
     None
 }
 
+/// Every exit (s′, α′) into `next` that the witness family reaches from (0, w, α) through a
+/// cell of side d (curvature ≤ κ_max), sorted by |α′| (closest to the exit normal first).
+/// Used to pick a state-aware terminal box X̂1 ⊂ Ĉ_1 that the current state can reach.
+pub fn witness_exits(d: f64, kappa_max: f64, turn: Turn, next: &TargetSet, w: f64, alpha: f64) -> Vec<(f64, f64)> {
+    let sim = Sim { d, turn, tol: 1e-9 * d };
+    let mut out: Vec<(f64, f64)> = candidates(turn)
+        .iter()
+        .filter_map(|c| sim.run(w, alpha, kappa_max, c, false))
+        .filter(|&(s, a, _)| next.contains(s, a, 0.0))
+        .map(|(s, a, _)| (s, a))
+        .collect();
+    out.sort_by(|x, y| x.1.abs().total_cmp(&y.1.abs()));
+    out
+}
+
 fn feasible(sim: &Sim, cands: &[Vec<f64>], k: f64, next: &TargetSet, w: f64, alpha: f64) -> bool {
     cands.iter().any(|c| sim.run(w, alpha, k, c, false).is_some_and(|(s, a, _)| next.contains(s, a, 0.0)))
 }

@@ -408,6 +408,32 @@ impl<'g> Planner<'g> {
             .into_iter()
             .collect();
         boxes.extend(c1.local_boxes(exit.tangential(x0[0], x0[1]), x0[2] - hn, 2));
+        // Last fallbacks (invariant 23): boxes around where a witness path (§3.6 family, the
+        // curvature bound (15) at the speed bound of j1) from x0 leaves j1 into Ĉ_1. The boxes
+        // above are centred on x0's projection onto the exit edge and its heading, which for a
+        // turn cell entered near a wall at the turn speed are out of reach, although Ĉ_1 holds
+        // reachable states.
+        if let (Some(_), Vehicle::Particle(p)) = (tile.entry, self.vehicle) {
+            let entry = edges[0];
+            let turn = Turn::between(entry.dir, exit.dir).unwrap_or(Turn::Straight);
+            let v = x0[3].max(sb.upper[1]);
+            let kappa = super::speed::curvature_bound(v.max(1e-9), p.f_lat, p.eps);
+            let w = entry.tangential(x0[0], x0[1]).clamp(0.0, d);
+            let a = x0[2] - unwrap_near(entry.dir.heading(), x0[2]);
+            let exits = super::target::witness_exits(d, kappa, turn, c1, w, a);
+            let mut seen = 0;
+            for (s, ae) in exits {
+                if let Some(b) = c1.local_boxes(s, ae, 1).into_iter().next() {
+                    if !boxes.contains(&b) {
+                        boxes.push(b);
+                        seen += 1;
+                    }
+                }
+                if seen >= 2 {
+                    break;
+                }
+            }
+        }
         if boxes.is_empty() {
             return Err(Infeasible::EmptyTarget(1));
         }
