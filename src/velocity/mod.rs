@@ -182,6 +182,9 @@ pub enum Method {
 ///   use `Some(0.0)` for "no reversing" (Ch. 3).
 /// * `ts` (LP only): fixed sampling time, search over the number of steps (thesis mode).
 ///   Otherwise `steps` (LP only, default 100): fixed number of steps, bisection on `tf`.
+/// * `teaching` (exact jerk-only only, default `false`): also build the teaching table
+///   ([`VelocityPlan::jerk_only`]: every candidate with its note), which costs more than the
+///   plan itself.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityRequest {
     /// Path length `sf` (m), `> 0` (at least [`MIN_POSITIVE`]).
@@ -211,12 +214,15 @@ pub struct VelocityRequest {
     /// LP only (ignored when `ts` is given): number of steps `N` of the fixed-N search
     /// (default [`lp::DEFAULT_STEPS`], range `2..=`[`lp::MAX_STEPS`]).
     pub steps: Option<usize>,
+    /// Exact jerk-only requests: also build the teaching table (every jerk-only candidate with
+    /// its note) in [`VelocityPlan::jerk_only`]. Default `false`: the table is not built.
+    pub teaching: bool,
 }
 
 impl VelocityRequest {
     /// The jerk-only problem, exact method.
     pub fn jerk_only(distance: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Self {
-        Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None }
+        Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None, teaching: false }
     }
     /// The fully bounded problem, exact method.
     #[allow(clippy::too_many_arguments)]
@@ -226,6 +232,10 @@ impl VelocityRequest {
     /// The same request solved with the LP teaching mode (`ts` or `steps`, see the type doc).
     pub fn with_lp(self, ts: Option<f64>, steps: Option<usize>) -> Self {
         Self { method: Method::Lp, ts, steps, ..self }
+    }
+    /// The same request with the teaching table asked for (see [`VelocityRequest::teaching`]).
+    pub fn with_teaching(self) -> Self {
+        Self { teaching: true, ..self }
     }
 }
 
@@ -383,7 +393,14 @@ pub struct VelocityPlan {
     /// Which profile won: the jerk-only case ("PJS", "NJDS", ...), the bounded profile family
     /// ("three ramps", "cruise at vMax", ...), or "LP" for the teaching mode.
     pub family: String,
-    /// Jerk-only details (candidate table for teaching) when the problem is jerk-only and exact.
+    /// MTVP switch times `(t1, t2)` (s) when the problem is jerk-only and exact (0 for single
+    /// bangs): jerk `u` on `[0, t1]`, `−u` on `[t1, t2]`, `u` on `[t2, tf]`.
+    pub switches: Option<(f64, f64)>,
+    /// Jerk-only and exact: the data lie near single-bang data, so `tf` is very sensitive to
+    /// them (spec N2; see [`jerk_only::JerkPlan::ill_conditioned`]). `false` otherwise.
+    pub ill_conditioned: bool,
+    /// The teaching table (every jerk-only candidate with its note) when the problem is
+    /// jerk-only and exact and [`VelocityRequest::teaching`] asks for it; `None` otherwise.
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
     pub lp: Option<lp::LpReport>,
@@ -410,29 +427,26 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
     let p = Problem::from_request(req)?;
     match req.method {
         Method::Exact => {
-            if p.is_jerk_only() {
-                // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
-                // bit); the teaching table is built beside it.
-                let o = optimum::solve(&p)?;
-                let jp = jerk_only::solve_problem(&p)?;
-                let segments = o.segments().to_vec();
-                let profile = VelocityProfile::new(p.start(), segments.clone());
-                let family = o.family.as_str().to_string();
-                Ok(VelocityPlan { tf: o.tf, segments, profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
+            // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
+            // bit); the teaching table is built beside it only when asked for.
+            let o = optimum::solve(&p)?;
+            let segments = o.segments().to_vec();
+            let profile = VelocityProfile::new(p.start(), segments.clone());
+            let family = o.family.as_str().to_string();
+            let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
+                let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
+                (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
             } else {
-                let o = optimum::solve(&p)?;
-                let segments = o.segments().to_vec();
-                let profile = VelocityProfile::new(p.start(), segments.clone());
-                let family = o.family.as_str().to_string();
-                Ok(VelocityPlan { tf: profile.duration(), segments, profile, method: Method::Exact, family, jerk_only: None, lp: None })
-            }
+                (profile.duration(), None, false, None)
+            };
+            Ok(VelocityPlan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None })
         }
         Method::Lp => {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
+            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
         }
     }
 }

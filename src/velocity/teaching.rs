@@ -2,8 +2,8 @@
 //! a piecewise-constant-jerk profile, the index of the global minimum and of the thesis' first
 //! hit in the candidate table, the quartic denominator `D`, and the "ill-conditioned" flag.
 
-use super::jerk_only::{best_index, JerkCandidate, JerkCase, JerkPlan};
-use super::VelocityProfile;
+use super::jerk_only::{bangs, best_index, Cand, JerkCandidate, JerkCase, JerkPlan};
+use super::{Problem, Segment, VelocityProfile};
 use crate::profile::{MotionState, ProfileSamples, SpeedProfile};
 
 impl VelocityProfile {
@@ -106,8 +106,25 @@ impl JerkPlan {
     /// two-switch profile with a piece shorter than `1e-3·tf`. The optimal time is then very
     /// sensitive to the inputs (cube-root law), and the tolerance decides the answer.
     pub fn ill_conditioned(&self) -> bool {
-        let near_bang = self.candidates.iter().any(|c| matches!(c.case, JerkCase::Pjds | JerkCase::Njds) && c.residual < 1e-4 && !c.valid);
-        let short_piece = self.segments.len() > 1 && self.segments.iter().any(|g| g.duration < 1e-3 * self.tf);
-        near_bang || short_piece
+        let near_bang = self.candidates.iter().any(|c| matches!(c.case, JerkCase::Pjds | JerkCase::Njds) && near_miss(c.residual, c.valid));
+        near_bang || short_piece(self.tf, &self.segments)
     }
+}
+
+/// A single bang that misses the target, but by less than `1e-4` (normalised residual).
+fn near_miss(residual: f64, valid: bool) -> bool {
+    residual < 1e-4 && !valid
+}
+
+/// A profile of several pieces with one shorter than `1e-3·tf`.
+fn short_piece(tf: f64, segs: &[Segment]) -> bool {
+    segs.len() > 1 && segs.iter().any(|g| g.duration < 1e-3 * tf)
+}
+
+/// [`JerkPlan::ill_conditioned`] without the candidate table: the single bangs of the
+/// jerk-only problem `p` (validated, physical units) and the optimum's canonical pieces.
+pub(crate) fn ill_conditioned(p: &Problem, tf: f64, segs: &[Segment]) -> bool {
+    let mut near_bang = false;
+    bangs(&p.normalized(), &mut |c: &Cand| near_bang |= near_miss(c.residual, c.valid()));
+    near_bang || short_piece(tf, segs)
 }

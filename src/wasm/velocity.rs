@@ -282,6 +282,7 @@ fn request(o: &PlanVelocityOptions) -> Result<VelocityRequest, Error> {
         method,
         ts: o.ts,
         steps: o.steps,
+        teaching: o.teaching,
     })
 }
 
@@ -302,7 +303,8 @@ fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
     let samples = check::count("samples", o.samples.unwrap_or(500), 2, 1_000_000)?;
     let p = Problem::from_request(&req)?;
     let plan = velocity::plan(&req)?;
-    // The teaching table (every jerk-only candidate with its note, the quartics) only on request.
+    // The teaching table (every jerk-only candidate with its note, the quartics) only on request
+    // (for a jerk-only exact request the core builds it when `req.teaching` asks).
     let jerk_only = match (o.teaching, &plan.jerk_only) {
         (false, _) => None,
         (true, Some(jp)) => Some(JerkOnlyReport::new(jp, &p)),
@@ -314,11 +316,11 @@ fn run(o: PlanVelocityOptions) -> Result<JsValue, JsValue> {
     if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
         warnings.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
     }
-    if p.is_jerk_only() && plan.jerk_only.as_ref().is_some_and(|j| j.ill_conditioned()) {
+    if plan.ill_conditioned {
         warnings.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
     }
     let exact = plan.method == Method::Exact;
-    let switch_times = plan.jerk_only.as_ref().filter(|_| exact).map(|j| (j.t1, j.t2));
+    let switch_times = plan.switches;
     if let Some(r) = &plan.lp {
         warnings.extend(r.warnings.iter().cloned());
     }
