@@ -17,13 +17,16 @@
 //! * plateau at `a2` only: 1-D in `a1` on the exact sub-intervals where `t6 >= 0`,
 //! * both plateaus: the distance is quadratic in `t2`, solved in closed form.
 //!
-//! With one plateau the distance miss is a polynomial of degree <= 4 in the unknown (durations
+//! With one plateau the distance miss is a polynomial of degree 4 in the unknown (durations
 //! are linear in it except the plateau, which is quadratic; the distance is cubic in the
-//! durations with the plateau entering as `v·t + a·t²/2`), so it is interpolated exactly at five
-//! Chebyshev–Lobatto points of each sub-interval and its real roots are isolated by
-//! [`super::poly::real_roots4`] (touching roots included). The interpolant is checked at two
-//! more points; if it does not reproduce the miss (rounding trouble), the safeguarded dense
-//! sign-change scan plus bisection ([`super::poly::scan_roots`]) is used instead.
+//! durations with the plateau entering as `v·t + a·t²/2`). Its coefficients are written out in
+//! closed form ([`miss_plateau_first`], [`miss_plateau_second`], derived from the propagation
+//! (1.8) of the four pieces and checked against it symbolically and in the tests); with both
+//! plateaus the miss is a quadratic in `t2` ([`miss_plateaus_both`]). The real roots on each
+//! sub-interval come from [`super::poly::quartic_roots`] (Ferrari, polished), or the safeguarded
+//! isolation [`super::poly::real_roots4`] where the closed form declines (near-multiple roots,
+//! a negligible leading coefficient); no miss is sampled. Only if a coefficient is not finite
+//! is the dense sign-change scan plus bisection ([`super::poly::scan_roots`]) used instead.
 
 use super::optimum::Family;
 use super::{poly, propagate, Problem, Segment};
@@ -79,12 +82,93 @@ fn outside(lo: f64, hi: f64, r2: f64) -> ([(f64, f64); 2], usize) {
 /// Maximum number of roots returned by [`roots_1d`].
 const MAX_ROOTS: usize = 16;
 
-/// Real roots in `[l, h]` of the miss `f`, a polynomial of degree <= 4 there (see the module
-/// doc): exact interpolation at the Chebyshev–Lobatto points `x = cos(kπ/4)` of the interval
-/// mapped to `[-1, 1]`, checked at `x = ±1/2`, roots by [`poly::quartic_roots`] (or
+/// The miss times `aMax²` of the family "plateau at `a1 = σ·aMax`" as a polynomial in its
+/// unknown `a2` (ascending coefficients; normalised units, `jMax = 1`). With
+/// `t2 = (Δv − (2aMax² − 2a2² − a0² + af²)/(2σ)) / (σ·aMax)` from the velocity condition and
+/// the pieces `σ(a1 − a0)`, `t2`, `σ(a1 − a2)`, `σ(af − a2)` propagated by (1.8):
+///
+/// ```text
+/// aMax²·(s(tf) − sf) = σaM/2·a2⁴ − aM²·a2³ + (σaM(aM² − af²)/2 + aM·vf)·a2² + aM²(af² − 2σvf)·a2
+///   + σaM/24·(−3a0⁴ + 8σa0³aM − 6a0²aM² + 12σa0²v0 − 24a0·aM·v0 + 3af⁴ − 8σaf³aM − 6af²aM²
+///             − 12σaf²vf + 24af·aM·vf + 12σaM²(v0 + vf) − 24σaM·sf + 12(vf² − v0²))
+/// ```
+pub(crate) fn miss_plateau_first(p: &Problem, sigma: f64) -> [f64; 5] {
+    let (v0, a0, vf, af, am, sf) = (p.v0, p.a0, p.vf, p.af, p.a_max, p.sf);
+    let (a02, af2, am2) = (a0 * a0, af * af, am * am);
+    let c0 = am * sigma / 24.0
+        * (-3.0 * a02 * a02 + 8.0 * sigma * a02 * a0 * am - 6.0 * a02 * am2 + 12.0 * sigma * a02 * v0 - 24.0 * a0 * am * v0
+            + 3.0 * af2 * af2
+            - 8.0 * sigma * af2 * af * am
+            - 6.0 * af2 * am2
+            - 12.0 * sigma * af2 * vf
+            + 24.0 * af * am * vf
+            + 12.0 * sigma * am2 * (v0 + vf)
+            - 24.0 * sigma * am * sf
+            + 12.0 * (vf - v0) * (vf + v0));
+    [c0, am2 * (af2 - 2.0 * sigma * vf), sigma * am * (am2 - af2) / 2.0 + am * vf, -am2, sigma * am / 2.0]
+}
+
+/// The miss times `aMax²` of the family "plateau at `a2 = −σ·aMax`" as a polynomial in its
+/// unknown `a1` (the time reversal of [`miss_plateau_first`]): with
+/// `t6 = (Δv − (2a1² − 2aMax² − a0² + af²)/(2σ)) / (−σ·aMax)` and the pieces `σ(a1 − a0)`,
+/// `σa1 + aM`, `t6`, `σaf + aM`:
+///
+/// ```text
+/// aMax²·(s(tf) − sf) = σaM/2·a1⁴ + aM²·a1³ + (σaM(aM² − a0²)/2 + aM·v0)·a1² + aM²(2σv0 − a0²)·a1
+///   − σaM/24·(−3a0⁴ − 8σa0³aM + 6a0²aM² + 12σa0²v0 + 24a0·aM·v0 + 3af⁴ + 8σaf³aM + 6af²aM²
+///             − 12σaf²vf − 24af·aM·vf − 12σaM²(v0 + vf) + 24σaM·sf + 12(vf² − v0²))
+/// ```
+pub(crate) fn miss_plateau_second(p: &Problem, sigma: f64) -> [f64; 5] {
+    let (v0, a0, vf, af, am, sf) = (p.v0, p.a0, p.vf, p.af, p.a_max, p.sf);
+    let (a02, af2, am2) = (a0 * a0, af * af, am * am);
+    let c0 = -am * sigma / 24.0
+        * (-3.0 * a02 * a02 - 8.0 * sigma * a02 * a0 * am + 6.0 * a02 * am2 + 12.0 * sigma * a02 * v0 + 24.0 * a0 * am * v0
+            + 3.0 * af2 * af2
+            + 8.0 * sigma * af2 * af * am
+            + 6.0 * af2 * am2
+            - 12.0 * sigma * af2 * vf
+            - 24.0 * af * am * vf
+            - 12.0 * sigma * am2 * (v0 + vf)
+            + 24.0 * sigma * am * sf
+            + 12.0 * (vf - v0) * (vf + v0));
+    [c0, am2 * (2.0 * sigma * v0 - a02), sigma * am * (am2 - a02) / 2.0 + am * v0, am2, sigma * am / 2.0]
+}
+
+/// The miss of the family "plateaus at both peaks" as a quadratic in the first plateau `t2`
+/// (ascending coefficients), the second being `t6 = t2 − c` (velocity condition): the pieces
+/// `σ(σaM − a0)`, `t2`, `2aM`, `t2 − c`, `σaf + aM` propagated by (1.8) give
+///
+/// ```text
+/// s(tf) − sf = σaM·t2² + (2v0 + σ(3aM² − a0²))·t2
+///   − (−2a0³ + 3a0²af − af³ − 6af·aM·c − 24aM·v0 + 6c·v0 + 6sf)/6
+///   − σ(4a0²aM − a0²c + 2a0v0 − 2af·v0 − 4aM³ − aM²c + aM·c²)/2
+/// ```
+pub(crate) fn miss_plateaus_both(p: &Problem, sigma: f64, c: f64) -> [f64; 3] {
+    let (v0, a0, af, am, sf) = (p.v0, p.a0, p.af, p.a_max, p.sf);
+    let a02 = a0 * a0;
+    let even = -(-2.0 * a02 * a0 + 3.0 * a02 * af - af * af * af - 6.0 * af * am * c - 24.0 * am * v0 + 6.0 * c * v0 + 6.0 * sf) / 6.0;
+    let odd = -(4.0 * a02 * am - a02 * c + 2.0 * a0 * v0 - 2.0 * af * v0 - 4.0 * am * am * am - am * am * c + am * c * c) / 2.0;
+    [even + sigma * odd, 2.0 * v0 + sigma * (3.0 * am * am - a02), sigma * am]
+}
+
+/// The coefficients of `P(m + h·y)` in `y` (ascending) from those of `P(x)`: a Taylor shift
+/// ([`poly::taylor_shift`]), then the scaling by powers of `h`.
+fn shifted(c: &[f64; 5], m: f64, h: f64) -> [f64; 5] {
+    let mut b = *c;
+    poly::taylor_shift(&mut b, m);
+    let mut hk = 1.0;
+    for bk in &mut b {
+        *bk *= hk;
+        hk *= h;
+    }
+    b
+}
+
+/// Real roots in `[l, h]` of the miss `f`, a multiple of the quartic `c` there (see the module
+/// doc): `c` mapped to `[-1, 1]` ([`shifted`]), roots by [`poly::quartic_roots`] (or
 /// [`poly::real_roots4`] where the closed form declines or the degree drops). Falls back to the
-/// dense scan when a sample is not finite or the check fails.
-fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize) {
+/// dense scan of `f` when a coefficient is not finite.
+fn roots_1d(c: &[f64; 5], f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize) {
     let mut out = [0.0; MAX_ROOTS];
     if !(l.is_finite() && h.is_finite() && l <= h) {
         return (out, 0);
@@ -99,63 +183,35 @@ fn roots_1d(f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_ROOTS], usize)
     }
     let mid = 0.5 * (l + h);
     let half = 0.5 * (h - l);
-    let r = std::f64::consts::FRAC_1_SQRT_2;
-    let xs = [1.0, r, 0.0, -r, -1.0];
-    let mut fs = [0.0; 5];
-    let mut ok = half > 0.0;
-    for k in 0..5 {
-        fs[k] = f(mid + half * xs[k]);
-        ok &= fs[k].is_finite();
-    }
-    if ok {
-        // Chebyshev coefficients by the discrete cosine transform on the Lobatto points
-        // (end samples and the last coefficient halved), then the monomial form in x.
-        // cos(π m / 4) for m = 0..8 (exact table instead of 25 cosine calls).
-        let cos8 = [1.0, r, 0.0, -r, -1.0, -r, 0.0, r];
-        let mut ch = [0.0; 5];
-        for (k, chk) in ch.iter_mut().enumerate() {
-            let mut acc = 0.0;
-            for (j, fj) in fs.iter().enumerate() {
-                let w = if j == 0 || j == 4 { 0.5 } else { 1.0 };
-                acc += w * fj * cos8[(j * k) % 8];
-            }
-            *chk = acc / 2.0 * if k == 0 || k == 4 { 0.5 } else { 1.0 };
-        }
-        // T0 = 1, T1 = x, T2 = 2x² − 1, T3 = 4x³ − 3x, T4 = 8x⁴ − 8x² + 1.
-        let c = [ch[0] - ch[2] + ch[4], ch[1] - 3.0 * ch[3], 2.0 * ch[2] - 8.0 * ch[4], 4.0 * ch[3], 8.0 * ch[4]];
-        let scale = fs.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-        if scale == 0.0 && [0.5, -0.5].iter().all(|&x| f(mid + half * x) == 0.0) {
+    let c = shifted(c, mid, half);
+    if half > 0.0 && c.iter().all(|x| x.is_finite()) {
+        let scale = c.iter().fold(0.0_f64, |m, x| m + x.abs());
+        if scale == 0.0 {
             // The miss vanishes identically: every point solves; offer the ends and the middle.
             out[..3].copy_from_slice(&[l, mid, h]);
             return (out, 3);
         }
-        let fit_ok = [0.5, -0.5].iter().all(|&x| {
-            let fx = f(mid + half * x);
-            fx.is_finite() && (poly::eval(&c, x).0 - fx).abs() <= 1e-9 * (scale + 1e-12)
-        });
-        if fit_ok {
-            if poly::excludes(&c, -1.0, 1.0) {
-                return (out, 0);
-            }
-            // A quartic in closed form (roots kept on [-1, 1]); near-multiple roots, a lower
-            // degree or rounding trouble: the safeguarded isolation.
-            if let Some((xr, n)) = poly::quartic_roots(&c).filter(|_| c[4].abs() > 1e-9 * scale) {
-                let mut m = 0;
-                for &x in &xr[..n] {
-                    if (-1.0..=1.0).contains(&x) {
-                        out[m] = (mid + half * x).clamp(l, h);
-                        m += 1;
-                    }
-                }
-                return (out, m);
-            }
-            let (xr, n) = poly::real_roots4(&c, -1.0, 1.0);
-            let n = n.min(MAX_ROOTS);
-            for i in 0..n {
-                out[i] = (mid + half * xr[i]).clamp(l, h);
-            }
-            return (out, n);
+        if poly::excludes(&c, -1.0, 1.0) {
+            return (out, 0);
         }
+        // A quartic in closed form (roots kept on [-1, 1]); near-multiple roots, a lower
+        // degree or rounding trouble: the safeguarded isolation.
+        if let Some((xr, n)) = poly::quartic_roots(&c).filter(|_| c[4].abs() > 1e-9 * scale) {
+            let mut m = 0;
+            for &x in &xr[..n] {
+                if (-1.0..=1.0).contains(&x) {
+                    out[m] = (mid + half * x).clamp(l, h);
+                    m += 1;
+                }
+            }
+            return (out, m);
+        }
+        let (xr, n) = poly::real_roots4(&c, -1.0, 1.0);
+        let n = n.min(MAX_ROOTS);
+        for i in 0..n {
+            out[i] = (mid + half * xr[i]).clamp(l, h);
+        }
+        return (out, n);
     }
     let v = poly::scan_roots(f, l, h, SCAN);
     let n = v.len().min(MAX_ROOTS);
@@ -186,13 +242,14 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
         let m = am * am - sigma * dv + (af * af - a0 * a0) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (-am, af.min(am)) } else { (af.max(-am), am) };
         let (iv, ni) = outside(lo, hi, m);
+        let first = miss_plateau_first(p, sigma);
         let tf_of = |a2: f64| sigma * (a1 - a0) + t2_of(a2) + sigma * (a1 - a2) + sigma * (af - a2);
         for &(l, h) in &iv[..ni] {
             if tf_of((sigma * am).clamp(l, h)) > cutoff() {
                 continue;
             }
             let mf = |a2: f64| miss(p, build(p, sigma, a1, t2_of(a2), a2, 0.0));
-            let (roots, nr) = roots_1d(&mf, l, h);
+            let (roots, nr) = roots_1d(&first, &mf, l, h);
             for &a2 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, t2_of(a2), a2, 0.0) {
                     f(Family::PlateauFirst, &s);
@@ -205,13 +262,14 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
         let m2 = am * am + sigma * dv + (a0 * a0 - af * af) / 2.0;
         let (lo, hi) = if sigma > 0.0 { (a0.max(-am), am) } else { (-am, a0.min(am)) };
         let (iv, ni) = outside(lo, hi, m2);
+        let second = miss_plateau_second(p, sigma);
         let tf_of = |a1: f64| sigma * (a1 - a0) + sigma * (a1 - a2) + t6_of(a1) + sigma * (af - a2);
         for &(l, h) in &iv[..ni] {
             if tf_of((-sigma * am).clamp(l, h)) > cutoff() {
                 continue;
             }
             let mf = |a1: f64| miss(p, build(p, sigma, a1, 0.0, a2, t6_of(a1)));
-            let (roots, nr) = roots_1d(&mf, l, h);
+            let (roots, nr) = roots_1d(&second, &mf, l, h);
             for &a1 in &roots[..nr] {
                 if let Some(s) = build(p, sigma, a1, 0.0, a2, t6_of(a1)) {
                     f(Family::PlateauSecond, &s);
@@ -225,12 +283,10 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
         if sigma * (sigma * am - a0) + base + 2.0 * am + (base - c) + sigma * (af + sigma * am) > cutoff() {
             continue;
         }
-        let g = |x: f64| miss(p, build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c));
-        let (f0, f1, f2) = (g(0.0), g(1.0), g(2.0));
-        if f0.is_finite() && f1.is_finite() && f2.is_finite() {
-            let qa = (f2 - 2.0 * f1 + f0) / 2.0;
-            let qb = f1 - f0 - qa;
-            let coeffs = [f0, qb, qa];
+        // The quadratic in t2 shifted to x = t2 − base.
+        let [q0, q1, q2] = miss_plateaus_both(p, sigma, c);
+        let coeffs = [q0 + (q1 + q2 * base) * base, q1 + 2.0 * q2 * base, q2];
+        if coeffs.iter().all(|x| x.is_finite()) {
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
             let (xs, nx) = if poly::excludes(&coeffs, 0.0, bound) { ([0.0; 8], 0) } else { poly::real_roots4(&coeffs, 0.0, bound) };
             for &x in &xs[..nx.min(xs.len())] {

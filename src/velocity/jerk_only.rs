@@ -291,6 +291,10 @@ pub(crate) fn extremals(p: &Problem, hi: f64, cutoff: &dyn Fn() -> f64, polish: 
     let mut n = 0;
     for sigma in [1.0, -1.0] {
         let q = quartic(p, sigma * p.j_max);
+        // No root in [0, hi] (a cheap certificate): nothing of this sign to visit.
+        if hi.is_finite() && poly::excludes(&q, 0.0, hi) {
+            continue;
+        }
         let (r, nr) = match poly::quartic_roots(&q) {
             Some((r, nr)) => {
                 let mut r8 = [0.0; 8];

@@ -265,6 +265,28 @@ pub struct Problem {
 impl Problem {
     /// Validates a request (finite, in range, consistent). Messages name the offending field.
     pub fn from_request(r: &VelocityRequest) -> Result<Self> {
+        // The common case in one pass, without building a message: everything finite, in range
+        // and consistent (NaN fails every comparison). Anything else takes the checks below,
+        // which name the offending field.
+        let fits = |x: f64| x.abs() <= INPUT_LIMIT;
+        let bound = |x: f64| (MIN_POSITIVE..=INPUT_LIMIT).contains(&x);
+        let data = bound(r.distance) && fits(r.v0) && fits(r.a0) && fits(r.vf) && fits(r.af) && bound(r.j_max);
+        let (sf, v0, a0, vf, af, j_max) = (r.distance, r.v0, r.a0, r.vf, r.af, r.j_max);
+        match (r.a_max, r.v_max, r.v_min) {
+            (None, None, None) if data => {
+                return Ok(Self { sf, v0, a0, vf, af, j_max, a_max: f64::INFINITY, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY })
+            }
+            (Some(a_max), None, None) if data && bound(a_max) => {
+                return Ok(Self { sf, v0, a0, vf, af, j_max, a_max, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY })
+            }
+            (Some(a_max), Some(v_max), v_min) if data && bound(a_max) && bound(v_max) => {
+                let v_min = v_min.unwrap_or(-v_max);
+                if fits(v_min) && v_min < v_max {
+                    return Ok(Self { sf, v0, a0, vf, af, j_max, a_max, v_max, v_min });
+                }
+            }
+            _ => {}
+        }
         let sf = check::positive("distance", r.distance)?;
         check::bounded("distance", sf, INPUT_LIMIT)?;
         let v0 = check::bounded("initial velocity v0", r.v0, INPUT_LIMIT)?;

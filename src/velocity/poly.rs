@@ -399,7 +399,7 @@ pub fn excludes(c: &[f64], lo: f64, hi: f64) -> bool {
 
 /// Coefficients of `p(x + s)` from those of `p(x)` (degree 4, in place).
 #[inline(always)]
-fn taylor_shift(a: &mut [f64; 5], s: f64) {
+pub(crate) fn taylor_shift(a: &mut [f64; 5], s: f64) {
     for i in 0..4 {
         for j in (i..4).rev() {
             a[j] += s * a[j + 1];
