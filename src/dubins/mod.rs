@@ -261,6 +261,18 @@ pub(crate) fn check_radius(radius: f64) -> Result<()> {
 
 /// Validate start, goal and radius of a planar query, including the distance/radius ratio.
 pub(crate) fn check_planar(start: &Pose, goal: &Pose, radius: f64) -> Result<()> {
+    // The common case in one pass (NaN fails every comparison; the squared distance with a
+    // margin, so that only inputs near the limit take the exact test below).
+    let c = |x: f64| x.abs() <= MAX_MAGNITUDE;
+    let h = |x: f64| x.abs() <= MAX_HEADING;
+    let (dx, dy) = (goal.x - start.x, goal.y - start.y);
+    let far = MAX_RELATIVE_SIZE * radius * (1.0 - 1e-9);
+    if c(start.x) && c(start.y) && h(start.theta) && c(goal.x) && c(goal.y) && h(goal.theta)
+        && (MIN_RADIUS..=MAX_MAGNITUDE).contains(&radius)
+        && dx * dx + dy * dy <= far * far
+    {
+        return Ok(());
+    }
     check_pose("start", start)?;
     check_pose("goal", goal)?;
     check_radius(radius)?;

@@ -28,9 +28,26 @@ pub(crate) fn segment_end(p: Pose, seg: &Segment) -> Pose {
     advance(p, seg.kind, seg.length, seg.radius)
 }
 
-/// The end pose of a chain of segments (heading not wrapped).
+/// The end pose of a chain of segments (heading not wrapped). The sine and cosine of the
+/// heading are carried along the chain (one `sin_cos` per arc, of its turn, and the addition
+/// formulas; none for a straight piece) instead of recomputed at both ends of every piece.
 pub(crate) fn chain_end(start: Pose, segs: &[Segment]) -> Pose {
-    segs.iter().fold(start, segment_end)
+    let (mut sn, mut cs) = start.theta.sin_cos();
+    let mut p = start;
+    for g in segs {
+        match g.kind {
+            SegmentKind::S => p = Pose::new(p.x + g.length * cs, p.y + g.length * sn, p.theta),
+            _ => {
+                let sigma = g.kind.sign();
+                let turn = sigma * g.length / g.radius;
+                let (st, ct) = turn.sin_cos();
+                let (s1, c1) = (sn * ct + cs * st, cs * ct - sn * st);
+                p = Pose::new(p.x + sigma * g.radius * (s1 - sn), p.y - sigma * g.radius * (c1 - cs), p.theta + turn);
+                (sn, cs) = (s1, c1);
+            }
+        }
+    }
+    p
 }
 
 /// The point at arc length `s` (clamped to `[0, total]`) of a chain starting at `start`.

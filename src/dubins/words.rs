@@ -53,18 +53,22 @@ impl WordParams {
     }
 }
 
-/// Normalise a query (inputs assumed finite, radius > 0).
+/// Normalise a query (inputs assumed finite, radius > 0). The sines and cosines of `α` and `β`
+/// come from those of the headings rotated by the direction `(dx, dy)/D` (no trigonometry of
+/// `φ`, one `sin_cos` per heading, `cos(α − β)` by the addition formula).
 pub(crate) fn normalise(start: Pose, goal: Pose, radius: f64) -> WordParams {
     let dx = goal.x - start.x;
     let dy = goal.y - start.y;
     let dist = dx.hypot(dy);
-    let phi = if dist > 0.0 { dy.atan2(dx) } else { 0.0 };
+    let (phi, sp, cp) = if dist > 0.0 { (dy.atan2(dx), dy / dist, dx / dist) } else { (0.0, 0.0, 1.0) };
     let d = dist / radius;
     let alpha = mod2pi(start.theta - phi);
     let beta = mod2pi(goal.theta - phi);
-    let (sa, ca) = alpha.sin_cos();
-    let (sb, cb) = beta.sin_cos();
-    WordParams { d, alpha, beta, sa, ca, sb, cb, cab: (alpha - beta).cos() }
+    let (s0, c0) = start.theta.sin_cos();
+    let (s1, c1) = goal.theta.sin_cos();
+    let (sa, ca) = (s0 * cp - c0 * sp, c0 * cp + s0 * sp);
+    let (sb, cb) = (s1 * cp - c1 * sp, c1 * cp + s1 * sp);
+    WordParams { d, alpha, beta, sa, ca, sb, cb, cab: ca * cb + sa * sb }
 }
 
 /// `(t, p, q)` of one word, or `None` if the word is infeasible for this query.
@@ -87,7 +91,8 @@ pub fn word_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
                 return None;
             }
             let p = p2.sqrt();
-            let tau = (-ca - cb).atan2(d + sa + sb) - (-2.0f64).atan2(p);
+            // atan2(y, x) − atan2(−2, p) as one angle (equal modulo 2π).
+            let tau = angle_between(-ca - cb, d + sa + sb, -2.0, p);
             Some([mod2pi(tau - a), p, mod2pi(tau - b)])
         }
         Word::RSL => {
@@ -96,7 +101,8 @@ pub fn word_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
                 return None;
             }
             let p = p2.sqrt();
-            let tau = (ca + cb).atan2(d - sa - sb) - 2.0f64.atan2(p);
+            // atan2(y, x) − atan2(2, p) as one angle (equal modulo 2π).
+            let tau = angle_between(ca + cb, d - sa - sb, 2.0, p);
             Some([mod2pi(a - tau), p, mod2pi(b - tau)])
         }
         Word::RLR => {
@@ -116,6 +122,12 @@ pub fn word_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
             Some(lrl_tq(n, p))
         }
     }
+}
+
+/// `atan2(y1, x1) − atan2(y2, x2)` modulo 2π, with one `atan2`: the angle of the first
+/// vector rotated back by the second.
+fn angle_between(y1: f64, x1: f64, y2: f64, x2: f64) -> f64 {
+    (y1 * x2 - x1 * y2).atan2(x1 * x2 + y1 * y2)
 }
 
 fn rlr_tq(n: &WordParams, p: f64) -> [f64; 3] {
@@ -156,6 +168,11 @@ pub fn short_ccc_tpq(word: Word, n: &WordParams) -> Option<[f64; 3]> {
 pub(crate) fn shortest_normalised(n: &WordParams) -> (Word, [f64; 3], f64) {
     let mut best = (Word::LSL, [0.0; 3], f64::INFINITY);
     for w in Word::ALL {
+        // A word is at least as long as its middle piece (the arcs are >= 0): skip its
+        // angles when that already exceeds the best (the choice is unchanged, ties included).
+        if least_length(w, n) > best.2 {
+            continue;
+        }
         if let Some(tpq) = word_tpq(w, n) {
             let l = tpq[0] + tpq[1] + tpq[2];
             if l < best.2 {
@@ -164,6 +181,25 @@ pub(crate) fn shortest_normalised(n: &WordParams) -> (Word, [f64; 3], f64) {
         }
     }
     best
+}
+
+/// A lower bound of a word's normalised length without its angles: the straight piece `p`
+/// of a CSC word (from `p²`, as in [`word_tpq`]), `π` for a CCC word (its middle arc is
+/// `2π − acos(c) >= π`); `+∞` when the word is infeasible.
+fn least_length(word: Word, n: &WordParams) -> f64 {
+    let WordParams { d, sa, sb, cab, .. } = *n;
+    let p2 = match word {
+        Word::LSL => (2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb)).max(0.0),
+        Word::RSR => (2.0 + d * d - 2.0 * cab + 2.0 * d * (sb - sa)).max(0.0),
+        Word::LSR => -2.0 + d * d + 2.0 * cab + 2.0 * d * (sa + sb),
+        Word::RSL => d * d - 2.0 + 2.0 * cab - 2.0 * d * (sa + sb),
+        Word::RLR | Word::LRL => return PI,
+    };
+    if p2 >= 0.0 {
+        p2.sqrt()
+    } else {
+        f64::INFINITY
+    }
 }
 
 /// The shortest word between validated poses.
