@@ -187,9 +187,10 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     // The cruises first (closed forms, cheap): their time bounds the search of the others.
     let mut best = Best::default();
     bounded_cruise::visit(&n, &mut |family, segs| best.consider(&n, family, segs));
-    // A cruise at vMax that never reverses is the optimum ([`cruise_ramps`]).
-    if let Some((_, Family::CruiseMax, pieces)) = &best.0 {
-        if matches!(cruise_ramps(&n, pieces.as_slice()), Some((_, v_least)) if v_least >= 0.0) {
+    // A cruise at vMax that never reverses, or that no profile with the boundary velocities
+    // as its fastest could beat, is the optimum ([`cruise_ramps`], [`cruise_beats_slow_ends`]).
+    if let Some((tf, Family::CruiseMax, pieces)) = &best.0 {
+        if matches!(cruise_ramps(&n, pieces.as_slice()), Some((_, v_least)) if v_least >= 0.0 || cruise_beats_slow_ends(&n, *tf)) {
             return best.finish(p, ts);
         }
     }
@@ -283,6 +284,23 @@ fn cruise_ramps(n: &Problem, segs: &[Segment]) -> Option<(f64, f64)> {
     } else {
         None
     }
+}
+
+/// A second certificate for a verified cruise `C` at `vMax` of duration `Tc` (with a cruise
+/// piece): `max(v0, vf, 0)·Tc <= sf` (with a relative margin of 1e-9).
+///
+/// Why: let `P` be a feasible profile of duration `T < Tc` covering `sf`. If `P` had an
+/// instant with `a = 0` and `v >= 0`, holding that state for `Tc − T` would give a feasible
+/// profile of duration `Tc` covering `sf + v·(Tc − T) >= sf`; but at duration `Tc` the
+/// largest distance is that of `C` (the head/cruise/tail envelope of [`cruise_ramps`]),
+/// attained only by `C`, which never holds `v = 0` on an interval: impossible. So wherever
+/// `v >= 0`, `a ≠ 0`: `v` has no local extremum with `v >= 0`, hence `v >= 0` only on an
+/// initial interval where it decreases from `v0` and a final one where it increases to `vf`
+/// (or on all of `[0, T]`, monotone between them), and `P` covers at most
+/// `max(v0, vf)·T < max(v0, vf)·Tc <= sf` (nothing at all if `v0, vf < 0`): a contradiction.
+/// No profile is faster than `C`, and one as fast would meet the envelope, i.e. be `C`.
+fn cruise_beats_slow_ends(n: &Problem, tc: f64) -> bool {
+    n.v0.max(n.vf).max(0.0) * tc <= n.sf * (1.0 - 1e-9)
 }
 
 /// Order of the families in the full enumeration (for ties).
