@@ -5,8 +5,8 @@
 //! call is the reported time divided by 20,000 (criterion also prints it as a throughput).
 //!
 //! `kinolab` is the hot path [`kinolab::velocity::optimum`] (the profile on the stack);
-//! `kinolab-plan` is the public [`kinolab::velocity::plan`] (validation, the sampled profile and,
-//! for a jerk-only request, the teaching table).
+//! `kinolab-plan` is the public [`kinolab::velocity::plan`] (validation and the profile with its
+//! knots; the teaching table is built only when the request asks for it, which these do not).
 
 use std::hint::black_box;
 use std::time::Duration;

@@ -271,3 +271,27 @@ fn assert_every_root_found(i: usize, c: &[f64], lead: f64, real: &[f64], complex
         assert!(found.iter().any(|y| (x - y).abs() <= tol * (1.0 + x.abs())), "case {i}: root {x} of {real:?}+{complex:?} missed: {found:?}");
     }
 }
+
+/// The hot path's cube root agrees with `f64::cbrt` to one unit in the last place over 60
+/// binades of both signs, and exactly on the special values.
+#[test]
+fn cbrt_within_one_ulp_of_std() {
+    let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
+    let mut worst = 0u64;
+    for i in 0..200_000 {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        let m = 1.0 + (state >> 11) as f64 / (1u64 << 53) as f64;
+        let x = m * 2f64.powi((state % 121) as i32 - 60) * if i % 2 == 0 { 1.0 } else { -1.0 };
+        let (a, b) = (poly::cbrt(x), x.cbrt());
+        worst = worst.max(a.to_bits().abs_diff(b.to_bits()));
+    }
+    assert!(worst <= 1, "largest difference {worst} ulp");
+    assert_eq!(poly::cbrt(27.0), 3.0);
+    assert_eq!(poly::cbrt(-8.0), -2.0);
+    for x in [0.0, -0.0, f64::INFINITY, f64::NEG_INFINITY, 5e-324] {
+        assert_eq!(poly::cbrt(x).to_bits(), x.cbrt().to_bits(), "{x}");
+    }
+    assert!(poly::cbrt(f64::NAN).is_nan());
+}

@@ -334,7 +334,7 @@ impl Problem {
 
     /// Time scale `(sf/jMax)^(1/3)` of the normalisation.
     pub fn time_scale(&self) -> f64 {
-        (self.sf / self.j_max).cbrt()
+        poly::cbrt(self.sf / self.j_max)
     }
 
     /// The same problem in normalised units (`sf = 1`, `jMax = 1`).

@@ -12,6 +12,26 @@
 //! produces near single-bang data — are handled by the touching-root test rather than by a
 //! threshold on imaginary parts. Degree here is at most 4, so the recursion is shallow.
 
+/// The real cube root of `x` to within one unit in the last place of [`f64::cbrt`] (a guess
+/// from the exponent bits, two Halley steps, one Newton step; zero, subnormal, infinite and
+/// NaN arguments go to [`f64::cbrt`]). Written here because the hot path takes one per call
+/// (the time scale) and one per quartic resolvent, and the portable `cbrt` (compiler-builtins'
+/// port of musl, also the `libm` crate's) costs about four times as many instructions.
+pub fn cbrt(x: f64) -> f64 {
+    if !x.is_normal() {
+        return x.cbrt();
+    }
+    let ax = x.abs();
+    // Exponent (and mantissa, roughly) divided by 3 in the bit pattern: within 4 % of the root.
+    let mut y = f64::from_bits(ax.to_bits() / 3 + 0x2A9F_7893_782D_A1CE);
+    for _ in 0..2 {
+        let y3 = y * y * y;
+        y *= (y3 + 2.0 * ax) / (2.0 * y3 + ax);
+    }
+    y -= (y * y * y - ax) / (3.0 * y * y);
+    y.copysign(x)
+}
+
 /// Evaluates `p(x)` (coefficients in ascending order) and `p'(x)` by Horner's rule.
 pub fn eval(c: &[f64], x: f64) -> (f64, f64) {
     match c.len() {
@@ -419,7 +439,7 @@ fn cubic_monic(a: f64, b: f64, c: f64) -> ([f64; 3], usize) {
     let disc = 0.25 * qq * qq + pp * pp * pp / 27.0;
     let n = if disc > 0.0 {
         // One real root: u = cbrt(−Q/2 − sign(Q)·√Δ) (no cancellation), w = u − P/(3u).
-        let u = (-0.5 * qq - disc.sqrt().copysign(qq)).cbrt();
+        let u = cbrt(-0.5 * qq - disc.sqrt().copysign(qq));
         r[0] = if u != 0.0 { u - pp / (3.0 * u) } else { 0.0 } - a3;
         1
     } else if pp < 0.0 {
