@@ -13,8 +13,9 @@
 //!    `vp > aMax²/jMax` — cruise at `vMax` if the distance allows, mirror). It is verified like
 //!    any candidate and falls through to step 3 if the check fails.
 //! 3. **cruises first** (closed forms, [`super::bounded_cruise`]): the fastest verified cruise
-//!    bounds the rest of the search; a cruise at `vMax` that never reverses is the optimum
-//!    ([`cruise_ramps`]).
+//!    bounds the rest of the search; a cruise at `vMax` that never reverses, or whose duration
+//!    times `max(v0, vf, 0)` does not exceed the distance, is the optimum ([`cruise_ramps`],
+//!    [`cruise_beats_slow_ends`]).
 //! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots in
 //!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can
 //!    win). The jerk-only optimum is a lower bound on the bounded minimum time (the bounded
