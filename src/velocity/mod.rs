@@ -182,6 +182,9 @@ pub enum Method {
 ///   use `Some(0.0)` for "no reversing" (Ch. 3).
 /// * `ts` (LP only): fixed sampling time, search over the number of steps (thesis mode).
 ///   Otherwise `steps` (LP only, default 100): fixed number of steps, bisection on `tf`.
+/// * `teaching` (exact jerk-only only, default `false`): also build the teaching table
+///   ([`VelocityPlan::jerk_only`]: every candidate with its note), which costs more than the
+///   plan itself.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct VelocityRequest {
     /// Path length `sf` (m), `> 0` (at least [`MIN_POSITIVE`]).
@@ -211,12 +214,15 @@ pub struct VelocityRequest {
     /// LP only (ignored when `ts` is given): number of steps `N` of the fixed-N search
     /// (default [`lp::DEFAULT_STEPS`], range `2..=`[`lp::MAX_STEPS`]).
     pub steps: Option<usize>,
+    /// Exact jerk-only requests: also build the teaching table (every jerk-only candidate with
+    /// its note) in [`VelocityPlan::jerk_only`]. Default `false`: the table is not built.
+    pub teaching: bool,
 }
 
 impl VelocityRequest {
     /// The jerk-only problem, exact method.
     pub fn jerk_only(distance: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Self {
-        Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None }
+        Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None, teaching: false }
     }
     /// The fully bounded problem, exact method.
     #[allow(clippy::too_many_arguments)]
@@ -226,6 +232,10 @@ impl VelocityRequest {
     /// The same request solved with the LP teaching mode (`ts` or `steps`, see the type doc).
     pub fn with_lp(self, ts: Option<f64>, steps: Option<usize>) -> Self {
         Self { method: Method::Lp, ts, steps, ..self }
+    }
+    /// The same request with the teaching table asked for (see [`VelocityRequest::teaching`]).
+    pub fn with_teaching(self) -> Self {
+        Self { teaching: true, ..self }
     }
 }
 
@@ -255,6 +265,28 @@ pub struct Problem {
 impl Problem {
     /// Validates a request (finite, in range, consistent). Messages name the offending field.
     pub fn from_request(r: &VelocityRequest) -> Result<Self> {
+        // The common case in one pass, without building a message: everything finite, in range
+        // and consistent (NaN fails every comparison). Anything else takes the checks below,
+        // which name the offending field.
+        let fits = |x: f64| x.abs() <= INPUT_LIMIT;
+        let bound = |x: f64| (MIN_POSITIVE..=INPUT_LIMIT).contains(&x);
+        let data = bound(r.distance) && fits(r.v0) && fits(r.a0) && fits(r.vf) && fits(r.af) && bound(r.j_max);
+        let (sf, v0, a0, vf, af, j_max) = (r.distance, r.v0, r.a0, r.vf, r.af, r.j_max);
+        match (r.a_max, r.v_max, r.v_min) {
+            (None, None, None) if data => {
+                return Ok(Self { sf, v0, a0, vf, af, j_max, a_max: f64::INFINITY, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY })
+            }
+            (Some(a_max), None, None) if data && bound(a_max) => {
+                return Ok(Self { sf, v0, a0, vf, af, j_max, a_max, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY })
+            }
+            (Some(a_max), Some(v_max), v_min) if data && bound(a_max) && bound(v_max) => {
+                let v_min = v_min.unwrap_or(-v_max);
+                if fits(v_min) && v_min < v_max {
+                    return Ok(Self { sf, v0, a0, vf, af, j_max, a_max, v_max, v_min });
+                }
+            }
+            _ => {}
+        }
         let sf = check::positive("distance", r.distance)?;
         check::bounded("distance", sf, INPUT_LIMIT)?;
         let v0 = check::bounded("initial velocity v0", r.v0, INPUT_LIMIT)?;
@@ -302,7 +334,7 @@ impl Problem {
 
     /// Time scale `(sf/jMax)^(1/3)` of the normalisation.
     pub fn time_scale(&self) -> f64 {
-        (self.sf / self.j_max).cbrt()
+        poly::cbrt(self.sf / self.j_max)
     }
 
     /// The same problem in normalised units (`sf = 1`, `jMax = 1`).
@@ -383,7 +415,14 @@ pub struct VelocityPlan {
     /// Which profile won: the jerk-only case ("PJS", "NJDS", ...), the bounded profile family
     /// ("three ramps", "cruise at vMax", ...), or "LP" for the teaching mode.
     pub family: String,
-    /// Jerk-only details (candidate table for teaching) when the problem is jerk-only and exact.
+    /// MTVP switch times `(t1, t2)` (s) when the problem is jerk-only and exact (0 for single
+    /// bangs): jerk `u` on `[0, t1]`, `−u` on `[t1, t2]`, `u` on `[t2, tf]`.
+    pub switches: Option<(f64, f64)>,
+    /// Jerk-only and exact: the data lie near single-bang data, so `tf` is very sensitive to
+    /// them (spec N2; see [`jerk_only::JerkPlan::ill_conditioned`]). `false` otherwise.
+    pub ill_conditioned: bool,
+    /// The teaching table (every jerk-only candidate with its note) when the problem is
+    /// jerk-only and exact and [`VelocityRequest::teaching`] asks for it; `None` otherwise.
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
     pub lp: Option<lp::LpReport>,
@@ -410,29 +449,26 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
     let p = Problem::from_request(req)?;
     match req.method {
         Method::Exact => {
-            if p.is_jerk_only() {
-                // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
-                // bit); the teaching table is built beside it.
-                let o = optimum::solve(&p)?;
-                let jp = jerk_only::solve_problem(&p)?;
-                let segments = o.segments().to_vec();
-                let profile = VelocityProfile::new(p.start(), segments.clone());
-                let family = o.family.as_str().to_string();
-                Ok(VelocityPlan { tf: o.tf, segments, profile, method: Method::Exact, family, jerk_only: Some(jp), lp: None })
+            // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
+            // bit); the teaching table is built beside it only when asked for.
+            let o = optimum::solve(&p)?;
+            let segments = o.segments().to_vec();
+            let profile = VelocityProfile::new(p.start(), segments.clone());
+            let family = o.family.as_str().to_string();
+            let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
+                let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
+                (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
             } else {
-                let o = optimum::solve(&p)?;
-                let segments = o.segments().to_vec();
-                let profile = VelocityProfile::new(p.start(), segments.clone());
-                let family = o.family.as_str().to_string();
-                Ok(VelocityPlan { tf: profile.duration(), segments, profile, method: Method::Exact, family, jerk_only: None, lp: None })
-            }
+                (profile.duration(), None, false, None)
+            };
+            Ok(VelocityPlan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None })
         }
         Method::Lp => {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), jerk_only: None, lp: Some(rep) })
+            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
         }
     }
 }
