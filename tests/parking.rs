@@ -9,6 +9,9 @@ use std::collections::HashMap;
 use std::f64::consts::PI;
 use std::sync::OnceLock;
 
+#[path = "parking/reference.rs"]
+mod reference;
+
 /// Each preset planned once (cold search), shared by the tests.
 fn solved() -> &'static HashMap<&'static str, (Request, Maneuver)> {
     static CELL: OnceLock<HashMap<&'static str, (Request, Maneuver)>> = OnceLock::new();
@@ -516,10 +519,13 @@ fn the_work_budget_is_a_hard_deterministic_bound() {
 
 /// The randomised campaign of issue #14: seeded variations of each scene family over realistic
 /// sizes (mid-size car 4.4 m × 1.8 m). Default: 3 variations per family, each must be planned
-/// (three-point turns in 8–10 m streets, the first the issue's 8 m). `KINOLAB_LONG=1`: 50 per family (`KINOLAB_CAMPAIGN_N` to change), each also searched
-/// with the long search; wherever that finds a maneuver, the default one must exist and (same
+/// (three-point turns in 8–10 m streets, the first the issue's 8 m). `KINOLAB_LONG=1`: 50 per
+/// family (`KINOLAB_CAMPAIGN_N` to change, `KINOLAB_CAMPAIGN_FROM` the first index), each also
+/// searched by the independent reference (`parking/reference.rs`, cached: resumable and
+/// parallel-safe; `KINOLAB_CAMPAIGN_REF_ONLY=1` only fills the cache); wherever that finds a
+/// maneuver, the default one must exist and (same
 /// number of paths, the thesis' rule: fewest paths first) cost at most 10 % more than the best
-/// known. Prints success rates and cost ratios.
+/// known (the lower of the two). Prints success rates and cost ratios.
 mod campaign {
     use super::*;
     use kinolab::parking::scenes::{build, Family};
@@ -545,6 +551,56 @@ mod campaign {
         (format!("{f:?} offset {off:.2}"), build(&car, f, off).unwrap())
     }
 
+    /// The reference of variation `k` of `family`, cached in `KINOLAB_CAMPAIGN_DIR` (default
+    /// `target/tmp/parking-campaign`) under the reference's version: a long campaign is
+    /// resumable (finished references are read back) and several runs can share the work (a
+    /// variation another live process is computing is skipped: `None`).
+    fn cached_reference(family: usize, k: u64, r: &Request) -> Option<Option<reference::Best>> {
+        use std::io::Write;
+        let dir = std::env::var("KINOLAB_CAMPAIGN_DIR").unwrap_or_else(|_| format!("{}/parking-campaign", env!("CARGO_TARGET_TMPDIR")));
+        std::fs::create_dir_all(&dir).ok()?;
+        let stem = format!("{dir}/{}-{family}-{k}", reference::VERSION);
+        let read = |path: &str| -> Option<Option<reference::Best>> {
+            let t = std::fs::read_to_string(path).ok()?;
+            let f: Vec<&str> = t.trim().split('\t').collect();
+            match f.as_slice() {
+                ["none"] => Some(None),
+                [label, h, cost] => Some(Some(reference::Best { label: label.to_string(), h: h.parse().ok()?, cost: cost.parse().ok()? })),
+                _ => None,
+            }
+        };
+        let result = format!("{stem}.txt");
+        if let Some(b) = read(&result) {
+            return Some(b);
+        }
+        let lock = format!("{stem}.lock");
+        let claim = || std::fs::OpenOptions::new().write(true).create_new(true).open(&lock);
+        let mut f = match claim() {
+            Ok(f) => f,
+            Err(_) => {
+                // Another run holds it: skip, unless that process is gone (a stale lock).
+                let pid = std::fs::read_to_string(&lock).unwrap_or_default();
+                if std::path::Path::new(&format!("/proc/{}", pid.trim())).exists() {
+                    return None;
+                }
+                std::fs::remove_file(&lock).ok()?;
+                claim().ok()?
+            }
+        };
+        write!(f, "{}", std::process::id()).ok()?;
+        drop(f);
+        let b = reference::reference(r);
+        let text = match &b {
+            Some(b) => format!("{}\t{}\t{}\n", b.label, b.h, b.cost),
+            None => "none\n".to_string(),
+        };
+        let tmp = format!("{stem}.tmp{}", std::process::id());
+        std::fs::write(&tmp, text).ok()?;
+        std::fs::rename(&tmp, &result).ok()?;
+        std::fs::remove_file(&lock).ok();
+        Some(b)
+    }
+
     fn long() -> bool {
         std::env::var("KINOLAB_LONG").is_ok_and(|v| v == "1")
     }
@@ -552,8 +608,16 @@ mod campaign {
     fn run(family: usize, name: &str) {
         let n: u64 = std::env::var("KINOLAB_CAMPAIGN_N").ok().and_then(|v| v.parse().ok()).unwrap_or(if long() { 50 } else { 3 });
         let (mut ok, mut ref_ok, mut ratios, mut failures) = (0, 0, Vec::new(), Vec::new());
-        for k in 0..n {
+        let (mut pending, mut beats) = (0, 0);
+        let from: u64 = std::env::var("KINOLAB_CAMPAIGN_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
+        let ref_only = long() && std::env::var("KINOLAB_CAMPAIGN_REF_ONLY").is_ok_and(|v| v == "1");
+        for k in from..from + n {
             let (what, r) = variation(family, k);
+            if ref_only {
+                let b = cached_reference(family, k, &r);
+                println!("  {name} {k}: {what}: reference {b:?}");
+                continue;
+            }
             let m = parking::plan(&r);
             if let Ok(m) = &m {
                 ok += 1;
@@ -567,41 +631,54 @@ mod campaign {
                 }
                 continue;
             }
-            let mut rr = r.clone();
-            rr.effort = parking::Effort::exhaustive();
-            let reference = parking::plan(&rr);
+            let Some(reference) = cached_reference(family, k, &r) else {
+                pending += 1;
+                continue;
+            };
             println!(
-                "  {name} {k}: {what}: default {}, long {}",
+                "  {name} {k}: {what}: default {}, reference {}",
                 m.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
-                reference.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
+                reference.as_ref().map_or_else(|| "none".to_string(), |b| format!("{} J {:.4}", b.label, b.cost)),
             );
-            if reference.is_err() && m.is_err() {
-                println!("  {what}: neither the default nor the long search finds a maneuver");
+            if let (Ok(m), true) = (&m, std::env::var("KINOLAB_CAMPAIGN_VERBOSE").is_ok_and(|v| v == "1")) {
+                for a in &m.attempts {
+                    println!("    {} feasible {} cost {:?} {}", a.sequence, a.feasible, a.cost, a.reason);
+                }
             }
-            if let Ok(b) = &reference {
+            if reference.is_none() && m.is_err() {
+                println!("  {what}: neither the default nor the reference finds a maneuver");
+            }
+            if let Some(b) = &reference {
                 ref_ok += 1;
                 match &m {
-                    Err(e) => failures.push(format!("{what}: the long search finds {} (J {:.3}), the default does not: {e}", b.pattern.label(), b.cost)),
-                    Ok(m) if m.pattern.h > b.pattern.h => {
-                        failures.push(format!("{what}: default {} paths, the long search {}", m.pattern.h, b.pattern.h))
-                    }
-                    Ok(m) if m.pattern.h == b.pattern.h => {
+                    Err(e) => failures.push(format!("{what}: the reference finds {} (J {:.3}), the default does not: {e}", b.label, b.cost)),
+                    Ok(m) if m.pattern.h > b.h => failures.push(format!("{what}: default {} paths, the reference {}", m.pattern.h, b.h)),
+                    Ok(m) if m.pattern.h == b.h => {
                         let ratio = m.cost / b.cost.min(m.cost);
+                        if m.cost < b.cost {
+                            beats += 1;
+                        }
                         ratios.push(ratio);
                         if ratio > 1.1 {
                             failures.push(format!("{what}: J {:.3} vs best known {:.3} ({ratio:.3})", m.cost, b.cost));
                         }
                     }
-                    Ok(_) => ratios.push(1.0), // fewer paths than the long search found: better by the rule
+                    Ok(_) => ratios.push(1.0), // fewer paths than the reference found: better by the rule
                 }
             }
         }
         ratios.sort_by(f64::total_cmp);
         let med = ratios.get(ratios.len() / 2).copied().unwrap_or(f64::NAN);
         let max = ratios.last().copied().unwrap_or(f64::NAN);
+        let within = ratios.iter().filter(|&&q| q <= 1.1).count();
         println!(
-            "campaign {name}: {n} variations, default planned {ok}/{n}{}; cost ratio default/best median {med:.4} max {max:.4}",
-            if long() { format!(", long search {ref_ok}/{n}") } else { String::new() }
+            "campaign {name}: {n} variations, default planned {ok}/{n}{}; cost ratio default/best median {med:.4} max {max:.4}, within 10 % {within}/{}",
+            if long() {
+                format!(", reference {ref_ok}/{} ({pending} pending in another run), default cheaper than the reference {beats}", n - pending)
+            } else {
+                String::new()
+            },
+            ratios.len()
         );
         assert!(failures.is_empty(), "{name}: {} failures:\n{}", failures.len(), failures.join("\n"));
     }
@@ -623,3 +700,4 @@ mod campaign {
         run(3, "three-point turn");
     }
 }
+

@@ -98,20 +98,24 @@ impl Pattern {
     pub fn label(&self) -> String {
         self.directions().iter().map(|d| if *d > 0.0 { "+" } else { "−" }).collect::<Vec<_>>().join(" ")
     }
-    // Offsets of the z blocks.
-    pub(crate) fn dk(&self, i: usize, end: bool) -> usize {
+    /// Index in z (Table 2.1) of κ̇ at the start (`end = false`) or end of path i.
+    pub fn dk(&self, i: usize, end: bool) -> usize {
         2 * i + end as usize
     }
-    pub(crate) fn eta(&self, i: usize, end: bool) -> usize {
+    /// Index in z of η_a (`end = false`) or η_b of path i.
+    pub fn eta(&self, i: usize, end: bool) -> usize {
         2 * self.h + 2 * i + end as usize
     }
-    pub(crate) fn cusp_pos(&self, c: usize) -> usize {
+    /// Index in z of cusp c's X (Y follows).
+    pub fn cusp_pos(&self, c: usize) -> usize {
         4 * self.h + 2 * c
     }
-    pub(crate) fn cusp_theta(&self, c: usize) -> usize {
+    /// Index in z of cusp c's tangent angle Θ.
+    pub fn cusp_theta(&self, c: usize) -> usize {
         6 * self.h - 2 + c
     }
-    pub(crate) fn cusp_kappa(&self, c: usize) -> usize {
+    /// Index in z of cusp c's curvature K.
+    pub fn cusp_kappa(&self, c: usize) -> usize {
         7 * self.h - 3 + c
     }
 }
