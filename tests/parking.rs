@@ -522,7 +522,8 @@ fn the_work_budget_is_a_hard_deterministic_bound() {
 /// (three-point turns in 8–10 m streets, the first the 8 m). `KINOLAB_LONG=1`: 50 per
 /// family (`KINOLAB_CAMPAIGN_N` to change, `KINOLAB_CAMPAIGN_FROM` the first index), each also
 /// searched by the independent reference (`parking/reference.rs`, cached: resumable and
-/// parallel-safe; `KINOLAB_CAMPAIGN_REF_ONLY=1` only fills the cache); wherever that finds a
+/// parallel-safe; `KINOLAB_CAMPAIGN_REF_ONLY=1` only fills the cache, `KINOLAB_CAMPAIGN_CACHED_ONLY=1`
+/// skips the variations whose reference is not cached yet); wherever that finds a
 /// maneuver, the default one must exist and (same
 /// number of paths, the thesis' rule: fewest paths first) cost at most 10 % more than the best
 /// known (the lower of the two). Prints success rates and cost ratios.
@@ -573,6 +574,9 @@ mod campaign {
         if let Some(b) = read(&result) {
             return Some(b);
         }
+        if std::env::var("KINOLAB_CAMPAIGN_CACHED_ONLY").is_ok_and(|v| v == "1") {
+            return None;
+        }
         let lock = format!("{stem}.lock");
         let claim = || std::fs::OpenOptions::new().write(true).create_new(true).open(&lock);
         let mut f = match claim() {
@@ -618,6 +622,13 @@ mod campaign {
                 println!("  {name} {k}: {what}: reference {b:?}");
                 continue;
             }
+            // The reference first (cached, or computed here): a variation another run is
+            // computing is left to that run.
+            let cached = if long() { cached_reference(family, k, &r) } else { Some(None) };
+            let Some(reference) = cached else {
+                pending += 1;
+                continue;
+            };
             let m = parking::plan(&r);
             if let Ok(m) = &m {
                 ok += 1;
@@ -631,10 +642,6 @@ mod campaign {
                 }
                 continue;
             }
-            let Some(reference) = cached_reference(family, k, &r) else {
-                pending += 1;
-                continue;
-            };
             println!(
                 "  {name} {k}: {what}: default {}, reference {}",
                 m.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
@@ -700,4 +707,3 @@ mod campaign {
         run(3, "three-point turn");
     }
 }
-
