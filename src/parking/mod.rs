@@ -425,27 +425,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             }
         }
     }
-    if let Some((mut c, mut v, mut cost)) = best {
-        // The winner's polish: restarts from the best verified optimum with smaller simplexes
-        // (the penalty optimum sits on the constraint boundary, where Nelder–Mead crawls);
-        // kept only when it verifies and costs less.
-        for (factor, evals) in e.winner_polish {
-            if ctx.stopped {
-                break;
-            }
-            let c2 = ctx.optimise(&c.pattern, &c.z, factor, evals);
-            if c2.f >= c.f {
-                continue;
-            }
-            let v2 = ctx.verify(&c2, VERIFY_FACTOR, r.verify_eps);
-            let cost2 = ctx.cost(v2.kappa_max, v2.dkappa_max, v2.length);
-            if v2.failure.is_none() && cost2 < cost {
-                if let Some(a) = attempts.iter_mut().rev().find(|a| a.sequence == c.pattern.label() && a.feasible) {
-                    a.cost = Some(cost2);
-                }
-                (c, v, cost) = (c2, v2, cost2);
-            }
-        }
+    if let Some((c, v, _)) = best {
         return finish(ctx, r, &c, v, false, attempts);
     }
     let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };

@@ -110,21 +110,14 @@ pub struct Effort {
     pub final_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
-    /// The guesses are ranked and given their short runs on a grid this many times coarser
-    /// (body-point step × factor, ≥ 1): a short run only has to pick the basin, the polishes
-    /// run on the request's grid.
-    pub coarse: f64,
-    /// (Simplex factor, evaluations) of each restart polishing the search's winner.
-    pub winner_polish: [(f64, usize); 2],
 }
 
 impl Default for Effort {
-    /// 6 short runs of 500 evaluations (ranked and run on a grid 2× coarser), 2 polishes of
-    /// 1 500 and a final run of 1 000 per pattern, two restarts (1 500 and 1 000) polishing the
-    /// winner; seeds from two lattices; at most 40 000 evaluations in all.
+    /// 3 short runs of 500 evaluations, 2 polishes of 1 500 and a final run of 1 000 per
+    /// pattern; seeds from two lattices; at most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
-            short_runs: 6,
+            short_runs: 3,
             short_evals: 500,
             polish_runs: 2,
             polish_evals: 1500,
@@ -135,8 +128,6 @@ impl Default for Effort {
             heuristic_guesses: true,
             final_evals: 1000,
             fine_seed: Some(SeedSettings::fine()),
-            coarse: 2.0,
-            winner_polish: [(0.3, 1500), (0.08, 1000)],
         }
     }
 }
@@ -157,8 +148,6 @@ impl Effort {
             heuristic_guesses: true,
             final_evals: 4000,
             fine_seed: Some(SeedSettings { cell: 0.25, headings: 120, step: 0.5, max_expansions: 30_000, max_seeds: 8, greed: 1.1, ..SeedSettings::default() }),
-            coarse: 1.0,
-            winner_polish: [(0.3, 3000), (0.08, 2000)],
         }
     }
 }
@@ -498,8 +487,6 @@ impl<'a, 'p> Context<'a, 'p> {
     /// optimum with a smaller simplex). Without a geometric seed (`give_up`), a pattern whose
     /// short runs stay far from feasible is not polished.
     fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<(usize, Vec<f64>)>, effort: &Effort, give_up: bool) -> Vec<Candidate> {
-        let fine = self.sampling;
-        self.sampling.eps = fine.eps * effort.coarse.clamp(1.0, 10.0);
         let mut ranked: Vec<(f64, usize, Vec<f64>)> = guesses
             .into_iter()
             .map(|(g, z)| {
@@ -524,7 +511,6 @@ impl<'a, 'p> Context<'a, 'p> {
             .take(effort.short_runs)
             .map(|&k| (ranked[k].1, self.optimise(p, &ranked[k].2, 1.0, effort.short_evals)))
             .collect();
-        self.sampling = fine;
         short.sort_by(|a, b| a.1.f.total_cmp(&b.1.f));
         // A pattern without seeds whose best short run is still far from feasible (κ 30 % over
         // the bound or 0.3 m of penetration) is not worth polishing: report it as it is.

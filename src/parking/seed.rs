@@ -99,10 +99,9 @@ impl Default for SeedSettings {
 
 impl SeedSettings {
     /// The second, finer lattice of the default search (shorter primitives, more headings, a
-    /// less greedy search, arcs of 0.7 κM): its seeds place the cusps where the coarse lattice
-    /// cannot, and their wider turns are what one η³ path fits with the least curvature.
+    /// less greedy search): its seeds place the cusps where the coarse lattice cannot.
     pub fn fine() -> Self {
-        Self { cell: 0.35, headings: 96, step: 0.7, max_expansions: 8_000, max_seeds: 4, greed: 1.2, curvature_fraction: 0.7, ..Self::default() }
+        Self { cell: 0.35, headings: 96, step: 0.7, max_expansions: 8_000, max_seeds: 4, greed: 1.2, ..Self::default() }
     }
 }
 
