@@ -70,13 +70,13 @@ pub struct Run {
 /// (evaluations, best point, best cost)
 type Track = (usize, Vec<f64>, f64);
 
-struct Wrapped<'a, F: FnMut(&[f64]) -> f64> {
+struct Wrapped<'a, F: FnMut(&[f64]) -> f64 + ?Sized> {
     f: &'a RefCell<&'a mut F>,
     track: &'a RefCell<Track>,
     cap: Option<usize>,
 }
 
-impl<F: FnMut(&[f64]) -> f64> CostFunction for Wrapped<'_, F> {
+impl<F: FnMut(&[f64]) -> f64 + ?Sized> CostFunction for Wrapped<'_, F> {
     type Param = Vec<f64>;
     type Output = f64;
     fn cost(&self, x: &Self::Param) -> std::result::Result<f64, argmin::core::Error> {
@@ -102,6 +102,18 @@ impl<F: FnMut(&[f64]) -> f64> CostFunction for Wrapped<'_, F> {
 /// A NaN cost counts as `f64::MAX`.
 pub fn nelder_mead<F: FnMut(&[f64]) -> f64>(
     f: &mut F,
+    simplex: Vec<Vec<f64>>,
+    sd_tolerance: f64,
+    max_iters: u64,
+    max_evaluations: Option<usize>,
+) -> Result<Run> {
+    // One copy of argmin's machinery for every cost (the wasm module had one per caller, 13 KB
+    // each); the indirect call per evaluation is negligible next to a cost evaluation.
+    nelder_mead_dyn(f, simplex, sd_tolerance, max_iters, max_evaluations)
+}
+
+fn nelder_mead_dyn(
+    f: &mut dyn FnMut(&[f64]) -> f64,
     simplex: Vec<Vec<f64>>,
     sd_tolerance: f64,
     max_iters: u64,
