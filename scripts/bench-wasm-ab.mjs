@@ -1,13 +1,13 @@
 // Compare two builds of the wasm module (e.g. before/after a size change) on the heavy planners,
 // in one Node process (V8, as Chromium), interleaved, by CPU time, so that a loaded machine
 // inflates both alike:
-//   node --no-liftoff scripts/bench-wasm-ab.mjs A.wasm B.wasm [rounds]   (TurboFan only: no tier-up noise)
+//   node --no-liftoff scripts/bench-wasm-ab.mjs A.wasm B.wasm [rounds] [case filter]   (TurboFan only: no tier-up noise)
 // Both modules must come from the same sources' wasm-bindgen glue (pkg/kinolab.js). Prints, per
 // case, the best CPU time per call of each and the ratio B/A, then the geometric mean.
 import { readFileSync } from 'node:fs';
 import { cpuUsage } from 'node:process';
 
-const [fileA, fileB, roundsArg] = process.argv.slice(2);
+const [fileA, fileB, roundsArg, only] = process.argv.slice(2);
 if (!fileB) {
   console.error('usage: node scripts/bench-wasm-ab.mjs A.wasm B.wasm [rounds]');
   process.exit(2);
@@ -49,7 +49,8 @@ const cpu = (f, n) => {
 const best = (v) => Math.min(...v);
 let logSum = 0;
 console.log(`${'case'.padEnd(42)} ${'A ms'.padStart(10)} ${'B ms'.padStart(10)}   B/A   (CPU time per call, best of ${rounds} interleaved rounds)`);
-for (const [label, call, n] of CASES) {
+const cases = CASES.filter(([label]) => !only || label.includes(only));
+for (const [label, call, n] of cases) {
   call(A); call(B); // warm up (and compile)
   const ta = [], tb = [];
   for (let r = 0; r < rounds; r++) {
@@ -60,4 +61,4 @@ for (const [label, call, n] of CASES) {
   logSum += Math.log(b / a);
   console.log(`${label.padEnd(42)} ${a.toFixed(3).padStart(10)} ${b.toFixed(3).padStart(10)}  ${(b / a).toFixed(3)}`);
 }
-console.log(`geometric mean B/A: ${Math.exp(logSum / CASES.length).toFixed(3)}`);
+console.log(`geometric mean B/A: ${Math.exp(logSum / cases.length).toFixed(3)}`);
