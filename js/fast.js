@@ -49,11 +49,11 @@ function label(id) {
 
 const OBJECT = Object.prototype;
 const isNumber = (v) => typeof v === 'number' && v - v === 0;
-/** A plain object whose own enumerable keys are all in `allowed`. */
+/** A plain object whose enumerable keys are all in `allowed` (an enumerable key someone put on
+ *  `Object.prototype` counts too, and sends the call to the raw export). */
 function plainWith(o, allowed) {
   if (o === null || typeof o !== 'object' || Object.getPrototypeOf(o) !== OBJECT) return false;
-  const keys = Object.keys(o);
-  for (let i = 0; i < keys.length; i++) if (!allowed.has(keys[i])) return false;
+  for (const k in o) if (!allowed.has(k)) return false;
   return true;
 }
 /** A required number (or `undefined` for a bad one). */

@@ -18,7 +18,28 @@ use super::to_js::{SerError, SAMPLES};
 use serde::ser::{self, Serialize};
 use std::cell::{Cell, RefCell};
 use std::collections::HashMap;
+use std::hash::{BuildHasherDefault, Hasher};
 use wasm_bindgen::prelude::*;
+
+/// FNV-1a: the string tables below are looked up several times per call with short keys of our
+/// own (field names, words, statuses), where std's SipHash costs more than the lookup is worth.
+#[derive(Default)]
+struct Fnv(u64);
+
+impl Hasher for Fnv {
+    fn finish(&self) -> u64 {
+        self.0
+    }
+    fn write(&mut self, bytes: &[u8]) {
+        let mut h = if self.0 == 0 { 0xcbf2_9ce4_8422_2325 } else { self.0 };
+        for &b in bytes {
+            h = (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3);
+        }
+        self.0 = h;
+    }
+}
+
+type Table<K> = HashMap<K, u32, BuildHasherDefault<Fnv>>;
 
 #[wasm_bindgen(module = "/src/wasm/glue.js")]
 extern "C" {
@@ -46,9 +67,9 @@ const MAX_TEXT_LEN: usize = 32;
 
 thread_local! {
     /// The static strings already sent to JS, by address and length.
-    static KEYS: RefCell<HashMap<(usize, usize), u32>> = RefCell::new(HashMap::new());
+    static KEYS: RefCell<Table<(usize, usize)>> = RefCell::new(Table::default());
     /// The short strings already sent to JS.
-    static TEXTS: RefCell<HashMap<String, u32>> = RefCell::new(HashMap::new());
+    static TEXTS: RefCell<Table<String>> = RefCell::new(Table::default());
     /// The next id (static keys and short strings share one numbering).
     static NEXT: Cell<u32> = const { Cell::new(0) };
     /// The tape, kept between calls so that its memory is reused.
