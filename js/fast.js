@@ -39,6 +39,8 @@ function label(id) {
     if (typeof s !== 'string') throw new Error(`kinolab: unknown label ${id}`);
     labels[id] = s;
     labelIds.set(s, id);
+    // That call may have grown the memory (detaching the view a reader is using).
+    h = heap();
   }
   return s;
 }
