@@ -63,7 +63,7 @@ const need = (v) => (isNumber(v) ? v + 0 : undefined);
 /** An optional number: NaN when not given, `undefined` for a bad one. */
 const maybe = (v) => (v === undefined ? NaN : isNumber(v) ? v + 0 : undefined);
 
-/** Writing the input area: `put` each number, then `done()` tells whether all were good. */
+/** Writing the input area: `begin()`, then `put` each number; `good` stays true while all were. */
 let w = 0;
 let good = true;
 function begin() {
