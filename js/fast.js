@@ -98,21 +98,26 @@ function floats(n, old) {
   at += n;
   return out;
 }
-/** The segments (count, then kind, length, radius each), reusing `old`'s objects. */
-function segments(old) {
-  const n = h[at++];
-  const out = Array.isArray(old) && old.length === n ? old : new Array(n);
+/** `n` objects, each read by `read(prev)`: `prev` is `old`'s object at that index to write
+ *  into (when `old` is a list of that length), else null. */
+function list(old, n, read) {
+  const keep = Array.isArray(old) && old.length === n;
+  const out = keep ? old : new Array(n);
   for (let j = 0; j < n; j++) {
-    const kind = text(), length = num(), radius = num();
-    const s = out[j];
-    if (s !== null && typeof s === 'object' && out === old) {
-      s.kind = kind;
-      s.length = length;
-      s.radius = radius;
-    } else out[j] = { kind, length, radius };
+    const prev = keep ? out[j] : null;
+    out[j] = read(prev !== null && typeof prev === 'object' ? prev : null);
   }
   return out;
 }
+/** The segments (count, then kind, length, radius each), reusing `old`'s objects. */
+const segments = (old) => list(old, h[at++], (s) => {
+  const kind = text(), length = num(), radius = num();
+  if (s === null) return { kind, length, radius };
+  s.kind = kind;
+  s.length = length;
+  s.radius = radius;
+  return s;
+});
 /** `into` when it is a result object to write into, else a new object. */
 const target = (into) => (into !== null && typeof into === 'object' ? into : null);
 
@@ -353,17 +358,13 @@ export function planVelocity(options, into) {
   r.tf = num();
   r.method = text();
   r.family = text();
-  const m = h[at++];
-  const segs = Array.isArray(r.segments) && r.segments.length === m ? r.segments : new Array(m);
-  for (let j = 0; j < m; j++) {
+  r.segments = list(r.segments, h[at++], (g) => {
     const duration = num(), jerk = num();
-    const g = segs[j];
-    if (g !== null && typeof g === 'object' && segs === r.segments) {
-      g.duration = duration;
-      g.jerk = jerk;
-    } else segs[j] = { duration, jerk };
-  }
-  r.segments = segs;
+    if (g === null) return { duration, jerk };
+    g.duration = duration;
+    g.jerk = jerk;
+    return g;
+  });
   const n = h[at++];
   r.t = floats(n, r.t);
   r.s = floats(n, r.s);

@@ -193,7 +193,8 @@ pub fn eta3_spline_fast() -> usize {
     let [x0, y0, t0, k0, dk0, ddk0, x1, y1, t1, k1, dk1, ddk1, n, e0, e1, e2, e3, e4, e5, samples] = fast::input();
     let eta_all = [e0, e1, e2, e3, e4, e5];
     fast::finish(|b| {
-        let Some(n) = fast::count(n, usize::MAX, 0, 6).filter(|&n| n <= 6) else { return Err(crate::Error::invalid("")) };
+        // The η count is required (NaN is not "the default" here).
+        let Some(n) = (!n.is_nan()).then(|| fast::count(n, 0, 0, 6)).flatten() else { return Err(crate::Error::invalid("")) };
         let eta = &eta_all[..n];
         let ends = [x0, y0, t0, k0, dk0, ddk0, x1, y1, t1, k1, dk1, ddk1];
         let samples = fast::count(samples, default_samples(), 0, usize::MAX >> 1).filter(|_| fast::finite(&ends) && fast::finite(eta));
