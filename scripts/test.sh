@@ -8,7 +8,14 @@ cd "$(dirname "$0")/.."
 bold() { printf '\033[1m%s\033[0m\n' "$*"; }
 bash scripts/setup.sh --browser || { bold "[test] setup failed"; exit 1; }
 
-log_dir=$(mktemp -d)
+# Every temporary file of the run (headless Chromium's profile and scoped directories, which
+# wasm-bindgen-test-runner leaves behind, the e2e tests' copied sites, the logs) goes under one
+# directory that is removed on exit, so that repeated runs do not fill the disk.
+run_tmp=$(mktemp -d "${TMPDIR:-/tmp}/kinolab-test.XXXXXX")
+trap 'rm -rf "$run_tmp"' EXIT
+export TMPDIR="$run_tmp"
+log_dir="$run_tmp/logs"
+mkdir -p "$log_dir"
 declare -a summary=()
 failed=0
 
@@ -50,5 +57,4 @@ fi
 
 bold "[test] summary"
 printf '  %s\n' "${summary[@]}"
-rm -rf "$log_dir"
 exit $failed
