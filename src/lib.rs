@@ -37,6 +37,7 @@ pub mod sampling;
 pub mod tiles;
 pub mod trailer;
 pub mod tracking;
+pub mod trajectory;
 pub mod vehicle;
 pub mod velocity;
 
@@ -44,6 +45,7 @@ pub use error::{Error, ErrorKind, Result};
 pub use geometry::Pose;
 pub use path::{Path, PathPoint, PathSamples};
 pub use profile::{MotionState, ProfileSamples, SpeedProfile};
+pub use trajectory::{Trajectory, TrajectoryPoint};
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

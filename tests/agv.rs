@@ -109,9 +109,9 @@ fn thesis_steering_extremes_and_range() {
     near(rmax, 0.215, 1e-3);
     near(rmin, -0.155, 1e-3);
     // One zero crossing of δ, at t ≈ 7.46 s.
-    let crossings: Vec<f64> = (1..smp.t.len())
+    let crossings: Vec<f64> = (1..smp.trajectory.t.len())
         .filter(|&i| smp.delta[i - 1] > 1e-9 && smp.delta[i] <= 1e-9)
-        .map(|i| smp.t[i])
+        .map(|i| smp.trajectory.t[i])
         .collect();
     assert_eq!(crossings.len(), 1, "{crossings:?}");
     near(crossings[0], 7.46, 0.01);
@@ -214,11 +214,11 @@ fn speed_plan_respects_the_bounds_and_covers_the_forward_path() {
     let req = general();
     let inv = agv::invert(&req).unwrap();
     let smp = inv.sample(2001).unwrap();
-    for i in 0..smp.t.len() {
+    for i in 0..smp.trajectory.t.len() {
         assert!(smp.v[i] >= -1e-9 && smp.v[i] <= req.v_max + 1e-9, "v = {}", smp.v[i]);
         assert!(smp.a[i].abs() <= req.a_max + 1e-9, "a = {}", smp.a[i]);
         assert!(smp.j[i].abs() <= req.j_max + 1e-12, "j = {}", smp.j[i]);
-        assert!(smp.v_rear[i] <= smp.v[i] + 1e-15);
+        assert!(smp.trajectory.v[i] <= smp.v[i] + 1e-15);
     }
     near(*smp.s.last().unwrap(), inv.forward_length(), 1e-9);
     assert!(smp.s.windows(2).all(|w| w[1] >= w[0] - 1e-12));
@@ -398,9 +398,9 @@ fn extreme_steering_rates_end_at_the_requested_state_or_fail() {
                     ok += 1;
                     inv.verify().expect("verified");
                     let s = inv.sample(50).unwrap();
-                    let n = s.t.len() - 1;
-                    assert!(wrap(s.theta[n] - req.end.theta).abs() <= 1e-8, "rate {rate}: end heading {}", s.theta[n]);
-                    assert!((s.x[n] - req.end.x).hypot(s.y[n] - req.end.y) <= 1e-9 * inv.forward_length().max(20.0), "rate {rate}");
+                    let n = s.trajectory.t.len() - 1;
+                    assert!(wrap(s.trajectory.theta[n] - req.end.theta).abs() <= 1e-8, "rate {rate}: end heading {}", s.trajectory.theta[n]);
+                    assert!((s.trajectory.x[n] - req.end.x).hypot(s.trajectory.y[n] - req.end.y) <= 1e-9 * inv.forward_length().max(20.0), "rate {rate}");
                     assert!((s.v[n] - req.end.v).abs() <= 1e-6 * req.v_max, "rate {rate}");
                     assert!((s.s[n] - inv.forward_length()).abs() <= 1e-9 * inv.forward_length(), "rate {rate}");
                     assert!(s.s.windows(2).all(|w| w[1] >= w[0]), "rate {rate}: s decreases");
@@ -448,7 +448,7 @@ fn extreme_inputs_never_panic() {
                 // Whatever was accepted samples to finite numbers and meets the end pose.
                 let s = inv.sample(50).unwrap();
                 assert!(inv.tf().is_finite() && inv.tf() > 0.0);
-                assert!(s.delta.iter().chain(&s.x).chain(&s.y).all(|v| v.is_finite()), "{req:?}");
+                assert!(s.delta.iter().chain(&s.trajectory.x).chain(&s.trajectory.y).all(|v| v.is_finite()), "{req:?}");
                 let e = inv.state_at(inv.tf());
                 assert!((e.x - req.end.x).abs() <= 1e-6 * (1.0 + req.end.x.abs()), "{req:?}: {}", e.x);
                 let _ = inv.steering_extremes();

@@ -668,11 +668,12 @@ fn random_airplane_queries_smoothest() {
         }
         // the sampler hits both ends
         let s = p.sample(50);
-        let n = s.t.len() - 1;
-        assert_close!(s.t[n], p.duration, 1e-12);
+        s.trajectory.check("airplane", f64::INFINITY).unwrap(); // coarse samples of a helix turn far
+        let n = s.trajectory.t.len() - 1;
+        assert_close!(s.trajectory.t[n], p.duration, 1e-12);
         assert_close!(s.z[0], q.start.z, 1e-12);
         assert_close!(s.z[n], q.goal.z, 1e-9 * q.goal.z.abs().max(1.0));
-        assert!((s.x[n] - q.goal.x).hypot(s.y[n] - q.goal.y) <= 1e-8 * q.radius.max(1.0) * 10.0);
+        assert!((s.trajectory.x[n] - q.goal.x).hypot(s.trajectory.y[n] - q.goal.y) <= 1e-8 * q.radius.max(1.0) * 10.0);
     }
 }
 
@@ -771,7 +772,7 @@ fn degenerate_inputs_do_not_panic() {
     let p = plan_airplane(&req(o)).unwrap();
     assert_eq!(p.duration, 0.0);
     assert_eq!(p.regime, Regime::Low);
-    assert_eq!(p.sample(10).x.len(), 10);
+    assert_eq!(p.sample(10).trajectory.x.len(), 10);
     // same planar pose, tiny altitude change: one unit circle
     let p = plan_airplane(&req(Pose3::new(0.0, 0.0, 1e-9, 0.0))).unwrap();
     assert_eq!(p.regime, Regime::MediumGap);
@@ -953,5 +954,5 @@ fn issue10_sample_counts_are_capped() {
     assert_eq!(dubins::MAX_SAMPLES, 100_000);
     let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(400.0, 300.0, 250.0, PI), 80.0, 20.0, 2.0);
     let p = plan_airplane(&q).unwrap();
-    assert_eq!(p.sample(10_000_000).t.len(), dubins::MAX_SAMPLES);
+    assert_eq!(p.sample(10_000_000).trajectory.t.len(), dubins::MAX_SAMPLES);
 }

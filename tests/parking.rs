@@ -176,7 +176,7 @@ fn backward_paths_use_the_car_heading_not_the_tangent() {
     assert_eq!(m.pattern, Pattern::new(2, -1), "thesis example 1 finds {{p⁻₁, p⁺₂}}");
     let t0 = m.splines[0].at_u(0.0).theta;
     assert!(wrap_angle(t0 - (r.start.theta + PI)).abs() < 1e-9);
-    assert!(m.timing.v.iter().filter(|&&v| v != 0.0).take(5).all(|&v| v < 0.0), "backward first");
+    assert!(m.timing.trajectory.v.iter().filter(|&&v| v != 0.0).take(5).all(|&v| v < 0.0), "backward first");
 }
 
 #[test]
@@ -242,35 +242,36 @@ fn spec_fixture_p1_reproduces_its_metrics() {
 #[test]
 fn timing_stops_at_every_cusp_and_steers_continuously() {
     for (id, (r, m)) in solved() {
-        let t = &m.timing;
+        let (t, tr) = (&m.timing, &m.timing.trajectory);
+        tr.check(id, 0.5).unwrap();
         assert_eq!(t.durations.len(), m.splines.len());
-        assert!(t.t.windows(2).all(|w| w[1] > w[0]), "{id}: time increases");
+        assert!(tr.t.windows(2).all(|w| w[1] > w[0]), "{id}: time increases");
         let total: f64 = t.durations.iter().sum();
-        assert!((t.t[t.t.len() - 1] - total).abs() < 1e-9);
+        assert!((tr.t[tr.t.len() - 1] - total).abs() < 1e-9);
         assert!((t.s[t.s.len() - 1] - m.total_length).abs() < 1e-6, "{id}: distance travelled");
         // v = 0 at the start, at each cusp and at the end; the sign of v is the direction.
         let mut tc = 0.0;
         for (i, d) in t.durations.iter().enumerate() {
             tc += d;
-            let k = t.t.iter().position(|&x| (x - tc).abs() < 1e-9).expect("a sample at each cusp");
-            assert!(t.v[k].abs() < 1e-9, "{id}: stops at the end of path {i}");
+            let k = tr.t.iter().position(|&x| (x - tc).abs() < 1e-9).expect("a sample at each cusp");
+            assert!(tr.v[k].abs() < 1e-9, "{id}: stops at the end of path {i}");
         }
-        assert!(t.v[0].abs() < 1e-12);
-        for k in 0..t.t.len() {
+        assert!(tr.v[0].abs() < 1e-12);
+        for k in 0..tr.t.len() {
             let dir = m.pattern.direction(t.path[k]);
-            assert!(t.v[k] * dir >= -1e-9, "{id}: speed sign follows the direction");
-            assert!(t.v[k].abs() <= r.speed.v_max * (1.0 + 1e-9));
+            assert!(tr.v[k] * dir >= -1e-9, "{id}: speed sign follows the direction");
+            assert!(tr.v[k].abs() <= r.speed.v_max * (1.0 + 1e-9));
             assert!(t.delta[k].abs() <= r.car.max_steer + 1e-9, "{id}: |δ| ≤ δM");
         }
         // δ(t) has no jumps (it is held through each cusp): |dδ/ds| = l|κ̇|/(1 + l²κ²) ≤ l κ̇M.
         let rate = r.car.wheelbase * r.car.max_curvature_rate;
-        for k in 1..t.t.len() {
+        for k in 1..tr.t.len() {
             let ds = t.s[k] - t.s[k - 1];
             assert!((t.delta[k] - t.delta[k - 1]).abs() <= rate * ds * 1.01 + 1e-9, "{id}: δ jumps at sample {k}");
         }
-        let last = t.x.len() - 1;
-        assert!((t.x[last] - r.goal.x).abs() < 1e-6 && (t.y[last] - r.goal.y).abs() < 1e-6);
-        assert!(wrap_angle(t.theta[last] - r.goal.theta).abs() < 1e-6);
+        let last = tr.x.len() - 1;
+        assert!((tr.x[last] - r.goal.x).abs() < 1e-6 && (tr.y[last] - r.goal.y).abs() < 1e-6);
+        assert!(wrap_angle(tr.theta[last] - r.goal.theta).abs() < 1e-6);
     }
 }
 
@@ -415,7 +416,7 @@ fn goal_mode_restricts_the_last_direction() {
     };
     let m = parking::plan(&r).unwrap();
     assert_eq!(m.pattern, Pattern::new(1, 1));
-    assert!(m.timing.v.iter().all(|&v| v >= -1e-9));
+    assert!(m.timing.trajectory.v.iter().all(|&v| v >= -1e-9));
 }
 
 #[test]

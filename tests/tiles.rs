@@ -61,7 +61,7 @@ fn check_plan(p: &presets::Preset, plan: &Plan) {
             assert!(x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol, "tile {i} sample {k} ({x}, {y}) outside cell {j1:?}");
             if let Vehicle::Particle(pp) = p.vehicle {
                 assert!(v <= g.value(j1) + tol && v >= pp.v_min - tol, "speed {v} in cell {j1:?}");
-                let u = [tr.a[k], tr.omega[k]];
+                let u = [plan.inputs.a[k], plan.inputs.omega[k]];
                 let e = model::ellipse(&pp, v, &u);
                 assert!(e <= 1.0 + 1e-9, "friction ellipse {e} at sample {k}");
             }

@@ -46,7 +46,7 @@ fn check(r: &Request, plan: &Plan, what: &str) {
     assert!((plan.cost - sum).abs() <= 1e-9 * sum.max(1.0), "{what}: cost {} vs Σ tile costs {sum}", plan.cost);
     let tr = &plan.trajectory;
     let n = tr.t.len();
-    assert!(n >= 1 && [&tr.x, &tr.y, &tr.theta, &tr.v, &tr.a, &tr.omega].iter().all(|s| s.len() == n));
+    assert!(n >= 1 && [&tr.x, &tr.y, &tr.theta, &tr.v, &plan.inputs.a, &plan.inputs.omega].iter().all(|s| s.len() == n));
     if let Vehicle::Particle(_) = r.vehicle {
         assert!((plan.cost - tr.t[n - 1]).abs() <= 1e-9 * plan.cost.max(1.0), "{what}: cost {} is not the travel time {}", plan.cost, tr.t[n - 1]);
     }
@@ -58,14 +58,14 @@ fn check(r: &Request, plan: &Plan, what: &str) {
         let [x0, x1, y0, y1] = g.cell_box(ch[i]);
         while k < n && tr.t[k] <= tile.t1 + 1e-12 {
             let (x, y, v) = (tr.x[k], tr.y[k], tr.v[k]);
-            assert!([tr.t[k], x, y, tr.theta[k], v, tr.a[k], tr.omega[k]].iter().all(|z| z.is_finite()));
+            assert!([tr.t[k], x, y, tr.theta[k], v, plan.inputs.a[k], plan.inputs.omega[k]].iter().all(|z| z.is_finite()));
             assert!(x >= x0 - tol && x <= x1 + tol && y >= y0 - tol && y <= y1 + tol, "{what}: sample {k} ({x}, {y}) outside tile {i}'s cell {:?}", ch[i]);
             if k > 0 {
                 assert!(tr.t[k] - tr.t[k - 1] <= dt / 20.0 + 1e-9, "{what}: samples {} s apart", tr.t[k] - tr.t[k - 1]);
             }
             if let Vehicle::Particle(p) = r.vehicle {
                 assert!(v <= g.value(ch[i]) + 1e-3 && v >= p.v_min - 1e-3, "{what}: speed {v} in cell {:?} (limit {})", ch[i], g.value(ch[i]));
-                let e = model::ellipse(&p, v, &[tr.a[k], tr.omega[k]]);
+                let e = model::ellipse(&p, v, &[plan.inputs.a[k], plan.inputs.omega[k]]);
                 assert!(e <= 1.0 + 1e-9, "{what}: friction ellipse {e} at sample {k}");
             }
             k += 1;
@@ -234,7 +234,7 @@ struct RrtRun {
 }
 
 /// Length of the planar path and the time-averaged speed of a trajectory.
-fn length_and_speed(tr: &tiles::Trajectory) -> (f64, f64) {
+fn length_and_speed(tr: &kinolab::Trajectory) -> (f64, f64) {
     let n = tr.t.len();
     if n < 2 {
         return (0.0, 0.0);

@@ -43,6 +43,7 @@ use crate::error::{Error, Result};
 use crate::eta::{EndpointData, EtaSamples, EtaSpline};
 use crate::geometry::{unit, wrap_angle, DVec2, Pose};
 use crate::profile::SpeedProfile;
+use crate::trajectory::{Trajectory, TrajectoryPoint};
 use crate::velocity::{self, Kin, VelocityPlan, VelocityRequest, INPUT_LIMIT};
 use forward::ForwardPath;
 use std::f64::consts::FRAC_PI_2;
@@ -298,11 +299,13 @@ pub struct AgvSample {
     pub v_rear: f64,
 }
 
-/// Time samples of the inverted trajectory, one vector per quantity.
+/// Time samples of the inverted trajectory: the rear axle's [`Trajectory`] (its `v` is the
+/// rear-axle speed `v cos δ`) and, per sample, the front wheel's motion and the steering.
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct AgvSamples {
-    /// Times (s), from 0 to tf.
-    pub t: Vec<f64>,
+    /// The rear-axle midpoint in time, from 0 to tf: pose (heading continuous) and speed
+    /// `v cos δ` (m/s).
+    pub trajectory: Trajectory,
     /// Front-wheel distances along Γf (m).
     pub s: Vec<f64>,
     /// Front-wheel speeds (m/s).
@@ -313,37 +316,25 @@ pub struct AgvSamples {
     pub j: Vec<f64>,
     /// Curve parameters u ∈ [0, 1] of Γ and Γf.
     pub u: Vec<f64>,
-    /// Rear-axle x (m).
-    pub x: Vec<f64>,
-    /// Rear-axle y (m).
-    pub y: Vec<f64>,
-    /// Rear-axle headings (rad), continuous.
-    pub theta: Vec<f64>,
     /// Curvatures κ of Γ (1/m).
     pub kappa: Vec<f64>,
     /// Steering angles δ (rad).
     pub delta: Vec<f64>,
     /// Steering rates δ̇ (rad/s).
     pub delta_rate: Vec<f64>,
-    /// Rear-axle speeds `v cos δ` (m/s).
-    pub v_rear: Vec<f64>,
 }
 
 impl AgvSamples {
     fn push(&mut self, p: &AgvSample) {
-        self.t.push(p.t);
+        self.trajectory.push(TrajectoryPoint { t: p.t, x: p.x, y: p.y, theta: p.theta, v: p.v_rear });
         self.s.push(p.s);
         self.v.push(p.v);
         self.a.push(p.a);
         self.j.push(p.j);
         self.u.push(p.u);
-        self.x.push(p.x);
-        self.y.push(p.y);
-        self.theta.push(p.theta);
         self.kappa.push(p.kappa);
         self.delta.push(p.delta);
         self.delta_rate.push(p.delta_rate);
-        self.v_rear.push(p.v_rear);
     }
 }
 
@@ -527,6 +518,7 @@ impl AgvInversion {
             prev = p.theta;
             out.push(&p);
         }
+        out.trajectory.check("the AGV's rear axle", std::f64::consts::PI)?;
         Ok(out)
     }
 

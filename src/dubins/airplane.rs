@@ -25,6 +25,7 @@ use super::words::{normalise, shortest_normalised, word_segments};
 use super::{check_planar, Segment, Word, MAX_MAGNITUDE, MAX_RELATIVE_SIZE};
 use crate::error::{check, Error, Result};
 use crate::geometry::Pose;
+use crate::trajectory::{Trajectory, TrajectoryPoint};
 
 /// A 3-D pose: position (m, z up) and heading θ (rad, counter-clockwise from +x).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
@@ -241,19 +242,14 @@ pub struct AirplanePath {
     pub family_parameter: Option<f64>,
 }
 
-/// Samples of an airplane path, uniform in time.
-#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+/// Samples of an airplane path, uniform in time: the ground track's [`Trajectory`] (its `v` is
+/// the constant horizontal speed) and the altitude.
+#[derive(Debug, Clone, Default, PartialEq)]
 pub struct AirplaneSamples {
-    /// Times (s), from 0 to the duration.
-    pub t: Vec<f64>,
-    /// x coordinates (m).
-    pub x: Vec<f64>,
-    /// y coordinates (m).
-    pub y: Vec<f64>,
+    /// The horizontal projection in time, from 0 to the duration; heading continuous.
+    pub trajectory: Trajectory,
     /// Altitudes (m).
     pub z: Vec<f64>,
-    /// Heading, continuous (not wrapped).
-    pub theta: Vec<f64>,
 }
 
 /// The same path seen in the Owen–Beard–McLain model (constant airspeed V, spec §1.3).
@@ -281,21 +277,12 @@ impl AirplanePath {
     /// `n` samples (clamped to 2 … [`super::MAX_SAMPLES`]) uniform in time from 0 to `duration` (inclusive).
     pub fn sample(&self, n: usize) -> AirplaneSamples {
         let n = n.clamp(2, super::MAX_SAMPLES);
-        let mut out = AirplaneSamples {
-            t: Vec::with_capacity(n),
-            x: Vec::with_capacity(n),
-            y: Vec::with_capacity(n),
-            z: Vec::with_capacity(n),
-            theta: Vec::with_capacity(n),
-        };
+        let mut out = AirplaneSamples { trajectory: Trajectory::with_capacity(n), z: Vec::with_capacity(n) };
         for i in 0..n {
             let t = if i + 1 == n { self.duration } else { self.duration * i as f64 / (n - 1) as f64 };
             let p = self.state_at(t);
-            out.t.push(t);
-            out.x.push(p.x);
-            out.y.push(p.y);
+            out.trajectory.push(TrajectoryPoint { t, x: p.x, y: p.y, theta: p.theta, v: self.speed });
             out.z.push(p.z);
-            out.theta.push(p.theta);
         }
         out
     }

@@ -6,8 +6,8 @@ use crate::error::Result;
 use crate::eta::EtaSpline;
 use crate::path::Path;
 use crate::profile::SpeedProfile;
+use crate::trajectory::Trajectory;
 use crate::velocity::{plan, VelocityRequest};
-use std::f64::consts::PI;
 
 /// Speed limits of the maneuver's timing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,23 +27,16 @@ impl Default for SpeedLimits {
     }
 }
 
-/// Time samples of the whole maneuver.
+/// The maneuver in time: the rear-axle midpoint's [`Trajectory`] (body heading, signed speed:
+/// `v < 0` on backward paths) and what parking keeps beside it.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Timing {
     /// Duration of each path (s); the car stops between them.
     pub durations: Vec<f64>,
-    /// Time since the start of the maneuver (s), increasing; one entry per sample.
-    pub t: Vec<f64>,
-    /// Signed speed of the rear axle (m/s): < 0 on backward paths.
-    pub v: Vec<f64>,
-    /// Distance travelled since the start (m).
+    /// The rear-axle midpoint in time; the heading is continuous.
+    pub trajectory: Trajectory,
+    /// Distance travelled since the start (m), one entry per sample.
     pub s: Vec<f64>,
-    /// Rear-axle midpoint x (m), world frame.
-    pub x: Vec<f64>,
-    /// Rear-axle midpoint y (m), world frame.
-    pub y: Vec<f64>,
-    /// Car heading (rad), continuous.
-    pub theta: Vec<f64>,
     /// Steering angle (rad).
     pub delta: Vec<f64>,
     /// Index of the path each sample is on.
@@ -55,7 +48,6 @@ pub struct Timing {
 pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: &SpeedLimits, dt: f64, start_theta: f64) -> Result<Timing> {
     let mut out = Timing::default();
     let (mut t0, mut s0) = (0.0, 0.0);
-    let mut prev_theta: Option<f64> = Some(start_theta);
     for (i, (sp, &sigma)) in splines.iter().zip(directions).enumerate() {
         let len = sp.length();
         let req = VelocityRequest::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);
@@ -63,30 +55,16 @@ pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: 
         let tf = prof.duration();
         out.durations.push(tf);
         let n = ((tf / dt).ceil() as usize).clamp(2, 100_000) + 1;
-        for k in 0..n {
-            if i > 0 && k == 0 {
-                continue; // the cusp sample is the previous path's last one
-            }
-            let t = if k + 1 == n { tf } else { tf * k as f64 / (n - 1) as f64 };
-            let st = prof.state_at(t);
-            let p = sp.point_at(st.s);
-            let heading = p.theta + if sigma < 0.0 { PI } else { 0.0 };
-            let heading = match prev_theta {
-                Some(q) => q + crate::geometry::wrap_angle(heading - q),
-                None => heading,
-            };
-            prev_theta = Some(heading);
-            out.t.push(t0 + t);
-            out.v.push(sigma * st.v);
-            out.s.push(s0 + st.s);
-            out.x.push(p.x);
-            out.y.push(p.y);
-            out.theta.push(heading);
-            out.delta.push(car.steer_of(p.kappa, sigma));
-            out.path.push(i);
-        }
+        // The cusp sample is the previous path's last one.
+        let (s, delta, path) = (&mut out.s, &mut out.delta, &mut out.path);
+        out.trajectory.drive(sp, &prof, sigma, n, t0, start_theta, i > 0, |p, st| {
+            s.push(s0 + st.s);
+            delta.push(car.steer_of(p.kappa, sigma));
+            path.push(i);
+        });
         t0 += tf;
         s0 += len;
     }
+    out.trajectory.check("the parking maneuver", std::f64::consts::PI)?;
     Ok(out)
 }

@@ -56,6 +56,7 @@ use lifted::{Budget, SearchStatus, Tile};
 use model::{State, Vehicle};
 use rrt_system::{CostMap, GridSystem};
 use std::collections::HashSet;
+use crate::trajectory::{Trajectory, TrajectoryPoint};
 use tileplan::{Counters, Planner as TilePlanner, Settings};
 
 /// Largest H.
@@ -174,34 +175,28 @@ impl Request {
     }
 }
 
-/// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ).
+/// The inputs of the executed trajectory, one per sample of [`Plan::trajectory`], each held
+/// from its sample to the next.
 #[derive(Debug, Clone, Default, PartialEq)]
-pub struct Trajectory {
-    /// Time (s).
-    pub t: Vec<f64>,
-    /// Position.
-    pub x: Vec<f64>,
-    /// Position.
-    pub y: Vec<f64>,
-    /// Heading (continuous).
-    pub theta: Vec<f64>,
-    /// Speed.
-    pub v: Vec<f64>,
-    /// Acceleration input held from this sample.
+pub struct Inputs {
+    /// Acceleration input (m/s²).
     pub a: Vec<f64>,
-    /// Turn-rate input held from this sample.
+    /// Turn-rate input (rad/s).
     pub omega: Vec<f64>,
 }
 
-impl Trajectory {
+/// The executed trajectory while it is built: the motion and its inputs, sample by sample.
+#[derive(Default)]
+struct Run {
+    trajectory: Trajectory,
+    inputs: Inputs,
+}
+
+impl Run {
     fn push(&mut self, t: f64, x: &State, u: &[f64; 2]) {
-        self.t.push(t);
-        self.x.push(x[0]);
-        self.y.push(x[1]);
-        self.theta.push(x[2]);
-        self.v.push(x[3]);
-        self.a.push(u[0]);
-        self.omega.push(u[1]);
+        self.trajectory.push(TrajectoryPoint { t, x: x[0], y: x[1], theta: x[2], v: x[3] });
+        self.inputs.a.push(u[0]);
+        self.inputs.omega.push(u[1]);
     }
 }
 
@@ -281,8 +276,11 @@ pub struct Plan {
     pub cost: f64,
     /// The cells crossed, start to goal.
     pub channel: Vec<Cell>,
-    /// The executed trajectory.
+    /// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ): the
+    /// vehicle's position, heading (continuous) and speed.
     pub trajectory: Trajectory,
+    /// The inputs held from each sample of `trajectory`.
+    pub inputs: Inputs,
     /// The executed tiles (tile planner).
     pub tiles: Vec<TileRecord>,
     /// Diagnostics.
@@ -445,6 +443,7 @@ fn failure(reason: String, stats: Stats) -> Plan {
         cost: 0.0,
         channel: Vec::new(),
         trajectory: Trajectory::default(),
+        inputs: Inputs::default(),
         tiles: Vec::new(),
         stats,
         tree: None,
@@ -565,7 +564,7 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
             }
         }
         // Execute the tiles along the path with the closed-loop TILEPLAN, recording.
-        let mut traj = Trajectory::default();
+        let mut traj = Run::default();
         let mut records = Vec::new();
         let mut x = start;
         let mut t = 0.0;
@@ -627,12 +626,14 @@ fn plan_tiles(r: &Request, settings: Settings, nodes: usize, start: State, start
         traj.push(0.0, &start, &[0.0, 0.0]);
     }
     verify_trajectory(grid, &r.vehicle, &traj, &res.channel, r.goal)?;
-    Ok(Plan { success: true, reason: None, cost, channel: res.channel, trajectory: traj, tiles: records, stats, tree: None })
+    Ok(Plan { success: true, reason: None, cost, channel: res.channel, trajectory: traj.trajectory, inputs: traj.inputs, tiles: records, stats, tree: None })
 }
 
 /// Invariant 24 on the concatenated trajectory: inside the union of the channel's cells, within
 /// each cell's speed limit, finite, ending on the goal cell's boundary or inside it.
-fn verify_trajectory(grid: &Grid, vehicle: &Vehicle, tr: &Trajectory, channel: &[Cell], goal: Cell) -> Result<()> {
+fn verify_trajectory(grid: &Grid, vehicle: &Vehicle, run: &Run, channel: &[Cell], goal: Cell) -> Result<()> {
+    let (tr, u) = (&run.trajectory, &run.inputs);
+    tr.check("the executed trajectory", std::f64::consts::PI)?;
     let d = grid.cell_size();
     let tol = 1e-3 * d;
     let in_box = |c: &Cell, x: f64, y: f64| {
@@ -641,7 +642,7 @@ fn verify_trajectory(grid: &Grid, vehicle: &Vehicle, tr: &Trajectory, channel: &
     };
     for i in 0..tr.t.len() {
         let (x, y, v) = (tr.x[i], tr.y[i], tr.v[i]);
-        if ![tr.t[i], x, y, tr.theta[i], v, tr.a[i], tr.omega[i]].iter().all(|z| z.is_finite()) {
+        if ![tr.t[i], x, y, tr.theta[i], v, u.a[i], u.omega[i]].iter().all(|z| z.is_finite()) {
             return Err(Error::numerical("the trajectory contains a non-finite value"));
         }
         let cells: Vec<&Cell> = channel.iter().filter(|c| in_box(c, x, y)).collect();
@@ -696,7 +697,7 @@ fn plan_rrt(r: &Request, nodes: usize, start: State, mut stats: Stats) -> Result
         return Ok(p);
     }
     // Dense re-integration of the path edges, and the channel.
-    let mut traj = Trajectory::default();
+    let mut traj = Run::default();
     let mut t = 0.0;
     traj.push(0.0, &start, &[0.0, 0.0]);
     let mut channel: Vec<Cell> = Vec::new();
@@ -711,10 +712,10 @@ fn plan_rrt(r: &Request, nodes: usize, start: State, mut stats: Stats) -> Result
     for w in out.path.windows(2) {
         let (a, b) = (&out.nodes[w[0]], &out.nodes[w[1]]);
         let u = b.input.unwrap_or([0.0, 0.0]);
-        if let Some(last) = traj.a.last_mut() {
+        if let Some(last) = traj.inputs.a.last_mut() {
             *last = u[0];
         }
-        if let Some(last) = traj.omega.last_mut() {
+        if let Some(last) = traj.inputs.omega.last_mut() {
             *last = u[1];
         }
         let n = sys.sub_steps(r.delta);
@@ -727,5 +728,5 @@ fn plan_rrt(r: &Request, nodes: usize, start: State, mut stats: Stats) -> Result
         }
         t += b.duration;
     }
-    Ok(Plan { success: true, reason: None, cost: out.cost, channel, trajectory: traj, tiles: Vec::new(), stats, tree: Some(tree) })
+    Ok(Plan { success: true, reason: None, cost: out.cost, channel, trajectory: traj.trajectory, inputs: traj.inputs, tiles: Vec::new(), stats, tree: Some(tree) })
 }

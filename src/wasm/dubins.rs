@@ -416,7 +416,8 @@ fn airplane_result(o: &DubinsAirplaneOptions) -> Result<DubinsAirplaneResult, cr
             duration: fw.duration,
             flight_path_angle: fw.flight_path_angle,
         },
-        t: smp.t.into(), x: smp.x.into(), y: smp.y.into(), z: smp.z.into(), theta: smp.theta.into(),
+        t: smp.trajectory.t.into(), x: smp.trajectory.x.into(), y: smp.trajectory.y.into(), z: smp.z.into(),
+        theta: smp.trajectory.theta.into(),
     })
 }
 

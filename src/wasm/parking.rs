@@ -1,7 +1,7 @@
 //! `planParking`, `parkingPresets`, `parkingScene`.
 
 use super::parse;
-use super::to_js::{to_js, Samples};
+use super::to_js::{to_js, Samples, Trajectory};
 use crate::error::check;
 use crate::parking::{self, presets, scenes, Car, Config, GoalMode, Maneuver, Progress, Request, SpeedLimits, WarmStart};
 use crate::path::Path;
@@ -230,7 +230,10 @@ struct ParkingAttempt {
 /// Time samples (every 40 ms): the car stops (v = 0) at each cusp. v < 0 backward.
 #[derive(Serialize, Tsify)]
 struct ParkingTiming {
-    t: Samples, v: Samples, s: Samples, x: Samples, y: Samples, theta: Samples, delta: Samples,
+    /// The rear-axle midpoint.
+    #[serde(flatten)]
+    trajectory: Trajectory,
+    s: Samples, delta: Samples,
     /// Index of the path each sample is on.
     path: Samples,
     /// Duration of each path (s).
@@ -317,17 +320,13 @@ fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue>
         verify_samples: m.verify_samples.clone(),
         verify_eps: m.verify_eps,
         timing: ParkingTiming {
-            t: t.t.as_slice().into(),
-            v: t.v.as_slice().into(),
+            trajectory: (&t.trajectory).into(),
             s: t.s.as_slice().into(),
-            x: t.x.as_slice().into(),
-            y: t.y.as_slice().into(),
-            theta: t.theta.as_slice().into(),
             delta: t.delta.as_slice().into(),
             path: t.path.iter().map(|&i| i as f64).collect(),
             durations: t.durations.as_slice().into(),
         },
-        duration: t.t.last().copied().unwrap_or(0.0),
+        duration: t.trajectory.duration(),
     })
 }
 

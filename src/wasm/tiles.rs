@@ -2,7 +2,7 @@
 //! baselines on the same map (core: [`crate::tiles`], [`crate::sampling`]).
 
 use super::parse;
-use super::to_js::{to_js, Samples};
+use super::to_js::{to_js, Samples, Trajectory};
 use crate::error::Error;
 use crate::tiles::grid::{Cell, Grid};
 use crate::tiles::model::{Aircraft, Particle, Vehicle};
@@ -234,7 +234,10 @@ struct TilesResult {
     /// The cells crossed, start to goal.
     channel: Vec<[usize; 2]>,
     /// The executed trajectory, densely sampled (≥ 20 sub-steps per MPC step or per δ).
-    t: Samples, x: Samples, y: Samples, theta: Samples, v: Samples, a: Samples, omega: Samples,
+    #[serde(flatten)]
+    trajectory: Trajectory,
+    /// The inputs held from each sample: acceleration (m/s²) and turn rate (rad/s).
+    a: Samples, omega: Samples,
     tiles: Vec<TileRecord>,
     stats: TilesStats,
     /// The RRT / T-RRT tree; null for tiles.
@@ -291,14 +294,14 @@ pub fn plan_tiles(#[wasm_bindgen(unchecked_param_type = "TilesOptions")] options
         invalid: s.invalid,
         rejected: s.rejected,
     };
-    let tr = p.trajectory;
     to_js(&TilesResult {
         success: p.success,
         reason: p.reason,
         cost: p.cost,
         channel: pairs(&p.channel),
-        t: tr.t.into(), x: tr.x.into(), y: tr.y.into(), theta: tr.theta.into(), v: tr.v.into(), a: tr.a.into(),
-        omega: tr.omega.into(),
+        trajectory: (&p.trajectory).into(),
+        a: p.inputs.a.into(),
+        omega: p.inputs.omega.into(),
         tiles,
         stats,
         tree: p.tree.map(|t| TilesTree { x: t.x.into(), y: t.y.into(), parent: t.parent.iter().map(|&q| q as f64).collect() }),

@@ -95,3 +95,27 @@ impl ser::Error for SerError {
         SerError(msg.to_string())
     }
 }
+
+/// A trajectory sampled in time (`kinolab::Trajectory`): the planner's reference point (each
+/// result says which), its body heading (rad, continuous) and signed speed (m/s, negative
+/// while reversing). Times are non-decreasing.
+#[derive(serde::Serialize, Tsify)]
+pub(crate) struct Trajectory {
+    t: Samples,
+    x: Samples,
+    y: Samples,
+    theta: Samples,
+    v: Samples,
+}
+
+impl From<&crate::trajectory::Trajectory> for Trajectory {
+    fn from(tr: &crate::trajectory::Trajectory) -> Self {
+        Trajectory {
+            t: tr.t.as_slice().into(),
+            x: tr.x.as_slice().into(),
+            y: tr.y.as_slice().into(),
+            theta: tr.theta.as_slice().into(),
+            v: tr.v.as_slice().into(),
+        }
+    }
+}

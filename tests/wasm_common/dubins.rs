@@ -190,10 +190,10 @@ fn airplane_equals_the_core_beard_case_5() {
         assert_eq!((a.0.as_str(), a.1, a.2), (b.kind.as_str(), b.length, b.radius));
     }
     let s = p.sample(7);
-    assert_eq!(arr(&r, "t"), s.t);
-    assert_eq!(arr(&r, "x"), s.x);
+    assert_eq!(arr(&r, "t"), s.trajectory.t);
+    assert_eq!(arr(&r, "x"), s.trajectory.x);
     assert_eq!(arr(&r, "z"), s.z);
-    assert_eq!(arr(&r, "theta"), s.theta);
+    assert_eq!(arr(&r, "theta"), s.trajectory.theta);
     let fw = p.fixed_wing(16.0).unwrap();
     let jfw = get(&r, "fixedWing");
     assert_eq!(num(&jfw, "duration"), fw.duration);
