@@ -956,3 +956,20 @@ fn issue10_sample_counts_are_capped() {
     let p = plan_airplane(&q).unwrap();
     assert_eq!(p.sample(10_000_000).trajectory.t.len(), dubins::MAX_SAMPLES);
 }
+
+#[test]
+fn the_verifier_rejects_a_wrong_end_and_accepts_whole_turns() {
+    let (a, b) = (Pose::new(1.0, -2.0, 0.3), Pose::new(6.0, 4.0, -2.0));
+    let p = dubins::shortest(a, b, 1.5).unwrap();
+    verify_chain(a, &p.segments, b, 1.5).unwrap();
+    // The goal heading given modulo 2π (twice, either way) is the same goal.
+    for k in [-2.0, -1.0, 1.0, 2.0] {
+        verify_chain(a, &p.segments, Pose::new(b.x, b.y, b.theta + k * std::f64::consts::TAU), 1.5).unwrap();
+    }
+    // Off by 1e-7 rad, or 1e-6 m, or with a radius below the minimum: rejected, by name.
+    let e = verify_chain(a, &p.segments, Pose::new(b.x, b.y, b.theta + 1e-7), 1.5).unwrap_err();
+    assert!(e.message().contains("heading error of 1.0"), "{}", e.message());
+    let e = verify_chain(a, &p.segments, Pose::new(b.x + 1e-6, b.y, b.theta), 1.5).unwrap_err();
+    assert!(e.message().contains("from the goal"), "{}", e.message());
+    assert!(verify_chain(a, &p.segments, b, 1.6).unwrap_err().message().contains("below the minimum"));
+}

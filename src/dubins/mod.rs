@@ -295,9 +295,11 @@ pub(crate) fn check_planar(start: &Pose, goal: &Pose, radius: f64) -> Result<()>
 /// returned: one that misses the goal is a `numerical` error.
 pub fn shortest(start: Pose, goal: Pose, radius: f64) -> Result<DubinsPath> {
     check_planar(&start, &goal, radius)?;
-    let (word, tpq) = words::shortest_unchecked(start, goal, radius);
+    // The headings' sines and cosines serve both the word formulas and the verification.
+    let (sc0, sc1) = (start.theta.sin_cos(), goal.theta.sin_cos());
+    let (word, tpq) = words::shortest_unchecked_with(start, sc0, goal, sc1, radius);
     let path = word_path(start, radius, word, tpq);
-    verify_dubins(&path, goal)?;
+    verify::verify_chain_with(start, sc0, &path.segments, goal, sc1, radius)?;
     Ok(path)
 }
 

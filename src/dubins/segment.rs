@@ -32,7 +32,12 @@ pub(crate) fn segment_end(p: Pose, seg: &Segment) -> Pose {
 /// heading are carried along the chain (one `sin_cos` per arc, of its turn, and the addition
 /// formulas; none for a straight piece) instead of recomputed at both ends of every piece.
 pub(crate) fn chain_end(start: Pose, segs: &[Segment]) -> Pose {
-    let (mut sn, mut cs) = start.theta.sin_cos();
+    chain_end_with(start, start.theta.sin_cos(), segs).0
+}
+
+/// [`chain_end`] given `(sin θ, cos θ)` of the start heading; also returns those of the end
+/// heading.
+pub(crate) fn chain_end_with(start: Pose, (mut sn, mut cs): (f64, f64), segs: &[Segment]) -> (Pose, (f64, f64)) {
     let mut p = start;
     for g in segs {
         match g.kind {
@@ -47,7 +52,7 @@ pub(crate) fn chain_end(start: Pose, segs: &[Segment]) -> Pose {
             }
         }
     }
-    p
+    (p, (sn, cs))
 }
 
 /// The point at arc length `s` (clamped to `[0, total]`) of a chain starting at `start`.

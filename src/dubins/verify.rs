@@ -4,10 +4,10 @@
 use std::f64::consts::TAU;
 
 use super::airplane::{AirplanePath, AirplaneRequest, Regime};
-use super::segment::chain_end;
+use super::segment::chain_end_with;
 use super::{shortest_length, DubinsPath, Segment, SegmentKind};
 use crate::error::{Error, Result};
-use crate::geometry::{wrap_angle, Pose};
+use crate::geometry::Pose;
 
 /// Relative position tolerance (times the problem scale).
 pub const POSITION_TOL: f64 = 1e-9;
@@ -22,6 +22,21 @@ fn fail(msg: String) -> Result<()> {
 /// 1e-9 rad modulo 2π), and every arc has radius ≥ `min_radius·(1 − 1e-12)`. `scale` is
 /// `max(1, |start|, |goal|, total length, min_radius)`.
 pub fn verify_chain(start: Pose, segments: &[Segment], goal: Pose, min_radius: f64) -> Result<()> {
+    verify_chain_with(start, start.theta.sin_cos(), segments, goal, goal.theta.sin_cos(), min_radius)
+}
+
+/// [`verify_chain`] given `(sin θ, cos θ)` of the start and goal headings (a caller that has
+/// them saves their computation). The heading test compares the end heading's sine and cosine,
+/// carried along the chain, with the goal's: the chord between the two directions,
+/// `2 sin(Δθ/2)`, equals the heading error Δθ to a relative 1e-19 at the tolerance.
+pub(crate) fn verify_chain_with(
+    start: Pose,
+    start_sc: (f64, f64),
+    segments: &[Segment],
+    goal: Pose,
+    (s1, c1): (f64, f64),
+    min_radius: f64,
+) -> Result<()> {
     let mut total = 0.0;
     for (i, s) in segments.iter().enumerate() {
         if !(s.length.is_finite() && s.length >= 0.0) {
@@ -35,7 +50,7 @@ pub fn verify_chain(start: Pose, segments: &[Segment], goal: Pose, min_radius: f
         }
         total += s.length;
     }
-    let end = chain_end(start, segments);
+    let (end, (sn, cs)) = chain_end_with(start, start_sc, segments);
     let scale = 1f64
         .max(start.position().length())
         .max(goal.position().length())
@@ -45,7 +60,7 @@ pub fn verify_chain(start: Pose, segments: &[Segment], goal: Pose, min_radius: f
     if !(perr <= POSITION_TOL * scale) {
         return fail(format!("the path ends {perr:e} m from the goal (scale {scale:e} m)"));
     }
-    let herr = wrap_angle(end.theta - goal.theta).abs();
+    let herr = ((sn - s1) * (sn - s1) + (cs - c1) * (cs - c1)).sqrt();
     if !(herr <= HEADING_TOL) {
         return fail(format!("the path ends with a heading error of {herr:e} rad"));
     }

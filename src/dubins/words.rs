@@ -57,6 +57,11 @@ impl WordParams {
 /// come from those of the headings rotated by the direction `(dx, dy)/D` (no trigonometry of
 /// `φ`, one `sin_cos` per heading, `cos(α − β)` by the addition formula).
 pub(crate) fn normalise(start: Pose, goal: Pose, radius: f64) -> WordParams {
+    normalise_with(start, start.theta.sin_cos(), goal, goal.theta.sin_cos(), radius)
+}
+
+/// [`normalise`] given the sines and cosines of the two headings (`(sin θ, cos θ)`).
+pub(crate) fn normalise_with(start: Pose, (s0, c0): (f64, f64), goal: Pose, (s1, c1): (f64, f64), radius: f64) -> WordParams {
     let dx = goal.x - start.x;
     let dy = goal.y - start.y;
     let dist = dx.hypot(dy);
@@ -64,8 +69,6 @@ pub(crate) fn normalise(start: Pose, goal: Pose, radius: f64) -> WordParams {
     let d = dist / radius;
     let alpha = mod2pi(start.theta - phi);
     let beta = mod2pi(goal.theta - phi);
-    let (s0, c0) = start.theta.sin_cos();
-    let (s1, c1) = goal.theta.sin_cos();
     let (sa, ca) = (s0 * cp - c0 * sp, c0 * cp + s0 * sp);
     let (sb, cb) = (s1 * cp - c1 * sp, c1 * cp + s1 * sp);
     WordParams { d, alpha, beta, sa, ca, sb, cb, cab: ca * cb + sa * sb }
@@ -205,6 +208,12 @@ fn least_length(word: Word, n: &WordParams) -> f64 {
 /// The shortest word between validated poses.
 pub(crate) fn shortest_unchecked(start: Pose, goal: Pose, radius: f64) -> (Word, [f64; 3]) {
     let (w, tpq, _) = shortest_normalised(&normalise(start, goal, radius));
+    (w, tpq)
+}
+
+/// [`shortest_unchecked`] given the sines and cosines of the two headings.
+pub(crate) fn shortest_unchecked_with(start: Pose, sc0: (f64, f64), goal: Pose, sc1: (f64, f64), radius: f64) -> (Word, [f64; 3]) {
+    let (w, tpq, _) = shortest_normalised(&normalise_with(start, sc0, goal, sc1, radius));
     (w, tpq)
 }
 
