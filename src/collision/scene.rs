@@ -182,11 +182,22 @@ impl Scene {
             best = (b.gap(body), None);
         }
         for p in &self.pieces {
-            let lower = p.center.distance(body.center) - p.radius - body_radius;
-            if lower >= cutoff || lower >= best.0 {
+            // Broad phase, two lower bounds of the piece's gap: its bounding circle (compared
+            // squared, no square root: the distance of the centres ≥ enough + both radii), then
+            // its own edge normals against the body's circle (n·c − offset ≥ n·centre − r at
+            // every corner c), which culls long walls the circle cannot. A piece whose gap is
+            // provably ≥ `enough` changes nothing: it cannot lower the minimum, and a gap over
+            // the cutoff is reported as the cutoff.
+            let enough = cutoff.min(best.0);
+            let reach = enough + p.radius + body_radius;
+            if reach <= 0.0 || p.center.distance_squared(body.center) >= reach * reach {
                 continue;
             }
-            let g = p.gap_upto(body, cutoff.min(best.0));
+            let c = body.center;
+            if p.normals.iter().zip(&p.offsets).any(|(n, off)| n.dot(c) - off - body_radius >= enough) {
+                continue;
+            }
+            let g = p.gap_upto(body, enough);
             if g < best.0 {
                 best = (g, Some(p.source));
             }
