@@ -381,11 +381,15 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             ctx.begin_stage(format!("refining {}", p.label()), (done - 1) as f64 / n, 1.0 / n, per_pattern);
-            // Patterns without a geometric seed are optimised from the local heuristic guesses
-            // (for h = 3 only if no pattern has a seed: they are 625).
+            // Patterns without a geometric seed are optimised from the local heuristic guesses:
+            // for h < 3 with `unseeded_runs` short runs (where the curvature-bounded lattice finds
+            // no maneuver, the η³ refinement from local guesses rarely does), for h = 3 only if
+            // no pattern has a seed (they are 625).
             let cands = if !seeds.is_empty() {
                 ctx.search_seeded(p, seeds, e)
-            } else if h < 3 || seeded.iter().all(|(_, s)| s.is_empty()) {
+            } else if h < 3 {
+                ctx.search_pattern(p, &Effort { short_runs: e.unseeded_runs, ..*e })
+            } else if seeded.iter().all(|(_, s)| s.is_empty()) {
                 ctx.search_pattern(p, e)
             } else {
                 attempts.push(Attempt {
@@ -396,18 +400,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 });
                 continue;
             };
-            // Seeds whose refinement does not verify while no pattern of this h has a maneuver
-            // yet: the heuristic guesses next (h = 3 has none among the seeded ones), with their
-            // near-miss polishes.
-            // If those fail too, the near-miss polishes of the best seeded candidate.
+            // The candidates in turn, then the near-miss polishes of the best one. Seeds whose
+            // refinement still does not verify while no pattern of this h has a maneuver yet:
+            // the heuristic guesses next (h = 3 has none among the seeded ones), with their
+            // near-miss polishes. (The seeded near misses first: they are cheaper than the
+            // heuristic search and usually in the better basin.)
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
-            let seeded_best: Vec<Candidate> = cands.iter().take(1).cloned().collect();
-            let (mut found, mut reason) = verify_first(ctx, r, p, cands, !fallback);
+            let (mut found, reason) = verify_first(ctx, r, p, cands);
             if found.is_none() && fallback && !ctx.stopped {
                 let cands = ctx.search_pattern(p, e);
-                (found, reason) = verify_first(ctx, r, p, cands, true);
-                if found.is_none() && !ctx.stopped {
-                    (found, reason) = verify_first(ctx, r, p, seeded_best, true);
+                // If these fail too, the seeded near miss's reason stands (it is the closer one).
+                if let (Some(f), _) = verify_first(ctx, r, p, cands) {
+                    found = Some(f);
                 }
             }
             match found {
@@ -442,11 +446,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     )))
 }
 
-/// The first candidate that passes the dense verification; if none does and `near_miss`, a
-/// near miss (κ within 30 % of κM, penetration under 0.15 m) of the best one gets up to three
-/// more polishes with smaller simplexes (penalty optima sit on the constraint boundary).
-/// Otherwise the last reason.
-fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>, near_miss: bool) -> (Option<(Candidate, Verification)>, String) {
+/// The first candidate that passes the dense verification; if none does, a near miss (κ within
+/// 30 % of κM, penetration under 0.15 m) of the best one gets up to three more polishes with
+/// smaller simplexes (penalty optima sit on the constraint boundary). Otherwise the last reason.
+fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>) -> (Option<(Candidate, Verification)>, String) {
     let mut reason = String::from("no candidate");
     let first = cands.first().cloned();
     for c in cands {
@@ -456,7 +459,7 @@ fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidat
             Some(why) => reason = why.clone(),
         }
     }
-    if let (Some(mut c), true) = (first, near_miss) {
+    if let Some(mut c) = first {
         for factor in [0.3, 0.15, 0.3] {
             let km = ctx.car.max_curvature();
             if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {

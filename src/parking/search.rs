@@ -87,6 +87,9 @@ pub struct Context<'a, 'p> {
 pub struct Effort {
     /// Candidates per pattern (ranked by their initial objective) given a short run.
     pub short_runs: usize,
+    /// Short runs of a pattern of h < 3 paths that has no geometric seed (from its heuristic
+    /// guesses; polished only if the best is near feasible).
+    pub unseeded_runs: usize,
     /// Evaluations of each short run.
     pub short_evals: usize,
     /// Best short runs polished.
@@ -114,10 +117,12 @@ pub struct Effort {
 
 impl Default for Effort {
     /// 3 short runs of 500 evaluations, 2 polishes of 1 500 and a final run of 1 000 per
-    /// pattern; seeds from two lattices; at most 40 000 evaluations in all.
+    /// pattern (1 short run for a pattern of h < 3 without seeds); seeds from two lattices; at
+    /// most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
+            unseeded_runs: 1,
             short_evals: 500,
             polish_runs: 2,
             polish_evals: 1500,
@@ -138,6 +143,7 @@ impl Effort {
     pub fn exhaustive() -> Self {
         Self {
             short_runs: 10,
+            unseeded_runs: 10,
             short_evals: 1500,
             polish_runs: 4,
             polish_evals: 8000,
