@@ -301,10 +301,13 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
     if let Some(w) = &r.warm_start {
         if let Some(p) = warm_pattern(w, r)? {
             // A short polish from the previous optimum first (the usual case while dragging);
-            // if that does not verify, a longer run with a wider simplex before the full search.
+            // if that does not verify (usually a near miss: the penalty optimum sits on a bound),
+            // a shorter one with a smaller simplex from there, then a longer run with a wider
+            // simplex before the full search.
+            let w1 = r.effort.warm_evals;
             let mut z = w.z.clone();
             let mut why = String::new();
-            for (factor, budget) in [(0.2, r.effort.warm_evals), (0.5, 3 * r.effort.warm_evals)] {
+            for (factor, budget) in [(0.2, w1), (0.1, w1 / 2), (0.5, 3 * w1)] {
                 let c = ctx.optimise(&p, &z, factor, budget);
                 let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
                 match v.failure {

@@ -96,7 +96,7 @@ pub struct Effort {
     pub polish_runs: usize,
     /// Evaluations of each polish run.
     pub polish_evals: usize,
-    /// Evaluations of the warm re-plan's first polish (the second gets 3×).
+    /// Evaluations of the warm re-plan's first polish (the second gets ½×, the third 3×).
     pub warm_evals: usize,
     /// Objective evaluations of the whole search, at most (the budget option).
     pub max_evaluations: usize,
