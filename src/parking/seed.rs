@@ -50,6 +50,7 @@ use crate::dubins;
 use crate::geometry::{unit, wrap_2pi, DVec2, Pose};
 use crate::path::Path;
 use std::cmp::Reverse;
+use std::collections::hash_map::Entry;
 use std::collections::{BinaryHeap, HashMap};
 use std::f64::consts::{PI, TAU};
 
@@ -126,6 +127,9 @@ impl Seed {
     }
 }
 
+/// A map keyed by lattice cell ([`SeedSearch::key`]).
+type CellMap<V> = HashMap<u64, V>;
+
 #[derive(Clone, Copy)]
 struct Node {
     pos: DVec2,
@@ -198,18 +202,31 @@ impl<'a> SeedSearch<'a> {
 
     /// Is the body clear (gap ≥ margin) at this pose?
     fn clear(&self, p: DVec2, heading: f64) -> bool {
+        self.clear_along(p, unit(heading))
+    }
+
+    /// As [`SeedSearch::clear`], with the unit heading vector given.
+    fn clear_along(&self, p: DVec2, f: DVec2) -> bool {
         self.work.set(self.work.get() + super::evaluate::placement_work(self.scene));
-        let b = self.car.body(p, unit(heading));
+        let b = self.car.body(p, f);
         self.scene.gap(&b, b.radius(), self.s.margin + 0.05).0 >= self.s.margin
     }
 
     /// Pose after driving the signed distance `ds` with steering curvature `c`.
     fn drive(p: DVec2, heading: f64, c: f64, ds: f64) -> (DVec2, f64) {
+        let (q, h, _) = Self::drive_from(p, heading, unit(heading), c, ds);
+        (q, h)
+    }
+
+    /// As [`SeedSearch::drive`] with the unit heading vector `u0` = (cos, sin) of `heading`
+    /// given; also returns the unit heading vector at the end (the same bits as `unit`).
+    fn drive_from(p: DVec2, heading: f64, u0: DVec2, c: f64, ds: f64) -> (DVec2, f64, DVec2) {
         if c.abs() < 1e-12 {
-            (p + unit(heading) * ds, heading)
+            (p + u0 * ds, heading, u0)
         } else {
             let h2 = heading + c * ds;
-            (p + DVec2::new(h2.sin() - heading.sin(), heading.cos() - h2.cos()) / c, h2)
+            let (s2, c2) = h2.sin_cos();
+            (p + DVec2::new(s2 - u0.y, u0.x - c2) / c, h2, DVec2::new(c2, s2))
         }
     }
 
@@ -297,7 +314,7 @@ impl<'a> SeedSearch<'a> {
     fn search_forward(&mut self, pattern: &Pattern) -> Vec<Seed> {
         let s = self.s;
         let mut nodes: Vec<Node> = Vec::new();
-        let mut best_g: HashMap<u64, f64> = HashMap::new();
+        let mut best_g: CellMap<f64> = CellMap::default();
         let mut open: BinaryHeap<(Reverse<u64>, u32)> = BinaryHeap::new();
         let mut seeds: Vec<Seed> = Vec::new();
         let root = Node {
@@ -316,7 +333,7 @@ impl<'a> SeedSearch<'a> {
         let sub = ((s.step * (1.0 + self.kappa * self.car.reach())) / 0.4).ceil().max(1.0) as usize;
         let mut used = 0usize;
         let mut limit = s.max_expansions;
-        let mut closed: HashMap<u64, ()> = HashMap::new();
+        let mut closed: CellMap<()> = CellMap::default();
         while let Some((_, idx)) = open.pop() {
             if used >= limit || seeds.len() >= s.max_seeds || self.work.get() >= self.work_limit {
                 break;
@@ -352,14 +369,15 @@ impl<'a> SeedSearch<'a> {
                 let m = Node { seg: n.seg + 1, g: n.g + s.cusp_penalty, parent: idx, seg_len: 0.0, cusp: true, ..n };
                 self.push(&mut nodes, &mut best_g, &mut open, m, pattern);
             }
+            let u0 = unit(n.heading);
             for &c in &curv {
                 // The clear placements along the primitive; a blocked one is cut short before the
                 // first collision if at least 30 % of it is clear (the car can drive up to an
                 // obstacle and reverse there, or start a turn between two lattice steps).
                 let mut free = sub;
                 for k in 1..=sub {
-                    let (p, h) = Self::drive(n.pos, n.heading, c, sigma * s.step * k as f64 / sub as f64);
-                    if !self.clear(p, h) {
+                    let (p, _, f) = Self::drive_from(n.pos, n.heading, u0, c, sigma * s.step * k as f64 / sub as f64);
+                    if !self.clear_along(p, f) {
                         free = k - 1;
                         break;
                     }
@@ -385,12 +403,16 @@ impl<'a> SeedSearch<'a> {
         seeds
     }
 
-    fn push(&self, nodes: &mut Vec<Node>, best_g: &mut HashMap<u64, f64>, open: &mut BinaryHeap<(Reverse<u64>, u32)>, m: Node, p: &Pattern) {
-        let key = self.key(&m);
-        if best_g.get(&key).is_some_and(|&g| g <= m.g) {
-            return;
+    fn push(&self, nodes: &mut Vec<Node>, best_g: &mut CellMap<f64>, open: &mut BinaryHeap<(Reverse<u64>, u32)>, m: Node, p: &Pattern) {
+        match best_g.entry(self.key(&m)) {
+            Entry::Occupied(e) if *e.get() <= m.g => return,
+            Entry::Occupied(mut e) => {
+                e.insert(m.g);
+            }
+            Entry::Vacant(e) => {
+                e.insert(m.g);
+            }
         }
-        best_g.insert(key, m.g);
         let f = m.g + self.s.greed * self.heuristic(m.pos, m.heading, m.seg, p);
         nodes.push(m);
         open.push((Reverse(f.max(0.0).to_bits()), (nodes.len() - 1) as u32));
