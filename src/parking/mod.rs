@@ -353,14 +353,19 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             break;
         }
         // The geometric seeds of this h's patterns first (a 1-path pattern gets a quarter of
-        // the expansions: it is usually blocked), then their refinement.
+        // the expansions, a 2-path one two thirds: seeds that exist are found well within
+        // them, on every campaign variation), then their refinement.
         let mut seeded: Vec<(Pattern, Vec<seed::Seed>)> = Vec::new();
         for p in patterns.iter().filter(|p| p.h == h) {
             ctx.begin_stage(format!("seed search {}", p.label()), done as f64 / n, 0.0, 1);
             if ctx.stopped {
                 break;
             }
-            seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
+            seeder.s.max_expansions = match h {
+                1 => e.seed.max_expansions / 4,
+                2 => e.seed.max_expansions * 2 / 3,
+                _ => e.seed.max_expansions,
+            };
             let before = seeder.work.get();
             seeder.work_limit = before.saturating_add(ctx.work_left());
             let mut seeds = seeder.search(p);
@@ -384,16 +389,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             ctx.begin_stage(format!("refining {}", p.label()), (done - 1) as f64 / n, 1.0 / n, per_pattern);
-            // Patterns without a geometric seed are optimised from the local heuristic guesses:
-            // for h < 3 with `unseeded_runs` short runs (where the curvature-bounded lattice finds
-            // no maneuver, the η³ refinement from local guesses rarely does), for h = 3 only if
-            // no pattern has a seed (they are 625).
+            // Patterns without a geometric seed: where the curvature-bounded lattice finds no
+            // maneuver, the η³ refinement from local guesses rarely does (never on the campaign's
+            // variations), so they get `unseeded_runs` short runs from the heuristic guesses
+            // (default none); the last h (maxPaths) gets the full heuristic search as a last
+            // resort when none of its patterns has a seed (for h = 3 they are 625).
+            let last_resort = h == r.max_paths && seeded.iter().all(|(_, s)| s.is_empty());
             let cands = if !seeds.is_empty() {
                 ctx.search_seeded(p, seeds, e)
-            } else if h < 3 {
-                ctx.search_pattern(p, &Effort { short_runs: e.unseeded_runs, ..*e })
-            } else if seeded.iter().all(|(_, s)| s.is_empty()) {
+            } else if last_resort {
                 ctx.search_pattern(p, e)
+            } else if h < 3 && e.unseeded_runs > 0 {
+                ctx.search_pattern(p, &Effort { short_runs: e.unseeded_runs, ..*e })
             } else {
                 attempts.push(Attempt {
                     sequence: p.label(),

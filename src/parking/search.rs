@@ -87,8 +87,9 @@ pub struct Context<'a, 'p> {
 pub struct Effort {
     /// Candidates per pattern (ranked by their initial objective) given a short run.
     pub short_runs: usize,
-    /// Short runs of a pattern of h < 3 paths that has no geometric seed (from its heuristic
-    /// guesses; polished only if the best is near feasible).
+    /// Short runs of a pattern of h < 3 paths that has no geometric seed, from its heuristic
+    /// guesses (polished only if the best is near feasible); 0: such a pattern is not refined
+    /// (unless it is of the last h and no pattern of that h has a seed).
     pub unseeded_runs: usize,
     /// Evaluations of each short run.
     pub short_evals: usize,
@@ -117,12 +118,12 @@ pub struct Effort {
 
 impl Default for Effort {
     /// 3 short runs of 500 evaluations, 2 polishes of 1 500 and a final run of 1 000 per
-    /// pattern (1 short run for a pattern of h < 3 without seeds); seeds from two lattices; at
-    /// most 40 000 evaluations in all.
+    /// pattern (none for a pattern of h < 3 without seeds); seeds from two lattices; at most
+    /// 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
-            unseeded_runs: 1,
+            unseeded_runs: 0,
             short_evals: 500,
             polish_runs: 2,
             polish_evals: 1500,
