@@ -183,18 +183,20 @@ impl Scene {
         }
         for p in &self.pieces {
             // Broad phase, two lower bounds of the piece's gap: its bounding circle (compared
-            // squared, no square root: the distance of the centres ≥ enough + both radii), then
-            // its own edge normals against the body's circle (n·c − offset ≥ n·centre − r at
-            // every corner c), which culls long walls the circle cannot. A piece whose gap is
-            // provably ≥ `enough` changes nothing: it cannot lower the minimum, and a gap over
-            // the cutoff is reported as the cutoff.
+            // squared, no square root: the distance of the centres ≥ enough + both radii), then,
+            // for a piece much larger than the body, its own edge normals against the body's
+            // circle (n·c − offset ≥ n·centre − r at every corner c), which culls long walls the
+            // circle cannot (a small piece that passes the circle test rarely passes this one).
+            // A piece whose gap is provably ≥ `enough` changes nothing: it cannot lower the
+            // minimum, and a gap over the cutoff is reported as the cutoff.
             let enough = cutoff.min(best.0);
             let reach = enough + p.radius + body_radius;
             if reach <= 0.0 || p.center.distance_squared(body.center) >= reach * reach {
                 continue;
             }
             let c = body.center;
-            if p.normals.iter().zip(&p.offsets).any(|(n, off)| n.dot(c) - off - body_radius >= enough) {
+            let far = |(n, off): (&DVec2, &f64)| n.dot(c) - off - body_radius >= enough;
+            if p.radius > 2.0 * body_radius && p.normals.iter().zip(&p.offsets).any(far) {
                 continue;
             }
             let g = p.gap_upto(body, enough);
