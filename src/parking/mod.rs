@@ -301,10 +301,13 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
     if let Some(w) = &r.warm_start {
         if let Some(p) = warm_pattern(w, r)? {
             // A short polish from the previous optimum first (the usual case while dragging);
-            // if that does not verify, a longer run with a wider simplex before the full search.
+            // if that does not verify (usually a near miss: the penalty optimum sits on a bound),
+            // a shorter one with a smaller simplex from there, then a longer run with a wider
+            // simplex before the full search.
+            let w1 = r.effort.warm_evals;
             let mut z = w.z.clone();
             let mut why = String::new();
-            for (factor, budget) in [(0.2, r.effort.warm_evals), (0.5, 3 * r.effort.warm_evals)] {
+            for (factor, budget) in [(0.2, w1), (0.1, w1 / 2), (0.5, 3 * w1)] {
                 let c = ctx.optimise(&p, &z, factor, budget);
                 let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
                 match v.failure {
@@ -350,14 +353,19 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             break;
         }
         // The geometric seeds of this h's patterns first (a 1-path pattern gets a quarter of
-        // the expansions: it is usually blocked), then their refinement.
+        // the expansions, a 2-path one two thirds: seeds that exist are found well within
+        // them, on every campaign variation), then their refinement.
         let mut seeded: Vec<(Pattern, Vec<seed::Seed>)> = Vec::new();
         for p in patterns.iter().filter(|p| p.h == h) {
             ctx.begin_stage(format!("seed search {}", p.label()), done as f64 / n, 0.0, 1);
             if ctx.stopped {
                 break;
             }
-            seeder.s.max_expansions = if h == 1 { e.seed.max_expansions / 4 } else { e.seed.max_expansions };
+            seeder.s.max_expansions = match h {
+                1 => e.seed.max_expansions / 4,
+                2 => e.seed.max_expansions * 2 / 3,
+                _ => e.seed.max_expansions,
+            };
             let before = seeder.work.get();
             seeder.work_limit = before.saturating_add(ctx.work_left());
             let mut seeds = seeder.search(p);
@@ -381,12 +389,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             ctx.begin_stage(format!("refining {}", p.label()), (done - 1) as f64 / n, 1.0 / n, per_pattern);
-            // Patterns without a geometric seed are optimised from the local heuristic guesses
-            // (for h = 3 only if no pattern has a seed: they are 625).
+            // Patterns without a geometric seed: where the curvature-bounded lattice finds no
+            // maneuver, the η³ refinement from local guesses rarely does (never on the campaign's
+            // variations), so they get `unseeded_runs` short runs from the heuristic guesses
+            // (default none); the last h (maxPaths) gets the full heuristic search as a last
+            // resort when none of its patterns has a seed (for h = 3 they are 625).
+            let last_resort = h == r.max_paths && seeded.iter().all(|(_, s)| s.is_empty());
             let cands = if !seeds.is_empty() {
                 ctx.search_seeded(p, seeds, e)
-            } else if h < 3 || seeded.iter().all(|(_, s)| s.is_empty()) {
+            } else if last_resort {
                 ctx.search_pattern(p, e)
+            } else if h < 3 && e.unseeded_runs > 0 {
+                ctx.search_pattern(p, &Effort { short_runs: e.unseeded_runs, ..*e })
             } else {
                 attempts.push(Attempt {
                     sequence: p.label(),
@@ -396,18 +410,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 });
                 continue;
             };
-            // Seeds whose refinement does not verify while no pattern of this h has a maneuver
-            // yet: the heuristic guesses next (h = 3 has none among the seeded ones), with their
-            // near-miss polishes.
-            // If those fail too, the near-miss polishes of the best seeded candidate.
+            // The candidates in turn, then the near-miss polishes of the best one. Seeds whose
+            // refinement still does not verify while no pattern of this h has a maneuver yet:
+            // the heuristic guesses next (h = 3 has none among the seeded ones), with their
+            // near-miss polishes. (The seeded near misses first: they are cheaper than the
+            // heuristic search and usually in the better basin.)
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
-            let seeded_best: Vec<Candidate> = cands.iter().take(1).cloned().collect();
-            let (mut found, mut reason) = verify_first(ctx, r, p, cands, !fallback);
+            let (mut found, reason) = verify_first(ctx, r, p, cands);
             if found.is_none() && fallback && !ctx.stopped {
                 let cands = ctx.search_pattern(p, e);
-                (found, reason) = verify_first(ctx, r, p, cands, true);
-                if found.is_none() && !ctx.stopped {
-                    (found, reason) = verify_first(ctx, r, p, seeded_best, true);
+                // If these fail too, the seeded near miss's reason stands (it is the closer one).
+                if let (Some(f), _) = verify_first(ctx, r, p, cands) {
+                    found = Some(f);
                 }
             }
             match found {
@@ -442,11 +456,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     )))
 }
 
-/// The first candidate that passes the dense verification; if none does and `near_miss`, a
-/// near miss (κ within 30 % of κM, penetration under 0.15 m) of the best one gets up to three
-/// more polishes with smaller simplexes (penalty optima sit on the constraint boundary).
-/// Otherwise the last reason.
-fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>, near_miss: bool) -> (Option<(Candidate, Verification)>, String) {
+/// The first candidate that passes the dense verification; if none does, a near miss (κ within
+/// 30 % of κM, penetration under 0.15 m) of the best one gets up to three more polishes with
+/// smaller simplexes (penalty optima sit on the constraint boundary). Otherwise the last reason.
+fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>) -> (Option<(Candidate, Verification)>, String) {
     let mut reason = String::from("no candidate");
     let first = cands.first().cloned();
     for c in cands {
@@ -456,7 +469,7 @@ fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidat
             Some(why) => reason = why.clone(),
         }
     }
-    if let (Some(mut c), true) = (first, near_miss) {
+    if let Some(mut c) = first {
         for factor in [0.3, 0.15, 0.3] {
             let km = ctx.car.max_curvature();
             if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {
