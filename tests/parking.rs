@@ -614,6 +614,8 @@ mod campaign {
         let n: u64 = std::env::var("KINOLAB_CAMPAIGN_N").ok().and_then(|v| v.parse().ok()).unwrap_or(if long() { 50 } else { 3 });
         let (mut ok, mut ref_ok, mut ratios, mut failures) = (0, 0, Vec::new(), Vec::new());
         let (mut pending, mut beats) = (0, 0);
+        // What the default searches spent (planned or not): evaluations and work units.
+        let (mut evaluations, mut work) = (0usize, 0u64);
         let from: u64 = std::env::var("KINOLAB_CAMPAIGN_FROM").ok().and_then(|v| v.parse().ok()).unwrap_or(0);
         let ref_only = long() && std::env::var("KINOLAB_CAMPAIGN_REF_ONLY").is_ok_and(|v| v == "1");
         for k in from..from + n {
@@ -632,6 +634,8 @@ mod campaign {
             };
             let m = parking::plan(&r);
             if let Ok(m) = &m {
+                evaluations += m.evaluations;
+                work += m.work;
                 ok += 1;
                 assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9), "{what}");
             }
@@ -680,7 +684,7 @@ mod campaign {
         let max = ratios.last().copied().unwrap_or(f64::NAN);
         let within = ratios.iter().filter(|&&q| q <= 1.1).count();
         println!(
-            "campaign {name}: {n} variations, default planned {ok}/{n}{}; cost ratio default/best median {med:.4} max {max:.4}, within 10 % {within}/{}",
+            "campaign {name}: {n} variations, default planned {ok}/{n}{}; cost ratio default/best median {med:.4} max {max:.4}, within 10 % {within}/{}; planned searches spent {evaluations} evaluations, {work} work units",
             if long() {
                 format!(", reference {ref_ok}/{} ({pending} pending in another run), default cheaper than the reference {beats}", n - pending)
             } else {

@@ -8,6 +8,7 @@
 //! | [`evaluate`] | the optimiser's kernel and the final dense verification |
 //! | [`seed`] | the geometric seed search: a hybrid A* per direction pattern (cusps, pattern) |
 //! | [`search`] | guesses, scaled penalised optimisation (argmin Nelder–Mead) of one pattern |
+//! | [`polish`] | shortest seeds first; the curvature repair of near misses |
 //! | [`timing`] | velocity profiles per path (stopping at cusps) and δ(t) |
 //! | [`scenes`] | scene builders: parallel, perpendicular, garage, three-point turn |
 //! | [`presets`] | the thesis' examples on placeholder geometry and the scene families |
@@ -22,6 +23,7 @@
 pub mod car;
 pub mod evaluate;
 pub mod maneuver;
+pub mod polish;
 pub mod presets;
 pub mod scenes;
 pub mod search;
@@ -373,6 +375,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 }
                 ctx.charge(f.work.get());
             }
+            polish::by_length(&mut seeds);
             seeded.push((*p, seeds));
         }
         for (p, seeds) in &seeded {
@@ -449,11 +452,20 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
 fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>, near_miss: bool) -> (Option<(Candidate, Verification)>, String) {
     let mut reason = String::from("no candidate");
     let first = cands.first().cloned();
+    let mut first_v = None;
     for c in cands {
         let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
         match &v.failure {
             None => return (Some((c, v)), reason),
             Some(why) => reason = why.clone(),
+        }
+        first_v.get_or_insert(v);
+    }
+    // A collision-free best candidate over κM or κ̇M by a few per cent: the kernel's bound
+    // tightened by the measured overshoot (cheap, so also before a fallback).
+    if let (Some(c), Some(v)) = (&first, &first_v) {
+        if let Some(found) = polish::repair_bounds(ctx, r, c, v) {
+            return (Some(found), reason);
         }
     }
     if let (Some(mut c), true) = (first, near_miss) {

@@ -80,6 +80,10 @@ pub struct Context<'a, 'p> {
     pub stage_evals: (usize, usize),
     /// Label of the current stage.
     pub stage_label: String,
+    /// Fractions of κM and κ̇M the penalty holds the kernel's κ_max and κ̇_max to (default
+    /// 0.99 each: the margin that lets the penalty optimum pass the strict verification;
+    /// [`super::polish::repair_bounds`] lowers them where the kernel's grid missed a peak).
+    pub bounds: [f64; 2],
 }
 
 /// Budgets of the search.
@@ -198,6 +202,7 @@ impl<'a, 'p> Context<'a, 'p> {
             stage: (0.0, 1.0),
             stage_evals: (0, 1),
             stage_label: String::new(),
+            bounds: [0.99, 0.99],
         }
     }
 
@@ -275,7 +280,7 @@ impl<'a, 'p> Context<'a, 'p> {
         let m = self.metrics(p, z);
         let km = self.car.max_curvature();
         let dkm = self.car.max_curvature_rate;
-        let viol = (m.kappa_max - 0.99 * km).max(0.0) / km + (m.dkappa_max - 0.99 * dkm).max(0.0) / dkm + m.collision / 0.05;
+        let viol = (m.kappa_max - self.bounds[0] * km).max(0.0) / km + (m.dkappa_max - self.bounds[1] * dkm).max(0.0) / dkm + m.collision / 0.05;
         let j = self.cost(m.kappa_max, m.dkappa_max, m.length);
         let f = j + self.mu * viol;
         (if f.is_finite() { f } else { f64::MAX }, m)
@@ -471,22 +476,25 @@ impl<'a, 'p> Context<'a, 'p> {
         if effort.heuristic_guesses && p.h <= 2 {
             guesses.extend(self.guesses(p).into_iter().enumerate().map(|(k, z)| (seeds.len() + k, z)));
         }
-        self.optimise_guesses(p, guesses, effort, seeds.is_empty())
+        self.optimise_guesses(p, guesses, effort, seeds.is_empty(), seeds.len())
     }
 
     /// Optimise one pattern from its heuristic guesses; returns the polished candidates, best first.
     pub fn search_pattern(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
         let guesses = self.guesses(p).into_iter().enumerate().collect();
-        self.optimise_guesses(p, guesses, effort, true)
+        self.optimise_guesses(p, guesses, effort, true, 0)
     }
 
     /// Successive refinement of the guesses (groups: guesses of one seed): rank them by their
     /// penalised objective, give a short run to the best guess of each group in turn (the
-    /// distinct cusp patterns first, then the next best guesses), polish the best short runs
+    /// distinct cusp patterns first: the `seed_groups` groups of geometric seeds in their
+    /// given order, shortest seed first, then the other groups by rank; then the next best
+    /// guesses). The penalised objective of an unrefined seed is mostly its penalty, a poor
+    /// predictor of the refined J. Polish the best short runs
     /// of distinct groups, and give the best polished one a final run (a restart from its
     /// optimum with a smaller simplex). Without a geometric seed (`give_up`), a pattern whose
     /// short runs stay far from feasible is not polished.
-    fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<(usize, Vec<f64>)>, effort: &Effort, give_up: bool) -> Vec<Candidate> {
+    fn optimise_guesses(&mut self, p: &Pattern, guesses: Vec<(usize, Vec<f64>)>, effort: &Effort, give_up: bool, seed_groups: usize) -> Vec<Candidate> {
         let mut ranked: Vec<(f64, usize, Vec<f64>)> = guesses
             .into_iter()
             .map(|(g, z)| {
@@ -504,6 +512,7 @@ impl<'a, 'p> Context<'a, 'p> {
                 order.push(k);
             }
         }
+        super::polish::seeds_first(&mut order, |k| ranked[k].1, seed_groups);
         let rest: Vec<usize> = (0..ranked.len()).filter(|k| !order.contains(k)).collect();
         order.extend(rest);
         let mut short: Vec<(usize, Candidate)> = order

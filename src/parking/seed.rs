@@ -69,8 +69,9 @@ pub struct SeedSettings {
     /// Cost of a cusp, in metres of path.
     pub cusp_penalty: f64,
     /// Cost of a steering change between consecutive primitives, in metres per κₐ of
-    /// curvature change: seeds of few constant-curvature pieces are what one η³ path per
-    /// seed path fits best.
+    /// curvature change (default 0). A positive one prefers seeds of few constant-curvature
+    /// pieces, but it also makes them detour (in tight garages the cusps land metres further
+    /// out): the refined maneuvers cost 5–15 % more than from the shortest seeds.
     pub steer_penalty: f64,
     /// Heuristic weight (≥ 1).
     pub greed: f64,
@@ -89,7 +90,7 @@ impl Default for SeedSettings {
             curvature_fraction: 0.95,
             margin: 0.06,
             cusp_penalty: 2.0,
-            steer_penalty: 0.3,
+            steer_penalty: 0.0,
             greed: 1.4,
             max_expansions: 12_000,
             max_seeds: 4,
@@ -120,6 +121,13 @@ pub struct Seed {
 }
 
 impl Seed {
+    /// Total geometric length of the seed (m): comparable between lattices, unlike
+    /// [`Seed::cost`] (which holds each lattice's penalties). J is mostly length, so the
+    /// shortest seed is the best predictor of the cheapest refined maneuver.
+    pub fn length(&self) -> f64 {
+        self.lengths.iter().sum()
+    }
+
     /// Some cusp of the two seeds is more than 1 m or 0.3 rad apart (another cusp pattern).
     pub fn distinct_from(&self, o: &Seed) -> bool {
         o.cusps.iter().zip(&self.cusps).any(|(a, b)| a.0.distance(b.0) > 1.0 || (a.1 - b.1).abs() > 0.3)
