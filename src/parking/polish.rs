@@ -3,8 +3,10 @@
 //! costlier than a long reference search, or found nothing where one exists).
 //!
 //! * **Shortest seeds first.** J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot is mostly length, so the
-//!   geometric seeds of a pattern are refined shortest first ([`by_length`], [`seeds_first`]),
-//!   not in the order of their unrefined penalised objective (mostly penalty, a poor predictor).
+//!   geometric seeds of a pattern are sorted shortest first ([`by_length`]) and their short
+//!   runs take turns with the best-ranked guesses by the unrefined penalised objective
+//!   ([`seeds_first`]; that objective is mostly penalty, a poor predictor on its own: a new
+//!   lattice's shorter seeds never got a run).
 //! * **Curvature repair.** The kernel samples each path 16–400 times; a curvature peak between
 //!   two samples can exceed κM by a few per cent on the verification grid although the kernel
 //!   holds κ_max at 0.99 κM. [`repair_bounds`] tightens the kernel's bound by the overshoot the
@@ -21,18 +23,23 @@ pub fn by_length(seeds: &mut [Seed]) {
     seeds.sort_by(|a, b| a.length().total_cmp(&b.length()));
 }
 
-/// Reorder `order` (indices of the best guess of each group, best ranked first) so that the
-/// groups of geometric seeds (`group(k) < seed_groups`) come first in seed order; the other
-/// groups keep their rank order after them.
-pub fn seeds_first(order: &mut [usize], group: impl Fn(usize) -> usize, seed_groups: usize) {
-    order.sort_by_key(|&k| {
-        let g = group(k);
-        if g < seed_groups {
-            (0, g)
-        } else {
-            (1, 0)
+/// Reorder `order` (indices of the best guess of each group, best ranked first) to take turns
+/// between two predictors of the refined J: every group by rank (the unrefined penalised
+/// objective) and the groups of geometric seeds in seed order (`group(k) < seed_groups`,
+/// shortest first), each group once, the best-ranked one first.
+pub fn seeds_first(order: &mut Vec<usize>, group: impl Fn(usize) -> usize, seed_groups: usize) {
+    let mut by_seed: Vec<usize> = order.iter().copied().filter(|&k| group(k) < seed_groups).collect();
+    by_seed.sort_by_key(|&k| group(k));
+    let mut by_rank = std::mem::take(order).into_iter();
+    let mut by_seed = by_seed.into_iter();
+    let n = by_rank.len();
+    while order.len() < n {
+        for source in [&mut by_rank, &mut by_seed] {
+            if let Some(k) = source.find(|k| !order.contains(k)) {
+                order.push(k);
+            }
         }
-    });
+    }
 }
 
 /// Whether a verification failed only on κ or κ̇ (every path verified, regular, the body clear
@@ -78,4 +85,33 @@ pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verifica
     }
     ctx.bounds = saved;
     found
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::DVec2;
+
+    #[test]
+    fn short_runs_take_turns_between_rank_and_seed_length() {
+        // Best guesses of groups 4 (a heuristic guess), 2, 5, 0, 1 in rank order; groups 0–2
+        // are seeds (shortest first). Turns: best ranked (4), shortest seed (0), next ranked
+        // (2), next seed not yet taken (1), then the rest by rank (5).
+        let groups = [4usize, 2, 5, 0, 1];
+        let mut order: Vec<usize> = (0..5).collect();
+        seeds_first(&mut order, |k| groups[k], 3);
+        assert_eq!(order.iter().map(|&k| groups[k]).collect::<Vec<_>>(), vec![4, 0, 2, 1, 5]);
+        // Without seeds the rank order stands.
+        let mut order: Vec<usize> = (0..5).collect();
+        seeds_first(&mut order, |k| groups[k], 0);
+        assert_eq!(order, vec![0, 1, 2, 3, 4]);
+    }
+
+    #[test]
+    fn seeds_sort_by_geometric_length_not_search_cost() {
+        let seed = |lengths: Vec<f64>, cost: f64| Seed { cusps: vec![(DVec2::ZERO, 0.0)], lengths, cusp_curvatures: vec![(0.0, 0.0)], cost };
+        let mut s = vec![seed(vec![6.0, 3.0], 11.0), seed(vec![4.0, 2.0, 1.0], 14.0), seed(vec![5.0, 2.5], 9.5)];
+        by_length(&mut s);
+        assert_eq!(s.iter().map(|x| x.length()).collect::<Vec<_>>(), vec![7.0, 7.5, 9.0]);
+    }
 }

@@ -487,10 +487,9 @@ impl<'a, 'p> Context<'a, 'p> {
 
     /// Successive refinement of the guesses (groups: guesses of one seed): rank them by their
     /// penalised objective, give a short run to the best guess of each group in turn (the
-    /// distinct cusp patterns first: the `seed_groups` groups of geometric seeds in their
-    /// given order, shortest seed first, then the other groups by rank; then the next best
-    /// guesses). The penalised objective of an unrefined seed is mostly its penalty, a poor
-    /// predictor of the refined J. Polish the best short runs
+    /// distinct cusp patterns first, taking turns between all groups by rank and the
+    /// `seed_groups` groups of geometric seeds in their given order, shortest first
+    /// ([`super::polish::seeds_first`]); then the next best guesses). Polish the best short runs
     /// of distinct groups, and give the best polished one a final run (a restart from its
     /// optimum with a smaller simplex). Without a geometric seed (`give_up`), a pattern whose
     /// short runs stay far from feasible is not polished.
