@@ -308,7 +308,13 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
             let mut why = String::new();
             for (factor, budget) in [(0.2, r.effort.warm_evals), (0.5, 3 * r.effort.warm_evals)] {
                 let c = ctx.optimise(&p, &z, factor, budget);
-                let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+                let mut v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
+                // Over κM or κ̇M only (the drag moved a curvature peak between the kernel's
+                // samples): the curvature repair, still warm.
+                let mut c = c;
+                if let Some((rc, rv)) = polish::repair_bounds(&mut ctx, r, &c, &v) {
+                    (c, v) = (rc, rv);
+                }
                 match v.failure {
                     None => {
                         let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
