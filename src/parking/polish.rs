@@ -64,6 +64,11 @@ pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verifica
     let km = ctx.car.max_curvature();
     let dkm = ctx.car.max_curvature_rate;
     let saved = ctx.bounds;
+    // The kernel's samples missed the peak the verification found: the repair polishes on a
+    // grid 4× denser (the verification's ε is 10× finer than the kernel's).
+    let sampling = ctx.sampling;
+    ctx.sampling.eps = sampling.eps / 4.0;
+    ctx.sampling.min_n = 4 * sampling.min_n;
     let (mut c, mut v) = (c.clone(), v.clone());
     let mut found = None;
     for _ in 0..2 {
@@ -84,6 +89,7 @@ pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verifica
         }
     }
     ctx.bounds = saved;
+    ctx.sampling = sampling;
     found
 }
 
