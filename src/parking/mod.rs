@@ -309,14 +309,17 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
             let w1 = r.effort.warm_evals;
             let mut z = w.z.clone();
             let mut why = String::new();
-            for (factor, budget) in [(0.2, w1), (0.1, w1 / 2), (0.5, 3 * w1)] {
+            for (stage, (factor, budget)) in [(0.2, w1), (0.1, w1 / 2), (0.5, 3 * w1)].into_iter().enumerate() {
                 let c = ctx.optimise(&p, &z, factor, budget);
                 let mut v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
                 // Over κM or κ̇M only (the drag moved a curvature peak between the kernel's
-                // samples): the curvature repair, still warm.
+                // samples): the curvature repair, still warm, once the cheap short polish has
+                // had its turn (its dense grid makes an evaluation ~4× dearer).
                 let mut c = c;
-                if let Some((rc, rv)) = polish::repair_bounds(&mut ctx, r, &c, &v) {
-                    (c, v) = (rc, rv);
+                if stage >= 1 {
+                    if let Some((rc, rv)) = polish::repair_bounds(&mut ctx, r, &c, &v, w1) {
+                        (c, v) = (rc, rv);
+                    }
                 }
                 match v.failure {
                     None => {
@@ -483,7 +486,7 @@ fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidat
     // A collision-free best candidate over κM or κ̇M by a few per cent: the kernel's bound
     // tightened by the measured overshoot (cheap, so also before a fallback).
     if let (Some(c), Some(v)) = (&first, &first_v) {
-        if let Some(found) = polish::repair_bounds(ctx, r, c, v) {
+        if let Some(found) = polish::repair_bounds(ctx, r, c, v, r.effort.polish_evals / 2) {
             return (Some(found), reason);
         }
     }

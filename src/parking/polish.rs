@@ -57,10 +57,10 @@ fn curvature_only(ctx: &Context, c: &Candidate, v: &Verification) -> bool {
 }
 
 /// Repair a candidate whose verification failed only on κ or κ̇: up to two polishes (simplex
-/// factor 0.15, half the polish budget each) with the kernel's bound lowered by the measured
+/// factor 0.15, `budget` evaluations each) with the kernel's bound lowered by the measured
 /// overshoot (bound × κM / κ_verified, likewise for κ̇). The bounds are restored afterwards.
 /// Returns the first repaired candidate that verifies.
-pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verification) -> Option<(Candidate, Verification)> {
+pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verification, budget: usize) -> Option<(Candidate, Verification)> {
     let km = ctx.car.max_curvature();
     let dkm = ctx.car.max_curvature_rate;
     let saved = ctx.bounds;
@@ -81,7 +81,7 @@ pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verifica
         if v.dkappa_max > dkm {
             ctx.bounds[1] = ctx.bounds[1].min(saved[1] * dkm / v.dkappa_max);
         }
-        c = ctx.optimise(&c.pattern, &c.z.clone(), 0.15, (r.effort.polish_evals / 2).max(2 * c.z.len() + 2));
+        c = ctx.optimise(&c.pattern, &c.z.clone(), 0.15, budget.max(2 * c.z.len() + 2));
         v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
         if v.failure.is_none() {
             found = Some((c, v));
