@@ -127,39 +127,50 @@ function open(ptr) {
   at = ptr / 8;
 }
 
+/** One call: `write(options)` `put`s the options' numbers into the input area and returns what
+ *  `read` needs (e.g. the sample count), or `false` when the fast path does not take them as
+ *  they are; then the numbers-only export `fast` runs, and `read(r, written)` fills the result
+ *  `r` (`into`, or a new object). A shape `write` refuses, a number it could not `put`, a throw
+ *  and an error of the core (`fast` returns 0) all go to the raw export `slow` with the caller's
+ *  own options. */
+function call(options, into, write, fast, slow, read) {
+  let ptr = 0, written = false;
+  try {
+    begin();
+    written = write(options);
+    if (written !== false && good) ptr = fast();
+  } catch {
+    ptr = 0;
+  }
+  if (ptr === 0) {
+    counts.raw++;
+    return slow(options);
+  }
+  counts.fast++;
+  open(ptr);
+  return read(target(into) ?? {}, written);
+}
+
 // ---- dubinsPath ---------------------------------------------------------------------------
 
 const POSE = new Set(['x', 'y', 'theta']);
 const DUBINS_PATH = new Set(['start', 'goal', 'radius', 'samples']);
 
 /** `dubinsPath(options)`, as the raw export (see its documentation). */
-export function dubinsPath(options, into) {
-  let ptr = 0, n = 0;
-  try {
-    const o = options;
-    if (plainWith(o, DUBINS_PATH) && plainWith(o.start, POSE) && plainWith(o.goal, POSE)) {
-      const s = o.start, g = o.goal;
-      begin();
-      put(need(s.x)); put(need(s.y)); put(need(s.theta));
-      put(need(g.x)); put(need(g.y)); put(need(g.theta));
-      put(need(o.radius));
-      const samples = maybe(o.samples);
-      put(samples);
-      if (good) {
-        n = Number.isNaN(samples) ? 200 : samples;
-        ptr = raw.dubinsPathFast();
-      }
-    }
-  } catch {
-    ptr = 0;
-  }
-  if (ptr === 0) {
-    counts.raw++;
-    return raw.dubinsPath(options);
-  }
-  counts.fast++;
-  open(ptr);
-  const r = target(into) ?? {};
+export const dubinsPath = (options, into) => call(options, into, writeDubinsPath, raw.dubinsPathFast, raw.dubinsPath, readDubinsPath);
+
+function writeDubinsPath(o) {
+  if (!(plainWith(o, DUBINS_PATH) && plainWith(o.start, POSE) && plainWith(o.goal, POSE))) return false;
+  const s = o.start, g = o.goal;
+  put(need(s.x)); put(need(s.y)); put(need(s.theta));
+  put(need(g.x)); put(need(g.y)); put(need(g.theta));
+  put(need(o.radius));
+  const samples = maybe(o.samples);
+  put(samples);
+  return Number.isNaN(samples) ? 200 : samples;
+}
+
+function readDubinsPath(r, n) {
   r.length = num();
   r.word = text();
   r.segments = segments(r.segments);
@@ -188,40 +199,27 @@ const HELIX = { single: 0, owen: 1 };
 const MEDIUM = { smoothest: 0, first: 1 };
 
 /** `dubinsAirplane(options)`, as the raw export (see its documentation). */
-export function dubinsAirplane(options, into) {
-  let ptr = 0, n = 0;
-  try {
-    const o = options;
-    if (plainWith(o, DUBINS_AIRPLANE) && plainWith(o.start, POSE3) && plainWith(o.goal, POSE3)) {
-      const s = o.start, g = o.goal;
-      const helix = o.helix === undefined ? 0 : typeof o.helix === 'string' && Object.hasOwn(HELIX, o.helix) ? HELIX[o.helix] : undefined;
-      const medium = o.medium === undefined ? 0 : typeof o.medium === 'string' && Object.hasOwn(MEDIUM, o.medium) ? MEDIUM[o.medium] : undefined;
-      const p = o.prefer;
-      // A family the fast path has written before (the page passes back `family`).
-      const prefer = p === undefined || p === null || p === '' ? NaN : typeof p === 'string' && labelIds.has(p) ? labelIds.get(p) : undefined;
-      const warm = o.warmStart === null ? NaN : maybe(o.warmStart);
-      begin();
-      put(need(s.x)); put(need(s.y)); put(need(s.z)); put(need(s.theta));
-      put(need(g.x)); put(need(g.y)); put(need(g.z)); put(need(g.theta));
-      put(need(o.radius)); put(need(o.speed)); put(need(o.climbRate)); put(maybe(o.sinkRate));
-      put(helix); put(medium); put(prefer); put(warm); put(maybe(o.airspeed));
-      const samples = maybe(o.samples);
-      put(samples);
-      if (good) {
-        n = Number.isNaN(samples) ? 400 : samples;
-        ptr = raw.dubinsAirplaneFast();
-      }
-    }
-  } catch {
-    ptr = 0;
-  }
-  if (ptr === 0) {
-    counts.raw++;
-    return raw.dubinsAirplane(options);
-  }
-  counts.fast++;
-  open(ptr);
-  const r = target(into) ?? {};
+export const dubinsAirplane = (options, into) => call(options, into, writeDubinsAirplane, raw.dubinsAirplaneFast, raw.dubinsAirplane, readDubinsAirplane);
+
+function writeDubinsAirplane(o) {
+  if (!(plainWith(o, DUBINS_AIRPLANE) && plainWith(o.start, POSE3) && plainWith(o.goal, POSE3))) return false;
+  const s = o.start, g = o.goal;
+  const helix = o.helix === undefined ? 0 : typeof o.helix === 'string' && Object.hasOwn(HELIX, o.helix) ? HELIX[o.helix] : undefined;
+  const medium = o.medium === undefined ? 0 : typeof o.medium === 'string' && Object.hasOwn(MEDIUM, o.medium) ? MEDIUM[o.medium] : undefined;
+  const p = o.prefer;
+  // A family the fast path has written before (the page passes back `family`).
+  const prefer = p === undefined || p === null || p === '' ? NaN : typeof p === 'string' && labelIds.has(p) ? labelIds.get(p) : undefined;
+  const warm = o.warmStart === null ? NaN : maybe(o.warmStart);
+  put(need(s.x)); put(need(s.y)); put(need(s.z)); put(need(s.theta));
+  put(need(g.x)); put(need(g.y)); put(need(g.z)); put(need(g.theta));
+  put(need(o.radius)); put(need(o.speed)); put(need(o.climbRate)); put(maybe(o.sinkRate));
+  put(helix); put(medium); put(prefer); put(warm); put(maybe(o.airspeed));
+  const samples = maybe(o.samples);
+  put(samples);
+  return Number.isNaN(samples) ? 400 : samples;
+}
+
+function readDubinsAirplane(r, n) {
   r.duration = num();
   r.groundLength = num();
   r.regime = text();
@@ -277,34 +275,21 @@ function putEnd(e) {
 }
 
 /** `eta3Spline(options)`, as the raw export (see its documentation). */
-export function eta3Spline(options, into) {
-  let ptr = 0, n = 0;
-  try {
-    const o = options;
-    const eta = o?.eta;
-    if (plainWith(o, ETA3) && plainWith(o.start, ETA_END) && plainWith(o.end, ETA_END) && Array.isArray(eta) && eta.length <= 6) {
-      begin();
-      putEnd(o.start);
-      putEnd(o.end);
-      put(eta.length);
-      for (let j = 0; j < 6; j++) put(j < eta.length ? need(eta[j]) : 0);
-      const samples = maybe(o.samples);
-      put(samples);
-      if (good) {
-        n = Number.isNaN(samples) ? 200 : samples;
-        ptr = raw.eta3SplineFast();
-      }
-    }
-  } catch {
-    ptr = 0;
-  }
-  if (ptr === 0) {
-    counts.raw++;
-    return raw.eta3Spline(options);
-  }
-  counts.fast++;
-  open(ptr);
-  const r = target(into) ?? {};
+export const eta3Spline = (options, into) => call(options, into, writeEta3, raw.eta3SplineFast, raw.eta3Spline, readEta3);
+
+function writeEta3(o) {
+  const eta = o?.eta;
+  if (!(plainWith(o, ETA3) && plainWith(o.start, ETA_END) && plainWith(o.end, ETA_END) && Array.isArray(eta) && eta.length <= 6)) return false;
+  putEnd(o.start);
+  putEnd(o.end);
+  put(eta.length);
+  for (let j = 0; j < 6; j++) put(j < eta.length ? need(eta[j]) : 0);
+  const samples = maybe(o.samples);
+  put(samples);
+  return Number.isNaN(samples) ? 200 : samples;
+}
+
+function readEta3(r, n) {
   r.length = num();
   r.s = floats(n, r.s);
   r.x = floats(n, r.x);
@@ -334,27 +319,17 @@ const VELOCITY = new Set(['distance', 'v0', 'a0', 'vf', 'af', 'jMax', 'aMax', 'v
 
 /** `planVelocity(options)`, as the raw export (see its documentation); the fast path takes
  *  the exact method without the teaching table. */
-export function planVelocity(options, into) {
-  let ptr = 0;
-  try {
-    const o = options;
-    if (plainWith(o, VELOCITY) && (o.method === undefined || o.method === 'exact') && (o.teaching === undefined || o.teaching === false)
-      && o.ts === undefined && o.steps === undefined) {
-      begin();
-      put(need(o.distance)); put(need(o.v0)); put(need(o.a0)); put(need(o.vf)); put(need(o.af)); put(need(o.jMax));
-      put(maybe(o.aMax)); put(maybe(o.vMax)); put(maybe(o.vMin)); put(maybe(o.samples));
-      if (good) ptr = raw.planVelocityFast();
-    }
-  } catch {
-    ptr = 0;
-  }
-  if (ptr === 0) {
-    counts.raw++;
-    return raw.planVelocity(options);
-  }
-  counts.fast++;
-  open(ptr);
-  const r = target(into) ?? {};
+export const planVelocity = (options, into) => call(options, into, writeVelocity, raw.planVelocityFast, raw.planVelocity, readVelocity);
+
+function writeVelocity(o) {
+  if (!(plainWith(o, VELOCITY) && (o.method === undefined || o.method === 'exact') && (o.teaching === undefined || o.teaching === false)
+    && o.ts === undefined && o.steps === undefined)) return false;
+  put(need(o.distance)); put(need(o.v0)); put(need(o.a0)); put(need(o.vf)); put(need(o.af)); put(need(o.jMax));
+  put(maybe(o.aMax)); put(maybe(o.vMax)); put(maybe(o.vMin)); put(maybe(o.samples));
+  return true;
+}
+
+function readVelocity(r) {
   r.tf = num();
   r.method = text();
   r.family = text();

@@ -161,30 +161,28 @@ impl Trajectory {
 
     /// Drive `path` with `profile` (whose `s` is the arc length along `path`) in `direction`
     /// (`+1` forward; `-1` backward: the body heads against the path tangent and `v < 0`), with
-    /// `n ≥ 2` samples uniform in the profile's time, shifted by `t0`. The heading continues the
-    /// last sample's (it is the path heading, or that + π, moved by whole turns to within π of
-    /// the previous sample), or starts within π of `start_heading` when the trajectory is
-    /// empty. With `skip_first`, the profile's first sample is left out (at a cusp it is the
-    /// previous piece's last one). `each` sees every sample's path point and motion state (for
-    /// what the family keeps beside the trajectory: steering, distance travelled).
-    #[allow(clippy::too_many_arguments)]
+    /// `n ≥ 2` samples uniform in the profile's time. On an empty trajectory the time starts at
+    /// 0 and the heading within π of `start_heading`; otherwise the piece continues the last
+    /// sample: its time runs on from there, its first sample (the joint, e.g. a cusp) is left
+    /// out, and the heading (the path heading, or that + π) is moved by whole turns to within π
+    /// of the previous one. `each` sees every sample's path point and motion state (for what
+    /// the family keeps beside the trajectory: steering, distance travelled).
     pub fn drive(
         &mut self,
         path: &dyn Path,
         profile: &dyn SpeedProfile,
         direction: f64,
         n: usize,
-        t0: f64,
         start_heading: f64,
-        skip_first: bool,
         mut each: impl FnMut(&PathPoint, &MotionState),
     ) {
         let n = n.max(2);
         let tf = profile.duration();
         let flip = if direction < 0.0 { PI } else { 0.0 };
         let sign = if direction < 0.0 { -1.0 } else { 1.0 };
+        let (t0, first) = self.t.last().map_or((0.0, 0), |&t| (t, 1));
         let mut prev = self.theta.last().copied().unwrap_or(start_heading);
-        for k in usize::from(skip_first)..n {
+        for k in first..n {
             let t = if k + 1 == n { tf } else { tf * k as f64 / (n - 1) as f64 };
             let st = profile.state_at(t);
             let p = path.point_at(st.s);
@@ -252,9 +250,9 @@ mod tests {
         // Three turns forward, then back over one turn (a path starting where the first ends,
         // with its tangent along the body: the body flips by π there, which `drive` allows),
         // started from a heading hint 2π off.
-        tr.drive(&Arc(6.0 * PI), &Cruise(6.0 * PI, 2.0), 1.0, 301, 0.0, PI / 2.0 + 2.0 * PI, false, |_, _| seen += 1);
+        tr.drive(&Arc(6.0 * PI), &Cruise(6.0 * PI, 2.0), 1.0, 301, PI / 2.0 + 2.0 * PI, |_, _| seen += 1);
         let t1 = tr.duration();
-        tr.drive(&Arc(2.0 * PI), &Cruise(2.0 * PI, 0.5), -1.0, 101, t1, 0.0, true, |_, _| seen += 1);
+        tr.drive(&Arc(2.0 * PI), &Cruise(2.0 * PI, 0.5), -1.0, 101, 0.0, |_, _| seen += 1);
         assert_eq!((tr.len(), seen), (401, 401));
         tr.check("arc", PI).unwrap();
         let mut forward = tr.clone();

@@ -310,12 +310,11 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
             let mut z = w.z.clone();
             let mut why = String::new();
             for (stage, (factor, budget)) in [(0.2, w1), (0.1, w1 / 2), (0.5, 3 * w1)].into_iter().enumerate() {
-                let c = ctx.optimise(&p, &z, factor, budget);
+                let mut c = ctx.optimise(&p, &z, factor, budget);
                 let mut v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
                 // Over κM or κ̇M only (the drag moved a curvature peak between the kernel's
                 // samples): the curvature repair, still warm, once the cheap short polish has
                 // had its turn (its dense grid makes an evaluation ~4× dearer).
-                let mut c = c;
                 if stage >= 1 {
                     if let Some((rc, rv)) = polish::repair_bounds(&mut ctx, r, &c, &v, w1) {
                         (c, v) = (rc, rv);

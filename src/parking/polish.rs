@@ -10,8 +10,9 @@
 //! * **Curvature repair.** The kernel samples each path 16–400 times; a curvature peak between
 //!   two samples can exceed κM by a few per cent on the verification grid although the kernel
 //!   holds κ_max at 0.99 κM. [`repair_bounds`] tightens the kernel's bound by the overshoot the
-//!   verification measured and polishes again, instead of giving up on a collision-free
-//!   maneuver.
+//!   verification measured and polishes again on a denser grid (on the usual one the lowered
+//!   bound need not bind: the peak stays between the samples), instead of giving up on a
+//!   collision-free maneuver.
 
 use super::evaluate::Verification;
 use super::search::{Candidate, Context};
@@ -57,8 +58,9 @@ fn curvature_only(ctx: &Context, c: &Candidate, v: &Verification) -> bool {
 }
 
 /// Repair a candidate whose verification failed only on κ or κ̇: up to two polishes (simplex
-/// factor 0.15, `budget` evaluations each) with the kernel's bound lowered by the measured
-/// overshoot (bound × κM / κ_verified, likewise for κ̇). The bounds are restored afterwards.
+/// factor 0.15, `budget` evaluations each) on a kernel grid 4× denser, with the kernel's bound
+/// lowered by the measured overshoot (bound × κM / κ_verified, likewise for κ̇). The bounds and
+/// the grid are restored afterwards.
 /// Returns the first repaired candidate that verifies.
 pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verification, budget: usize) -> Option<(Candidate, Verification)> {
     let km = ctx.car.max_curvature();
@@ -81,7 +83,7 @@ pub fn repair_bounds(ctx: &mut Context, r: &Request, c: &Candidate, v: &Verifica
         if v.dkappa_max > dkm {
             ctx.bounds[1] = ctx.bounds[1].min(saved[1] * dkm / v.dkappa_max);
         }
-        c = ctx.optimise(&c.pattern, &c.z.clone(), 0.15, budget.max(2 * c.z.len() + 2));
+        c = ctx.optimise(&c.pattern, &c.z, 0.15, budget.max(2 * c.z.len() + 2));
         v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
         if v.failure.is_none() {
             found = Some((c, v));

@@ -47,7 +47,7 @@ pub struct Timing {
 /// continuous and starts within π of `start_theta` (the start heading as given).
 pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: &SpeedLimits, dt: f64, start_theta: f64) -> Result<Timing> {
     let mut out = Timing::default();
-    let (mut t0, mut s0) = (0.0, 0.0);
+    let mut s0 = 0.0;
     for (i, (sp, &sigma)) in splines.iter().zip(directions).enumerate() {
         let len = sp.length();
         let req = VelocityRequest::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);
@@ -55,14 +55,13 @@ pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: 
         let tf = prof.duration();
         out.durations.push(tf);
         let n = ((tf / dt).ceil() as usize).clamp(2, 100_000) + 1;
-        // The cusp sample is the previous path's last one.
+        // Each path continues the last: the cusp sample is the previous path's last one.
         let (s, delta, path) = (&mut out.s, &mut out.delta, &mut out.path);
-        out.trajectory.drive(sp, &prof, sigma, n, t0, start_theta, i > 0, |p, st| {
+        out.trajectory.drive(sp, &prof, sigma, n, start_theta, |p, st| {
             s.push(s0 + st.s);
             delta.push(car.steer_of(p.kappa, sigma));
             path.push(i);
         });
-        t0 += tf;
         s0 += len;
     }
     out.trajectory.check("the parking maneuver", std::f64::consts::PI)?;
