@@ -4,12 +4,12 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinolab::agv::{self, AgvRequest};
+use kinolab::agv::{self, Request};
 
 fn bench_invert(c: &mut Criterion) {
-    let req = AgvRequest::thesis_example();
-    c.bench_function("agv/invert/thesis", |bn| bn.iter(|| agv::invert(black_box(&req)).map(|i| i.tf())));
-    let inv = agv::invert(&req).unwrap();
+    let req = Request::thesis_example();
+    c.bench_function("agv/invert/thesis", |bn| bn.iter(|| agv::plan(black_box(&req)).map(|i| i.tf())));
+    let inv = agv::plan(&req).unwrap();
     c.bench_function("agv/sample-time/400", |bn| bn.iter(|| inv.sample(black_box(400)).map(|s| s.delta[200])));
     c.bench_function("agv/sample-paths/2x200", |bn| {
         bn.iter(|| {
@@ -22,7 +22,7 @@ fn bench_invert(c: &mut Criterion) {
     // What the page calls on every drag: invert + 400 time samples + 2 × 200 path samples.
     c.bench_function("agv/page-call", |bn| {
         bn.iter(|| {
-            let inv = agv::invert(black_box(&req)).unwrap();
+            let inv = agv::plan(black_box(&req)).unwrap();
             let s = inv.sample(400).unwrap();
             let r = inv.rear_samples(200).unwrap();
             let f = inv.forward_samples(200).unwrap();

@@ -4,7 +4,7 @@ use std::f64::consts::PI;
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinolab::dubins::{plan_airplane, shortest, AirplaneRequest, HelixStyle, MediumMode, Pose3};
+use kinolab::dubins::{airplane, shortest, HelixStyle, MediumMode, Pose3};
 use kinolab::geometry::Pose;
 
 fn bench_shortest(c: &mut Criterion) {
@@ -15,8 +15,8 @@ fn bench_shortest(c: &mut Criterion) {
     });
 }
 
-fn req(goal: Pose3, helix: HelixStyle, medium: MediumMode) -> AirplaneRequest {
-    let mut r = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), goal, 1.0, 1.0, 1.0);
+fn req(goal: Pose3, helix: HelixStyle, medium: MediumMode) -> airplane::Request {
+    let mut r = airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), goal, 1.0, 1.0, 1.0);
     r.helix = helix;
     r.medium = medium;
     r
@@ -35,7 +35,7 @@ fn bench_airplane(c: &mut Criterion) {
         ("high-owen", req(Pose3::new(0.0, 3.0, 30.0, PI), Owen, Smoothest)),
     ];
     // A drag step in the medium case: prefer the previous family, start at its parameter.
-    let prev = plan_airplane(&cases[1].1).unwrap();
+    let prev = airplane::plan(&cases[1].1).unwrap();
     let mut warm = req(Pose3::new(4.0, 4.0, 7.01, PI / 2.0), Single, Smoothest);
     if let kinolab::dubins::Method::Prescribed(f) = prev.method {
         warm.prefer = Some(f);
@@ -44,7 +44,7 @@ fn bench_airplane(c: &mut Criterion) {
     let cases: Vec<_> = cases.into_iter().chain([("medium-warm-start", warm)]).collect();
     for (name, r) in cases {
         c.bench_function(&format!("dubins/airplane/{name}"), |bn| {
-            bn.iter(|| plan_airplane(black_box(&r)).map(|p| p.duration))
+            bn.iter(|| airplane::plan(black_box(&r)).map(|p| p.duration))
         });
     }
 }

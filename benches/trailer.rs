@@ -4,7 +4,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use kinolab::trailer::{
-    invert, optimize, plan_in, simulate, BodyDims, Direction, PlanRequest, Settings, ThesisProblem, TrailerScene, OPT_GRID,
+    invert, optimize, plan_in, simulate, BodyDims, Direction, Request, Settings, ThesisProblem, TrailerScene, OPT_GRID,
     REPORT_GRID,
 };
 use std::hint::black_box;
@@ -48,12 +48,12 @@ fn obstacles(c: &mut Criterion) {
     let scene = TrailerScene::new(&block, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
     let params = Some(ThesisProblem::P286.reported());
     c.bench_function("trailer evaluate + dense collision check (1 obstacle)", |b| {
-        b.iter(|| black_box(plan_in(&PlanRequest { problem, optimize: false, params, samples: 300, settings: None }, Some(&scene)).unwrap()))
+        b.iter(|| black_box(plan_in(&Request { problem, optimize: false, params, samples: 300, settings: None }, Some(&scene)).unwrap()))
     });
     let mut g = c.benchmark_group("trailer optimisation among obstacles");
     g.sample_size(10).measurement_time(Duration::from_secs(8));
     g.bench_function("(2.86) with a box on the thesis path (3 starts)", |b| {
-        b.iter(|| black_box(plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap()))
+        b.iter(|| black_box(plan_in(&Request { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap()))
     });
     g.finish();
 }

@@ -4,7 +4,7 @@
 use std::hint::black_box;
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use kinolab::velocity::{self, bounded, jerk_only, lp, Problem, VelocityRequest};
+use kinolab::velocity::{self, bounded, jerk_only, lp, Problem, Request};
 
 fn bench_jerk_only(c: &mut Criterion) {
     // Thesis Example 1 and the E5 counter-example (both quartics have feasible roots).
@@ -29,14 +29,14 @@ fn bench_bounded(c: &mut Criterion) {
         });
     }
     // Through the public entry point (validation + profile construction).
-    let req = VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    let req = Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
     c.bench_function("velocity/plan/exact-bounded", |b| b.iter(|| velocity::plan(black_box(&req)).map(|p| p.tf)));
 }
 
 fn bench_lp(c: &mut Criterion) {
     let mut g = c.benchmark_group("velocity/lp");
     g.sample_size(20);
-    let p = Problem::from_request(&VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
+    let p = Problem::from_request(&Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
     let n = p.normalized();
     // One feasibility ε-LP with N = 200 steps just above the optimum (feasible).
     let ts = 5.3772 / p.time_scale() / 200.0;

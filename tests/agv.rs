@@ -4,7 +4,7 @@
 // Native only (rand is a native dev-dependency); the wasm side is tests/wasm_common/agv.rs.
 #![cfg(not(target_arch = "wasm32"))]
 
-use kinolab::agv::{self, AgvRequest, AgvState};
+use kinolab::agv::{self, Request, AgvState};
 use kinolab::numeric::quadrature::gauss_legendre_8;
 use kinolab::ErrorKind;
 use rand::rngs::SmallRng;
@@ -15,13 +15,13 @@ fn near(got: f64, want: f64, tol: f64) {
     assert!((got - want).abs() <= tol, "got {got}, want {want} (tol {tol:e})");
 }
 
-fn thesis() -> agv::AgvInversion {
-    agv::invert(&AgvRequest::thesis_example()).expect("the thesis example is feasible")
+fn thesis() -> agv::Plan {
+    agv::plan(&Request::thesis_example()).expect("the thesis example is feasible")
 }
 
 /// A general case: curved ends, non-zero steering rates, moving at both ends.
-fn general() -> AgvRequest {
-    AgvRequest {
+fn general() -> Request {
+    Request {
         start: AgvState::new(1.0, -2.0, 0.4, 0.8, 0.3, 0.15, -0.05),
         end: AgvState::new(12.0, 5.0, 1.3, 1.5, -0.2, -0.1, 0.08),
         wheelbase: 1.3,
@@ -135,7 +135,7 @@ fn thesis_open_loop_simulation_reproduces_the_path() {
 #[test]
 fn endpoint_states_are_met() {
     let req = general();
-    let inv = agv::invert(&req).unwrap();
+    let inv = agv::plan(&req).unwrap();
     let (a, b) = (inv.state_at(0.0), inv.state_at(inv.tf()));
     for (p, e) in [(a, req.start), (b, req.end)] {
         near(p.x, e.x, 1e-9);
@@ -160,8 +160,8 @@ fn endpoint_states_are_met() {
 
 #[test]
 fn two_forward_length_formulas_agree() {
-    for req in [AgvRequest::thesis_example(), general()] {
-        let inv = agv::invert(&req).unwrap();
+    for req in [Request::thesis_example(), general()] {
+        let inv = agv::plan(&req).unwrap();
         // ‖p_f′‖ from p_f′ = p′ + l dτ/du, integrated on 400 Gauss panels, against the table
         // built on ‖p′‖ √(1 + l²κ²).
         let n = 400;
@@ -175,7 +175,7 @@ fn two_forward_length_formulas_agree() {
 #[test]
 fn steering_is_the_angle_between_forward_and_rear_tangents() {
     let req = general();
-    let inv = agv::invert(&req).unwrap();
+    let inv = agv::plan(&req).unwrap();
     let l = req.wheelbase;
     // arg τf − arg τ from finite differences of the front-wheel position, against atan(l κ).
     let front = |u: f64| {
@@ -196,7 +196,7 @@ fn steering_is_the_angle_between_forward_and_rear_tangents() {
 
 #[test]
 fn steering_rate_is_the_time_derivative_of_steering() {
-    let inv = agv::invert(&general()).unwrap();
+    let inv = agv::plan(&general()).unwrap();
     let tf = inv.tf();
     let h = 1e-5;
     for i in 1..50 {
@@ -212,7 +212,7 @@ fn steering_rate_is_the_time_derivative_of_steering() {
 #[test]
 fn speed_plan_respects_the_bounds_and_covers_the_forward_path() {
     let req = general();
-    let inv = agv::invert(&req).unwrap();
+    let inv = agv::plan(&req).unwrap();
     let smp = inv.sample(2001).unwrap();
     for i in 0..smp.trajectory.t.len() {
         assert!(smp.v[i] >= -1e-9 && smp.v[i] <= req.v_max + 1e-9, "v = {}", smp.v[i]);
@@ -226,7 +226,7 @@ fn speed_plan_respects_the_bounds_and_covers_the_forward_path() {
 
 #[test]
 fn open_loop_simulation_reproduces_a_general_path() {
-    let inv = agv::invert(&general()).unwrap();
+    let inv = agv::plan(&general()).unwrap();
     let ol = inv.open_loop(20_000).unwrap();
     assert!(ol.final_position_error < 1e-6, "{}", ol.final_position_error);
     assert!(ol.final_heading_error < 1e-6, "{}", ol.final_heading_error);
@@ -238,8 +238,8 @@ fn mirror_image_mirrors_the_steering() {
     // Reflecting the problem in the x axis negates y, θ, δ, δ̇ and keeps tf and the lengths.
     let req = general();
     let m = |s: AgvState| AgvState { y: -s.y, theta: -s.theta, delta: -s.delta, delta_rate: -s.delta_rate, ..s };
-    let mirrored = AgvRequest { start: m(req.start), end: m(req.end), ..req.clone() };
-    let (a, b) = (agv::invert(&req).unwrap(), agv::invert(&mirrored).unwrap());
+    let mirrored = Request { start: m(req.start), end: m(req.end), ..req.clone() };
+    let (a, b) = (agv::plan(&req).unwrap(), agv::plan(&mirrored).unwrap());
     near(b.tf(), a.tf(), 1e-9 * a.tf());
     near(b.forward_length(), a.forward_length(), 1e-10);
     for i in 0..=20 {
@@ -276,7 +276,7 @@ fn random_requests_never_panic_and_meet_the_invariants() {
         let (x1, y1) = (rng.gen_range(5.0..25.0), rng.gen_range(-10.0..10.0));
         let end = state(&mut rng, x1, y1, true);
         let d = (end.x - start.x).hypot(end.y - start.y);
-        let req = AgvRequest {
+        let req = Request {
             start,
             end,
             wheelbase: rng.gen_range(0.5..3.0),
@@ -286,7 +286,7 @@ fn random_requests_never_panic_and_meet_the_invariants() {
             eta: vec![d * rng.gen_range(0.5..1.5), d * rng.gen_range(0.5..1.5)],
             rest_dkappa: [rng.gen_range(-0.1..0.1), rng.gen_range(-0.1..0.1)],
         };
-        match agv::invert(&req) {
+        match agv::plan(&req) {
             Ok(inv) => {
                 ok += 1;
                 let (a, b) = (inv.state_at(0.0), inv.state_at(inv.tf()));
@@ -319,13 +319,13 @@ fn random_requests_never_panic_and_meet_the_invariants() {
 
 #[test]
 fn bad_input_gives_a_clear_error() {
-    let base = AgvRequest::thesis_example();
-    let with = |f: &dyn Fn(&mut AgvRequest)| {
+    let base = Request::thesis_example();
+    let with = |f: &dyn Fn(&mut Request)| {
         let mut r = base.clone();
         f(&mut r);
         r
     };
-    let cases: Vec<(AgvRequest, &str)> = vec![
+    let cases: Vec<(Request, &str)> = vec![
         (with(&|r| r.wheelbase = 0.0), "wheelbase must be > 0 (got 0)"),
         (with(&|r| r.wheelbase = f64::NAN), "wheelbase must be finite (got NaN)"),
         (with(&|r| r.v_max = -1.0), "vMax must be > 0 (got -1)"),
@@ -345,7 +345,7 @@ fn bad_input_gives_a_clear_error() {
         (with(&|r| r.v_max = 3e-282), "start.v must be in [0, vMax] = [0, 3e-282] (got 1): the AGV does not reverse"),
     ];
     for (req, want) in cases {
-        let e = agv::invert(&req).expect_err(want);
+        let e = agv::plan(&req).expect_err(want);
         assert_eq!(e.kind(), ErrorKind::InvalidInput, "{want}");
         assert!(e.message().contains(want), "message {:?} should contain {want:?}", e.message());
     }
@@ -359,7 +359,7 @@ fn bad_input_gives_a_clear_error() {
 fn infeasible_speed_plan_is_explained() {
     // Arriving at 2 m/s with zero acceleration from 0 over a path this short needs more
     // acceleration than aMax allows within the jerk bound: no profile exists.
-    let req = AgvRequest {
+    let req = Request {
         start: AgvState::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
         end: AgvState::new(1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 0.0),
         wheelbase: 1.0,
@@ -369,7 +369,7 @@ fn infeasible_speed_plan_is_explained() {
         eta: vec![1.0, 1.0],
         rest_dkappa: [0.0, 0.0],
     };
-    let e = agv::invert(&req).expect_err("too short to reach 2 m/s");
+    let e = agv::plan(&req).expect_err("too short to reach 2 m/s");
     assert_eq!(e.kind(), ErrorKind::Infeasible);
     assert!(e.message().starts_with("no speed profile along the forward path (length sf = 1.0000 m): "), "{}", e.message());
     // The speed planner's names are this problem's: its vf is end.v.
@@ -387,13 +387,13 @@ fn extreme_steering_rates_end_at_the_requested_state_or_fail() {
     let mut ok = 0;
     for which in [0, 1] {
         for rate in [1e3, 1e4, 1e5, 1e6, 1e7, -1e5, 1e9] {
-            let mut req = AgvRequest::thesis_example();
+            let mut req = Request::thesis_example();
             if which == 0 {
                 req.start.delta_rate = rate;
             } else {
                 req.end.delta_rate = rate;
             }
-            match agv::invert(&req) {
+            match agv::plan(&req) {
                 Ok(inv) => {
                     ok += 1;
                     inv.verify().expect("verified");
@@ -424,14 +424,14 @@ fn wrap(a: f64) -> f64 {
 #[test]
 fn extreme_inputs_never_panic() {
     let base = general();
-    let with = |f: &dyn Fn(&mut AgvRequest)| {
+    let with = |f: &dyn Fn(&mut Request)| {
         let mut r = base.clone();
         f(&mut r);
         r
     };
     let cases = [
         // The same pose at both ends (η = chord heuristic would be 1e-3 m: a tiny loop).
-        with(&|r| { r.end = AgvState { theta: r.start.theta, ..r.start }; r.eta = AgvRequest::chord_eta(&r.start, &r.end) }),
+        with(&|r| { r.end = AgvState { theta: r.start.theta, ..r.start }; r.eta = Request::chord_eta(&r.start, &r.end) }),
         with(&|r| { r.start.delta = std::f64::consts::FRAC_PI_2 - 1e-6; r.end.delta = -(std::f64::consts::FRAC_PI_2 - 1e-6) }),
         with(&|r| r.wheelbase = 1e-9),
         with(&|r| r.wheelbase = 1e6),
@@ -443,7 +443,7 @@ fn extreme_inputs_never_panic() {
         with(&|r| r.eta = vec![13.0, 12.0, 1e3, -1e3, 1e4, -1e4]),
     ];
     for req in &cases {
-        match agv::invert(req) {
+        match agv::plan(req) {
             Ok(inv) => {
                 // Whatever was accepted samples to finite numbers and meets the end pose.
                 let s = inv.sample(50).unwrap();
@@ -472,7 +472,7 @@ fn curvature_derivative_is_free_at_standstill() {
     req.start = AgvState { v: 0.0, a: 0.0, delta_rate: 0.0, ..req.start };
     let mut bent = req.clone();
     bent.rest_dkappa = [0.05, 0.7];
-    let (a, b) = (agv::invert(&req).unwrap(), agv::invert(&bent).unwrap());
+    let (a, b) = (agv::plan(&req).unwrap(), agv::plan(&bent).unwrap());
     near(a.rear().at_u(0.0).dkappa, 0.0, 1e-12);
     near(b.rear().at_u(0.0).dkappa, 0.05, 1e-9);
     assert!((a.forward_length() - b.forward_length()).abs() > 1e-6);

@@ -7,8 +7,8 @@
 use std::f64::consts::{PI, TAU};
 
 use kinolab::dubins::{
-    self, all_words, plan_airplane, prescribed_length, short_ccc_tpq, shortest, verify_airplane,
-    verify_chain, verify_dubins, word_tpq, AirplanePath, AirplaneRequest, HelixStyle, MediumMode,
+    self, airplane, all_words, prescribed_length, short_ccc_tpq, shortest, verify_airplane,
+    verify_chain, verify_dubins, word_tpq, HelixStyle, MediumMode,
     Method, Pose3, Regime, Segment, SegmentKind, Word, WordParams,
 };
 use kinolab::error::ErrorKind;
@@ -97,8 +97,8 @@ macro_rules! assert_close {
     }};
 }
 
-fn req(goal: Pose3) -> AirplaneRequest {
-    AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), goal, 1.0, 1.0, 1.0)
+fn req(goal: Pose3) -> airplane::Request {
+    airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), goal, 1.0, 1.0, 1.0)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -337,7 +337,7 @@ fn spec_normalised_cases() {
                 let mut r = req(Pose3::new(x, y, z, th));
                 r.helix = helix;
                 r.medium = medium;
-                let p = plan_airplane(&r).unwrap();
+                let p = airplane::plan(&r).unwrap();
                 let c = i + 1;
                 assert_eq!(p.regime, regime, "case {c}");
                 assert_close!(p.duration, t, 1e-6, "case {c}");
@@ -347,12 +347,12 @@ fn spec_normalised_cases() {
         }
     }
     // case 13: the gap is (2π/3, 2 + 2π); case 14: L₂ is the long LRL L2.2935 R4.5871 L2.2935
-    let p = plan_airplane(&req(Pose3::new(2.0, 0.0, 3.0, 0.0))).unwrap();
+    let p = airplane::plan(&req(Pose3::new(2.0, 0.0, 3.0, 0.0))).unwrap();
     let g = p.gap.unwrap();
     assert_close!(g.l_max, TAU / 3.0, 1e-9);
     assert_close!(g.l2, 2.0 + TAU, 1e-9);
     assert_eq!(p.method, Method::GapLoop);
-    let p = plan_airplane(&req(Pose3::new(3.0, 0.0, 5.0, 0.0))).unwrap();
+    let p = airplane::plan(&req(Pose3::new(3.0, 0.0, 5.0, 0.0))).unwrap();
     assert_eq!(p.method, Method::GapWord(Word::LRL));
     for (s, e) in p.segments.iter().zip([2.2935, 4.5871, 2.2935]) {
         assert_close!(s.length, e, 1e-4);
@@ -370,14 +370,14 @@ fn spec_helix_cases() {
     ];
     for (g, r_paper, k, r_owen) in cases {
         let mut q = req(g);
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         assert_eq!(p.method, Method::HelixSingle);
         assert_eq!(p.helix_turns, 1);
         assert_close!(p.helix_radius.unwrap(), r_paper, 1e-6);
         let helix = p.segments.last().unwrap();
         assert_close!(helix.length, TAU * r_paper, 1e-5);
         q.helix = HelixStyle::Owen;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         assert_eq!(p.method, Method::HelixOwen);
         assert_eq!(p.helix_turns, k);
         assert_close!(p.helix_radius.unwrap(), r_owen, 1e-6);
@@ -385,7 +385,7 @@ fn spec_helix_cases() {
         assert_close!(p.segments[0].length, TAU * k as f64 * r_owen, 1e-5);
         // descending: the helix is last
         q.goal.z = -g.z;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         assert_close!(p.segments.last().unwrap().length, TAU * k as f64 * r_owen, 1e-5);
         assert!(p.climb < 0.0);
     }
@@ -396,13 +396,13 @@ fn spec_medium_sample_solutions() {
     let plan = |g: Pose3, m: MediumMode| {
         let mut q = req(g);
         q.medium = m;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         verify_airplane(&q, &p).unwrap();
         let (pe, he) = pose_err(end_rot(q.start.planar(), &p.segments), q.goal.planar());
         assert!(pe < 1e-9 && he < 1e-9);
         p
     };
-    let lens = |p: &AirplanePath| p.segments.iter().map(|s| s.length).collect::<Vec<_>>();
+    let lens = |p: &airplane::Plan| p.segments.iter().map(|s| s.length).collect::<Vec<_>>();
     // case 2, first found: F1-L φ = 2.0852: L2.0852 R2.0725 S1.2841 L1.5582, ∫κ² 5.7159
     let p = plan(Pose3::new(4.0, 4.0, 7.0, PI / 2.0), MediumMode::First);
     assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
@@ -440,8 +440,8 @@ fn spec_medium_sample_solutions() {
 #[test]
 fn spec_dimensional_scaling_example() {
     // §4.2: case 13 with ρ = 50 m, v = 20 m/s, w = 4 m/s: z = 30 m, T = 20.7080 s.
-    let r = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(100.0, 0.0, 30.0, 0.0), 50.0, 20.0, 4.0);
-    let p = plan_airplane(&r).unwrap();
+    let r = airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(100.0, 0.0, 30.0, 0.0), 50.0, 20.0, 4.0);
+    let p = airplane::plan(&r).unwrap();
     assert_eq!(p.regime, Regime::MediumGap);
     assert_close!(p.duration, 20.7080, 1e-4);
 }
@@ -454,7 +454,7 @@ fn spec_gap_law_straight_ahead() {
     let table = [(1.0, 1.010721, 7.283185), (2.0, 2.094395, 8.283185), (3.0, 3.392248, 9.174122), (3.9, 5.386884, 7.179486)];
     for (d, lmax, l2) in table {
         assert_close!(4.0 * (d / 4.0f64).asin(), lmax, 1e-6);
-        let plan = |z: f64| plan_airplane(&req(Pose3::new(d, 0.0, z, 0.0))).unwrap();
+        let plan = |z: f64| airplane::plan(&req(Pose3::new(d, 0.0, z, 0.0))).unwrap();
         // inside the gap (several heights): medium-gap, T = L₂, climb unsaturated
         for f in [0.02, 0.3, 0.6, 0.98] {
             let z = lmax + f * (l2 - lmax);
@@ -476,7 +476,7 @@ fn spec_gap_law_straight_ahead() {
     // d ≥ 4: no gap anywhere in the medium range
     for i in 1..60 {
         let z = 4.5 + TAU * i as f64 / 60.0;
-        let p = plan_airplane(&req(Pose3::new(4.5, 0.0, z, 0.0))).unwrap();
+        let p = airplane::plan(&req(Pose3::new(4.5, 0.0, z, 0.0))).unwrap();
         assert_eq!(p.regime, Regime::Medium, "z={z}");
     }
 }
@@ -486,7 +486,7 @@ fn spec_staircase_d2_monotone() {
     let mut prev = 0.0;
     for i in 0..=240 {
         let z = 12.0 * i as f64 / 240.0;
-        let t = plan_airplane(&req(Pose3::new(2.0, 0.0, z, 0.0))).unwrap().duration;
+        let t = airplane::plan(&req(Pose3::new(2.0, 0.0, z, 0.0))).unwrap().duration;
         let expect = if z <= 2.0 {
             2.0
         } else if z <= 2.094395 {
@@ -500,7 +500,7 @@ fn spec_staircase_d2_monotone() {
         assert!(t >= prev - 1e-12);
         prev = t;
         // symmetric in the sign of Δz
-        let tn = plan_airplane(&req(Pose3::new(2.0, 0.0, -z, 0.0))).unwrap().duration;
+        let tn = airplane::plan(&req(Pose3::new(2.0, 0.0, -z, 0.0))).unwrap().duration;
         assert_close!(tn, t, 1e-9);
     }
 }
@@ -541,8 +541,8 @@ fn spec_beard_cases() {
         let c = i + 1;
         let start = Pose3::new(a[0], -a[1], -a[2], -a[3].to_radians());
         let goal = Pose3::new(b[0], -b[1], -b[2], -b[3].to_radians());
-        let mut q = AirplaneRequest::new(start, goal, 40.0, 1.0, smax);
-        let p = plan_airplane(&q).unwrap();
+        let mut q = airplane::Request::new(start, goal, 40.0, 1.0, smax);
+        let p = airplane::plan(&q).unwrap();
         assert_close!(p.shortest_length, *delta, 1e-3, "case {c}");
         // Cases 2, 3, 6, 7 are symmetric: RLR and LRL tie exactly (as do LSL and RSR), and the
         // fixed tie-break order picks RLR. Check that the spec's word is *a* shortest word.
@@ -565,7 +565,7 @@ fn spec_beard_cases() {
         if *regime == High {
             assert_close!(p.helix_radius.unwrap(), *r_paper, 1e-3, "case {c}");
             q.helix = HelixStyle::Owen;
-            let p = plan_airplane(&q).unwrap();
+            let p = airplane::plan(&q).unwrap();
             assert_eq!(p.method, Method::HelixOwen, "case {c}");
             assert_eq!(p.helix_turns, *k, "case {c}");
             assert_close!(p.helix_radius.unwrap(), *r_owen, 1e-3, "case {c}");
@@ -576,7 +576,7 @@ fn spec_beard_cases() {
 // ---------------------------------------------------------------------------------------------
 // Random airplane queries.
 
-fn random_request(rng: &mut SmallRng) -> AirplaneRequest {
+fn random_request(rng: &mut SmallRng) -> airplane::Request {
     let rho = 10f64.powf(rng.gen_range(-1.0..2.0));
     let v = rng.gen_range(5.0..40.0);
     let w = rng.gen_range(0.5..10.0);
@@ -591,7 +591,7 @@ fn random_request(rng: &mut SmallRng) -> AirplaneRequest {
     let lim = if up { w } else { sink.unwrap_or(w) };
     let dz = hreq * lim / v * if up { 1.0 } else { -1.0 };
     let z0 = rng.gen_range(-100.0..100.0);
-    AirplaneRequest {
+    airplane::Request {
         start: Pose3::new(s.x, s.y, z0, s.theta),
         goal: Pose3::new(g.x, g.y, z0 + dz, g.theta),
         radius: rho,
@@ -605,7 +605,7 @@ fn random_request(rng: &mut SmallRng) -> AirplaneRequest {
     }
 }
 
-fn check_random(q: &AirplaneRequest, p: &AirplanePath) {
+fn check_random(q: &airplane::Request, p: &airplane::Plan) {
     verify_airplane(q, p).unwrap_or_else(|e| panic!("{q:?}: {e}"));
     let delta = shortest(q.start.planar(), q.goal.planar(), q.radius).unwrap().length();
     let h = (q.goal.z - q.start.z).abs() * q.speed / q.rate_limit();
@@ -638,7 +638,7 @@ fn random_airplane_queries_1e5() {
     let mut owen = 0usize;
     for _ in 0..100_000 {
         let q = random_request(&mut rng);
-        let p = plan_airplane(&q).unwrap_or_else(|e| panic!("{q:?}: {e}"));
+        let p = airplane::plan(&q).unwrap_or_else(|e| panic!("{q:?}: {e}"));
         check_random(&q, &p);
         counts[p.regime as usize] += 1;
         if p.method == Method::HelixOwen {
@@ -657,9 +657,9 @@ fn random_airplane_queries_smoothest() {
     let mut rng = SmallRng::seed_from_u64(6);
     for _ in 0..5_000 {
         let mut q = random_request(&mut rng);
-        let fast = plan_airplane(&q).unwrap();
+        let fast = airplane::plan(&q).unwrap();
         q.medium = MediumMode::Smoothest;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         check_random(&q, &p);
         assert_eq!(p.regime, fast.regime);
         // the smoothest candidate bends no more than the first one found
@@ -683,13 +683,13 @@ fn invariants_reversal_rotation_scaling() {
     for _ in 0..400 {
         let mut q = random_request(&mut rng);
         q.sink_rate = None;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         // reversal: rev(x,y,z,θ) = (x,y,z,θ+π), B → A
         let rev = |a: Pose3| Pose3::new(a.x, a.y, a.z, a.theta + PI);
         let mut r = q;
         r.start = rev(q.goal);
         r.goal = rev(q.start);
-        let pr = plan_airplane(&r).unwrap();
+        let pr = airplane::plan(&r).unwrap();
         assert_close!(pr.duration, p.duration, 1e-6 * p.duration.max(1.0));
         // rigid motion: rotate by ψ about the origin, translate, shift z
         let psi: f64 = rng.gen_range(-PI..PI);
@@ -698,15 +698,15 @@ fn invariants_reversal_rotation_scaling() {
         let mut m = q;
         m.start = tf(q.start);
         m.goal = tf(q.goal);
-        let pm = plan_airplane(&m).unwrap();
+        let pm = airplane::plan(&m).unwrap();
         assert_close!(pm.duration, p.duration, 1e-6 * p.duration.max(1.0));
         // scaling: T(ρ, v, w; q) = (ρ/v)·T(1, 1, 1; q̃)
         let rho = q.radius;
         let n = |a: Pose3| Pose3::new(a.x / rho, a.y / rho, a.z * q.speed / (q.climb_rate * rho), a.theta);
-        let mut u = AirplaneRequest::new(n(q.start), n(q.goal), 1.0, 1.0, 1.0);
+        let mut u = airplane::Request::new(n(q.start), n(q.goal), 1.0, 1.0, 1.0);
         u.helix = q.helix;
         u.medium = q.medium;
-        let pu = plan_airplane(&u).unwrap();
+        let pu = airplane::plan(&u).unwrap();
         assert_close!(pu.duration * rho / q.speed, p.duration, 1e-6 * p.duration.max(1.0));
         // gap regime survives every transformation (same planar geometry)
         if p.regime == Regime::MediumGap || pr.regime == Regime::MediumGap {
@@ -737,10 +737,10 @@ fn bad_input_messages() {
     assert_eq!(err_msg(prescribed_length(a, b, 1.0, -2.0)).1, "length must be >= 0 (got -2)");
 
     let base = req(Pose3::new(3.0, 1.0, 2.0, 0.0));
-    let bad = |f: &dyn Fn(&mut AirplaneRequest)| {
+    let bad = |f: &dyn Fn(&mut airplane::Request)| {
         let mut q = base;
         f(&mut q);
-        err_msg(plan_airplane(&q))
+        err_msg(airplane::plan(&q))
     };
     assert_eq!(bad(&|q| q.climb_rate = 0.0).1, "climb rate must be > 0 (got 0)");
     assert_eq!(bad(&|q| q.climb_rate = f64::NAN).1, "climb rate must be finite (got NaN)");
@@ -756,9 +756,9 @@ fn bad_input_messages() {
     // a sink rate only matters when descending
     let mut q = base;
     q.sink_rate = Some(0.01);
-    assert!(plan_airplane(&q).is_ok());
+    assert!(airplane::plan(&q).is_ok());
     q.goal.z = -2.0;
-    let p = plan_airplane(&q).unwrap();
+    let p = airplane::plan(&q).unwrap();
     assert!(p.climb >= -0.01 * (1.0 + 1e-12));
     assert_eq!(p.regime, Regime::High);
     // fixed-wing airspeed
@@ -769,22 +769,22 @@ fn bad_input_messages() {
 fn degenerate_inputs_do_not_panic() {
     let o = Pose3::new(0.0, 0.0, 0.0, 0.0);
     // identical poses
-    let p = plan_airplane(&req(o)).unwrap();
+    let p = airplane::plan(&req(o)).unwrap();
     assert_eq!(p.duration, 0.0);
     assert_eq!(p.regime, Regime::Low);
     assert_eq!(p.sample(10).trajectory.x.len(), 10);
     // same planar pose, tiny altitude change: one unit circle
-    let p = plan_airplane(&req(Pose3::new(0.0, 0.0, 1e-9, 0.0))).unwrap();
+    let p = airplane::plan(&req(Pose3::new(0.0, 0.0, 1e-9, 0.0))).unwrap();
     assert_eq!(p.regime, Regime::MediumGap);
     assert_close!(p.ground_length, TAU, 1e-12);
     // headings differing by 2πk are the same pose
-    let p = plan_airplane(&req(Pose3::new(0.0, 0.0, 0.0, 4.0 * TAU))).unwrap();
+    let p = airplane::plan(&req(Pose3::new(0.0, 0.0, 0.0, 4.0 * TAU))).unwrap();
     assert_close!(p.ground_length, 0.0, 1e-9);
     // extreme but accepted sizes
     let mut rng = SmallRng::seed_from_u64(8);
     for _ in 0..300 {
         let s = 10f64.powf(rng.gen_range(-6.0..8.0));
-        let mut q = AirplaneRequest::new(
+        let mut q = airplane::Request::new(
             Pose3::new(rng.gen_range(-1.0..1.0) * s, rng.gen_range(-1.0..1.0) * s, 0.0, rng.gen_range(-10.0..10.0)),
             Pose3::new(rng.gen_range(-1.0..1.0) * s, rng.gen_range(-1.0..1.0) * s, rng.gen_range(-1.0..1.0) * s, 1.0),
             s * 10f64.powf(rng.gen_range(-2.0..1.0)),
@@ -792,7 +792,7 @@ fn degenerate_inputs_do_not_panic() {
             10f64.powf(rng.gen_range(-3.0..3.0)),
         );
         q.helix = HelixStyle::Owen;
-        match plan_airplane(&q) {
+        match airplane::plan(&q) {
             Ok(p) => verify_airplane(&q, &p).unwrap(),
             Err(e) => assert_eq!(e.kind(), ErrorKind::InvalidInput, "{q:?}: {e}"),
         }
@@ -804,11 +804,11 @@ fn degenerate_inputs_do_not_panic() {
 fn medium_prefer_keeps_the_previous_family() {
     // spec §4.2 case 2: the smoothest exact path is an F4 path; F1-L also reaches h exactly.
     let g = Pose3::new(4.0, 4.0, 7.0, PI / 2.0);
-    let smooth = plan_airplane(&req(g)).unwrap();
+    let smooth = airplane::plan(&req(g)).unwrap();
     assert!(matches!(smooth.method, Method::Prescribed(dubins::Family::F4 { .. })));
     let mut q = req(g);
     q.prefer = Some("F1-L".parse().unwrap());
-    let p = plan_airplane(&q).unwrap();
+    let p = airplane::plan(&q).unwrap();
     verify_airplane(&q, &p).unwrap();
     assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
     assert_close!(p.ground_length, 7.0, 1e-9);
@@ -816,21 +816,21 @@ fn medium_prefer_keeps_the_previous_family() {
     assert!(p.bending > smooth.bending);
     // A preferred family without an exact candidate falls back to the smoothest one.
     q.prefer = Some(dubins::Family::Loop);
-    assert_eq!(plan_airplane(&q).unwrap(), smooth);
+    assert_eq!(airplane::plan(&q).unwrap(), smooth);
     // Outside the medium case the preference is ignored.
     let mut lo = req(Pose3::new(4.0, 4.0, 3.0, PI / 2.0));
     lo.prefer = Some(dubins::Family::F3);
-    assert_eq!(plan_airplane(&lo).unwrap().method, Method::Shortest);
+    assert_eq!(airplane::plan(&lo).unwrap().method, Method::Shortest);
     // Warm start: dragging the altitude from 7 to 7.3 in small steps keeps F1-L, each step
     // starting from the previous parameter; the result equals a cold F1-L query's length.
     let mut q = req(g);
     q.prefer = Some(dubins::Family::F1L);
-    let mut prev = plan_airplane(&q).unwrap();
+    let mut prev = airplane::plan(&q).unwrap();
     assert_close!(prev.family_parameter.unwrap(), 2.0852, 1e-4);
     for i in 1..=30 {
         q.goal.z = 7.0 + 0.01 * f64::from(i);
         q.warm_start = prev.family_parameter;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         verify_airplane(&q, &p).unwrap();
         assert_eq!(p.method, Method::Prescribed(dubins::Family::F1L));
         assert_close!(p.ground_length, q.goal.z, 1e-9);
@@ -840,11 +840,11 @@ fn medium_prefer_keeps_the_previous_family() {
     }
     // A warm start outside the family's domain, or for a family without a solution, falls back.
     q.warm_start = Some(-5.0);
-    assert_eq!(plan_airplane(&q).unwrap().method, Method::Prescribed(dubins::Family::F1L));
+    assert_eq!(airplane::plan(&q).unwrap().method, Method::Prescribed(dubins::Family::F1L));
     q.prefer = Some(dubins::Family::Loop);
     q.warm_start = Some(1.0);
     q.goal.z = 7.0;
-    assert_eq!(plan_airplane(&q).unwrap(), smooth);
+    assert_eq!(airplane::plan(&q).unwrap(), smooth);
     // Labels round-trip; unknown labels are explained.
     for f in ["shortest", "F1-L", "F1-R", "F2-L", "F2-R", "F3", "F4-LRL+", "F4-RLR-", "loop"] {
         assert_eq!(f.parse::<dubins::Family>().unwrap().label(), f);
@@ -862,15 +862,15 @@ fn warm_start_random_matches_cold_queries() {
     for _ in 0..3000 {
         let mut q = random_request(&mut rng);
         q.medium = MediumMode::Smoothest;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         let Method::Prescribed(fam) = p.method else { continue };
         medium += 1;
         let step = rng.gen_range(-0.02..0.02) * q.radius * q.rate_limit() / q.speed;
         q.goal.z += step;
-        let cold = plan_airplane(&q).unwrap();
+        let cold = airplane::plan(&q).unwrap();
         q.prefer = Some(fam);
         q.warm_start = p.family_parameter;
-        let warm = plan_airplane(&q).unwrap();
+        let warm = airplane::plan(&q).unwrap();
         verify_airplane(&q, &warm).unwrap();
         assert_eq!(warm.regime, cold.regime, "{q:?}");
         // both are exact to the prescribed-length tolerance 1e-9·max(ℓ, ρ) (never shorter)
@@ -890,7 +890,7 @@ fn gap_prefers_the_loop_on_ties() {
     // Goal 2ρ straight ahead, h = 3ρ (spec §4.2 case 13, dimensional, ρ = 80 m): the loop and
     // the flat F1 family have the same length (2 + 2π)ρ; the path must be the whole loop, one
     // arc, not a pre-turn plus the rest of the loop.
-    let mut q = AirplaneRequest::new(
+    let mut q = airplane::Request::new(
         Pose3::new(0.0, 0.0, 100.0, 0.0),
         Pose3::new(160.0, 0.0, 124.0, 0.0),
         80.0,
@@ -899,7 +899,7 @@ fn gap_prefers_the_loop_on_ties() {
     );
     for helix in [HelixStyle::Single, HelixStyle::Owen] {
         q.helix = helix;
-        let p = plan_airplane(&q).unwrap();
+        let p = airplane::plan(&q).unwrap();
         assert_eq!(p.regime, Regime::MediumGap);
         assert_eq!(p.method, Method::GapLoop);
         assert_close!(p.ground_length, (2.0 + TAU) * 80.0, 1e-9);
@@ -910,8 +910,8 @@ fn gap_prefers_the_loop_on_ties() {
 #[test]
 fn issue10_tiny_airspeed_and_speed_are_rejected() {
     // `airspeed: 5e-324` gave fixedWing.duration = Infinity.
-    let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(4.0, 4.0, 3.0, std::f64::consts::FRAC_PI_2), 1.0, 1.0, 1.0);
-    let p = plan_airplane(&q).unwrap();
+    let q = airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(4.0, 4.0, 3.0, std::f64::consts::FRAC_PI_2), 1.0, 1.0, 1.0);
+    let p = airplane::plan(&q).unwrap();
     let (kind, msg) = err_msg(p.fixed_wing(5e-324));
     assert_eq!(kind, ErrorKind::InvalidInput);
     assert_eq!(msg, "airspeed must be at least 1e-9 m/s (got 5e-324)");
@@ -921,7 +921,7 @@ fn issue10_tiny_airspeed_and_speed_are_rejected() {
     // The same for the horizontal speed of the request.
     let mut q2 = q;
     q2.speed = 5e-324;
-    assert_eq!(err_msg(plan_airplane(&q2)).1, "speed must be at least 1e-9 m/s (got 5e-324)");
+    assert_eq!(err_msg(airplane::plan(&q2)).1, "speed must be at least 1e-9 m/s (got 5e-324)");
 }
 
 #[test]
@@ -935,8 +935,8 @@ fn issue10_tiny_radii_are_rejected_and_small_ones_are_exact() {
             assert_eq!(kind, ErrorKind::InvalidInput);
             assert!(msg.starts_with("radius must be at least 1e-6 m (got "), "{msg}");
             assert_eq!(err_msg(all_words(start, goal, r)).0, ErrorKind::InvalidInput);
-            let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(goal.x, goal.y, 0.0, goal.theta), r, 1.0, 1.0);
-            assert!(err_msg(plan_airplane(&q)).1.starts_with("radius must be at least"));
+            let q = airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(goal.x, goal.y, 0.0, goal.theta), r, 1.0, 1.0);
+            assert!(err_msg(airplane::plan(&q)).1.starts_with("radius must be at least"));
         }
         // The smallest accepted radius: the goal is met, every sample is finite.
         let p = shortest(start, goal, dubins::MIN_RADIUS).unwrap();
@@ -952,8 +952,8 @@ fn issue10_tiny_radii_are_rejected_and_small_ones_are_exact() {
 fn issue10_sample_counts_are_capped() {
     // 10⁶ samples took 3–12 s in wasm on a loaded machine: the cap is 10⁵.
     assert_eq!(dubins::MAX_SAMPLES, 100_000);
-    let q = AirplaneRequest::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(400.0, 300.0, 250.0, PI), 80.0, 20.0, 2.0);
-    let p = plan_airplane(&q).unwrap();
+    let q = airplane::Request::new(Pose3::new(0.0, 0.0, 0.0, 0.0), Pose3::new(400.0, 300.0, 250.0, PI), 80.0, 20.0, 2.0);
+    let p = airplane::plan(&q).unwrap();
     assert_eq!(p.sample(10_000_000).trajectory.t.len(), dubins::MAX_SAMPLES);
 }
 

@@ -3,7 +3,7 @@
 
 use kinolab::eta::EtaSpline;
 use kinolab::geometry::{wrap_angle, DVec2};
-use kinolab::parking::{self, maneuver, presets, Car, Config, GoalMode, Maneuver, Pattern, Request, WarmStart};
+use kinolab::parking::{self, maneuver, presets, Car, Config, GoalMode, Plan, Pattern, Request, WarmStart};
 use kinolab::{ErrorKind, Path};
 use std::collections::HashMap;
 use std::f64::consts::PI;
@@ -13,8 +13,8 @@ use std::sync::OnceLock;
 mod reference;
 
 /// Each preset planned once (cold search), shared by the tests.
-fn solved() -> &'static HashMap<&'static str, (Request, Maneuver)> {
-    static CELL: OnceLock<HashMap<&'static str, (Request, Maneuver)>> = OnceLock::new();
+fn solved() -> &'static HashMap<&'static str, (Request, Plan)> {
+    static CELL: OnceLock<HashMap<&'static str, (Request, Plan)>> = OnceLock::new();
     CELL.get_or_init(|| {
         presets::all()
             .into_iter()

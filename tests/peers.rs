@@ -4,7 +4,7 @@
 //! first inputs of every set by default; all 20,000 with `KINOLAB_LONG=1`.
 
 use kinolab::dubins::shortest;
-use kinolab::velocity::{self, optimum, Kin, VelocityRequest};
+use kinolab::velocity::{self, optimum, Kin, Request};
 
 #[path = "../benches/common/peer_inputs.rs"]
 mod peer_inputs;
@@ -24,7 +24,7 @@ fn sample_size() -> usize {
     }
 }
 
-fn check_velocity_set(name: &str, set: &[VelocityRequest]) {
+fn check_velocity_set(name: &str, set: &[Request]) {
     let mut peer = Ruckig1::new();
     let mut worst = (0.0, 0);
     for (i, r) in set.iter().enumerate() {

@@ -262,18 +262,18 @@ fn backward_inversion_retraces_the_forward_path() {
 #[test]
 fn plan_evaluates_or_optimises() {
     let problem = ThesisProblem::P286.problem();
-    let eval = plan(&PlanRequest { problem, optimize: false, params: Some(ThesisProblem::P286.reported()), samples: 300, settings: None }).unwrap();
+    let eval = plan(&Request { problem, optimize: false, params: Some(ThesisProblem::P286.reported()), samples: 300, settings: None }).unwrap();
     assert!(eval.report.is_none());
     assert_eq!(eval.samples.s.len(), 300);
     assert_near("delta_max", eval.evaluation.delta_max, 0.7314, 1e-4);
     assert_near("start kappa", eval.start.kappa, -0.25, 1e-15);
     assert_near("last s", *eval.samples.s.last().unwrap(), eval.evaluation.length, 1e-12);
-    let opt = plan(&PlanRequest { problem, optimize: true, params: None, samples: 300, settings: None }).unwrap();
+    let opt = plan(&Request { problem, optimize: true, params: None, samples: 300, settings: None }).unwrap();
     let r = opt.report.unwrap();
     assert!(opt.evaluation.delta_max < 0.7300 && r.converged && r.runs >= 2, "{r:?}");
     // Without params and without optimising: the naive start η = (d, d), κ̈ = 0, which gives
     // the base case of the shape families only when η = 10 (spec §6.2): check that instead.
-    let base = plan(&PlanRequest { problem, optimize: false, params: Some(Params::simple(0.0, 0.0, 10.0, 10.0)), samples: 2001, settings: None }).unwrap();
+    let base = plan(&Request { problem, optimize: false, params: Some(Params::simple(0.0, 0.0, 10.0, 10.0)), samples: 2001, settings: None }).unwrap();
     assert_near("base s_f", base.evaluation.length, 19.50, 0.005);
     assert_near("base δ_max", base.evaluation.delta_max, 1.407, 0.0005);
     let ymax = base.samples.y.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
@@ -326,7 +326,7 @@ fn bad_input_gives_clear_errors() {
     for (q, want) in &cases {
         let m = msg(q.validate());
         assert!(m.contains(want), "message {m:?} should contain {want:?}");
-        let m2 = msg(plan(&PlanRequest { problem: *q, optimize: true, params: None, samples: 10, settings: None }));
+        let m2 = msg(plan(&Request { problem: *q, optimize: true, params: None, samples: 10, settings: None }));
         assert_eq!(m, m2);
     }
     // Parameters.
@@ -360,7 +360,7 @@ fn bad_input_gives_clear_errors() {
     assert!(err.to_string().starts_with("the trailer path turns too sharply near s = "), "{err}");
     let fine = TrailerProblem { truck: Truck { d0: 3.0, d1: 4.0 }, ..sharp };
     assert!(fine.evaluate(&Params::simple(0.0, 0.0, 1.5, 1.5), 1000).is_ok());
-    assert_eq!(msg(plan(&PlanRequest { problem: ok, optimize: false, params: Some(p), samples: 1, settings: None })), "samples must be between 2 and 100000 (got 1)");
+    assert_eq!(msg(plan(&Request { problem: ok, optimize: false, params: Some(p), samples: 1, settings: None })), "samples must be between 2 and 100000 (got 1)");
     // Simulation settings.
     let sp: EtaSpline = ok.spline(&p).unwrap();
     assert_eq!(msg(simulate(&sp, &ok.truck, Direction::Forward, -1.0, 0.01)), "duration must be > 0 (got -1)");
@@ -440,7 +440,7 @@ fn obstacle_on_the_thesis_path_is_avoided() {
     let scene = TrailerScene::new(&obstacles, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
     // The thesis optimum goes straight through it: the core and the independent check agree.
     let reported = ThesisProblem::P286.reported();
-    let blocked = plan_in(&PlanRequest { problem, optimize: false, params: Some(reported), samples: 100, settings: None }, Some(&scene)).unwrap();
+    let blocked = plan_in(&Request { problem, optimize: false, params: Some(reported), samples: 100, settings: None }, Some(&scene)).unwrap();
     let c = blocked.clearance.as_ref().unwrap();
     assert!(c.collides && c.clearance < -0.5, "clearance {}", c.clearance);
     let message = c.message().unwrap();
@@ -452,7 +452,7 @@ fn obstacle_on_the_thesis_path_is_avoided() {
 
     // Optimised among the obstacle: clear on the core's check and on the independent one with
     // 20 001 samples (50× the optimiser's 401-point grid), and still meeting the end data.
-    let opt = plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap();
+    let opt = plan_in(&Request { problem, optimize: true, params: None, samples: 300, settings: None }, Some(&scene)).unwrap();
     let c = opt.clearance.as_ref().unwrap();
     assert!(!c.collides && c.clearance > 0.05, "clearance {} ({:?})", c.clearance, c.message());
     assert_eq!(first_overlap(&problem, &opt.params, &obstacles, 20_001), None);
@@ -476,7 +476,7 @@ fn an_obstacle_off_the_path_changes_nothing() {
     let problem = ThesisProblem::P286.problem();
     let far = vec![square(40.0, 40.0, 2.0)];
     let scene = TrailerScene::new(&far, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
-    let req = PlanRequest { problem, optimize: true, params: None, samples: 200, settings: None };
+    let req = Request { problem, optimize: true, params: None, samples: 200, settings: None };
     let with = plan_in(&req, Some(&scene)).unwrap();
     let without = plan(&req).unwrap();
     assert_eq!(with.params, without.params);
@@ -493,7 +493,7 @@ fn a_pose_inside_an_obstacle_is_reported_by_name() {
     let obstacles = vec![square(40.0, 40.0, 1.0), square(0.0, 0.0, 0.8)];
     let scene = TrailerScene::new(&obstacles, BodyDims::default_for(&problem.truck), &problem.truck, 0.1).unwrap();
     let settings = Some(Settings { max_evaluations: 400, ..Settings::for_params(ParamSet::Simple) });
-    let r = plan_in(&PlanRequest { problem, optimize: true, params: None, samples: 50, settings }, Some(&scene)).unwrap();
+    let r = plan_in(&Request { problem, optimize: true, params: None, samples: 50, settings }, Some(&scene)).unwrap();
     let c = r.clearance.unwrap();
     assert!(c.collides);
     let (s, k, body) = c.first_hit.unwrap();
@@ -531,10 +531,10 @@ fn optimiser_budget_and_samples_are_bounded() {
     assert_eq!(err.kind(), ErrorKind::InvalidInput);
     assert_eq!(err.to_string(), "maxEvaluations (the optimiser budget) must be between 1 and 30000 (got 30001)");
     assert!(MAX_EVALUATIONS >= Settings::for_params(ParamSet::Full).max_evaluations);
-    let req = PlanRequest { problem, optimize: false, params: None, samples: 1_000_000, settings: None };
+    let req = Request { problem, optimize: false, params: None, samples: 1_000_000, settings: None };
     assert_eq!(plan(&req).unwrap_err().to_string(), "samples must be between 2 and 100000 (got 1000000)");
     // 1e5 samples are fine, and reach the goal.
-    let r = plan(&PlanRequest { samples: 100_000, ..req }).unwrap();
+    let r = plan(&Request { samples: 100_000, ..req }).unwrap();
     assert_eq!(r.samples.x.len(), 100_000);
     assert!((r.samples.x[99_999] - problem.goal.x).abs() < 1e-9 && (r.samples.y[99_999] - problem.goal.y).abs() < 1e-9);
 }

@@ -3,7 +3,7 @@
 #![allow(clippy::too_many_arguments, clippy::type_complexity)]
 
 use kinolab::velocity::jerk_only::{self, JerkCase};
-use kinolab::velocity::{self, propagate, Kin, Segment, VelocityRequest};
+use kinolab::velocity::{self, propagate, Kin, Segment, Request};
 use kinolab::{ErrorKind, SpeedProfile};
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
@@ -31,7 +31,7 @@ fn jerk_only_example1() {
     // The spurious quartic root tf = 3 (D = 0) is listed and rejected.
     assert!(p.candidates.iter().any(|c| c.case == JerkCase::Pjs && close(c.tf, 3.0, 1e-9) && !c.valid));
     // Fig. 1.3 shapes.
-    let prof = velocity::plan(&VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
+    let prof = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
     let at = |t: f64| prof.state_at(t);
     assert!(close(at(1.0).a, 0.5, 1e-9) && close(at(3.0).a, -0.5, 1e-9) && close(at(7.0).a, 1.5, 1e-9));
     assert!(close(at(1.0).v, 0.25, 1e-9) && close(at(2.0).v, 0.5, 1e-9) && at(4.0).v.abs() < 1e-9);
@@ -114,7 +114,7 @@ fn jerk_only_regression_table() {
         assert!(close(p.tf, tf, 1e-8), "tf = {} expected {tf}", p.tf);
         assert_eq!(p.u_m, sign * jm);
         assert!(close(p.t1, t1, 1e-7) && close(p.t2, t2, 1e-7), "{} {} vs {t1} {t2}", p.t1, p.t2);
-        let plan = velocity::plan(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)).unwrap();
+        let plan = velocity::plan(&Request::jerk_only(sf, v0, a0, vf, af, jm)).unwrap();
         let smp = plan.sample(4001);
         let mv = smp.v.iter().cloned().fold(f64::INFINITY, f64::min);
         assert!((mv - vmin).abs() < 2e-3, "min v {mv} expected {vmin}");
@@ -357,7 +357,7 @@ use kinolab::velocity::lp::{self, LpOptions, Search};
 use kinolab::velocity::Problem;
 
 fn lp_problem(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, jm: f64, am: f64, vm: f64, vmin: f64) -> Problem {
-    Problem::from_request(&VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, vmin)).unwrap()
+    Problem::from_request(&Request::bounded(sf, v0, a0, vf, af, jm, am, vm, vmin)).unwrap()
 }
 
 fn check_lp(r: &lp::LpReport, p: &Problem) {
@@ -563,7 +563,7 @@ fn jerk_only_minimal_against_the_lp() {
     let mut rng = SmallRng::seed_from_u64(99);
     for _ in 0..40 {
         let (sf, v0, a0, vf, af, jm) = random_jerk_only(&mut rng);
-        let p = Problem::from_request(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)).unwrap();
+        let p = Problem::from_request(&Request::jerk_only(sf, v0, a0, vf, af, jm)).unwrap();
         let j = jerk_only::solve_problem(&p).unwrap();
         let n = p.normalized();
         let ts = j.tf / p.time_scale() / 80.0;
@@ -645,29 +645,29 @@ fn exact_vs_lp_n200_on_random_feasible_cases() {
 
 #[test]
 fn bad_inputs_give_precise_errors() {
-    let ok = VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
-    let msg = |r: VelocityRequest| velocity::plan(&r).expect_err("must fail").message().to_string();
-    let kind = |r: VelocityRequest| velocity::plan(&r).expect_err("must fail").kind();
-    assert_eq!(msg(VelocityRequest { distance: f64::NAN, ..ok }), "distance must be finite (got NaN)");
-    assert_eq!(msg(VelocityRequest { distance: -1.0, ..ok }), "distance must be > 0 (got -1)");
-    assert_eq!(msg(VelocityRequest { j_max: 0.0, ..ok }), "jMax must be > 0 (got 0)");
-    assert_eq!(msg(VelocityRequest { a_max: Some(-1.0), ..ok }), "aMax must be > 0 (got -1)");
-    assert_eq!(msg(VelocityRequest { v_max: Some(f64::INFINITY), ..ok }), "vMax must be finite (got inf)");
-    assert_eq!(msg(VelocityRequest { v0: f64::NEG_INFINITY, ..ok }), "initial velocity v0 must be finite (got -inf)");
-    assert!(msg(VelocityRequest { af: 1e300, ..ok }).contains("final acceleration af is too large"));
-    assert!(msg(VelocityRequest { a_max: None, ..ok }).contains("vMax needs aMax"));
-    assert_eq!(msg(VelocityRequest { v_min: Some(1.0), ..ok }), "vMin must be < vMax (got vMin = 1, vMax = 0.65)");
+    let ok = Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    let msg = |r: Request| velocity::plan(&r).expect_err("must fail").message().to_string();
+    let kind = |r: Request| velocity::plan(&r).expect_err("must fail").kind();
+    assert_eq!(msg(Request { distance: f64::NAN, ..ok }), "distance must be finite (got NaN)");
+    assert_eq!(msg(Request { distance: -1.0, ..ok }), "distance must be > 0 (got -1)");
+    assert_eq!(msg(Request { j_max: 0.0, ..ok }), "jMax must be > 0 (got 0)");
+    assert_eq!(msg(Request { a_max: Some(-1.0), ..ok }), "aMax must be > 0 (got -1)");
+    assert_eq!(msg(Request { v_max: Some(f64::INFINITY), ..ok }), "vMax must be finite (got inf)");
+    assert_eq!(msg(Request { v0: f64::NEG_INFINITY, ..ok }), "initial velocity v0 must be finite (got -inf)");
+    assert!(msg(Request { af: 1e300, ..ok }).contains("final acceleration af is too large"));
+    assert!(msg(Request { a_max: None, ..ok }).contains("vMax needs aMax"));
+    assert_eq!(msg(Request { v_min: Some(1.0), ..ok }), "vMin must be < vMax (got vMin = 1, vMax = 0.65)");
     // Boundary values outside the bounds: infeasible, naming the bound.
-    assert_eq!(msg(VelocityRequest { v0: 2.0, ..ok }), "initial velocity v0 = 2 is above vMax = 0.65");
-    assert_eq!(msg(VelocityRequest { vf: -0.1, v_min: Some(0.0), ..ok }), "final velocity vf = -0.1 is below vMin = 0");
-    assert_eq!(msg(VelocityRequest { a0: 0.7, ..ok }), "initial acceleration a0 = 0.7 exceeds aMax = 0.5 in magnitude");
-    assert_eq!(kind(VelocityRequest { af: -0.6, ..ok }), ErrorKind::Infeasible);
+    assert_eq!(msg(Request { v0: 2.0, ..ok }), "initial velocity v0 = 2 is above vMax = 0.65");
+    assert_eq!(msg(Request { vf: -0.1, v_min: Some(0.0), ..ok }), "final velocity vf = -0.1 is below vMin = 0");
+    assert_eq!(msg(Request { a0: 0.7, ..ok }), "initial acceleration a0 = 0.7 exceeds aMax = 0.5 in magnitude");
+    assert_eq!(kind(Request { af: -0.6, ..ok }), ErrorKind::Infeasible);
     // LP options.
     assert_eq!(msg(ok.with_lp(None, Some(1))), "steps must be between 2 and 2000 (got 1)");
     assert_eq!(msg(ok.with_lp(Some(0.0), None)), "ts must be > 0 (got 0)");
     assert!(msg(ok.with_lp(Some(1e-6), None)).contains("ts = 0.000001 is too small") || msg(ok.with_lp(Some(1e-6), None)).contains("too small"));
     // The same boundary violation through the LP mode.
-    assert_eq!(msg(VelocityRequest { v0: 2.0, ..ok }.with_lp(None, None)), "initial velocity v0 = 2 is above vMax = 0.65");
+    assert_eq!(msg(Request { v0: 2.0, ..ok }.with_lp(None, None)), "initial velocity v0 = 2 is above vMax = 0.65");
 }
 
 #[test]
@@ -684,7 +684,7 @@ fn fuzzed_inputs_never_panic() {
         // Issue 10: a profile whose end state cannot be represented accurately (pieces of
         // ~1e6 s when |af − a0|/jMax is huge against the time scale) is a `numerical` error,
         // never a wrong answer; every returned profile reaches the target.
-        let req = VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm);
+        let req = Request::jerk_only(sf, v0, a0, vf, af, jm);
         let j = match velocity::plan(&req) {
             Ok(j) => j,
             Err(e) => {
@@ -699,7 +699,7 @@ fn fuzzed_inputs_never_panic() {
         let p = velocity::Problem::from_request(&req).unwrap();
         assert!(velocity::optimum::check_terminal(&p, &j.segments).is_ok(), "{args:?}");
         let (am, vm) = (wide(&mut rng).abs(), wide(&mut rng).abs());
-        let req = VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, if i % 2 == 0 { -vm } else { 0.0 });
+        let req = Request::bounded(sf, v0, a0, vf, af, jm, am, vm, if i % 2 == 0 { -vm } else { 0.0 });
         match velocity::plan(&req) {
             Ok(b) => {
                 ok += 1;
@@ -729,7 +729,7 @@ fn teaching_first_hit_samples_and_flags() {
     // N2 near-degenerate data are flagged; the exact single bang is not a near miss.
     assert!(jerk_only::solve(1.0 / 6.0 + 1e-6, 0.0, 0.0, 0.5, 1.0, 1.0).unwrap().ill_conditioned());
     // Samples keep the corners: Example 1 has switches at 1 and 3, each twice with both jerks.
-    let plan = velocity::plan(&VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
+    let plan = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
     let sw = plan.profile.switch_times();
     assert!(sw.len() == 2 && close(sw[0], 1.0, 1e-12) && close(sw[1], 3.0, 1e-12), "{sw:?}");
     let s = plan.profile.sample_with_knots(8); // uniform step 1: t = 0, 1, …, 7
@@ -738,7 +738,7 @@ fn teaching_first_hit_samples_and_flags() {
     assert_eq!(s.j, vec![0.5, 0.5, -0.5, -0.5, -0.5, 0.5, 0.5, 0.5, 0.5, 0.5]);
     assert!(close(s.v[3], 0.5, 1e-12) && close(s.a[2], 0.5, 1e-12) && close(s.s[9], 3.25, 1e-12));
     assert_eq!(plan.family, "PJS");
-    let b = velocity::plan(&VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
+    let b = velocity::plan(&Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
     let sw = b.profile.switch_times();
     assert_eq!(sw.len(), 6);
     let s = b.profile.sample_with_knots(300);
@@ -754,18 +754,18 @@ fn issue10_wrong_end_state_is_a_numerical_error() {
     // Returned a profile ending at s = −58 (instead of 1.4166) with only a warning. Reaching
     // af = 156301 at jMax = 0.547 takes ≥ 2.9e5 s, over which |s| grows to ~1e15 m: no f64
     // profile ends within 1e-8 of the data's scale, so it is a `numerical` error naming that.
-    let r = VelocityRequest::jerk_only(1.4165985794282738, -0.32715147361159325, 1.2545006331056356, -3.989149013068527, 156301.81397572032, 0.5472735459046436);
+    let r = Request::jerk_only(1.4165985794282738, -0.32715147361159325, 1.2545006331056356, -3.989149013068527, 156301.81397572032, 0.5472735459046436);
     let e = velocity::plan(&r).expect_err("must not return a wrong profile");
     assert_eq!(e.kind(), ErrorKind::Numerical);
     assert!(e.message().contains("badly conditioned") && e.message().contains("misses the target by"), "{e}");
     assert!(velocity::optimum(&r).is_err() && jerk_only::solve(r.distance, r.v0, r.a0, r.vf, r.af, r.j_max).is_err());
     // jMax = 5e-7 with the Example 1 data ended at s = 3.2461: the pieces last ~1e7 s at
     // ~1e7 m/s, so one ulp of a duration moves the end by ~1e-2 m: not representable either.
-    let r = VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-7);
+    let r = Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-7);
     let e = velocity::plan(&r).expect_err("must not return a wrong profile");
     assert_eq!(e.kind(), ErrorKind::Numerical);
     // A thousand times the jerk is well conditioned and exact.
-    let p = velocity::plan(&VelocityRequest::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-4)).unwrap();
+    let p = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 5e-4)).unwrap();
     let end = end_of(0.0, 0.0, &p.segments);
     assert!((end.s - 3.25).abs() < 1e-8 && (end.v - 2.25).abs() < 1e-9 && (end.a - 1.5).abs() < 1e-12, "{end:?}");
 }
@@ -780,10 +780,10 @@ fn issue10_every_returned_profile_reaches_its_target() {
     for i in 0..4000 {
         let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
         let req = if i % 2 == 0 {
-            VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)
+            Request::jerk_only(sf, v0, a0, vf, af, jm)
         } else {
             let (am, vm) = (wide(&mut rng).abs().max(a0.abs()).max(af.abs()), wide(&mut rng).abs().max(v0.abs()).max(vf.abs()));
-            VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, -vm)
+            Request::bounded(sf, v0, a0, vf, af, jm, am, vm, -vm)
         };
         match velocity::plan(&req) {
             Ok(p) => {
@@ -806,7 +806,7 @@ fn issue10_every_returned_profile_reaches_its_target() {
 
 #[test]
 fn issue10_lp_steps_are_limited_and_budgeted() {
-    let ok = VelocityRequest::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
+    let ok = Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65);
     // steps: 20000 (documented before, > 40 s in Chromium) is now outside the range.
     let e = velocity::plan(&ok.with_lp(None, Some(20_000))).unwrap_err();
     assert_eq!(e.message(), "steps must be between 2 and 2000 (got 20000)");
@@ -819,7 +819,7 @@ fn issue10_lp_steps_are_limited_and_budgeted() {
     assert!(r.tf >= 5.376923 && r.tf < 5.376923 * (1.0 + 2e-5), "{}", r.tf);
     // Without a feasible horizon within the budget: a clear error. With the fixed-Ts search at
     // Ts = 0.002 the AGV example needs k ≥ 5000 > 2000 steps: rejected up front.
-    let agv = VelocityRequest::bounded(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0);
+    let agv = Request::bounded(19.117523, 1.0, -1.0, 3.0, 0.0, 0.5, 1.0, 3.0, 0.0);
     let e = velocity::plan(&agv.with_lp(Some(0.002), None)).unwrap_err();
     assert!(e.message().contains("too small for this problem") && e.message().contains("the limit is 2000"), "{e}");
     // At Ts = 0.01 (k* = 1066 natively, tests above) the gallop 991, 992, 994, … spends the
@@ -869,7 +869,7 @@ fn issue10_returned_profiles_end_on_target_in_user_units() {
     let (mut ok, mut numerical) = (0, 0);
     for _ in 0..3000 {
         let (sf, v0, a0, vf, af, jm) = (wide(&mut rng).abs(), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng), wide(&mut rng).abs());
-        match velocity::plan(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)) {
+        match velocity::plan(&Request::jerk_only(sf, v0, a0, vf, af, jm)) {
             Ok(p) => {
                 let smp = p.profile.sample_with_knots(50);
                 let scale = 1f64.max(sf).max(p.tf).max(v0.abs()).max(vf.abs());

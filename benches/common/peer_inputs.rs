@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use kinolab::geometry::Pose;
-use kinolab::velocity::VelocityRequest;
+use kinolab::velocity::Request;
 use rand::rngs::SmallRng;
 use rand::{Rng, SeedableRng};
 use rsruckig::prelude::*;
@@ -14,7 +14,7 @@ pub const N_BENCH: usize = 20_000;
 
 /// Jerk-only problems: `jMax ∈ [0.2, 3]`, `distance ∈ [0.05, 10]`, `v0, vf ∈ [−3, 3]`,
 /// `a0, af ∈ [−2, 2]` (the velocity may go negative).
-pub fn jerk_only(n: usize) -> Vec<VelocityRequest> {
+pub fn jerk_only(n: usize) -> Vec<Request> {
     let mut rng = SmallRng::seed_from_u64(0x6a65726b);
     (0..n)
         .map(|_| {
@@ -24,7 +24,7 @@ pub fn jerk_only(n: usize) -> Vec<VelocityRequest> {
             let vf = rng.gen_range(-3.0..3.0);
             let a0 = rng.gen_range(-2.0..2.0);
             let af = rng.gen_range(-2.0..2.0);
-            VelocityRequest::jerk_only(sf, v0, a0, vf, af, jm)
+            Request::jerk_only(sf, v0, a0, vf, af, jm)
         })
         .collect()
 }
@@ -33,7 +33,7 @@ pub fn jerk_only(n: usize) -> Vec<VelocityRequest> {
 /// inside the bounds and need no braking (the velocity reached when the acceleration is cut at
 /// full jerk is inside `(vMin, vMax)` at both ends): the inputs on which ruckig's and kinolab's
 /// problems coincide (ruckig would otherwise prepend a brake pre-trajectory, kinolab reject).
-pub fn bounded(n: usize) -> Vec<VelocityRequest> {
+pub fn bounded(n: usize) -> Vec<Request> {
     let mut rng = SmallRng::seed_from_u64(0x626f756e64);
     let mut out = Vec::with_capacity(n);
     while out.len() < n {
@@ -48,14 +48,14 @@ pub fn bounded(n: usize) -> Vec<VelocityRequest> {
         let peak0 = v0 + a0 * a0.abs() / (2.0 * jm);
         let pre = vf - af * af.abs() / (2.0 * jm);
         if peak0.abs() < vm && pre.abs() < vm {
-            out.push(VelocityRequest::bounded(sf, v0, a0, vf, af, jm, am, vm, -vm));
+            out.push(Request::bounded(sf, v0, a0, vf, af, jm, am, vm, -vm));
         }
     }
     out
 }
 
 /// Rest-to-rest problems with all three bounds.
-pub fn rest_to_rest(n: usize) -> Vec<VelocityRequest> {
+pub fn rest_to_rest(n: usize) -> Vec<Request> {
     let mut rng = SmallRng::seed_from_u64(0x72657374);
     (0..n)
         .map(|_| {
@@ -63,13 +63,13 @@ pub fn rest_to_rest(n: usize) -> Vec<VelocityRequest> {
             let am = rng.gen_range(0.3..2.0);
             let vm = rng.gen_range(0.5..3.0);
             let sf = rng.gen_range(0.05..10.0);
-            VelocityRequest::bounded(sf, 0.0, 0.0, 0.0, 0.0, jm, am, vm, -vm)
+            Request::bounded(sf, 0.0, 0.0, 0.0, 0.0, jm, am, vm, -vm)
         })
         .collect()
 }
 
 /// The velocity sets by name.
-pub fn velocity_sets(n: usize) -> [(&'static str, Vec<VelocityRequest>); 3] {
+pub fn velocity_sets(n: usize) -> [(&'static str, Vec<Request>); 3] {
     [("jerk-only", jerk_only(n)), ("bounded", bounded(n)), ("rest-to-rest", rest_to_rest(n))]
 }
 
@@ -112,7 +112,7 @@ impl Ruckig1 {
     }
 
     /// The minimum time of `r` according to ruckig, `None` if it fails.
-    pub fn duration(&mut self, r: &VelocityRequest) -> Option<f64> {
+    pub fn duration(&mut self, r: &Request) -> Option<f64> {
         let i = &mut self.input;
         i.current_position[0] = 0.0;
         i.current_velocity[0] = r.v0;

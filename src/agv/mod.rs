@@ -13,19 +13,19 @@
 //!    exact solver, `vMin = 0`);
 //! 5. the steering at every time, `δ(t) = atan(l κ(u(t)))` and `δ̇(t) = l v cos³ δ κ′`, with
 //!    `u(t)` from `S_f(u) = s(t)`, plus the rear speed `v cos δ` and the pose `(p(u), arg p′(u))`;
-//! 6. the result is verified ([`AgvInversion::verify`]: end poses and speeds, 0 ≤ v ≤ vMax)
+//! 6. the result is verified ([`Plan::verify`]: end poses and speeds, 0 ≤ v ≤ vMax)
 //!    before it is returned; a failure is a `numerical` error, never a wrong trajectory. The
 //!    speed plan reaches sf only to the solver's tolerance (1e-10 relative), which on a path of
 //!    10⁸ m swinging fast at its end was a visible heading error; s(t) is therefore mapped onto
 //!    [0, sf] exactly (a factor 1 ± 1e-8 at most), so the last sample is the end state.
 //!
-//! The thesis example (§4.5) is [`AgvRequest::thesis_example`]: sf = 19.1175 m,
+//! The thesis example (§4.5) is [`Request::thesis_example`]: sf = 19.1175 m,
 //! tf = 10.650285 s (continuous optimum; the thesis' 10.64 s is below this bound, erratum E11),
 //! δ ∈ [−0.2053, 0.2053] rad.
 //!
 //! ```
-//! use kinolab::agv::{self, AgvRequest};
-//! let inv = agv::invert(&AgvRequest::thesis_example()).unwrap();
+//! use kinolab::agv::{self, Request};
+//! let inv = agv::plan(&Request::thesis_example()).unwrap();
 //! assert!((inv.forward_length() - 19.117523).abs() < 1e-5);
 //! assert!((inv.tf() - 10.650285).abs() < 1e-5);
 //! let mid = inv.state_at(5.0);
@@ -44,7 +44,7 @@ use crate::eta::{EndpointData, EtaSamples, EtaSpline};
 use crate::geometry::{unit, wrap_angle, DVec2, Pose};
 use crate::profile::SpeedProfile;
 use crate::trajectory::{Trajectory, TrajectoryPoint};
-use crate::velocity::{self, Kin, VelocityPlan, VelocityRequest, INPUT_LIMIT};
+use crate::velocity::{self, Kin, INPUT_LIMIT};
 use forward::ForwardPath;
 use std::f64::consts::FRAC_PI_2;
 
@@ -81,7 +81,7 @@ impl AgvState {
 
 /// A path-inversion request.
 #[derive(Debug, Clone, PartialEq)]
-pub struct AgvRequest {
+pub struct Request {
     /// The state at t = 0.
     pub start: AgvState,
     /// The state at t = tf.
@@ -102,7 +102,7 @@ pub struct AgvRequest {
     pub rest_dkappa: [f64; 2],
 }
 
-impl AgvRequest {
+impl Request {
     /// The example of thesis §3.2.3 (spec §4.5): l = 1.1 m, vM = 3, aM = 1, jM = 0.5,
     /// A = (0, 0, 0; v 1, a −1; δ 0, δ̇ 0), B = (16, 8, 0; v 3, a 0; δ 0, δ̇ 0), η = (d, d) with
     /// d = ‖(16, 8)‖.
@@ -169,7 +169,7 @@ fn endpoint(s: &AgvState, l: f64, rest_dkappa: f64) -> EndpointData {
 }
 
 /// Solves the path inversion; see the module documentation.
-pub fn invert(req: &AgvRequest) -> Result<AgvInversion> {
+pub fn plan(req: &Request) -> Result<Plan> {
     let l = check::positive("wheelbase", req.wheelbase)?;
     check::bounded("wheelbase", l, INPUT_LIMIT)?;
     for (name, v) in [("vMax", req.v_max), ("aMax", req.a_max), ("jMax", req.j_max)] {
@@ -203,7 +203,7 @@ pub fn invert(req: &AgvRequest) -> Result<AgvInversion> {
         )));
     }
 
-    let vreq = VelocityRequest::bounded(sf, req.start.v, req.start.a, req.end.v, req.end.a, req.j_max, req.a_max, req.v_max, 0.0);
+    let vreq = velocity::Request::bounded(sf, req.start.v, req.start.a, req.end.v, req.end.a, req.j_max, req.a_max, req.v_max, 0.0);
     let plan = velocity::plan(&vreq).map_err(|e| speed_error(&e, sf))?;
     // The plan ends at s(tf) = sf to the velocity solver's tolerance; the samples map s(t) onto
     // [0, sf] exactly (a factor 1 ± 1e-9), so that the last sample is the end pose at u = 1.
@@ -215,14 +215,14 @@ pub fn invert(req: &AgvRequest) -> Result<AgvInversion> {
             show(sf)
         )));
     }
-    let inv = AgvInversion { request: req.clone(), rear, forward, plan, s_scale: sf / s_end };
+    let inv = Plan { request: req.clone(), rear, forward, plan, s_scale: sf / s_end };
     inv.verify()?;
     Ok(inv)
 }
 
 /// Relative tolerance of the end of the speed profile (its distance) against sf.
 const END_TOL: f64 = 1e-8;
-/// Tolerances of [`AgvInversion::verify`]: the end poses (position relative to the size of the
+/// Tolerances of [`Plan::verify`]: the end poses (position relative to the size of the
 /// problem, heading in rad) and speeds (relative to vMax).
 pub const POSITION_TOL: f64 = 1e-9;
 /// Tolerance on the end headings (rad).
@@ -380,19 +380,19 @@ pub struct OpenLoop {
 /// Largest accepted number of samples in one call.
 pub const MAX_SAMPLES: usize = 100_000;
 
-/// The result of [`invert`]: rear path, forward path, speed plan; sample it with
-/// [`AgvInversion::state_at`] and [`AgvInversion::sample`].
+/// The result of [`plan`]: rear path, forward path, speed plan; sample it with
+/// [`Plan::state_at`] and [`Plan::sample`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct AgvInversion {
-    request: AgvRequest,
+pub struct Plan {
+    request: Request,
     rear: EtaSpline,
     forward: ForwardPath,
-    plan: VelocityPlan,
+    plan: velocity::Plan,
     /// sf / s(tf): maps the plan's distance onto [0, sf] (1 to the solver's tolerance).
     s_scale: f64,
 }
 
-impl AgvInversion {
+impl Plan {
     /// The checks every returned inversion passes: the trajectory starts and ends at the
     /// requested poses (position to [`POSITION_TOL`] times the size of the problem, heading to
     /// [`HEADING_TOL`] rad) and speeds (to [`SPEED_TOL`]·vMax), with 0 ≤ v ≤ vMax on the
@@ -438,7 +438,7 @@ impl AgvInversion {
     }
 
     /// The request as given.
-    pub fn request(&self) -> &AgvRequest {
+    pub fn request(&self) -> &Request {
         &self.request
     }
     /// The rear-axle path Γ.
@@ -450,7 +450,7 @@ impl AgvInversion {
         &self.forward
     }
     /// The front-wheel speed plan along Γf.
-    pub fn plan(&self) -> &VelocityPlan {
+    pub fn plan(&self) -> &velocity::Plan {
         &self.plan
     }
     /// Minimum time (s).

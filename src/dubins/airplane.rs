@@ -11,7 +11,7 @@
 //!   `L₂ ≤ Δ + 2πρ`), climb not saturated.
 //!
 //! The altitude profile is always the constant slope `z(s) = z0 + Δz·s/Lh`, which is also
-//! optimal in the Owen–Beard–McLain constant-airspeed model ([`AirplanePath::fixed_wing`]).
+//! optimal in the Owen–Beard–McLain constant-airspeed model ([`Plan::fixed_wing`]).
 
 use std::f64::consts::TAU;
 
@@ -81,7 +81,7 @@ pub enum MediumMode {
 /// A Dubins-airplane query. Lengths in m, speeds in m/s, angles in rad.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
-pub struct AirplaneRequest {
+pub struct Request {
     /// Start pose (m, rad).
     pub start: Pose3,
     /// Goal pose (m, rad).
@@ -107,14 +107,14 @@ pub struct AirplaneRequest {
     /// (spec §6, "warm-start medium solutions").
     #[serde(default)]
     pub prefer: Option<Family>,
-    /// With `prefer`: the previous result's [`AirplanePath::family_parameter`]. The search then
+    /// With `prefer`: the previous result's [`Plan::family_parameter`]. The search then
     /// starts next to it (a few dozen evaluations instead of thousands) and falls back to the
     /// full search when that finds nothing.
     #[serde(default)]
     pub warm_start: Option<f64>,
 }
 
-impl AirplaneRequest {
+impl Request {
     /// A request with a symmetric climb/sink limit and default options.
     pub fn new(start: Pose3, goal: Pose3, radius: f64, speed: f64, climb_rate: f64) -> Self {
         Self {
@@ -199,7 +199,7 @@ pub enum Method {
 /// rate.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(rename_all = "camelCase")]
-pub struct AirplanePath {
+pub struct Plan {
     /// Start pose of the request (m, rad).
     pub start: Pose3,
     /// Goal pose of the request (m, rad).
@@ -238,7 +238,7 @@ pub struct AirplanePath {
     /// How the horizontal path was built.
     pub method: Method,
     /// Medium case: the parameter of the family member ([`super::PrescribedPath::parameter`]);
-    /// pass it back as [`AirplaneRequest::warm_start`].
+    /// pass it back as [`Request::warm_start`].
     pub family_parameter: Option<f64>,
 }
 
@@ -264,7 +264,7 @@ pub struct FixedWingView {
     pub flight_path_angle: f64,
 }
 
-impl AirplanePath {
+impl Plan {
     /// The state `(x, y, z, θ)` at time `t` (s), clamped to `[0, duration]`.
     pub fn state_at(&self, t: f64) -> Pose3 {
         let s = if self.duration > 0.0 { t.clamp(0.0, self.duration) * self.speed } else { 0.0 };
@@ -325,7 +325,7 @@ fn check_pose3(name: &str, p: &Pose3) -> Result<()> {
 }
 
 /// Validate a request; returns the rate limit that applies.
-fn validate(r: &AirplaneRequest) -> Result<f64> {
+fn validate(r: &Request) -> Result<f64> {
     check_pose3("start", &r.start)?;
     check_pose3("goal", &r.goal)?;
     check_planar(&r.start.planar(), &r.goal.planar(), r.radius)?;
@@ -423,7 +423,7 @@ fn owen_segments(start: Pose, goal: Pose, r: f64, kf: f64, climb: bool) -> (Vec<
 /// Errors: non-finite, non-positive or huge parameters ("climb rate must be > 0 (got 0)"),
 /// start and goal more than 1e7 radii apart, or an altitude change that needs more than 1e7
 /// radii of horizontal flight.
-pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
+pub fn plan(req: &Request) -> Result<Plan> {
     let w = validate(req)?;
     let rho = req.radius;
     let (s, g) = (req.start.planar(), req.goal.planar());
@@ -508,7 +508,7 @@ pub fn plan_airplane(req: &AirplaneRequest) -> Result<AirplanePath> {
     let climb = if duration > 0.0 { dz / duration } else { 0.0 };
     let flight_path_angle = if ground_length > 0.0 { dz.atan2(ground_length) } else { 0.0 };
     let bending = segments.iter().map(|x| x.bending()).sum();
-    let path = AirplanePath {
+    let path = Plan {
         start: req.start,
         goal: req.goal,
         speed: req.speed,

@@ -5,9 +5,9 @@
 //!   [`crate::path::Path`].
 //! * [`prescribed_length`] — a planar path of a prescribed length (families F1–F4 of spec §3.5,
 //!   scan and bisect), or `None` when the length falls into a gap of the achievable set.
-//! * [`plan_airplane`] — the time-optimal Dubins-airplane path (constant horizontal speed `v`,
+//! * [`airplane::plan`] — the time-optimal Dubins-airplane path (constant horizontal speed `v`,
 //!   minimum turning radius `ρ`, maximum climb rate `w`, optional sink rate), classified as
-//!   low / medium / medium-gap / high, returned as an [`AirplanePath`].
+//!   low / medium / medium-gap / high, returned as an [`airplane::Plan`].
 //! * [`verify_dubins`] / [`verify_airplane`] — independent checks (goal reached, radius ≥ ρ,
 //!   climb within its limit, duration = ground length / v, optimality bound); every returned
 //!   path passes them (see `tests/dubins.rs`).
@@ -26,7 +26,7 @@
 // `!(x <= limit)` is deliberate throughout: it is also true when x is NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-mod airplane;
+pub mod airplane;
 mod prescribed;
 mod segment;
 mod verify;
@@ -40,7 +40,7 @@ use crate::geometry::Pose;
 use crate::path::{Path, PathPoint};
 
 pub use airplane::{
-    plan_airplane, AirplanePath, AirplaneRequest, AirplaneSamples, FixedWingView, Gap, HelixStyle,
+    AirplaneSamples, FixedWingView, Gap, HelixStyle,
     MediumMode, Method, Pose3, Regime, MIN_SPEED,
 };
 pub use prescribed::{prescribed_length, Family, PrescribedPath};

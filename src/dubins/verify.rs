@@ -3,7 +3,7 @@
 
 use std::f64::consts::TAU;
 
-use super::airplane::{AirplanePath, AirplaneRequest, Regime};
+use super::airplane::{Plan, Request, Regime};
 use super::segment::chain_end_with;
 use super::{shortest_length, DubinsPath, Segment, SegmentKind};
 use crate::error::{Error, Result};
@@ -77,7 +77,7 @@ pub fn verify_dubins(path: &DubinsPath, goal: Pose) -> Result<()> {
 /// `goal.z`; `|climb| ≤ ` the rate limit; duration = ground length / v and ground length =
 /// Σ segment lengths; the regime agrees with `h` and `Δ`; the duration equals the lower bound
 /// `max(Δ, h)/v` except in a gap, where it lies in `[h/v, (Δ + 2πρ)/v]`.
-pub fn verify_airplane(req: &AirplaneRequest, path: &AirplanePath) -> Result<()> {
+pub fn verify_airplane(req: &Request, path: &Plan) -> Result<()> {
     let rho = req.radius;
     let (s, g) = (req.start.planar(), req.goal.planar());
     verify_chain(s, &path.segments, g, rho)?;

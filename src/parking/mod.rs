@@ -129,7 +129,7 @@ pub struct Attempt {
 
 /// A verified maneuver.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Maneuver {
+pub struct Plan {
     /// Number of paths h and the direction of the first (directions alternate at the cusps).
     pub pattern: Pattern,
     /// The optimal z (Table 2.1 layout).
@@ -166,7 +166,7 @@ pub struct Maneuver {
     pub timing: Timing,
 }
 
-impl Maneuver {
+impl Plan {
     /// A warm start from this result.
     pub fn warm_start(&self) -> WarmStart {
         WarmStart { directions: self.pattern.directions(), z: self.z.clone() }
@@ -247,11 +247,11 @@ fn blocked(which: &str, who: Option<usize>, max_paths: usize) -> Error {
     Error::infeasible(format!("no collision-free maneuver with {paths}: the {which} pose {what}"))
 }
 
-fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool, attempts: Vec<Attempt>) -> Result<Maneuver> {
+fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool, attempts: Vec<Attempt>) -> Result<Plan> {
     let paths = ctx.paths(&c.pattern, &c.z);
     let directions = c.pattern.directions();
     let timing = timing::time_paths(&r.car, &v.splines, &directions, &r.speed, 0.04, r.start.theta)?;
-    Ok(Maneuver {
+    Ok(Plan {
         pattern: c.pattern,
         z: c.z.clone(),
         paths,
@@ -275,14 +275,14 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
 /// over every pattern of h = 1 … maxPaths paths allowed by the goal mode, seeded by the
 /// geometric search ([`seed`]); the first h with a verified maneuver wins, and among its
 /// patterns the lowest J (the thesis' sequence search, spec §4.2).
-pub fn plan(r: &Request) -> Result<Maneuver> {
+pub fn plan(r: &Request) -> Result<Plan> {
     plan_with_progress(r, None)
 }
 
 /// As [`plan`], reporting progress of the cold search to `progress` every 256 objective
 /// evaluations and every 2²² work units (and at each stage); the search stops when it returns
 /// `false`. Whatever the callback does, the search stops at `effort.max_work` work units.
-pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'p>>) -> Result<Maneuver> {
+pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'p>>) -> Result<Plan> {
     let scene = validate(r)?;
     let car = &r.car;
     let (g, who) = pose_gap(car, &scene, &r.start);
@@ -341,7 +341,7 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
 /// patterns of h paths allowed by the goal mode get their geometric seeds ([`seed`]) and are
 /// refined by the η³ multi-optimisation; the first h with a verified maneuver wins, and among
 /// its patterns the lowest J.
-fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Result<Maneuver> {
+fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Result<Plan> {
     let mut patterns = Vec::new();
     for h in 1..=r.max_paths {
         for first in [1i8, -1] {

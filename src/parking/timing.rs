@@ -7,7 +7,7 @@ use crate::eta::EtaSpline;
 use crate::path::Path;
 use crate::profile::SpeedProfile;
 use crate::trajectory::Trajectory;
-use crate::velocity::{plan, VelocityRequest};
+use crate::velocity::{plan, Request};
 
 /// Speed limits of the maneuver's timing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -50,7 +50,7 @@ pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: 
     let mut s0 = 0.0;
     for (i, (sp, &sigma)) in splines.iter().zip(directions).enumerate() {
         let len = sp.length();
-        let req = VelocityRequest::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);
+        let req = Request::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);
         let prof = plan(&req)?;
         let tf = prof.duration();
         out.durations.push(tf);

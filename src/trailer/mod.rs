@@ -36,7 +36,7 @@ pub use model::{path_curvature, Configuration, Direction, TrailerState, Truck};
 pub use obstacles::{BodyDims, BodyPart, Clearance, TrailerScene, DEFAULT_MARGIN};
 pub use optimize::{optimize, optimize_in, Report, Settings, MAX_EVALUATIONS};
 pub use problem::{Evaluation, Objective, ParamSet, Params, ThesisProblem, TrailerProblem, OPT_GRID, REPORT_GRID};
-pub use request::{plan_request, BodyOverrides, Outcome, Request, SceneSpec};
+pub use request::{plan_scene, BodyOverrides, ScenePlan, SceneRequest, SceneSpec};
 pub use simulate::{simulate, Simulation};
 
 use crate::error::{check, Result};
@@ -45,7 +45,7 @@ use crate::eta::{EndpointData, MAX_SAMPLES};
 /// A planning request: the problem, and either parameters to evaluate or a request to optimise
 /// (from `params` if given, else from the naive start).
 #[derive(Debug, Clone, PartialEq)]
-pub struct PlanRequest {
+pub struct Request {
     /// The vehicle, the two configurations, the direction and the objective.
     pub problem: TrailerProblem,
     /// Optimise the η parameters (`true`) or only evaluate `params` (`false`).
@@ -79,7 +79,7 @@ pub struct Plan {
 }
 
 /// Evaluate or optimise, then invert the resulting trailer path.
-pub fn plan(req: &PlanRequest) -> Result<Plan> {
+pub fn plan(req: &Request) -> Result<Plan> {
     plan_in(req, None)
 }
 
@@ -87,7 +87,7 @@ pub fn plan(req: &PlanRequest) -> Result<Plan> {
 /// the dense collision check ([`Plan::clearance`]). A path that still collides is returned
 /// (so that it can be shown), with `clearance.collides` set and
 /// [`Clearance::message`] naming the obstacle and where along the path it is hit.
-pub fn plan_in(req: &PlanRequest, scene: Option<&TrailerScene>) -> Result<Plan> {
+pub fn plan_in(req: &Request, scene: Option<&TrailerScene>) -> Result<Plan> {
     let problem = &req.problem;
     problem.validate()?;
     check::count("samples", req.samples, 2, MAX_SAMPLES)?;

@@ -2,7 +2,7 @@
 //! obstacles, optionally checked by an open-loop simulation, with the warnings a person should
 //! read. The binding (`planTrailer`) only converts to and from this.
 
-use super::{plan_in, simulate, BodyDims, Direction, Plan, PlanRequest, Simulation, TrailerScene, DEFAULT_MARGIN};
+use super::{plan_in, simulate, BodyDims, Direction, Plan, Request, Simulation, TrailerScene, DEFAULT_MARGIN};
 use crate::error::Result;
 
 /// Body dimensions given by the caller; each missing one takes [`BodyDims::default_for`].
@@ -34,23 +34,23 @@ pub struct SceneSpec {
 
 /// A planning request as the playground makes it.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Request {
+pub struct SceneRequest {
     /// The problem and what to do with it.
-    pub plan: PlanRequest,
+    pub plan: Request,
     /// Obstacles, bodies and margin.
     pub scene: SceneSpec,
     /// Also drive the model open loop with the computed inputs and report the drift.
     pub simulate: bool,
 }
 
-/// The result of [`plan_request`].
+/// The result of [`plan_scene`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct Outcome {
+pub struct ScenePlan {
     /// The planned path and its inversion.
     pub plan: Plan,
     /// Trailer arc length (m) where |δ| is largest.
     pub s_at_max: f64,
-    /// With [`Request::simulate`].
+    /// With [`SceneRequest::simulate`].
     pub simulation: Option<Simulation>,
     /// With a scene: per result sample, whether the truck / the trailer body overlaps an obstacle.
     pub hits: Option<(Vec<bool>, Vec<bool>)>,
@@ -67,7 +67,7 @@ const MAX_SIMULATION_STEPS: f64 = 20_000.0;
 
 /// Plan (evaluate or optimise) a trailer path, among the request's obstacles, and collect what
 /// a person should know about it.
-pub fn plan_request(req: &Request) -> Result<Outcome> {
+pub fn plan_scene(req: &SceneRequest) -> Result<ScenePlan> {
     let problem = &req.plan.problem;
     let scene = scene(req)?;
     let plan = plan_in(&req.plan, scene.as_ref())?;
@@ -111,10 +111,10 @@ pub fn plan_request(req: &Request) -> Result<Outcome> {
         }
         _ => None,
     };
-    Ok(Outcome { plan, s_at_max, simulation, hits, warnings })
+    Ok(ScenePlan { plan, s_at_max, simulation, hits, warnings })
 }
 
-fn scene(req: &Request) -> Result<Option<TrailerScene>> {
+fn scene(req: &SceneRequest) -> Result<Option<TrailerScene>> {
     let s = &req.scene;
     if s.obstacles.is_empty() && s.margin.is_none() && s.body.is_none() {
         return Ok(None);

@@ -17,7 +17,7 @@
 //! Where no profile exists the error says why (typically: the distance is too short to stop
 //! and restart without reversing below `vMin`).
 
-use super::{residual, Problem, Segment, VelocityRequest};
+use super::{residual, Problem, Segment, Request};
 use crate::error::{Error, Result};
 
 /// Tolerance on the normalised end-state residual.
@@ -39,7 +39,7 @@ pub struct BoundedPlan {
 /// Convenience: solve from raw numbers (validated like [`super::plan`]).
 #[allow(clippy::too_many_arguments)]
 pub fn solve(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64, a_max: f64, v_max: f64, v_min: f64) -> Result<BoundedPlan> {
-    let p = Problem::from_request(&VelocityRequest::bounded(sf, v0, a0, vf, af, j_max, a_max, v_max, v_min))?;
+    let p = Problem::from_request(&Request::bounded(sf, v0, a0, vf, af, j_max, a_max, v_max, v_min))?;
     solve_detailed(&p)
 }
 

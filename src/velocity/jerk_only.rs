@@ -12,7 +12,7 @@
 //! candidates of both signs (E5: the thesis' first-hit order can return a longer extremal).
 //! Work is done in normalised units (`sf = 1`, `jMax = 1`).
 
-use super::{canonical, poly, propagate, residual, Kin, Problem, Segment, VelocityRequest};
+use super::{canonical, poly, propagate, residual, Kin, Problem, Segment, Request};
 use crate::error::{Error, Result};
 
 /// Acceptance threshold on the normalised end-state residual.
@@ -83,7 +83,7 @@ impl JerkPlan {
 
 /// Solves the jerk-only problem from raw numbers (validated like [`super::plan`]).
 pub fn solve(sf: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Result<JerkPlan> {
-    let p = Problem::from_request(&VelocityRequest::jerk_only(sf, v0, a0, vf, af, j_max))?;
+    let p = Problem::from_request(&Request::jerk_only(sf, v0, a0, vf, af, j_max))?;
     solve_problem(&p)
 }
 

@@ -23,7 +23,7 @@
 //!
 //! Work is done in normalised units (`sf = 1`, `jMax = 1`).
 
-use super::{bounded, jerk_only, residual, Kin, Problem, Segment, VelocityRequest};
+use super::{bounded, jerk_only, residual, Kin, Problem, Segment, Request};
 use crate::error::{check, Error, Result};
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{DefaultSettingsBuilder, DefaultSolver, IPSolver, NonnegativeConeT, SolverStatus, ZeroConeT};
@@ -81,7 +81,7 @@ impl Default for LpOptions {
 
 impl LpOptions {
     /// `ts` given → fixed-Ts search; otherwise fixed-N with `steps` (default 100).
-    pub fn from_request(r: &VelocityRequest) -> Result<Self> {
+    pub fn from_request(r: &Request) -> Result<Self> {
         let mut o = Self::default();
         if let Some(ts) = r.ts {
             o.ts = check::positive("ts", ts)?;

@@ -16,7 +16,7 @@
 //! | [`lp`] | the thesis' discretised LP (teaching mode) on Clarabel, with robust searches |
 //! | `teaching` | what the playground shows: corner-keeping samples, first hit vs global minimum |
 //!
-//! Entry point: [`plan`] with a [`VelocityRequest`]. All internal solving is done in normalised
+//! Entry point: [`plan`] with a [`Request`]. All internal solving is done in normalised
 //! units (length `sf`, time `(sf/jMax)^(1/3)`, so that `sf = 1` and `jMax = 1`), which is exact by
 //! scaling invariance and keeps the polynomials well conditioned.
 
@@ -183,10 +183,10 @@ pub enum Method {
 /// * `ts` (LP only): fixed sampling time, search over the number of steps (thesis mode).
 ///   Otherwise `steps` (LP only, default 100): fixed number of steps, bisection on `tf`.
 /// * `teaching` (exact jerk-only only, default `false`): also build the teaching table
-///   ([`VelocityPlan::jerk_only`]: every candidate with its note), which costs more than the
+///   ([`Plan::jerk_only`]: every candidate with its note), which costs more than the
 ///   plan itself.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct VelocityRequest {
+pub struct Request {
     /// Path length `sf` (m), `> 0` (at least [`MIN_POSITIVE`]).
     pub distance: f64,
     /// Initial velocity `v0` (m/s), signed.
@@ -215,11 +215,11 @@ pub struct VelocityRequest {
     /// (default [`lp::DEFAULT_STEPS`], range `2..=`[`lp::MAX_STEPS`]).
     pub steps: Option<usize>,
     /// Exact jerk-only requests: also build the teaching table (every jerk-only candidate with
-    /// its note) in [`VelocityPlan::jerk_only`]. Default `false`: the table is not built.
+    /// its note) in [`Plan::jerk_only`]. Default `false`: the table is not built.
     pub teaching: bool,
 }
 
-impl VelocityRequest {
+impl Request {
     /// The jerk-only problem, exact method.
     pub fn jerk_only(distance: f64, v0: f64, a0: f64, vf: f64, af: f64, j_max: f64) -> Self {
         Self { distance, v0, a0, vf, af, j_max, a_max: None, v_max: None, v_min: None, method: Method::Exact, ts: None, steps: None, teaching: false }
@@ -233,7 +233,7 @@ impl VelocityRequest {
     pub fn with_lp(self, ts: Option<f64>, steps: Option<usize>) -> Self {
         Self { method: Method::Lp, ts, steps, ..self }
     }
-    /// The same request with the teaching table asked for (see [`VelocityRequest::teaching`]).
+    /// The same request with the teaching table asked for (see [`Request::teaching`]).
     pub fn with_teaching(self) -> Self {
         Self { teaching: true, ..self }
     }
@@ -264,7 +264,7 @@ pub struct Problem {
 
 impl Problem {
     /// Validates a request (finite, in range, consistent). Messages name the offending field.
-    pub fn from_request(r: &VelocityRequest) -> Result<Self> {
+    pub fn from_request(r: &Request) -> Result<Self> {
         // The common case in one pass, without building a message: everything finite, in range
         // and consistent (NaN fails every comparison). Anything else takes the checks below,
         // which name the offending field.
@@ -403,7 +403,7 @@ pub(crate) fn residual(p: &Problem, end: Kin, tf: f64) -> f64 {
 
 /// The result of [`plan`].
 #[derive(Debug, Clone, PartialEq)]
-pub struct VelocityPlan {
+pub struct Plan {
     /// Total duration (s).
     pub tf: f64,
     /// Constant-jerk pieces (physical units). For the LP these are the `N` sampling steps.
@@ -422,20 +422,20 @@ pub struct VelocityPlan {
     /// them (spec N2; see [`jerk_only::JerkPlan::ill_conditioned`]). `false` otherwise.
     pub ill_conditioned: bool,
     /// The teaching table (every jerk-only candidate with its note) when the problem is
-    /// jerk-only and exact and [`VelocityRequest::teaching`] asks for it; `None` otherwise.
+    /// jerk-only and exact and [`Request::teaching`] asks for it; `None` otherwise.
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
     pub lp: Option<lp::LpReport>,
 }
 
-impl VelocityPlan {
+impl Plan {
     /// `n >= 2` samples uniform in time.
     pub fn sample(&self, n: usize) -> ProfileSamples {
         self.profile.sample_uniform(n)
     }
 }
 
-impl SpeedProfile for VelocityPlan {
+impl SpeedProfile for Plan {
     fn duration(&self) -> f64 {
         self.tf
     }
@@ -444,8 +444,8 @@ impl SpeedProfile for VelocityPlan {
     }
 }
 
-/// Plans a minimum-time velocity profile. See [`VelocityRequest`] for the meaning of the fields.
-pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
+/// Plans a minimum-time velocity profile. See [`Request`] for the meaning of the fields.
+pub fn plan(req: &Request) -> Result<Plan> {
     let p = Problem::from_request(req)?;
     match req.method {
         Method::Exact => {
@@ -461,14 +461,14 @@ pub fn plan(req: &VelocityRequest) -> Result<VelocityPlan> {
             } else {
                 (profile.duration(), None, false, None)
             };
-            Ok(VelocityPlan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None })
+            Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None })
         }
         Method::Lp => {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            Ok(VelocityPlan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
+            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
         }
     }
 }

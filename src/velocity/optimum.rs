@@ -35,7 +35,7 @@
 
 use super::bounded::{self, verify};
 use super::jerk_only::{self, Cand, JerkCase};
-use super::{bounded_cruise, bounded_ramps, propagate, Kin, Method, Problem, Segment, VelocityRequest};
+use super::{bounded_cruise, bounded_ramps, propagate, Kin, Method, Problem, Segment, Request};
 use crate::error::{Error, Result};
 
 /// Most pieces of an optimal profile (a cruise with two plateaus: 3 + 1 + 3).
@@ -158,8 +158,8 @@ impl Optimum {
 
 /// The exact minimum-time profile of a request (its `method` is ignored), validated like
 /// [`super::plan`], without the teaching details and without allocating.
-pub fn optimum(req: &VelocityRequest) -> Result<Optimum> {
-    let p = Problem::from_request(&VelocityRequest { method: Method::Exact, ts: None, steps: None, ..*req })?;
+pub fn optimum(req: &Request) -> Result<Optimum> {
+    let p = Problem::from_request(&Request { method: Method::Exact, ts: None, steps: None, ..*req })?;
     solve(&p)
 }
 

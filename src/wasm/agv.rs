@@ -3,7 +3,7 @@
 use super::parse;
 use super::to_js::{to_js, Samples};
 use super::velocity::{segments, VelocitySegment};
-use crate::agv::{self, AgvRequest, AgvState, SteeringExtreme};
+use crate::agv::{self, Request, AgvState, SteeringExtreme};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
@@ -173,8 +173,8 @@ struct AgvInversionResult {
 pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] options: JsValue) -> Result<JsValue, JsValue> {
     let o: AgvOptions = parse(options)?;
     let (start, end): (AgvState, AgvState) = (o.start.into(), o.end.into());
-    let eta = o.eta.unwrap_or_else(|| AgvRequest::chord_eta(&start, &end));
-    let req = AgvRequest {
+    let eta = o.eta.unwrap_or_else(|| Request::chord_eta(&start, &end));
+    let req = Request {
         start,
         end,
         wheelbase: o.wheelbase,
@@ -184,7 +184,7 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
         eta,
         rest_dkappa: o.rest_dkappa,
     };
-    let inv = agv::invert(&req)?;
+    let inv = agv::plan(&req)?;
     let smp = inv.sample(o.samples)?;
     let rear = inv.rear_samples(o.path_samples)?;
     let fwd = inv.forward_samples(o.path_samples)?;

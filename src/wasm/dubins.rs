@@ -2,7 +2,7 @@
 
 use super::{fast, parse};
 use super::to_js::{to_js, Samples};
-use crate::dubins::{self, plan_airplane, AirplaneRequest, Family, HelixStyle, MediumMode, Method, Segment, MAX_SAMPLES};
+use crate::dubins::{self, airplane, Family, HelixStyle, MediumMode, Method, Segment, MAX_SAMPLES};
 use crate::error::check;
 use crate::geometry::Pose;
 use crate::path::Path;
@@ -305,19 +305,19 @@ pub(super) fn airplane_core(options: JsValue) -> Result<impl FnMut() -> Result<(
     let req = airplane_request(&o)?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
     Ok(move || {
-        let p = plan_airplane(&req)?;
+        let p = airplane::plan(&req)?;
         std::hint::black_box(p.fixed_wing(airspeed)?);
         std::hint::black_box(p.sample(o.samples));
         Ok(())
     })
 }
 
-fn airplane_request(o: &DubinsAirplaneOptions) -> Result<AirplaneRequest, crate::Error> {
+fn airplane_request(o: &DubinsAirplaneOptions) -> Result<airplane::Request, crate::Error> {
     let prefer = match o.prefer.as_deref() {
         None | Some("") => None,
         Some(s) => Some(s.parse::<Family>()?),
     };
-    Ok(AirplaneRequest {
+    Ok(airplane::Request {
         start: o.start,
         goal: o.goal,
         radius: o.radius,
@@ -375,7 +375,7 @@ pub fn dubins_airplane(
 fn airplane_result(o: &DubinsAirplaneOptions) -> Result<DubinsAirplaneResult, crate::Error> {
     check::count("samples", o.samples, 2, MAX_SAMPLES)?;
     let req = airplane_request(o)?;
-    let p = plan_airplane(&req)?;
+    let p = airplane::plan(&req)?;
     let airspeed = o.airspeed.unwrap_or(o.speed);
     let fw = p.fixed_wing(airspeed)?;
     let w = req.rate_limit();

@@ -3,7 +3,7 @@
 use super::parse;
 use super::to_js::{to_js, Samples, Trajectory};
 use crate::error::check;
-use crate::parking::{self, presets, scenes, Car, Config, GoalMode, Maneuver, Progress, Request, SpeedLimits, WarmStart};
+use crate::parking::{self, presets, scenes, Car, Config, GoalMode, Plan, Progress, Request, SpeedLimits, WarmStart};
 use crate::path::Path;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::{PI, TAU};
@@ -274,7 +274,7 @@ struct ParkingResult {
     duration: f64,
 }
 
-fn result(m: &Maneuver, r: &Request, samples: usize) -> Result<JsValue, JsValue> {
+fn result(m: &Plan, r: &Request, samples: usize) -> Result<JsValue, JsValue> {
     let mut paths = Vec::with_capacity(m.paths.len());
     // Car headings continuous over the whole maneuver, starting at the start heading as given.
     let mut heading = r.start.theta;

@@ -2,8 +2,8 @@
 
 use super::to_js::{to_js, Flags, Samples};
 use super::{js_error, parse};
-use crate::trailer::request::{plan_request, BodyOverrides, Outcome, Request, SceneSpec};
-use crate::trailer::{Configuration, Direction, Objective, ParamSet, Params, PlanRequest, Settings, TrailerProblem, Truck};
+use crate::trailer::request::{plan_scene, BodyOverrides, ScenePlan, SceneRequest, SceneSpec};
+use crate::trailer::{Configuration, Direction, Objective, ParamSet, Params, Request, Settings, TrailerProblem, Truck};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
@@ -168,12 +168,12 @@ pub fn plan_trailer(#[wasm_bindgen(unchecked_param_type = "TrailerOptions")] opt
         truck_rear: b.truck_rear,
         truck_front: b.truck_front,
     });
-    let req = Request {
-        plan: PlanRequest { problem, optimize: o.optimize, params, samples: o.samples, settings },
+    let req = SceneRequest {
+        plan: Request { problem, optimize: o.optimize, params, samples: o.samples, settings },
         scene: SceneSpec { obstacles: o.obstacles, body, margin: o.margin },
         simulate: o.simulate,
     };
-    result(&plan_request(&req)?)
+    result(&plan_scene(&req)?)
 }
 
 /// Path data at one end.
@@ -303,7 +303,7 @@ struct TrailerResult {
     warnings: Vec<String>,
 }
 
-fn result(r: &Outcome) -> Result<JsValue, JsValue> {
+fn result(r: &ScenePlan) -> Result<JsValue, JsValue> {
     let (plan, e, sm) = (&r.plan, &r.plan.evaluation, &r.plan.samples);
     let checked = plan.clearance.as_ref().zip(r.hits.as_ref());
     to_js(&TrailerResult {

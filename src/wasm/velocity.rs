@@ -6,7 +6,7 @@ use super::to_js::{to_js, Samples};
 use crate::error::{check, Error};
 use crate::velocity::jerk_only::{self, JerkPlan};
 use crate::velocity::lp::LpReport;
-use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, VelocityRequest};
+use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, Request};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
@@ -257,7 +257,7 @@ struct VelocityPlanResult {
     warnings: Vec<String>,
 }
 
-fn request(o: &PlanVelocityOptions) -> Result<VelocityRequest, Error> {
+fn request(o: &PlanVelocityOptions) -> Result<Request, Error> {
     let method = match o.method.as_deref() {
         None | Some("exact") => Method::Exact,
         Some("lp") => Method::Lp,
@@ -269,7 +269,7 @@ fn request(o: &PlanVelocityOptions) -> Result<VelocityRequest, Error> {
     if o.ts.is_some() && o.steps.is_some() {
         return Err(Error::invalid("give either ts (fixed sampling time) or steps (fixed number of steps), not both"));
     }
-    Ok(VelocityRequest {
+    Ok(Request {
         distance: o.distance,
         v0: o.v0,
         a0: o.a0,

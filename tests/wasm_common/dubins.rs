@@ -4,7 +4,7 @@
 
 use super::{arr, get, js, message, num};
 use js_sys::{Array, Reflect};
-use kinolab::dubins::{plan_airplane, shortest, AirplaneRequest, HelixStyle, Pose3};
+use kinolab::dubins::{airplane, shortest, HelixStyle, Pose3};
 use kinolab::geometry::Pose;
 use kinolab::wasm;
 use std::f64::consts::{PI, TAU};
@@ -165,7 +165,7 @@ fn airplane_equals_the_core_beard_case_5() {
         -270f64.to_radians()
     ));
     let r = wasm::dubins_airplane(opts).expect("valid options");
-    let mut q = AirplaneRequest::new(
+    let mut q = airplane::Request::new(
         Pose3::new(0.0, 0.0, 100.0, 0.0),
         Pose3::new(0.0, -200.0, 250.0, -270f64.to_radians()),
         40.0,
@@ -174,7 +174,7 @@ fn airplane_equals_the_core_beard_case_5() {
     );
     q.sink_rate = Some(0.5);
     q.helix = HelixStyle::Owen;
-    let p = plan_airplane(&q).unwrap();
+    let p = airplane::plan(&q).unwrap();
     assert_eq!(num(&r, "duration"), p.duration);
     assert_eq!(num(&r, "groundLength"), p.ground_length);
     assert_eq!(num(&r, "climb"), p.climb);
