@@ -92,11 +92,25 @@ const text = () => label(h[at++]);
 const optional = (read) => (h[at++] === 1 ? read() : null);
 /** `n` numbers as a `Float64Array`: `old`, refilled, when it has that length. */
 function floats(n, old) {
-  let out = old;
-  if (!(out instanceof Float64Array) || out.length !== n) out = new Float64Array(n);
-  for (let j = 0; j < n; j++) out[j] = h[at + j];
+  const from = h.subarray(at, at + n);
   at += n;
-  return out;
+  if (old instanceof Float64Array && old.length === n) {
+    old.set(from);
+    return old;
+  }
+  return from.slice();
+}
+/** The consecutive arrays `keys` of `n` numbers each into `r`: refilled when every one of
+ *  them has that length already, else views of one new buffer (one allocation and one copy
+ *  for all of them). */
+function arrays(r, n, keys) {
+  if (keys.every((k) => r[k] instanceof Float64Array && r[k].length === n)) {
+    for (const k of keys) r[k] = floats(n, r[k]);
+    return;
+  }
+  const block = h.slice(at, at + n * keys.length);
+  at += n * keys.length;
+  keys.forEach((k, j) => { r[k] = block.subarray(j * n, (j + 1) * n); });
 }
 /** `n` objects, each read by `read(prev)`: `prev` is `old`'s object at that index to write
  *  into (when `old` is a list of that length), else null. */
@@ -155,6 +169,7 @@ function call(options, into, write, fast, slow, read) {
 
 const POSE = new Set(['x', 'y', 'theta']);
 const DUBINS_PATH = new Set(['start', 'goal', 'radius', 'samples']);
+const PATH_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa'];
 
 /** `dubinsPath(options)`, as the raw export (see its documentation). */
 export const dubinsPath = (options, into) => call(options, into, writeDubinsPath, raw.dubinsPathFast, raw.dubinsPath, readDubinsPath);
@@ -183,11 +198,7 @@ function readDubinsPath(r, n) {
     words[w] = num();
   }
   r.words = words;
-  r.s = floats(n, r.s);
-  r.x = floats(n, r.x);
-  r.y = floats(n, r.y);
-  r.theta = floats(n, r.theta);
-  r.kappa = floats(n, r.kappa);
+  arrays(r, n, PATH_ARRAYS);
   return r;
 }
 
@@ -196,6 +207,7 @@ function readDubinsPath(r, n) {
 const POSE3 = new Set(['x', 'y', 'z', 'theta']);
 const DUBINS_AIRPLANE = new Set(['start', 'goal', 'radius', 'speed', 'climbRate', 'sinkRate', 'helix', 'medium', 'prefer', 'warmStart', 'airspeed', 'samples']);
 const HELIX = { single: 0, owen: 1 };
+const AIRPLANE_ARRAYS = ['t', 'x', 'y', 'z', 'theta'];
 const MEDIUM = { smoothest: 0, first: 1 };
 
 /** `dubinsAirplane(options)`, as the raw export (see its documentation). */
@@ -256,11 +268,7 @@ function readDubinsAirplane(r, n) {
   fw.duration = num();
   fw.flightPathAngle = num();
   r.fixedWing = fw;
-  r.t = floats(n, r.t);
-  r.x = floats(n, r.x);
-  r.y = floats(n, r.y);
-  r.z = floats(n, r.z);
-  r.theta = floats(n, r.theta);
+  arrays(r, n, AIRPLANE_ARRAYS);
   return r;
 }
 
@@ -268,6 +276,7 @@ function readDubinsAirplane(r, n) {
 
 const ETA_END = new Set(['x', 'y', 'theta', 'kappa', 'dkappa', 'ddkappa']);
 const ETA3 = new Set(['start', 'end', 'eta', 'samples']);
+const ETA_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa', 'dkappa', 'u'];
 /** An optional end value: 0 when not given. */
 const zero = (v) => (v === undefined ? 0 : isNumber(v) ? v + 0 : undefined);
 function putEnd(e) {
@@ -291,13 +300,7 @@ function writeEta3(o) {
 
 function readEta3(r, n) {
   r.length = num();
-  r.s = floats(n, r.s);
-  r.x = floats(n, r.x);
-  r.y = floats(n, r.y);
-  r.theta = floats(n, r.theta);
-  r.kappa = floats(n, r.kappa);
-  r.dkappa = floats(n, r.dkappa);
-  r.u = floats(n, r.u);
+  arrays(r, n, ETA_ARRAYS);
   const m = h[at++];
   const control = r.control ?? {};
   control.x = floats(m, control.x);
@@ -315,6 +318,7 @@ function readEta3(r, n) {
 
 // ---- planVelocity -------------------------------------------------------------------------
 
+const VELOCITY_ARRAYS = ['t', 's', 'v', 'a', 'j'];
 const VELOCITY = new Set(['distance', 'v0', 'a0', 'vf', 'af', 'jMax', 'aMax', 'vMax', 'vMin', 'method', 'ts', 'steps', 'samples', 'teaching']);
 
 /** `planVelocity(options)`, as the raw export (see its documentation); the fast path takes
@@ -341,11 +345,7 @@ function readVelocity(r) {
     return g;
   });
   const n = h[at++];
-  r.t = floats(n, r.t);
-  r.s = floats(n, r.s);
-  r.v = floats(n, r.v);
-  r.a = floats(n, r.a);
-  r.j = floats(n, r.j);
+  arrays(r, n, VELOCITY_ARRAYS);
   r.switches = floats(h[at++], r.switches);
   r.t1 = optional(num);
   r.t2 = optional(num);

@@ -42,31 +42,40 @@ export const MORE_CASES = {
  *  through the JS layer (`layer`, `layerOverhead`); with `planner` (the layer's), a planner
  *  kept with `{ reuse: true }` that writes each result into the last (`reuse`,
  *  `reuseOverhead`). `k` is the raw module (or any object with the planner functions and
- *  `benchCore`). */
+ *  `benchCore`).
+ *
+ *  Each batch times the core and every variant back to back, and an overhead is the median of
+ *  the batches' differences: a machine that is busy with something else slows a whole batch
+ *  alike, so that the difference stays the boundary's cost. */
 export function measure(k, cases, { batches = 15, n = 300, layer = null, planner = null } = {}) {
   const out = {};
-  const med = (v) => v.sort((a, b) => a - b)[Math.floor(v.length / 2)];
+  const med = (v) => [...v].sort((a, b) => a - b)[Math.floor(v.length / 2)];
   for (const [label, [fn, given, calls]] of Object.entries(cases)) {
     const opts = given === 'parkingPreset0' ? k.parkingPresets()[0].options : given;
     const count = calls ?? n, rounds = calls ? Math.min(batches, 3) : batches;
-    const time = (f) => {
-      for (let i = 0; i < Math.min(count, 300, n); i++) f(opts); // warm up
-      const v = [];
-      for (let b = 0; b < rounds; b++) {
-        const t0 = performance.now();
-        for (let i = 0; i < count; i++) f(opts);
-        v.push(((performance.now() - t0) / count) * 1000);
-      }
-      return med(v);
-    };
-    const full = time(k[fn]);
-    const core = CORE_TIMED.has(fn) ? med(Array.from({ length: rounds }, () => k.benchCore(fn, opts, count))) : null;
-    const viaLayer = layer ? time((o) => layer(fn, o)) : null;
     const kept = planner ? planner(fn, opts, { reuse: true }) : null;
-    const reuse = kept ? time(() => kept.plan()) : null;
-    const minus = (v) => (core === null || v === null ? null : v - core);
-    out[label] = { full, core, overhead: minus(full), layer: viaLayer, layerOverhead: minus(viaLayer), reuse, reuseOverhead: minus(reuse) };
+    const variants = { full: () => k[fn](opts) };
+    if (layer) variants.layer = () => layer(fn, opts);
+    if (kept) variants.reuse = () => kept.plan();
+    const batch = (f) => {
+      const t0 = performance.now();
+      for (let i = 0; i < count; i++) f();
+      return ((performance.now() - t0) / count) * 1000;
+    };
+    for (const f of Object.values(variants)) for (let i = 0; i < Math.min(count, 300, n); i++) f(); // warm up
+    const timed = CORE_TIMED.has(fn);
+    const t = { core: [] };
+    for (const name of Object.keys(variants)) t[name] = [];
+    for (let b = 0; b < rounds; b++) {
+      if (timed) t.core.push(k.benchCore(fn, opts, count));
+      for (const [name, f] of Object.entries(variants)) t[name].push(batch(f));
+    }
+    const time = (name) => (t[name]?.length ? med(t[name]) : null);
+    const minus = (name) => (timed && t[name]?.length ? med(t[name].map((v, b) => v - t.core[b])) : null);
+    out[label] = {
+      full: time('full'), core: time('core'), overhead: minus('full'),
+      layer: time('layer'), layerOverhead: minus('layer'), reuse: time('reuse'), reuseOverhead: minus('reuse'),
+    };
   }
   return out;
 }
-
