@@ -139,7 +139,7 @@ fn plan_parking_progress_and_budget() {
     // A progress callback is called with fractions in [0, 1]; returning false stops the search.
     let seen = Array::new();
     let f = js_sys::Function::new_with_args("p", "this.push(p.fraction); return this.length < 3;");
-    let f = f.bind(&seen);
+    let f = f.bind0(&seen);
     let res = wasm::plan_parking(js(GARAGE), Some(f));
     assert_eq!(seen.length(), 3);
     assert!(seen.iter().all(|v| v.as_f64().is_some_and(|x| (0.0..=1.0).contains(&x))));
