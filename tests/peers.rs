@@ -40,7 +40,7 @@ fn check_velocity_set(name: &str, set: &[Request]) {
             let p = velocity::plan(r).unwrap();
             assert_eq!(p.tf, o.tf, "{name} #{i}");
             assert_eq!(p.segments, o.segments(), "{name} #{i}");
-            assert_eq!(p.family, o.family.as_str(), "{name} #{i}");
+            assert_eq!(p.family, o.family, "{name} #{i}");
             let e = velocity::propagate(Kin::new(0.0, r.v0, r.a0), o.segments());
             assert!((e.s - r.distance).abs() <= 1e-8 * (1.0 + r.distance), "{name} #{i}: s {}", e.s);
         }

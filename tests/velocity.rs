@@ -737,7 +737,7 @@ fn teaching_first_hit_samples_and_flags() {
     assert!(s.t.len() == want.len() && s.t.iter().zip(want).all(|(a, b)| close(*a, b, 1e-12)), "{:?}", s.t);
     assert_eq!(s.j, vec![0.5, 0.5, -0.5, -0.5, -0.5, 0.5, 0.5, 0.5, 0.5, 0.5]);
     assert!(close(s.v[3], 0.5, 1e-12) && close(s.a[2], 0.5, 1e-12) && close(s.s[9], 3.25, 1e-12));
-    assert_eq!(plan.family, "PJS");
+    assert_eq!((plan.family, plan.family.as_str()), (velocity::Family::Pjs, "PJS"));
     let b = velocity::plan(&Request::bounded(2.0, 0.0, 0.0, 0.0, 0.0, 0.5, 0.5, 0.65, -0.65)).unwrap();
     let sw = b.profile.switch_times();
     assert_eq!(sw.len(), 6);

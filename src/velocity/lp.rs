@@ -103,14 +103,41 @@ pub struct LpCall {
     pub steps: usize,
     /// Sampling time `Ts` (s) of this LP.
     pub ts: f64,
-    /// Clarabel's status ("Solved", "PrimalInfeasible", ...).
-    pub status: String,
+    /// How the LP ended (shown as "Solved", "PrimalInfeasible", ...).
+    pub status: LpStatus,
     /// Interior-point iterations Clarabel took (0 when not run).
     pub iterations: u32,
     /// Optimal terminal slack ε (normalised units; NaN when not solved).
     pub epsilon: f64,
     /// The verdict after verification.
     pub feasible: bool,
+}
+
+/// How one LP of the search ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum LpStatus {
+    /// Not solved: no steps or a sampling time that is not positive and finite.
+    NotRun,
+    /// Clarabel rejected its settings (the detail is Clarabel's).
+    SettingsError(String),
+    /// Clarabel could not set the problem up (the detail is Clarabel's).
+    SetupError(String),
+    /// Clarabel's own status.
+    Solver(SolverStatus),
+    /// Clarabel solved it, but the jerk sequence failed the exact verification.
+    VerificationFailed(SolverStatus),
+}
+
+impl std::fmt::Display for LpStatus {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            LpStatus::NotRun => f.write_str("NotRun"),
+            LpStatus::SettingsError(e) => write!(f, "SettingsError({e})"),
+            LpStatus::SetupError(e) => write!(f, "SetupError({e})"),
+            LpStatus::Solver(s) => write!(f, "{s:?}"),
+            LpStatus::VerificationFailed(s) => write!(f, "{s:?} (verification failed)"),
+        }
+    }
 }
 
 /// Prop. 2 (sufficient conditions for existence), evaluated on the request.
@@ -312,7 +339,7 @@ pub fn solve_problem(p: &Problem, o: &LpOptions) -> Result<LpReport> {
         }
     };
     let Some((steps, ts_n, u)) = found else {
-        let last = calls.last().map(|c| c.status.clone()).unwrap_or_default();
+        let last = calls.last().map_or_else(String::new, |c| c.status.to_string());
         if spent(&calls, o.steps) {
             return Err(Error::invalid(format!(
                 "the LP search ran out of its work budget ({} steps over all LPs, {} LPs of {} steps) before finding a feasible horizon; use fewer steps (or the exact method)",
@@ -415,9 +442,8 @@ pub fn prop2(p: &Problem) -> Prop2 {
 /// times) and, when feasible and verified, the jerk sequence.
 #[allow(clippy::needless_range_loop)] // row-by-row assembly reads best with explicit indices
 pub fn feasibility_lp(n: &Problem, steps: usize, ts: f64, tighten: bool) -> (LpCall, Option<Vec<f64>>) {
-    let mut call = LpCall { tf: ts * steps as f64, steps, ts, status: String::new(), iterations: 0, epsilon: f64::NAN, feasible: false };
+    let mut call = LpCall { tf: ts * steps as f64, steps, ts, status: LpStatus::NotRun, iterations: 0, epsilon: f64::NAN, feasible: false };
     if steps == 0 || !(ts > 0.0) || !ts.is_finite() {
-        call.status = "NotRun".into();
         return (call, None);
     }
     let nn = steps;
@@ -502,20 +528,20 @@ pub fn feasibility_lp(n: &Problem, steps: usize, ts: f64, tighten: bool) -> (LpC
     let settings = match DefaultSettingsBuilder::default().verbose(false).max_iter(200).build() {
         Ok(s) => s,
         Err(e) => {
-            call.status = format!("SettingsError({e:?})");
+            call.status = LpStatus::SettingsError(format!("{e:?}"));
             return (call, None);
         }
     };
     let mut solver = match DefaultSolver::new(&pm, &q, &a, &b, &cones, settings) {
         Ok(s) => s,
         Err(e) => {
-            call.status = format!("SetupError({e:?})");
+            call.status = LpStatus::SetupError(format!("{e:?}"));
             return (call, None);
         }
     };
     solver.solve();
     let sol = &solver.solution;
-    call.status = format!("{:?}", sol.status);
+    call.status = LpStatus::Solver(sol.status);
     call.iterations = sol.iterations;
     if !matches!(sol.status, SolverStatus::Solved | SolverStatus::AlmostSolved) {
         return (call, None);
@@ -531,7 +557,7 @@ pub fn feasibility_lp(n: &Problem, steps: usize, ts: f64, tighten: bool) -> (LpC
             (call, Some(u))
         }
         None => {
-            call.status.push_str(" (verification failed)");
+            call.status = LpStatus::VerificationFailed(sol.status);
             (call, None)
         }
     }

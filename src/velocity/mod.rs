@@ -412,9 +412,10 @@ pub struct Plan {
     pub profile: VelocityProfile,
     /// The method used.
     pub method: Method,
-    /// Which profile won: the jerk-only case ("PJS", "NJDS", ...), the bounded profile family
-    /// ("three ramps", "cruise at vMax", ...), or "LP" for the teaching mode.
-    pub family: String,
+    /// Which profile won: the jerk-only case ([`Family::Pjs`], ...), the bounded profile family
+    /// ([`Family::ThreeRamps`], [`Family::CruiseMax`], ...), or [`Family::Lp`] for the teaching
+    /// mode; [`Family::as_str`] names it ("PJS", "cruise at vMax", "LP").
+    pub family: Family,
     /// MTVP switch times `(t1, t2)` (s) when the problem is jerk-only and exact (0 for single
     /// bangs): jerk `u` on `[0, t1]`, `−u` on `[t1, t2]`, `u` on `[t2, tf]`.
     pub switches: Option<(f64, f64)>,
@@ -454,7 +455,7 @@ pub fn plan(req: &Request) -> Result<Plan> {
             let o = optimum::solve(&p)?;
             let segments = o.segments().to_vec();
             let profile = VelocityProfile::new(p.start(), segments.clone());
-            let family = o.family.as_str().to_string();
+            let family = o.family;
             let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
                 let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
                 (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
@@ -468,7 +469,7 @@ pub fn plan(req: &Request) -> Result<Plan> {
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: "LP".into(), switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
+            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
         }
     }
 }

@@ -44,7 +44,7 @@ pub const MAX_PIECES: usize = 7;
 /// Relative tolerance of the end-state check in physical units (see [`check_terminal`]).
 pub const TOL_TERMINAL: f64 = 1e-8;
 
-/// The profile family of an optimum: a jerk-only case or a bounded family.
+/// The profile family of a plan: a jerk-only case, a bounded family, or the LP.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum Family {
     /// Jerk only: a single bang `+jMax`.
@@ -67,6 +67,8 @@ pub enum Family {
     CruiseMax,
     /// Bounded: a cruise at `vMin`.
     CruiseMin,
+    /// Not an exact family: the thesis' discretised LP (teaching mode).
+    Lp,
 }
 
 impl Family {
@@ -83,6 +85,7 @@ impl Family {
             Family::PlateauBoth => "plateaus at both acceleration peaks",
             Family::CruiseMax => "cruise at vMax",
             Family::CruiseMin => "cruise at vMin",
+            Family::Lp => "LP",
         }
     }
 

@@ -217,7 +217,7 @@ impl From<&LpReport> for LpReportResult {
                     tf: c.tf,
                     steps: c.steps,
                     ts: c.ts,
-                    status: c.status.clone(),
+                    status: c.status.to_string(),
                     iterations: c.iterations,
                     epsilon: c.epsilon,
                     feasible: c.feasible,
@@ -239,7 +239,7 @@ struct VelocityPlanResult {
     #[tsify(type = "\"exact\" | \"lp\"")]
     method: &'static str,
     /// The winning profile: jerk-only case ("PJS", …), bounded family ("cruise at vMax", …) or "LP".
-    family: String,
+    family: &'static str,
     /// Constant-jerk pieces; for "lp" the N sampling steps.
     segments: Vec<VelocitySegment>,
     /// Samples (see `samples`); `t` is non-decreasing, from exactly 0 to exactly `tf`, and the last
@@ -338,7 +338,7 @@ fn result(o: &PlanVelocityOptions) -> Result<VelocityPlanResult, Error> {
         t2: switch_times.map(|t| t.1),
         jerk_only,
         lp: plan.lp.as_ref().map(LpReportResult::from),
-        family: plan.family,
+        family: plan.family.as_str(),
         warnings,
     })
 }
@@ -353,7 +353,7 @@ impl VelocityPlanResult {
         if self.jerk_only.is_some() || self.lp.is_some() || !self.warnings.is_empty() {
             return Err(Error::invalid(""));
         }
-        b.extend([self.tf, super::fast::label(self.method)?, super::fast::label(&self.family)?]);
+        b.extend([self.tf, super::fast::label(self.method)?, super::fast::label(self.family)?]);
         b.push(self.segments.len() as f64);
         for g in &self.segments {
             b.extend([g.duration, g.jerk]);
