@@ -484,3 +484,11 @@ fn curvature_derivative_is_free_at_standstill() {
         near(inv.state_at(inv.tf()).delta_rate, req.end.delta_rate, 1e-8);
     }
 }
+
+#[test]
+fn the_thesis_example_warns_of_its_stop_at_two_seconds() {
+    // Spec §4.4 "Subtlety": the planned speed touches 0 at t = 2 s; δ stays below 1.2 rad.
+    let w = thesis().warnings();
+    assert_eq!(w.len(), 1, "{w:?}");
+    assert!(w[0].starts_with("the AGV comes to a stop at t = 2.000 s"), "{w:?}");
+}

@@ -888,3 +888,31 @@ fn issue10_returned_profiles_end_on_target_in_user_units() {
     }
     assert!(ok > 2000, "{ok} solved, {numerical} numerical errors");
 }
+
+#[test]
+fn min_velocity_is_exact_and_the_warnings_say_when_the_vehicle_reverses() {
+    // The exact minimum over the pieces against 20,001 samples of random jerk-only plans: never
+    // above the sampled minimum, and within the sampling error below it.
+    let mut rng = SmallRng::seed_from_u64(17);
+    let mut checked = 0;
+    for _ in 0..300 {
+        let req = Request::jerk_only(rng.gen_range(0.05..5.0), rng.gen_range(-3.0..3.0), rng.gen_range(-2.0..2.0), rng.gen_range(-3.0..3.0), rng.gen_range(-2.0..2.0), rng.gen_range(0.2..2.0));
+        let Ok(p) = velocity::plan(&req) else { continue };
+        let exact = p.profile.min_velocity();
+        let n = 20_001;
+        let sampled = (0..n).map(|i| p.profile.state_at(p.tf * i as f64 / (n - 1) as f64).v).fold(f64::INFINITY, f64::min);
+        let step = p.tf / (n - 1) as f64;
+        let a_max = p.profile.segments().iter().map(|g| g.jerk.abs()).fold(0.0, f64::max) * p.tf + req.a0.abs();
+        assert!(exact <= sampled + 1e-12 && sampled - exact <= a_max * step + 1e-9, "exact {exact} sampled {sampled} for {req:?}");
+        let reverses = p.warnings.iter().any(|w| w.contains("reverses"));
+        assert_eq!(reverses, exact < -1e-9 * (1.0 + req.v0.abs() + req.vf.abs()), "{req:?}: {:?}", p.warnings);
+        checked += 1;
+    }
+    assert!(checked > 250, "{checked}");
+    // Spec E5: v goes from 3 to −2.5, so it reverses.
+    let e5 = velocity::plan(&Request::jerk_only(0.1, 3.0, -1.5, -2.5, -1.0, 0.25)).unwrap();
+    assert!(e5.warnings.iter().any(|w| w.contains("reverses")) && e5.profile.min_velocity() <= -2.5);
+    let ex1 = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
+    // Example 1 touches v = 0 at t = 4 (a minimum inside a piece) without reversing.
+    assert!(ex1.warnings.is_empty() && ex1.profile.min_velocity().abs() < 1e-12, "{:?} {}", ex1.warnings, ex1.profile.min_velocity());
+}

@@ -609,6 +609,26 @@ impl Plan {
         0.5 * (lo + hi)
     }
 
+    /// Remarks for a person: where the AGV comes to a stop (v = 0), and a steering angle close
+    /// to ±π/2 (above 1.2 rad: the path is very tight for the wheelbase).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let stops = self.stops();
+        if !stops.is_empty() {
+            let ts: Vec<String> = stops.iter().map(|t| format!("{t:.3} s")).collect();
+            out.push(format!(
+                "the AGV comes to a stop at t = {} (v = 0): the steering stays defined there, since it depends on the distance travelled, and δ̇ = 0",
+                ts.join(", ")
+            ));
+        }
+        let (dmin, dmax) = self.steering_extremes();
+        let big = dmin.delta.abs().max(dmax.delta.abs());
+        if big > 1.2 {
+            out.push(format!("the steering angle reaches {big:.3} rad, close to ±π/2: the path is very tight for this wheelbase"));
+        }
+        out
+    }
+
     /// Times strictly inside (0, tf) at which the planned speed touches 0 (the AGV stops; the
     /// steering stays defined since it is a function of arc length, and δ̇ = 0 there). The
     /// thesis example stops at t = 2 s (spec §4.4, "Subtlety").

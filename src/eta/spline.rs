@@ -226,6 +226,14 @@ impl EtaSpline {
         self.table.converged() && self.table.min_speed() > 1e-9 * self.curve.polygon_length()
     }
 
+    /// Remarks for a person: the curve is not regular (its parametric speed nearly vanishes).
+    pub fn warnings(&self) -> Vec<String> {
+        if self.is_regular() {
+            return Vec::new();
+        }
+        vec!["the curve is not regular: its parametric speed nearly vanishes (a cusp or a loop), so the curvature is unbounded there; change η".to_string()]
+    }
+
     /// Number of panels of the arc-length table (a measure of how hard the curve is to integrate).
     pub fn arc_length_panels(&self) -> usize {
         self.table.panels()

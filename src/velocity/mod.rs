@@ -140,6 +140,22 @@ impl VelocityProfile {
     pub fn end(&self) -> Kin {
         propagate(self.start, &self.segments)
     }
+    /// The smallest velocity over the whole profile, exactly: at a knot, or inside a piece
+    /// where the acceleration crosses zero (v is quadratic in t on each piece).
+    pub fn min_velocity(&self) -> f64 {
+        let mut m = self.start.v;
+        for (&(_, k), g) in self.knots.iter().zip(&self.segments) {
+            m = m.min(k.step(g.duration, g.jerk).v);
+            // a(t) = a₀ + j·t vanishes at t = −a₀ / j inside the piece: a minimum of v when j > 0.
+            if g.jerk > 0.0 && k.a < 0.0 {
+                let t = -k.a / g.jerk;
+                if t < g.duration {
+                    m = m.min(k.step(t, g.jerk).v);
+                }
+            }
+        }
+        m
+    }
 }
 
 impl SpeedProfile for VelocityProfile {
@@ -427,6 +443,9 @@ pub struct Plan {
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
     pub lp: Option<lp::LpReport>,
+    /// Remarks for a person: the vehicle reverses (a jerk-only profile may go below v = 0),
+    /// the data are ill-conditioned, and the LP search's own remarks.
+    pub warnings: Vec<String>,
 }
 
 impl Plan {
@@ -462,14 +481,30 @@ pub fn plan(req: &Request) -> Result<Plan> {
             } else {
                 (profile.duration(), None, false, None)
             };
-            Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None })
+            let warnings = remarks(&p, &profile, ill_conditioned, &[]);
+            Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None, warnings })
         }
         Method::Lp => {
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep) })
+            let warnings = remarks(&p, &profile, false, &rep.warnings);
+            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep), warnings })
         }
     }
+}
+
+/// The remarks of a plan ([`Plan::warnings`]).
+fn remarks(p: &Problem, profile: &VelocityProfile, ill_conditioned: bool, lp: &[String]) -> Vec<String> {
+    let mut out = Vec::new();
+    let vmin = profile.min_velocity();
+    if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
+        out.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
+    }
+    if ill_conditioned {
+        out.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
+    }
+    out.extend(lp.iter().cloned());
+    out
 }

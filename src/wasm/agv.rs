@@ -193,18 +193,7 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
     let rp = rear.path;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
 
-    let mut warnings = Vec::new();
-    if !stops.is_empty() {
-        let ts: Vec<String> = stops.iter().map(|t| format!("{t:.3} s")).collect();
-        warnings.push(format!(
-            "the AGV comes to a stop at t = {} (v = 0): the steering stays defined there, since it depends on the distance travelled, and δ̇ = 0",
-            ts.join(", ")
-        ));
-    }
-    let big = dmin.delta.abs().max(dmax.delta.abs());
-    if big > 1.2 {
-        warnings.push(format!("the steering angle reaches {big:.3} rad, close to ±π/2: the path is very tight for this wheelbase"));
-    }
+    let warnings = inv.warnings();
     let open_loop = if o.simulate {
         let ol = inv.open_loop(OPEN_LOOP_STEPS)?;
         let stride = (OPEN_LOOP_STEPS / o.samples.max(1)).max(1);

@@ -120,12 +120,6 @@ fn spline(order: EtaOrder, o: &Eta3Options) -> Result<(EtaSplineResult, Samples)
     let samples = sp.sample(o.samples)?;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
     let ctrl = sp.bezier().control_points();
-    let mut warnings = Vec::new();
-    if !sp.is_regular() {
-        warnings.push(
-            "the curve is not regular: its parametric speed nearly vanishes (a cusp or a loop), so the curvature is unbounded there; change η".to_string(),
-        );
-    }
     let p = samples.path;
     let result = EtaSplineResult {
         length: sp.length(),
@@ -138,7 +132,7 @@ fn spline(order: EtaOrder, o: &Eta3Options) -> Result<(EtaSplineResult, Samples)
         control: EtaControl { x: ctrl.iter().map(|c| c.x).collect(), y: ctrl.iter().map(|c| c.y).collect() },
         min_speed: sp.min_speed(),
         regular: sp.is_regular(),
-        warnings,
+        warnings: sp.warnings(),
     };
     Ok((result, samples.ddkappa.into()))
 }

@@ -315,19 +315,8 @@ fn result(o: &PlanVelocityOptions) -> Result<VelocityPlanResult, Error> {
         (true, None) => Some(JerkOnlyReport::new(&jerk_only::solve_problem(&p)?, &p)),
     };
     let smp = plan.profile.sample_with_knots(samples);
-    let mut warnings = Vec::new();
-    let vmin = smp.v.iter().cloned().fold(f64::INFINITY, f64::min);
-    if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
-        warnings.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
-    }
-    if plan.ill_conditioned {
-        warnings.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
-    }
     let exact = plan.method == Method::Exact;
     let switch_times = plan.switches;
-    if let Some(r) = &plan.lp {
-        warnings.extend(r.warnings.iter().cloned());
-    }
     Ok(VelocityPlanResult {
         tf: plan.tf,
         method: if exact { "exact" } else { "lp" },
@@ -339,7 +328,7 @@ fn result(o: &PlanVelocityOptions) -> Result<VelocityPlanResult, Error> {
         jerk_only,
         lp: plan.lp.as_ref().map(LpReportResult::from),
         family: plan.family.as_str(),
-        warnings,
+        warnings: plan.warnings,
     })
 }
 
