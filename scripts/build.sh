@@ -28,6 +28,29 @@ printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes (%s before wasm-opt)
 # The JS layer above the raw exports (what pages and users import).
 cp js/index.js js/fast.js js/index.d.ts pkg/
 
+# ---- one module per demo family ------------------------------------------------------------------
+# pkg/ above holds every family (the npm package, the tests, the benchmark page). Each demo page
+# loads only its own family's module, pkg/family/<feature>/ (the same JS layer over a wasm built
+# with only that family's bindings; see the features in Cargo.toml and www/lib/kinolab.js), a
+# fraction of the whole. KINOLAB_SPLIT=0 skips them (a quicker build; pages then load pkg/).
+rm -rf pkg/family
+if [ "${KINOLAB_SPLIT:-1}" != 0 ]; then
+  target="${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
+  for family in eta velocity agv parking trailer dubins tracking raceline tiles; do
+    out="pkg/family/$family"
+    cargo build --quiet --lib --release --target wasm32-unknown-unknown --no-default-features --features "$family"
+    wasm-bindgen --target web --out-dir "$out" --out-name kinolab --no-typescript "$target"
+    node "$wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+      --enable-mutable-globals --enable-reference-types --enable-multivalue \
+      "$out/kinolab_bg.wasm" -o "$out/kinolab_bg.wasm"
+    cp js/index.js js/fast.js "$out/"
+    printf '\033[1m[build]\033[0m %s: %s bytes, %s bytes gzipped\n' "$out/kinolab_bg.wasm" \
+      "$(stat -c %s "$out/kinolab_bg.wasm")" "$(gzip -9 -c "$out/kinolab_bg.wasm" | wc -c)"
+  done
+  # Leave target/'s kinolab.wasm as the whole module (what the wasm tests and `cargo build` expect).
+  cargo build --quiet --lib --release --target wasm32-unknown-unknown
+fi
+
 # ---- pkg/ as an npm package ---------------------------------------------------------------------
 version=$(sed -n 's/^version *= *"\(.*\)"/\1/p' Cargo.toml | head -n 1)
 cat > pkg/node.js <<'EOF'
@@ -74,6 +97,7 @@ mkdir -p dist/pkg dist/vendor/uplot
 cp -r www/. dist/
 cp pkg/*.js pkg/*.d.ts pkg/kinolab_bg.wasm pkg/package.json dist/pkg/
 cp -r pkg/snippets dist/pkg/
+[ -d pkg/family ] && cp -r pkg/family dist/pkg/
 [ -f pkg/README.md ] && cp pkg/README.md dist/pkg/
 cp -r node_modules/uplot/dist dist/vendor/uplot/dist
 cp node_modules/uplot/LICENSE dist/vendor/uplot/ 2>/dev/null || true

@@ -9,7 +9,7 @@
 //!    ([`model`]);
 //! 2. the rear-axle path Γ is the G³ η³-spline through them ([`crate::eta`]);
 //! 3. the front wheel's path Γf = Γ + l τ and its length sf ([`forward`]);
-//! 4. the minimum-time speed profile of the front wheel along Γf ([`crate::velocity::plan`],
+//! 4. the minimum-time speed profile of the front wheel along Γf ([`crate::velocity::plan_exact`],
 //!    exact solver, `vMin = 0`);
 //! 5. the steering at every time, `δ(t) = atan(l κ(u(t)))` and `δ̇(t) = l v cos³ δ κ′`, with
 //!    `u(t)` from `S_f(u) = s(t)`, plus the rear speed `v cos δ` and the pose `(p(u), arg p′(u))`;
@@ -204,7 +204,7 @@ pub fn plan(req: &Request) -> Result<Plan> {
     }
 
     let vreq = velocity::Request::bounded(sf, req.start.v, req.start.a, req.end.v, req.end.a, req.j_max, req.a_max, req.v_max, 0.0);
-    let plan = velocity::plan(&vreq).map_err(|e| speed_error(&e, sf))?;
+    let plan = velocity::plan_exact(&vreq).map_err(|e| speed_error(&e, sf))?;
     // The plan ends at s(tf) = sf to the velocity solver's tolerance; the samples map s(t) onto
     // [0, sf] exactly (a factor 1 ± 1e-9), so that the last sample is the end pose at u = 1.
     let s_end = plan.profile.state_at(plan.tf).s;

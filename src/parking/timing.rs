@@ -7,7 +7,7 @@ use crate::eta::EtaSpline;
 use crate::path::Path;
 use crate::profile::SpeedProfile;
 use crate::trajectory::Trajectory;
-use crate::velocity::{plan, Request};
+use crate::velocity::{plan_exact, Request};
 
 /// Speed limits of the maneuver's timing.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,7 +51,7 @@ pub fn time_paths(car: &Car, splines: &[EtaSpline], directions: &[f64], limits: 
     for (i, (sp, &sigma)) in splines.iter().zip(directions).enumerate() {
         let len = sp.length();
         let req = Request::bounded(len, 0.0, 0.0, 0.0, 0.0, limits.j_max, limits.a_max, limits.v_max, 0.0);
-        let prof = plan(&req)?;
+        let prof = plan_exact(&req)?;
         let tf = prof.duration();
         out.durations.push(tf);
         let n = ((tf / dt).ceil() as usize).clamp(2, 100_000) + 1;

@@ -466,25 +466,10 @@ impl SpeedProfile for Plan {
 
 /// Plans a minimum-time velocity profile. See [`Request`] for the meaning of the fields.
 pub fn plan(req: &Request) -> Result<Plan> {
-    let p = Problem::from_request(req)?;
     match req.method {
-        Method::Exact => {
-            // The numbers come from the hot path (so that `plan` and `optimum` agree bit for
-            // bit); the teaching table is built beside it only when asked for.
-            let o = optimum::solve(&p)?;
-            let segments = o.segments().to_vec();
-            let profile = VelocityProfile::new(p.start(), segments.clone());
-            let family = o.family;
-            let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
-                let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
-                (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
-            } else {
-                (profile.duration(), None, false, None)
-            };
-            let warnings = remarks(&p, &profile, ill_conditioned, &[]);
-            Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None, warnings })
-        }
+        Method::Exact => plan_exact(req),
         Method::Lp => {
+            let p = Problem::from_request(req)?;
             let opts = lp::LpOptions::from_request(req)?;
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
@@ -493,6 +478,27 @@ pub fn plan(req: &Request) -> Result<Plan> {
             Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep), warnings })
         }
     }
+}
+
+/// [`plan`] with the exact method, whatever [`Request::method`] says: what the planners that
+/// time their paths (parking, the AGV) call, so that a build of theirs does not link the LP
+/// teaching mode and its solver (in wasm, a module a fifth smaller).
+pub fn plan_exact(req: &Request) -> Result<Plan> {
+    let p = Problem::from_request(req)?;
+    // The numbers come from the hot path (so that `plan` and `optimum` agree bit for bit); the
+    // teaching table is built beside it only when asked for.
+    let o = optimum::solve(&p)?;
+    let segments = o.segments().to_vec();
+    let profile = VelocityProfile::new(p.start(), segments.clone());
+    let family = o.family;
+    let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
+        let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
+        (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
+    } else {
+        (profile.duration(), None, false, None)
+    };
+    let warnings = remarks(&p, &profile, ill_conditioned, &[]);
+    Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None, warnings })
 }
 
 /// The remarks of a plan ([`Plan::warnings`]).

@@ -1,8 +1,7 @@
 //! `agvInversion`: time-optimal dynamic path inversion of an AGV (core: [`crate::agv`]).
 
 use super::parse;
-use super::to_js::{to_js, Samples};
-use super::velocity::{segments, VelocitySegment};
+use super::to_js::{segments, to_js, Samples, VelocitySegment};
 use crate::agv::{self, Request, AgvState, SteeringExtreme};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;

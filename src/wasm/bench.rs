@@ -1,8 +1,15 @@
 //! `benchCore`: times the core work of an export inside wasm, without the JS conversions, so a
 //! benchmark can tell the cost of the boundary (a full call minus this) from the planning.
 
-use super::{dubins, eta, parse::clip, velocity};
+use super::parse::clip;
+#[cfg(feature = "dubins")]
+use super::dubins;
+#[cfg(feature = "eta")]
+use super::eta;
+#[cfg(feature = "velocity")]
+use super::velocity;
 use crate::error::Error;
+#[cfg(feature = "eta")]
 use crate::eta::EtaOrder;
 use js_sys::{Function, Reflect};
 use wasm_bindgen::prelude::*;
@@ -62,13 +69,18 @@ pub fn bench_core(
     };
     let name = name.as_str();
     match name {
+        #[cfg(feature = "eta")]
         "eta3Spline" => time(eta::core(EtaOrder::Eta3, options)?, iterations),
+        #[cfg(feature = "eta")]
         "eta4Spline" => time(eta::core(EtaOrder::Eta4, options)?, iterations),
+        #[cfg(feature = "velocity")]
         "planVelocity" => time(velocity::core(options)?, iterations),
+        #[cfg(feature = "dubins")]
         "dubinsPath" => time(dubins::path_core(options)?, iterations),
+        #[cfg(feature = "dubins")]
         "dubinsAirplane" => time(dubins::airplane_core(options)?, iterations),
         _ => Err(Error::invalid(format!(
-            "benchCore times eta3Spline, eta4Spline, planVelocity, dubinsPath or dubinsAirplane (got {})",
+            "benchCore times eta3Spline, eta4Spline, planVelocity, dubinsPath or dubinsAirplane of this build (got {})",
             clip(name, 40)
         ))
         .into()),

@@ -7,35 +7,62 @@
 //! `kind` property (`"invalid-input"`, `"infeasible"`, `"numerical"`). Each binding converts,
 //! calls the core and converts back; nothing here computes.
 
+// A build with only some families (see the features in Cargo.toml) leaves shared helpers unused.
+#![cfg_attr(
+    not(all(
+        feature = "eta", feature = "velocity", feature = "agv", feature = "parking", feature = "trailer",
+        feature = "dubins", feature = "tracking", feature = "raceline", feature = "tiles"
+    )),
+    allow(dead_code, unused_imports, unused_variables)
+)]
+
 use crate::error::{Error, ErrorKind};
 use js_sys::Reflect;
 use wasm_bindgen::prelude::*;
 
+#[cfg(feature = "agv")]
 mod agv;
 mod bench;
+#[cfg(feature = "dubins")]
 mod dubins;
+#[cfg(feature = "eta")]
 mod eta;
 mod fast;
+#[cfg(feature = "parking")]
 mod parking;
 mod parse;
+#[cfg(feature = "tracking")]
 mod tracking;
+#[cfg(feature = "raceline")]
 mod raceline;
+#[cfg(feature = "tiles")]
 mod tiles;
 mod tape;
 mod to_js;
+#[cfg(feature = "trailer")]
 mod trailer;
+#[cfg(feature = "velocity")]
 mod velocity;
 
+#[cfg(feature = "agv")]
 pub use agv::agv_inversion;
 pub use bench::bench_core;
+#[cfg(feature = "dubins")]
 pub use dubins::{dubins_airplane, dubins_path};
+#[cfg(feature = "eta")]
 pub use eta::{eta3_spline, eta4_spline};
 pub use fast::{fast_label, fast_memory};
+#[cfg(feature = "parking")]
 pub use parking::{parking_presets, parking_scene, plan_parking};
+#[cfg(feature = "tracking")]
 pub use tracking::simulate_tracking;
+#[cfg(feature = "raceline")]
 pub use raceline::race_line;
+#[cfg(feature = "tiles")]
 pub use tiles::plan_tiles;
+#[cfg(feature = "trailer")]
 pub use trailer::plan_trailer;
+#[cfg(feature = "velocity")]
 pub use velocity::plan_velocity;
 
 pub(crate) use parse::parse;

@@ -119,3 +119,17 @@ impl From<&crate::trajectory::Trajectory> for Trajectory {
         }
     }
 }
+
+/// One constant-jerk piece of a speed profile (`planVelocity`, `agvInversion`).
+#[derive(serde::Serialize, Tsify)]
+pub(super) struct VelocitySegment {
+    /// Duration (s).
+    pub(super) duration: f64,
+    /// Constant jerk (m/s³).
+    pub(super) jerk: f64,
+}
+
+/// The pieces of a speed profile as the results carry them.
+pub(super) fn segments(segs: &[crate::velocity::Segment]) -> Vec<VelocitySegment> {
+    segs.iter().map(|g| VelocitySegment { duration: g.duration, jerk: g.jerk }).collect()
+}

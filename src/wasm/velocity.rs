@@ -2,11 +2,11 @@
 //! thesis' LP teaching mode).
 
 use super::parse;
-use super::to_js::{to_js, Samples};
+use super::to_js::{segments, to_js, Samples, VelocitySegment};
 use crate::error::{check, Error};
 use crate::velocity::jerk_only::{self, JerkPlan};
 use crate::velocity::lp::LpReport;
-use crate::velocity::{self, case_name, case_sign, Method, Problem, Segment, Request};
+use crate::velocity::{self, case_name, case_sign, Method, Problem, Request};
 use serde::{Deserialize, Serialize};
 use tsify::Tsify;
 use wasm_bindgen::prelude::*;
@@ -57,19 +57,6 @@ struct PlanVelocityOptions {
     /// quartics); default false (it costs more than the plan itself).
     #[serde(default)]
     teaching: bool,
-}
-
-/// One constant-jerk piece.
-#[derive(Serialize, Tsify)]
-pub(super) struct VelocitySegment {
-    /// Duration (s).
-    duration: f64,
-    /// Constant jerk (m/s³).
-    jerk: f64,
-}
-
-pub(super) fn segments(segs: &[Segment]) -> Vec<VelocitySegment> {
-    segs.iter().map(|g| VelocitySegment { duration: g.duration, jerk: g.jerk }).collect()
 }
 
 /// One extremal examined by the jerk-only MTVP (spec §2.5), in thesis order.

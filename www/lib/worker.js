@@ -75,9 +75,18 @@ if (IN_WORKER) {
   };
 }
 
+/** worker.js as a worker of this page: with the page's planner family (see kinolab.js), so that
+ *  the worker loads the same module. */
+function workerUrl() {
+  const url = new URL('./worker.js', import.meta.url);
+  const family = globalThis.document?.documentElement?.dataset.kinolab;
+  if (family) url.searchParams.set('kinolab', family);
+  return url;
+}
+
 /** The page's client of one planner worker (spawned on first use, respawned after a cancel). */
 export class PlanWorker {
-  constructor(url = new URL('./worker.js', import.meta.url)) {
+  constructor(url = workerUrl()) {
     this.url = url;
     this.w = null;
     this.nextId = 1;
