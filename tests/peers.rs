@@ -8,13 +8,7 @@ use kinolab::velocity::{self, optimum, Kin, Request};
 
 #[path = "../benches/common/peer_inputs.rs"]
 mod peer_inputs;
-use peer_inputs::{dubins_paths_length, Ruckig1, N_BENCH};
-
-/// Relative tolerance on the minimum time. Both are exact up to rounding (closed forms and
-/// polished polynomial roots); the largest difference seen on all 3 × 20,000 inputs is 9e-15.
-const TOL_TIME: f64 = 1e-11;
-/// Relative tolerance on the Dubins length (both closed forms; only rounding differs).
-const TOL_LENGTH: f64 = 1e-9;
+use peer_inputs::{dubins_paths_length, Ruckig1, N_BENCH, TOL_LENGTH, TOL_TIME};
 
 fn sample_size() -> usize {
     if std::env::var_os("KINOLAB_LONG").is_some() {

@@ -1,6 +1,7 @@
 //! The seeded random inputs on which kinolab and its peers (rsruckig, dubins_paths) are compared:
-//! shared by `benches/peers.rs` (timing, 20,000 inputs per set) and `tests/peers.rs` (identical
-//! minimum times and lengths on a sample of the same inputs).
+//! shared by `benches/peers.rs` (timing, 20,000 inputs per set), `tests/peers.rs` (identical
+//! minimum times and lengths on a sample of the same inputs) and the wasm benchmark
+//! `tests/wasm_peers/` (both; Node and Chromium). Plain Rust, so it compiles for wasm32 too.
 #![allow(dead_code)]
 
 use kinolab::geometry::Pose;
@@ -11,6 +12,13 @@ use rsruckig::prelude::*;
 
 /// Inputs per set in the benchmark.
 pub const N_BENCH: usize = 20_000;
+
+/// Relative tolerance on the minimum time. Both are exact up to rounding (closed forms and
+/// polished polynomial roots); the largest difference seen on all 3 × 20,000 inputs is 9e-15.
+pub const TOL_TIME: f64 = 1e-11;
+/// Relative tolerance on the Dubins length (both closed forms; only rounding differs), relative
+/// to `max(length, radius)`.
+pub const TOL_LENGTH: f64 = 1e-9;
 
 /// Jerk-only problems: `jMax ∈ [0.2, 3]`, `distance ∈ [0.05, 10]`, `v0, vf ∈ [−3, 3]`,
 /// `a0, af ∈ [−2, 2]` (the velocity may go negative).
