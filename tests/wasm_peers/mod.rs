@@ -26,8 +26,8 @@ use peer_inputs::{dubins_paths_length, Ruckig1, N_BENCH, TOL_LENGTH, TOL_TIME};
 /// Timed rounds over the whole set (after one untimed warm-up round).
 const ROUNDS: usize = 20;
 /// Inputs per batch. Within a round every planner solves a batch before the next batch starts,
-/// so that a change of machine load hits all of them alike; a batch takes about a millisecond,
-/// well above the resolution of `performance.now()` (5–100 µs in browsers).
+/// so that a change of machine load hits all of them alike; a batch takes 0.5–3 ms, well above
+/// the resolution of `performance.now()` (5–100 µs in browsers).
 const BATCH: usize = 2_000;
 
 /// `performance.now()` in ms (Node and browsers; `std::time::Instant` panics on
@@ -45,7 +45,7 @@ type Runner<'a> = &'a mut dyn FnMut(Range<usize>) -> f64;
 /// The timings of `K` runners on `n` inputs (the last runner is the peer).
 struct Timing<const K: usize> {
     /// Microseconds per call: every batch's fastest round, summed over the batches (a batch the
-    /// OS preempted in one round counts with a round it was not preempted in).
+    /// OS preempted in some rounds counts with a round in which it was not).
     us_per_call: [f64; K],
     /// The median over all rounds and batches of the paired ratio (time of runner k) / (time of
     /// the peer on the same batch in the same round): the headline ratio, insensitive to load
