@@ -467,7 +467,14 @@ impl SpeedProfile for Plan {
 /// Plans a minimum-time velocity profile. See [`Request`] for the meaning of the fields.
 pub fn plan(req: &Request) -> Result<Plan> {
     match req.method {
-        Method::Exact => plan_exact(req),
+        Method::Exact => {
+            let mut plan = plan_exact(req)?;
+            // The teaching table (jerk-only problems) is built beside the hot path only when asked for.
+            if req.teaching && plan.switches.is_some() {
+                plan.jerk_only = Some(jerk_only::solve_problem(&Problem::from_request(req)?)?);
+            }
+            Ok(plan)
+        }
         Method::Lp => {
             let p = Problem::from_request(req)?;
             let opts = lp::LpOptions::from_request(req)?;
@@ -480,25 +487,24 @@ pub fn plan(req: &Request) -> Result<Plan> {
     }
 }
 
-/// [`plan`] with the exact method, whatever [`Request::method`] says: what the planners that
-/// time their paths (parking, the AGV) call, so that a build of theirs does not link the LP
-/// teaching mode and its solver (in wasm, a module a fifth smaller).
+/// [`plan`] with the exact method and without the teaching table, whatever
+/// [`Request::method`] and [`Request::teaching`] say: what the planners that time their paths
+/// (parking, the AGV) call, so that a build of theirs links neither the LP teaching mode with
+/// its solver nor the candidate table (in wasm, a module about a fifth smaller).
 pub fn plan_exact(req: &Request) -> Result<Plan> {
     let p = Problem::from_request(req)?;
-    // The numbers come from the hot path (so that `plan` and `optimum` agree bit for bit); the
-    // teaching table is built beside it only when asked for.
+    // The numbers come from the hot path, so that `plan` and `optimum` agree bit for bit.
     let o = optimum::solve(&p)?;
     let segments = o.segments().to_vec();
     let profile = VelocityProfile::new(p.start(), segments.clone());
     let family = o.family;
-    let (tf, switches, ill_conditioned, jerk_only) = if p.is_jerk_only() {
-        let table = if req.teaching { Some(jerk_only::solve_problem(&p)?) } else { None };
-        (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()), table)
+    let (tf, switches, ill_conditioned) = if p.is_jerk_only() {
+        (o.tf, Some((o.t1, o.t2)), teaching::ill_conditioned(&p, o.tf, o.segments()))
     } else {
-        (profile.duration(), None, false, None)
+        (profile.duration(), None, false)
     };
     let warnings = remarks(&p, &profile, ill_conditioned, &[]);
-    Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only, lp: None, warnings })
+    Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only: None, lp: None, warnings })
 }
 
 /// The remarks of a plan ([`Plan::warnings`]).

@@ -37,7 +37,7 @@
 //
 // and www/demos/<id>/index.html runs it (the shell adds uPlot's and the demo's stylesheets):
 //   <!doctype html>
-//   <html lang="en"><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
+//   <html lang="en" data-kinolab="eta"><meta charset="utf-8"><meta name="viewport" content="width=device-width, initial-scale=1">
 //   <title>η³-splines — kinolab</title><link rel="stylesheet" href="../../style.css">
 //   <script type="module">import { runPage } from '../../lib/shell.js'; import demo from './main.js'; runPage(demo);</script>
 //   </html>
