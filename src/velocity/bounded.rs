@@ -79,14 +79,16 @@ pub(crate) fn within(n: &Problem, segs: &[Segment], rel: f64) -> Option<super::K
     let ok_a = |a: f64| a.abs() <= n.a_max + atol;
     let mut k = n.start();
     for g in segs {
-        // Interior velocity extremum where a crosses 0.
-        if g.jerk != 0.0 {
+        let next = k.step(g.duration, g.jerk);
+        // Interior velocity extremum where a crosses 0 (only where it changes sign: the
+        // division is skipped on the pieces that cannot hold one).
+        if g.jerk != 0.0 && k.a * next.a < 0.0 {
             let ts = -k.a / g.jerk;
             if ts > 0.0 && ts < g.duration && !ok_v(k.step(ts, g.jerk).v) {
                 return None;
             }
         }
-        k = k.step(g.duration, g.jerk);
+        k = next;
         if !ok_v(k.v) || !ok_a(k.a) {
             return None;
         }

@@ -191,7 +191,13 @@ fn roots_1d(c: &[f64; 5], f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_
             out[..3].copy_from_slice(&[l, mid, h]);
             return (out, 3);
         }
-        if poly::excludes(&c, -1.0, 1.0) {
+        // No root on [-1, 1] when the constant term dominates: `|p(x)| >= |c0| − Σ_{k>=1} |c_k|`
+        // there. The margin (1e-8 of `Σ|c_k|`) keeps the miss far from zero on the whole
+        // interval (no touching root in the sense of the isolation, no root of the closed form
+        // rounding into it), so the answer is the one of the tests below; about ten flops
+        // against the forty of [`poly::excludes`], and it decides most sub-intervals.
+        let c0 = c[0].abs();
+        if c0 - (scale - c0) > 1e-8 * scale || poly::excludes(&c, -1.0, 1.0) {
             return (out, 0);
         }
         // A quartic in closed form (roots kept on [-1, 1]); near-multiple roots, a lower

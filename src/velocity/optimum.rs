@@ -17,10 +17,12 @@
 //!    times `max(v0, vf, 0)` does not exceed the distance, is the optimum ([`cruise_ramps`],
 //!    [`cruise_beats_slow_ends`]).
 //! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots in
-//!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can
-//!    win). The jerk-only optimum is a lower bound on the bounded minimum time (the bounded
-//!    feasible set is a subset): if the best verified profile takes that time, it is the
-//!    optimum.
+//!    closed form, [`super::jerk_only::extremals_in`], ascending, each built only while it can
+//!    win), each jerk sign only on the durations where its accelerations can stay within
+//!    `±aMax` ([`ramp_window`]; most plateau problems solve neither quartic). The jerk-only
+//!    optimum is a lower bound on the bounded minimum time (the bounded feasible set is a
+//!    subset): if the best verified profile is a three-ramp one that takes that time, it is
+//!    the optimum (the roots outside the windows are solved only to confirm this).
 //!    A verified cruise at `vMax` whose ramps take no longer than that lower bound is the
 //!    optimum as well ([`cruise_ramps`]).
 //! 5. otherwise the plateau families ([`super::bounded_ramps`]), each sub-interval skipped when
@@ -196,9 +198,14 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
         }
     }
     // The jerk-only extremals (three ramps) below that time (with a margin over the tie rule
-    // and the polish): a verified cruise is feasible, so the jerk-only optimum, a lower bound
-    // of every bounded profile, is among them.
+    // and the polish), each sign only on the durations where its accelerations can stay
+    // within ±aMax ([`ramp_window`]: the others fail the verification anyway). `lower` is the
+    // least valid jerk-only time seen: together with the roots outside the windows
+    // ([`jerk_only::valid_extremal_below`], asked only when a certificate needs it) it is the
+    // jerk-only optimum, a lower bound of every bounded profile (a verified cruise is
+    // feasible, so that optimum is below its time).
     let hi = best.cutoff() * (1.0 + 1e-8);
+    let windows = [ramp_window(&n, 1.0, hi), ramp_window(&n, -1.0, hi)];
     let mut lower = f64::INFINITY;
     let best = std::cell::RefCell::new(best);
     let mut ramp = |c: &Cand| {
@@ -210,11 +217,14 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     jerk_only::bangs(&n, &mut ramp);
     let cut = || best.borrow().cutoff() * (1.0 + 1e-8);
     // Both quartics in closed form, roots ascending, while they can still win.
-    jerk_only::extremals(&n, hi, &cut, &|_| false, &mut ramp);
+    let mut solved = jerk_only::Roots::default();
+    jerk_only::extremals_in(&n, windows, &mut solved, &cut, &|_| false, &mut ramp);
     let mut best = best.into_inner();
-    // Step 3: the best verified profile takes the least time of all extremals: nothing is faster.
-    if let Some((tf, _, _)) = best.0 {
-        if lower.is_finite() && tf <= lower * (1.0 + 1e-12) {
+    // No valid jerk-only profile lasts less than `x`: those seen, then those outside the windows.
+    let lower_at_least = |x: f64| lower >= x && !jerk_only::valid_extremal_below(&n, x, windows, &solved);
+    // Step 4: a three-ramp optimum that takes the least time of all extremals: nothing is faster.
+    if let Some((tf, Family::ThreeRamps, _)) = best.0 {
+        if lower.is_finite() && tf <= lower * (1.0 + 1e-12) && !jerk_only::valid_extremal_below(&n, tf / (1.0 + 1e-12), windows, &solved) {
             return best.finish(p, ts);
         }
     }
@@ -222,7 +232,7 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     // lower bound of every bounded profile): see [`cruise_ramps`].
     if let Some((tf, Family::CruiseMax, pieces)) = &best.0 {
         if let Some((ramps, _)) = cruise_ramps(&n, pieces.as_slice()) {
-            if lower >= ramps + 1e-9 * tf {
+            if lower_at_least(ramps + 1e-9 * tf) {
                 return best.finish(p, ts);
             }
         }
@@ -239,6 +249,34 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
 }
 
 const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
+
+/// The durations `[lo, hi]` (cut at `hi`) of the three-ramp profiles of jerk sign `σ` whose
+/// accelerations can stay within `±aMax` (normalised units; an empty window, `lo > hi`, when
+/// none can). Jerk `σ, −σ, σ` takes `a0 → a1 → a2 → af` in `τ = 2E + σ(af − a0)` with
+/// `E = σ(a1 − a2) >= 0` the middle ramp; the velocity condition (spec §3.1, as in
+/// `bounded_ramps`) is `a1² − a2² = K = σΔv + (a0² − af²)/2`, so `a1 = σ(E + K/E)/2`,
+/// `a2 = σ(K/E − E)/2`, and `|a1|, |a2| <= aM` ⇔ `E² + |K| <= 2aM·E` ⇔
+/// `E ∈ [aM − √(aM² − |K|), aM + √(aM² − |K|)]` (none if `|K| > aM²`). Computed with `aM`
+/// widened by 1e-6 relative (and the ends by 1e-6 of `τ`) so that rounding never drops a
+/// profile the verification (bounds within 1e-9) would accept.
+fn ramp_window(n: &Problem, sigma: f64, hi: f64) -> (f64, f64) {
+    let am = n.a_max * (1.0 + 1e-6);
+    if !am.is_finite() {
+        return (0.0, hi);
+    }
+    let k = (sigma * (n.vf - n.v0) + 0.5 * (n.a0 * n.a0 - n.af * n.af)).abs();
+    let disc = am * am - k;
+    if !(disc >= 0.0) {
+        return (1.0, 0.0);
+    }
+    let root = disc.sqrt();
+    // The smaller end in its cancellation-free form.
+    let (e_lo, e_hi) = (k / (am + root), am + root);
+    let shift = sigma * (n.af - n.a0);
+    let (lo, up) = (2.0 * e_lo + shift, 2.0 * e_hi + shift);
+    let margin = 1e-6 * (1.0 + up.abs());
+    ((lo - margin).max(0.0), (up + margin).min(hi))
+}
 
 /// The duration of the ramps (everything but the cruise) of a verified cruise at `vMax`, when
 /// it has a cruise piece of positive duration; `None` otherwise.
