@@ -294,7 +294,9 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
         let coeffs = [q0 + (q1 + q2 * base) * base, q1 + 2.0 * q2 * base, q2];
         if coeffs.iter().all(|x| x.is_finite()) {
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
-            let (xs, nx) = if poly::excludes(&coeffs, 0.0, bound) { ([0.0; 8], 0) } else { poly::real_roots4(&coeffs, 0.0, bound) };
+            // A quadratic: the isolation solves it in closed form, for less than the
+            // exclusion test would cost (which could only confirm that it has no root).
+            let (xs, nx) = poly::real_roots4(&coeffs, 0.0, bound);
             for &x in &xs[..nx.min(xs.len())] {
                 if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
                     f(Family::PlateauBoth, &s);
