@@ -287,38 +287,63 @@ pub(crate) fn best_isolated(p: &Problem) -> Option<Cand> {
 /// (near-multiple roots, see [`poly::quartic_roots`]) that quartic's roots are isolated as in
 /// [`two_switch`].
 pub(crate) fn extremals(p: &Problem, hi: f64, cutoff: &dyn Fn() -> f64, polish: &dyn Fn(&[Segment; 3]) -> bool, f: &mut impl FnMut(&Cand)) {
-    extremals_in(p, [(0.0, hi); 2], &mut Roots::default(), cutoff, polish, f);
+    extremals_in(p, [(0.0, hi); 2], None, cutoff, polish, f);
 }
 
 /// The positive real roots of the two quartics ([`quartic`], `+jMax` then `−jMax`) that a
-/// search has solved: `r[..n]` holds every root in `(0, covered]` (ascending for the closed
-/// form); `None` where that quartic was not solved.
-#[derive(Default)]
-pub(crate) struct Roots([Option<([f64; 8], usize, f64)>; 2]);
+/// search has solved: for sign `i`, `r[i][..n[i]]` holds every root in `(0, covered[i]]`
+/// (ascending for the closed form); `covered[i]` is `−∞` where that quartic was not solved.
+pub(crate) struct Roots {
+    r: [[f64; 8]; 2],
+    n: [usize; 2],
+    covered: [f64; 2],
+}
+
+impl Default for Roots {
+    fn default() -> Self {
+        Self { r: [[0.0; 8]; 2], n: [0; 2], covered: [f64::NEG_INFINITY; 2] }
+    }
+}
+
+/// The jerk sign of quartic `i` of [`Roots`] and the windows: `+1` then `−1`.
+const SIGNS: [f64; 2] = [1.0, -1.0];
 
 /// [`extremals`] with a window of durations per jerk sign (`windows[0]` for `+jMax`,
 /// `windows[1]` for `−jMax`): only the roots `tau` with `lo <= tau <= hi` are visited, and a
 /// quartic that [`poly::excludes`] rules out on its (finite) window is not solved at all. An
-/// empty window (`lo > hi`) skips that sign. The quartics solved are kept in `solved` (for
-/// [`valid_extremal_below`]).
+/// empty window (`lo > hi`) skips that sign. The quartics solved are kept in `solved` when
+/// given (for [`valid_extremal_below`]).
 pub(crate) fn extremals_in(
     p: &Problem,
     windows: [(f64, f64); 2],
-    solved: &mut Roots,
+    mut solved: Option<&mut Roots>,
     cutoff: &dyn Fn() -> f64,
     polish: &dyn Fn(&[Segment; 3]) -> bool,
     f: &mut impl FnMut(&Cand),
 ) {
     let mut roots = [(0.0, 0.0); 16];
     let mut n = 0;
-    for (i, (sigma, (lo, hi))) in [(1.0, windows[0]), (-1.0, windows[1])].into_iter().enumerate() {
+    let mut buf = [0.0; 8];
+    for i in 0..2 {
+        let (sigma, (lo, hi)) = (SIGNS[i], windows[i]);
         if !(lo <= hi) {
             continue;
         }
         let q = quartic(p, sigma * p.j_max);
-        let Some((r, nr, covered)) = positive_roots(&q, lo, hi) else { continue };
-        solved.0[i] = Some((r, nr, covered));
-        for &tau in &r[..nr] {
+        let out = match solved.as_deref_mut() {
+            Some(s) => &mut s.r[i],
+            None => &mut buf,
+        };
+        let Some((nr, covered)) = positive_roots(&q, lo, hi, out) else { continue };
+        if let Some(s) = solved.as_deref_mut() {
+            s.n[i] = nr;
+            s.covered[i] = covered;
+        }
+        let found = match solved.as_deref() {
+            Some(s) => &s.r[i][..nr],
+            None => &buf[..nr],
+        };
+        for &tau in found {
             if tau >= lo && tau <= hi {
                 roots[n] = (tau, sigma);
                 n += 1;
@@ -344,19 +369,25 @@ pub(crate) fn extremals_in(
 }
 
 /// The positive real roots of the quartic `q` ([`quartic`]) when some may lie in `[lo, hi]`:
-/// `(r, n, covered)` with every root in `(0, covered]` in `r[..n]`. `None` when
+/// every root in `(0, covered]` into `out[..n]`, `Some((n, covered))`. `None` when
 /// [`poly::excludes`] rules the (finite) window out. The closed form [`poly::quartic_roots`]
 /// (all roots, `covered = ∞`), or the safeguarded isolation on `[0, hi]` where it declines.
-fn positive_roots(q: &[f64; 5], lo: f64, hi: f64) -> Option<([f64; 8], usize, f64)> {
+#[inline(always)]
+fn positive_roots(q: &[f64; 5], lo: f64, hi: f64, out: &mut [f64; 8]) -> Option<(usize, f64)> {
     // No root in [lo, hi] (a cheap certificate): nothing to visit.
     if hi.is_finite() && poly::excludes(q, lo.max(0.0), hi) {
         return None;
     }
-    let (r, nr, covered) = match poly::quartic_roots(q) {
+    let mut n = 0;
+    match poly::quartic_roots(q) {
         Some((r, nr)) => {
-            let mut r8 = [0.0; 8];
-            r8[..4].copy_from_slice(&r);
-            (r8, nr, f64::INFINITY)
+            for &tau in &r[..nr] {
+                if tau > 0.0 {
+                    out[n] = tau;
+                    n += 1;
+                }
+            }
+            Some((n, f64::INFINITY))
         }
         // Near-multiple roots: the safeguarded isolation (as in `two_switch`).
         None => {
@@ -365,36 +396,35 @@ fn positive_roots(q: &[f64; 5], lo: f64, hi: f64) -> Option<([f64; 8], usize, f6
                 return None;
             }
             let (r, nr) = poly::real_roots4(q, 0.0, bound);
-            (r, nr, bound)
-        }
-    };
-    let mut out = [0.0; 8];
-    let mut n = 0;
-    for &tau in &r[..nr.min(8)] {
-        if tau > 0.0 && tau <= covered {
-            out[n] = tau;
-            n += 1;
+            for &tau in &r[..nr.min(8)] {
+                if tau > 0.0 && tau <= bound {
+                    out[n] = tau;
+                    n += 1;
+                }
+            }
+            Some((n, bound))
         }
     }
-    Some((out, n, covered))
 }
 
 /// Whether a valid two-switch extremal of either sign lasts less than `x`, looking only at the
 /// roots outside `skip` (per sign: the windows of an [`extremals_in`] search, whose roots the
 /// caller has seen), with the quartics that search `solved` reused.
 pub(crate) fn valid_extremal_below(p: &Problem, x: f64, skip: [(f64, f64); 2], solved: &Roots) -> bool {
-    for (i, (sigma, (lo, hi))) in [(1.0, skip[0]), (-1.0, skip[1])].into_iter().enumerate() {
+    let mut fresh = [0.0; 8];
+    for i in 0..2 {
+        let (sigma, (lo, hi)) = (SIGNS[i], skip[i]);
         let u = sigma * p.j_max;
-        let q = quartic(p, u);
-        let (r, nr) = match solved.0[i] {
-            Some((r, nr, covered)) if covered >= x => (r, nr),
-            _ => match positive_roots(&q, 0.0, x) {
-                Some((r, nr, _)) => (r, nr),
+        let r = if solved.covered[i] >= x {
+            &solved.r[i][..solved.n[i]]
+        } else {
+            match positive_roots(&quartic(p, u), 0.0, x, &mut fresh) {
+                Some((nr, _)) => &fresh[..nr],
                 None => continue,
-            },
+            }
         };
         let case = if sigma > 0.0 { JerkCase::Pjs } else { JerkCase::Njs };
-        for &tau in &r[..nr] {
+        for &tau in r {
             if tau < x && !(tau >= lo && tau <= hi) && extremal_with(p, case, u, tau, TOL_POLISH, &|_| false).valid() {
                 return true;
             }

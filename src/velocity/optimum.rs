@@ -218,7 +218,7 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     let cut = || best.borrow().cutoff() * (1.0 + 1e-8);
     // Both quartics in closed form, roots ascending, while they can still win.
     let mut solved = jerk_only::Roots::default();
-    jerk_only::extremals_in(&n, windows, &mut solved, &cut, &|_| false, &mut ramp);
+    jerk_only::extremals_in(&n, windows, Some(&mut solved), &cut, &|_| false, &mut ramp);
     let mut best = best.into_inner();
     // No valid jerk-only profile lasts less than `x`: those seen, then those outside the windows.
     let lower_at_least = |x: f64| lower >= x && !jerk_only::valid_extremal_below(&n, x, windows, &solved);
