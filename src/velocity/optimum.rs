@@ -256,25 +256,31 @@ const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
 /// `E = σ(a1 − a2) >= 0` the middle ramp; the velocity condition (spec §3.1, as in
 /// `bounded_ramps`) is `a1² − a2² = K = σΔv + (a0² − af²)/2`, so `a1 = σ(E + K/E)/2`,
 /// `a2 = σ(K/E − E)/2`, and `|a1|, |a2| <= aM` ⇔ `E² + |K| <= 2aM·E` ⇔
-/// `E ∈ [aM − √(aM² − |K|), aM + √(aM² − |K|)]` (none if `|K| > aM²`). Computed with `aM`
-/// widened by 1e-6 relative (and the ends by 1e-6 of `τ`) so that rounding never drops a
-/// profile the verification (bounds within 1e-9) would accept.
+/// `E ∈ [aM − √(aM² − |K|), aM + √(aM² − |K|)]` (none if `|K| > aM²`).
+///
+/// A superset, so that no profile the verification accepts is dropped: `aM` widened by 1e-6
+/// relative (the verification allows 1e-9), `|K|` lowered by `κ = 3e-7·(1 + |v0| + |vf| + a0² +
+/// af² + aM²)` (the velocity and acceleration misses a verified profile may have, up to 1e-8
+/// of their scales, move `K` by less), the ends moved out by `1e-6·(1 + |τ| + |a0| + |af|)`
+/// (its final acceleration miss moves `τ` by less). Non-finite data give the whole `[0, hi]`.
 fn ramp_window(n: &Problem, sigma: f64, hi: f64) -> (f64, f64) {
     let am = n.a_max * (1.0 + 1e-6);
-    if !am.is_finite() {
-        return (0.0, hi);
-    }
-    let k = (sigma * (n.vf - n.v0) + 0.5 * (n.a0 * n.a0 - n.af * n.af)).abs();
+    let (a02, af2) = (n.a0 * n.a0, n.af * n.af);
+    let kappa = 3e-7 * (1.0 + n.v0.abs() + n.vf.abs() + a02 + af2 + am * am);
+    let k = ((sigma * (n.vf - n.v0) + 0.5 * (a02 - af2)).abs() - kappa).max(0.0);
     let disc = am * am - k;
-    if !(disc >= 0.0) {
+    if disc < 0.0 {
         return (1.0, 0.0);
+    }
+    if !(disc.is_finite() && kappa.is_finite()) {
+        return (0.0, hi);
     }
     let root = disc.sqrt();
     // The smaller end in its cancellation-free form.
     let (e_lo, e_hi) = (k / (am + root), am + root);
     let shift = sigma * (n.af - n.a0);
     let (lo, up) = (2.0 * e_lo + shift, 2.0 * e_hi + shift);
-    let margin = 1e-6 * (1.0 + up.abs());
+    let margin = 1e-6 * (1.0 + up.abs() + n.a0.abs() + n.af.abs());
     ((lo - margin).max(0.0), (up + margin).min(hi))
 }
 
