@@ -533,3 +533,60 @@ pub(crate) fn accept(p: &Problem, segs: &[Segment]) -> Result<Vec<Segment>> {
         },
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic stream of uniform numbers in `[0, 1)` (xorshift64*).
+    fn stream(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed;
+        move || {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            (x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Every three-ramp profile whose accelerations stay within `±aMax` (those touching it
+    /// included) lasts a duration inside [`ramp_window`] of its sign, and the window is empty
+    /// where the velocity condition needs `|a1|` or `|a2|` clearly above `aMax`.
+    #[test]
+    fn ramp_window_holds_every_three_ramp_profile_within_the_bounds() {
+        let mut u = stream(0x7261_6d70);
+        let mut empty = 0;
+        for i in 0..20_000 {
+            let am = 0.05 + 3.0 * u();
+            let sigma = if i % 2 == 0 { 1.0 } else { -1.0 };
+            let a0 = am * (2.0 * u() - 1.0);
+            // The peak on the σ side of a0, the trough below it, af back up: all within ±aM,
+            // one in four touching a bound exactly.
+            let a1 = if i % 4 == 1 { sigma * am } else { a0 + sigma * u() * (am - sigma * a0) };
+            let a2 = if i % 4 == 3 { -sigma * am } else { a1 - sigma * u() * (am + sigma * a1) };
+            let af = a2 + sigma * u() * (am + sigma * a2);
+            let segs = [
+                Segment { duration: sigma * (a1 - a0), jerk: sigma },
+                Segment { duration: sigma * (a1 - a2), jerk: -sigma },
+                Segment { duration: sigma * (af - a2), jerk: sigma },
+            ];
+            let v0 = 4.0 * u() - 2.0;
+            let e = propagate(Kin::new(0.0, v0, a0), &segs);
+            let n = Problem { sf: 1.0, v0, a0, vf: e.v, af: e.a, j_max: 1.0, a_max: am, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY };
+            let tau: f64 = segs.iter().map(|g| g.duration).sum();
+            let (lo, hi) = ramp_window(&n, sigma, f64::INFINITY);
+            assert!(lo <= tau && tau <= hi, "#{i}: tau = {tau} outside [{lo}, {hi}] for {n:?}");
+            // The same end state with aMax 10 % lower: where the velocity condition alone
+            // needs more than that bound (|K| > aM²), no three-ramp profile of this sign fits.
+            let k = (sigma * (n.vf - n.v0) + 0.5 * (n.a0 * n.a0 - n.af * n.af)).abs();
+            let tight = Problem { a_max: 0.9 * am, ..n };
+            if k > 0.82 * am * am {
+                let (lo, hi) = ramp_window(&tight, sigma, f64::INFINITY);
+                assert!(lo > hi, "#{i}: |K| = {k} > aMax² = {} yet the window is [{lo}, {hi}]", 0.81 * am * am);
+                empty += 1;
+            }
+        }
+        // The second check ran on a fair share of the profiles.
+        assert!(empty > 1_000, "{empty}");
+    }
+}
