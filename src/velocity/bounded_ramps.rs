@@ -191,7 +191,13 @@ fn roots_1d(c: &[f64; 5], f: &dyn Fn(f64) -> f64, l: f64, h: f64) -> ([f64; MAX_
             out[..3].copy_from_slice(&[l, mid, h]);
             return (out, 3);
         }
-        if poly::excludes(&c, -1.0, 1.0) {
+        // No root on [-1, 1] when the constant term dominates: `|p(x)| >= |c0| − Σ_{k>=1} |c_k|`
+        // there. The margin (1e-8 of `Σ|c_k|`) keeps the miss far from zero on the whole
+        // interval (no touching root in the sense of the isolation, no root of the closed form
+        // rounding into it), so the answer is the one of the tests below; about ten flops
+        // against the forty of [`poly::excludes`], and it decides most sub-intervals.
+        let c0 = c[0].abs();
+        if c0 - (scale - c0) > 1e-8 * scale || poly::excludes(&c, -1.0, 1.0) {
             return (out, 0);
         }
         // A quartic in closed form (roots kept on [-1, 1]); near-multiple roots, a lower
@@ -288,7 +294,9 @@ pub(crate) fn visit_plateaus(p: &Problem, cutoff: &dyn Fn() -> f64, f: &mut dyn 
         let coeffs = [q0 + (q1 + q2 * base) * base, q1 + 2.0 * q2 * base, q2];
         if coeffs.iter().all(|x| x.is_finite()) {
             let bound = poly::cauchy_bound(&coeffs).max(1.0);
-            let (xs, nx) = if poly::excludes(&coeffs, 0.0, bound) { ([0.0; 8], 0) } else { poly::real_roots4(&coeffs, 0.0, bound) };
+            // A quadratic: the isolation solves it in closed form, for less than the
+            // exclusion test would cost (which could only confirm that it has no root).
+            let (xs, nx) = poly::real_roots4(&coeffs, 0.0, bound);
             for &x in &xs[..nx.min(xs.len())] {
                 if let Some(s) = build(p, sigma, sigma * am, base + x, -sigma * am, base + x - c) {
                     f(Family::PlateauBoth, &s);

@@ -17,10 +17,12 @@
 //!    times `max(v0, vf, 0)` does not exceed the distance, is the optimum ([`cruise_ramps`],
 //!    [`cruise_beats_slow_ends`]).
 //! 4. **bounds inactive**: the jerk-only extremals below that bound (the quartics' roots in
-//!    closed form, [`super::jerk_only::extremals`], ascending, each built only while it can
-//!    win). The jerk-only optimum is a lower bound on the bounded minimum time (the bounded
-//!    feasible set is a subset): if the best verified profile takes that time, it is the
-//!    optimum.
+//!    closed form, [`super::jerk_only::extremals_in`], ascending, each built only while it can
+//!    win), each jerk sign only on the durations where its accelerations can stay within
+//!    `±aMax` ([`ramp_window`]; most plateau problems solve neither quartic). The jerk-only
+//!    optimum is a lower bound on the bounded minimum time (the bounded feasible set is a
+//!    subset): if the best verified profile is a three-ramp one that takes that time, it is
+//!    the optimum (the roots outside the windows are solved only to confirm this).
 //!    A verified cruise at `vMax` whose ramps take no longer than that lower bound is the
 //!    optimum as well ([`cruise_ramps`]).
 //! 5. otherwise the plateau families ([`super::bounded_ramps`]), each sub-interval skipped when
@@ -199,9 +201,14 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
         }
     }
     // The jerk-only extremals (three ramps) below that time (with a margin over the tie rule
-    // and the polish): a verified cruise is feasible, so the jerk-only optimum, a lower bound
-    // of every bounded profile, is among them.
+    // and the polish), each sign only on the durations where its accelerations can stay
+    // within ±aMax ([`ramp_window`]: the others fail the verification anyway). `lower` is the
+    // least valid jerk-only time seen: together with the roots outside the windows
+    // ([`jerk_only::valid_extremal_below`], asked only when a certificate needs it) it is the
+    // jerk-only optimum, a lower bound of every bounded profile (a verified cruise is
+    // feasible, so that optimum is below its time).
     let hi = best.cutoff() * (1.0 + 1e-8);
+    let windows = [ramp_window(&n, 1.0, hi), ramp_window(&n, -1.0, hi)];
     let mut lower = f64::INFINITY;
     let best = std::cell::RefCell::new(best);
     let mut ramp = |c: &Cand| {
@@ -213,11 +220,14 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     jerk_only::bangs(&n, &mut ramp);
     let cut = || best.borrow().cutoff() * (1.0 + 1e-8);
     // Both quartics in closed form, roots ascending, while they can still win.
-    jerk_only::extremals(&n, hi, &cut, &|_| false, &mut ramp);
+    let mut solved = jerk_only::Roots::default();
+    jerk_only::extremals_in(&n, windows, Some(&mut solved), &cut, &|_| false, &mut ramp);
     let mut best = best.into_inner();
-    // Step 3: the best verified profile takes the least time of all extremals: nothing is faster.
-    if let Some((tf, _, _)) = best.0 {
-        if lower.is_finite() && tf <= lower * (1.0 + 1e-12) {
+    // No valid jerk-only profile lasts less than `x`: those seen, then those outside the windows.
+    let lower_at_least = |x: f64| lower >= x && !jerk_only::valid_extremal_below(&n, x, windows, &solved);
+    // Step 4: a three-ramp optimum that takes the least time of all extremals: nothing is faster.
+    if let Some((tf, Family::ThreeRamps, _)) = best.0 {
+        if lower.is_finite() && tf <= lower * (1.0 + 1e-12) && !jerk_only::valid_extremal_below(&n, tf / (1.0 + 1e-12), windows, &solved) {
             return best.finish(p, ts);
         }
     }
@@ -225,7 +235,7 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
     // lower bound of every bounded profile): see [`cruise_ramps`].
     if let Some((tf, Family::CruiseMax, pieces)) = &best.0 {
         if let Some((ramps, _)) = cruise_ramps(&n, pieces.as_slice()) {
-            if lower >= ramps + 1e-9 * tf {
+            if lower_at_least(ramps + 1e-9 * tf) {
                 return best.finish(p, ts);
             }
         }
@@ -242,6 +252,40 @@ pub fn solve(p: &Problem) -> Result<Optimum> {
 }
 
 const NO_SWITCHES: (f64, f64) = (f64::NAN, f64::NAN);
+
+/// The durations `[lo, hi]` (cut at `hi`) of the three-ramp profiles of jerk sign `σ` whose
+/// accelerations can stay within `±aMax` (normalised units; an empty window, `lo > hi`, when
+/// none can). Jerk `σ, −σ, σ` takes `a0 → a1 → a2 → af` in `τ = 2E + σ(af − a0)` with
+/// `E = σ(a1 − a2) >= 0` the middle ramp; the velocity condition (spec §3.1, as in
+/// `bounded_ramps`) is `a1² − a2² = K = σΔv + (a0² − af²)/2`, so `a1 = σ(E + K/E)/2`,
+/// `a2 = σ(K/E − E)/2`, and `|a1|, |a2| <= aM` ⇔ `E² + |K| <= 2aM·E` ⇔
+/// `E ∈ [aM − √(aM² − |K|), aM + √(aM² − |K|)]` (none if `|K| > aM²`).
+///
+/// A superset, so that no profile the verification accepts is dropped: `aM` widened by 1e-6
+/// relative (the verification allows 1e-9), `|K|` lowered by `κ = 3e-7·(1 + |v0| + |vf| + a0² +
+/// af² + aM²)` (the velocity and acceleration misses a verified profile may have, up to 1e-8
+/// of their scales, move `K` by less), the ends moved out by `1e-6·(1 + |τ| + |a0| + |af|)`
+/// (its final acceleration miss moves `τ` by less). Non-finite data give the whole `[0, hi]`.
+fn ramp_window(n: &Problem, sigma: f64, hi: f64) -> (f64, f64) {
+    let am = n.a_max * (1.0 + 1e-6);
+    let (a02, af2) = (n.a0 * n.a0, n.af * n.af);
+    let kappa = 3e-7 * (1.0 + n.v0.abs() + n.vf.abs() + a02 + af2 + am * am);
+    let k = ((sigma * (n.vf - n.v0) + 0.5 * (a02 - af2)).abs() - kappa).max(0.0);
+    let disc = am * am - k;
+    if disc < 0.0 {
+        return (1.0, 0.0);
+    }
+    if !(disc.is_finite() && kappa.is_finite()) {
+        return (0.0, hi);
+    }
+    let root = disc.sqrt();
+    // The smaller end in its cancellation-free form.
+    let (e_lo, e_hi) = (k / (am + root), am + root);
+    let shift = sigma * (n.af - n.a0);
+    let (lo, up) = (2.0 * e_lo + shift, 2.0 * e_hi + shift);
+    let margin = 1e-6 * (1.0 + up.abs() + n.a0.abs() + n.af.abs());
+    ((lo - margin).max(0.0), (up + margin).min(hi))
+}
 
 /// The duration of the ramps (everything but the cruise) of a verified cruise at `vMax`, when
 /// it has a cruise piece of positive duration; `None` otherwise.
@@ -490,5 +534,62 @@ pub(crate) fn accept(p: &Problem, segs: &[Segment]) -> Result<Vec<Segment>> {
             Some(r) if check_terminal(p, r.as_slice()).is_ok() => Ok(r.as_slice().to_vec()),
             _ => Err(inaccurate(p, pieces.as_slice(), miss)),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A deterministic stream of uniform numbers in `[0, 1)` (xorshift64*).
+    fn stream(seed: u64) -> impl FnMut() -> f64 {
+        let mut x = seed;
+        move || {
+            x ^= x >> 12;
+            x ^= x << 25;
+            x ^= x >> 27;
+            (x.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// Every three-ramp profile whose accelerations stay within `±aMax` (those touching it
+    /// included) lasts a duration inside [`ramp_window`] of its sign, and the window is empty
+    /// where the velocity condition needs `|a1|` or `|a2|` clearly above `aMax`.
+    #[test]
+    fn ramp_window_holds_every_three_ramp_profile_within_the_bounds() {
+        let mut u = stream(0x7261_6d70);
+        let mut empty = 0;
+        for i in 0..20_000 {
+            let am = 0.05 + 3.0 * u();
+            let sigma = if i % 2 == 0 { 1.0 } else { -1.0 };
+            let a0 = am * (2.0 * u() - 1.0);
+            // The peak on the σ side of a0, the trough below it, af back up: all within ±aM,
+            // one in four touching a bound exactly.
+            let a1 = if i % 4 == 1 { sigma * am } else { a0 + sigma * u() * (am - sigma * a0) };
+            let a2 = if i % 4 == 3 { -sigma * am } else { a1 - sigma * u() * (am + sigma * a1) };
+            let af = a2 + sigma * u() * (am + sigma * a2);
+            let segs = [
+                Segment { duration: sigma * (a1 - a0), jerk: sigma },
+                Segment { duration: sigma * (a1 - a2), jerk: -sigma },
+                Segment { duration: sigma * (af - a2), jerk: sigma },
+            ];
+            let v0 = 4.0 * u() - 2.0;
+            let e = propagate(Kin::new(0.0, v0, a0), &segs);
+            let n = Problem { sf: 1.0, v0, a0, vf: e.v, af: e.a, j_max: 1.0, a_max: am, v_max: f64::INFINITY, v_min: f64::NEG_INFINITY };
+            let tau: f64 = segs.iter().map(|g| g.duration).sum();
+            let (lo, hi) = ramp_window(&n, sigma, f64::INFINITY);
+            assert!(lo <= tau && tau <= hi, "#{i}: tau = {tau} outside [{lo}, {hi}] for {n:?}");
+            // The same end state with aMax 10 % lower: where the velocity condition alone
+            // needs more than that bound (|K| > aM²), no three-ramp profile of this sign fits.
+            let k = (sigma * (n.vf - n.v0) + 0.5 * (n.a0 * n.a0 - n.af * n.af)).abs();
+            let tight = Problem { a_max: 0.9 * am, ..n };
+            if k > 0.82 * am * am {
+                let (lo, hi) = ramp_window(&tight, sigma, f64::INFINITY);
+                assert!(lo > hi, "#{i}: |K| = {k} > aMax² = {} yet the window is [{lo}, {hi}]", 0.81 * am * am);
+                empty += 1;
+            }
+        }
+        // The second check ran on a fair share of the profiles.
+        assert!(empty > 1_000, "{empty}");
     }
 }
