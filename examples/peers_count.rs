@@ -30,7 +30,7 @@ fn race(rounds: usize, mut ours: impl FnMut() -> f64, mut peer: impl FnMut() -> 
 }
 
 /// The velocity set called `set` with `n` inputs.
-fn velocity_set(set: &str, n: usize) -> Vec<kinolab::velocity::VelocityRequest> {
+fn velocity_set(set: &str, n: usize) -> Vec<kinolab::velocity::Request> {
     match set {
         "jerk-only" => peer_inputs::jerk_only(n),
         "bounded" => peer_inputs::bounded(n),
@@ -39,7 +39,7 @@ fn velocity_set(set: &str, n: usize) -> Vec<kinolab::velocity::VelocityRequest> 
 }
 
 /// kinolab's and rsruckig's minimum times of `set`, each summed ([`race`]).
-fn race_velocity(rounds: usize, set: &[kinolab::velocity::VelocityRequest]) -> ([f64; 2], f64) {
+fn race_velocity(rounds: usize, set: &[kinolab::velocity::Request]) -> ([f64; 2], f64) {
     let mut peer = peer_inputs::Ruckig1::new();
     race(
         rounds,
@@ -72,7 +72,7 @@ fn time(set: &str, rounds: usize) {
 /// each group timed like [`time`]: which families cost more than the peer's time on the same
 /// inputs.
 fn by_family(set: &str, rounds: usize) {
-    let mut groups: Vec<(&str, Vec<kinolab::velocity::VelocityRequest>)> = Vec::new();
+    let mut groups: Vec<(&str, Vec<kinolab::velocity::Request>)> = Vec::new();
     for r in velocity_set(set, peer_inputs::N_BENCH) {
         let f = kinolab::velocity::optimum(&r).map_or("error", |o| o.family.as_str());
         match groups.iter_mut().find(|(g, _)| *g == f) {
