@@ -111,6 +111,11 @@ impl Default for Request {
     }
 }
 
+/// Share of the cold search's caps (evaluations, work) kept for the patterns of the last h
+/// (maxPaths): the patterns of fewer paths, tried first, may not starve it (a 2-path pattern's
+/// near misses and their curvature repair on a denser grid can take most of the cap).
+pub const LAST_H_RESERVE: f64 = 0.3;
+
 /// Verification grid density relative to the optimiser's.
 pub const VERIFY_FACTOR: usize = 10;
 
@@ -358,9 +363,19 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let mut last_reason = String::new();
     let n = patterns.len().max(1) as f64;
     let mut done = 0usize;
+    let caps = (ctx.limit, ctx.work_limit);
+    // Some h was cut short by its share of the caps.
+    let mut cut = false;
     for h in 1..=r.max_paths {
-        if ctx.stopped || best.is_some() {
+        // The patterns of fewer paths leave the last h its reserve of the caps.
+        let share = if h < r.max_paths { 1.0 - LAST_H_RESERVE } else { 1.0 };
+        ctx.resume((caps.0 as f64 * share) as usize, (caps.1 as f64 * share) as u64);
+        if best.is_some() || ctx.cancelled {
             break;
+        }
+        if ctx.stopped {
+            cut = true;
+            continue;
         }
         // The geometric seeds of this h's patterns first (a 1-path pattern gets a quarter of
         // the expansions, a 2-path one two thirds: seeds that exist are found well within
@@ -449,12 +464,14 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 }
             }
         }
+        cut |= ctx.stopped;
     }
+    ctx.resume(caps.0, caps.1);
     if let Some((c, v, _)) = best {
         return finish(ctx, r, &c, v, false, attempts);
     }
     let paths = if r.max_paths == 1 { "1 path".to_string() } else { format!("{} paths or fewer", r.max_paths) };
-    if ctx.stopped {
+    if ctx.stopped || cut {
         return Err(Error::infeasible(format!(
             "the search was stopped (its budget spent or cancelled) before a collision-free maneuver with {paths} was found"
         )));

@@ -5,8 +5,9 @@
 //!
 //! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
-//! first), polishes to the best short runs of distinct seeds, and a final run with a small
-//! simplex restarts from the best polished optimum.
+//! first; a 2-path pattern's best guess also gets one with a wide simplex, [`Effort::wide_runs`]),
+//! polishes to the best short runs of distinct seeds, and a final run with a small simplex
+//! restarts from the best polished optimum.
 //!
 //! **Scaled variables.** κ̇ / κ̇M, ln(η / R), cusp position relative to the start–goal midpoint
 //! in units of R (R = start–goal distance + car length), Θ in radians (unbounded, wrapped by
@@ -72,6 +73,8 @@ pub struct Context<'a, 'p> {
     pub work_limit: u64,
     /// Set when the budget is spent or the progress callback asked to stop.
     pub stopped: bool,
+    /// Set when the progress callback asked to stop (a stop [`Context::resume`] keeps).
+    pub cancelled: bool,
     /// Progress callback, called every 256 evaluations and every 2²² work units.
     pub progress: Option<&'p mut ProgressFn<'p>>,
     /// Share of the search done before the current stage, and the stage's share.
@@ -97,6 +100,14 @@ pub struct Effort {
     pub unseeded_runs: usize,
     /// Evaluations of each short run.
     pub short_evals: usize,
+    /// Extra short runs of a 2-path pattern, from its best-ranked guesses, with a simplex
+    /// `wide_factor` times the standard one: a 2-path seed's cusp often lies metres from where
+    /// an η³ path can make the turn (the lattice's arcs turn tighter), and the standard simplex
+    /// then ends in an infeasible minimum of the penalised objective near it (κ over κM, the
+    /// body at the clearance margin).
+    pub wide_runs: usize,
+    /// Simplex factor of the `wide_runs` (the standard short runs use 1).
+    pub wide_factor: f64,
     /// Best short runs polished.
     pub polish_runs: usize,
     /// Evaluations of each polish run.
@@ -121,14 +132,17 @@ pub struct Effort {
 }
 
 impl Default for Effort {
-    /// 3 short runs of 500 evaluations, 2 polishes of 1 500 and a final run of 1 000 per
-    /// pattern (none for a pattern of h < 3 without seeds); seeds from two lattices; at most
+    /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider), 2
+    /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
+    /// without seeds); seeds from two lattices; at most
     /// 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
             unseeded_runs: 0,
             short_evals: 500,
+            wide_runs: 1,
+            wide_factor: 3.0,
             polish_runs: 2,
             polish_evals: 1500,
             warm_evals: 400,
@@ -150,6 +164,8 @@ impl Effort {
             short_runs: 10,
             unseeded_runs: 10,
             short_evals: 1500,
+            wide_runs: 2,
+            wide_factor: 3.0,
             polish_runs: 4,
             polish_evals: 8000,
             warm_evals: 400,
@@ -205,6 +221,7 @@ impl<'a, 'p> Context<'a, 'p> {
             work: 0,
             work_limit: u64::MAX,
             stopped: false,
+            cancelled: false,
             progress: None,
             stage: (0.0, 1.0),
             stage_evals: (0, 1),
@@ -233,6 +250,7 @@ impl<'a, 'p> Context<'a, 'p> {
         if let Some(cb) = self.progress.as_mut() {
             if !cb(&p) {
                 self.stopped = true;
+                self.cancelled = true;
             }
         }
     }
@@ -258,6 +276,14 @@ impl<'a, 'p> Context<'a, 'p> {
         if self.work >= self.work_limit {
             self.stopped = true;
         }
+    }
+
+    /// Set the caps of the next stage (evaluations and work, each at most the whole search's):
+    /// a stage stopped by its own caps resumes under the new ones; a cancel stays a stop.
+    pub fn resume(&mut self, evaluations: usize, work: u64) {
+        self.limit = evaluations;
+        self.work_limit = work;
+        self.stopped = self.cancelled || self.evaluations >= evaluations || self.work >= work;
     }
 
     /// Work units left before the cap.
@@ -526,6 +552,11 @@ impl<'a, 'p> Context<'a, 'p> {
             .take(effort.short_runs)
             .map(|&k| (ranked[k].1, self.optimise(p, &ranked[k].2, 1.0, effort.short_evals)))
             .collect();
+        // A 2-path pattern's best-ranked guesses also get runs with a wide simplex.
+        let wide = if p.h == 2 { effort.wide_runs } else { 0 };
+        for &k in order.iter().take(wide) {
+            short.push((ranked[k].1, self.optimise(p, &ranked[k].2, effort.wide_factor, effort.short_evals)));
+        }
         short.sort_by(|a, b| a.1.f.total_cmp(&b.1.f));
         // A pattern without seeds whose best short run is still far from feasible (κ 30 % over
         // the bound or 0.3 m of penetration) is not worth polishing: report it as it is.
