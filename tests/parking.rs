@@ -491,6 +491,41 @@ fn the_search_honours_its_budget_and_a_cancel() {
 }
 
 #[test]
+fn a_stage_cut_short_by_its_caps_resumes_but_a_cancel_stays_a_stop() {
+    use kinolab::parking::evaluate::Sampling;
+    use kinolab::parking::search::Context;
+    let r = presets::thesis_garage().request;
+    let scene = parking::Scene::new(&r.obstacles, r.bounds).unwrap();
+    let sampling = Sampling { eps: r.eps, min_n: 16, max_n: 400, buffer: 0.5 * r.verify_eps };
+    let mut cancel = |_: &parking::Progress| false;
+    let mut ctx = Context::new(&r.car, &scene, r.start, r.goal, r.weights, sampling);
+    let p = Pattern::new(2, -1);
+    let z = ctx.guesses(&p).remove(0);
+    // A stage of 10 evaluations stops at its cap; a stopped context evaluates nothing.
+    ctx.resume(10, u64::MAX);
+    for _ in 0..10 {
+        assert!(ctx.penalised(&p, &z).0 < f64::MAX);
+    }
+    assert!(ctx.stopped);
+    assert_eq!(ctx.penalised(&p, &z).0, f64::MAX);
+    assert_eq!(ctx.evaluations, 10);
+    // The next stage's caps let it go on; a cap already spent stops it at once.
+    ctx.resume(20, u64::MAX);
+    assert!(!ctx.stopped);
+    assert!(ctx.penalised(&p, &z).0 < f64::MAX);
+    assert_eq!(ctx.evaluations, 11);
+    ctx.resume(20, ctx.work);
+    assert!(ctx.stopped);
+    // A cancel by the progress callback survives any later caps.
+    ctx.resume(20, u64::MAX);
+    ctx.progress = Some(&mut cancel);
+    ctx.report();
+    assert!(ctx.stopped && ctx.cancelled);
+    ctx.resume(usize::MAX, u64::MAX);
+    assert!(ctx.stopped);
+}
+
+#[test]
 fn the_work_budget_is_a_hard_deterministic_bound() {
     // A verification grid 200 times denser than the default (verifyEps 1e-4: 200 000 body
     // placements a path) and 60 far obstacles: each candidate's verification alone costs
