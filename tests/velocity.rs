@@ -904,15 +904,15 @@ fn min_velocity_is_exact_and_the_warnings_say_when_the_vehicle_reverses() {
         let step = p.tf / (n - 1) as f64;
         let a_max = p.profile.segments().iter().map(|g| g.jerk.abs()).fold(0.0, f64::max) * p.tf + req.a0.abs();
         assert!(exact <= sampled + 1e-12 && sampled - exact <= a_max * step + 1e-9, "exact {exact} sampled {sampled} for {req:?}");
-        let reverses = p.warnings.iter().any(|w| w.contains("reverses"));
-        assert_eq!(reverses, exact < -1e-9 * (1.0 + req.v0.abs() + req.vf.abs()), "{req:?}: {:?}", p.warnings);
+        let reverses = p.warnings().iter().any(|w| w.contains("reverses"));
+        assert_eq!(reverses, exact < -1e-9 * (1.0 + req.v0.abs() + req.vf.abs()), "{req:?}: {:?}", p.warnings());
         checked += 1;
     }
     assert!(checked > 250, "{checked}");
     // Spec E5: v goes from 3 to −2.5, so it reverses.
     let e5 = velocity::plan(&Request::jerk_only(0.1, 3.0, -1.5, -2.5, -1.0, 0.25)).unwrap();
-    assert!(e5.warnings.iter().any(|w| w.contains("reverses")) && e5.profile.min_velocity() <= -2.5);
+    assert!(e5.warnings().iter().any(|w| w.contains("reverses")) && e5.profile.min_velocity() <= -2.5);
     let ex1 = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5)).unwrap();
     // Example 1 touches v = 0 at t = 4 (a minimum inside a piece) without reversing.
-    assert!(ex1.warnings.is_empty() && ex1.profile.min_velocity().abs() < 1e-12, "{:?} {}", ex1.warnings, ex1.profile.min_velocity());
+    assert!(ex1.warnings().is_empty() && ex1.profile.min_velocity().abs() < 1e-12, "{:?} {}", ex1.warnings(), ex1.profile.min_velocity());
 }

@@ -443,12 +443,30 @@ pub struct Plan {
     pub jerk_only: Option<jerk_only::JerkPlan>,
     /// LP details (log of LP calls, Prop. 2 check) for [`Method::Lp`].
     pub lp: Option<lp::LpReport>,
-    /// Remarks for a person: the vehicle reverses (a jerk-only profile may go below v = 0),
-    /// the data are ill-conditioned, and the LP search's own remarks.
-    pub warnings: Vec<String>,
+    /// The problem bounds no velocity (jerk only), so the profile may reverse (see
+    /// [`Plan::warnings`]).
+    velocity_unbounded: bool,
 }
 
 impl Plan {
+    /// Remarks for a person: the vehicle reverses (a jerk-only profile may go below v = 0;
+    /// found exactly, [`VelocityProfile::min_velocity`]), the data are ill-conditioned, and the
+    /// LP search's own remarks. Computed on demand (a plan on the hot path formats nothing).
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out = Vec::new();
+        let vmin = self.profile.min_velocity();
+        let scale = 1.0 + self.profile.start().v.abs() + self.profile.end().v.abs();
+        if self.velocity_unbounded && vmin < -1e-9 * scale {
+            out.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
+        }
+        if self.ill_conditioned {
+            out.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
+        }
+        if let Some(lp) = &self.lp {
+            out.extend(lp.warnings.iter().cloned());
+        }
+        out
+    }
     /// `n >= 2` samples uniform in time.
     pub fn sample(&self, n: usize) -> ProfileSamples {
         self.profile.sample_uniform(n)
@@ -481,8 +499,8 @@ pub fn plan(req: &Request) -> Result<Plan> {
             let rep = lp::solve_problem(&p, &opts)?;
             let profile = VelocityProfile::new(p.start(), rep.segments.clone());
             // The duration of the sampled profile (N·Ts summed), so that its samples end at `tf`.
-            let warnings = remarks(&p, &profile, false, &rep.warnings);
-            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep), warnings })
+            let velocity_unbounded = p.is_jerk_only();
+            Ok(Plan { tf: profile.duration(), segments: rep.segments.clone(), profile, method: Method::Lp, family: Family::Lp, switches: None, ill_conditioned: false, jerk_only: None, lp: Some(rep), velocity_unbounded })
         }
     }
 }
@@ -503,20 +521,7 @@ pub fn plan_exact(req: &Request) -> Result<Plan> {
     } else {
         (profile.duration(), None, false)
     };
-    let warnings = remarks(&p, &profile, ill_conditioned, &[]);
-    Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only: None, lp: None, warnings })
+    let velocity_unbounded = p.is_jerk_only();
+    Ok(Plan { tf, segments, profile, method: Method::Exact, family, switches, ill_conditioned, jerk_only: None, lp: None, velocity_unbounded })
 }
 
-/// The remarks of a plan ([`Plan::warnings`]).
-fn remarks(p: &Problem, profile: &VelocityProfile, ill_conditioned: bool, lp: &[String]) -> Vec<String> {
-    let mut out = Vec::new();
-    let vmin = profile.min_velocity();
-    if p.is_jerk_only() && vmin < -1e-9 * (1.0 + p.v0.abs() + p.vf.abs()) {
-        out.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
-    }
-    if ill_conditioned {
-        out.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
-    }
-    out.extend(lp.iter().cloned());
-    out
-}

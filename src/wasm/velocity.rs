@@ -315,7 +315,7 @@ fn result(o: &PlanVelocityOptions) -> Result<VelocityPlanResult, Error> {
         jerk_only,
         lp: plan.lp.as_ref().map(LpReportResult::from),
         family: plan.family.as_str(),
-        warnings: plan.warnings,
+        warnings: plan.warnings(),
     })
 }
 
