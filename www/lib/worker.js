@@ -79,7 +79,8 @@ if (IN_WORKER) {
  *  the worker loads the same module. */
 function workerUrl() {
   const url = new URL('./worker.js', import.meta.url);
-  const family = globalThis.document?.documentElement?.dataset.kinolab;
+  const family = new URL(globalThis.location?.href ?? 'file:///').searchParams.get('kinolab')
+    ?? globalThis.document?.documentElement?.dataset.kinolab;
   if (family) url.searchParams.set('kinolab', family);
   return url;
 }
