@@ -30,14 +30,20 @@ async function open(family) {
   return { layer: await import(new URL('../pkg/index.js', import.meta.url).href), family: null };
 }
 
-const opened = await open(wanted());
-const layer = opened.layer;
-
-/** The family whose own module this page loaded, or null when it loaded the whole module. */
-export const family = opened.family;
+/** The family whose own module this page loaded, or null when it loaded the whole module (set
+ *  when `ready` resolves). */
+export let family = null;
+/** The JS layer's `call`, `planner` and raw exports (set when `ready` resolves; live bindings,
+ *  so that a module importing them sees them once the module is loaded). The module is chosen and
+ *  loaded without a top-level await, so that a page's own modules run as soon as they are
+ *  fetched (a listener they attach is there when the page has loaded). */
+export let call = null;
+export let planner = null;
+export let wasm = null;
 
 /** Resolves when the module is instantiated. */
-export const ready = layer.load();
-
-export const { call, planner } = layer;
-export const wasm = layer.raw;
+export const ready = open(wanted()).then(async (opened) => {
+  await opened.layer.load();
+  ({ call, planner, raw: wasm } = opened.layer);
+  family = opened.family;
+});
