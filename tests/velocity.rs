@@ -916,3 +916,14 @@ fn min_velocity_is_exact_and_the_warnings_say_when_the_vehicle_reverses() {
     // Example 1 touches v = 0 at t = 4 (a minimum inside a piece) without reversing.
     assert!(ex1.warnings().is_empty() && ex1.profile.min_velocity().abs() < 1e-12, "{:?} {}", ex1.warnings(), ex1.profile.min_velocity());
 }
+
+#[test]
+fn an_lp_profile_that_touches_zero_does_not_warn_of_reversing() {
+    // Example 1 touches v = 0 at t = 4; its LP solution dips below 0 by no more than the
+    // solver's accuracy there, which is no reversal. E5 does reverse, in the LP as well.
+    let ex1 = velocity::plan(&Request::jerk_only(3.25, 0.0, 0.0, 2.25, 1.5, 0.5).with_lp(None, Some(100))).unwrap();
+    assert!(ex1.profile.min_velocity() > -1e-6, "{}", ex1.profile.min_velocity());
+    assert!(ex1.warnings().iter().all(|w| !w.contains("reverses")), "{:?}", ex1.warnings());
+    let e5 = velocity::plan(&Request::jerk_only(0.1, 3.0, -1.5, -2.5, -1.0, 0.25).with_lp(None, Some(100))).unwrap();
+    assert!(e5.warnings().iter().any(|w| w.contains("reverses")), "{:?}", e5.warnings());
+}

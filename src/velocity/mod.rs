@@ -456,8 +456,12 @@ impl Plan {
         let mut out = Vec::new();
         let vmin = self.profile.min_velocity();
         let scale = 1.0 + self.profile.start().v.abs() + self.profile.end().v.abs();
-        if self.velocity_unbounded && vmin < -1e-9 * scale {
-            out.push(format!("the velocity goes negative (down to {vmin:.4} m/s): the vehicle reverses"));
+        // The LP's velocities are as accurate as its solver (a profile that touches v = 0 may dip
+        // by ~1e-7 between its steps); the exact profile's to rounding.
+        let tol = if self.method == Method::Lp { 1e-6 } else { 1e-9 };
+        if self.velocity_unbounded && vmin < -tol * scale {
+            let shown = if vmin > -1e-3 { format!("{vmin:.2e}") } else { format!("{vmin:.4}") };
+            out.push(format!("the velocity goes negative (down to {shown} m/s): the vehicle reverses"));
         }
         if self.ill_conditioned {
             out.push("ill-conditioned: the data are close to a single-bang profile, so tf is very sensitive to them (spec N2)".to_string());
