@@ -32,7 +32,8 @@ cp js/index.js js/fast.js js/index.d.ts pkg/
 # pkg/ above holds every family (the npm package, the tests, the benchmark page). Each demo page
 # loads only its own family's module, pkg/family/<feature>/ (the same JS layer over a wasm built
 # with only that family's bindings; see the features in Cargo.toml and www/lib/kinolab.js), a
-# fraction of the whole. KINOLAB_SPLIT=0 skips them (a quicker build; pages then load pkg/).
+# fraction of the whole. KINOLAB_SPLIT=0 skips them (a quicker build; each family's entry then
+# forwards to the whole module).
 rm -rf pkg/family
 if [ "${KINOLAB_SPLIT:-1}" != 0 ]; then
   target="${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
@@ -49,6 +50,12 @@ if [ "${KINOLAB_SPLIT:-1}" != 0 ]; then
   done
   # Leave target/'s kinolab.wasm as the whole module (what the wasm tests and `cargo build` expect).
   cargo build --quiet --lib --release --target wasm32-unknown-unknown
+else
+  # Each family's entry forwards to the whole module, so that the pages load it without a 404.
+  for family in eta velocity agv parking trailer dubins tracking raceline tiles; do
+    mkdir -p "pkg/family/$family"
+    echo "export * from '../../index.js';" > "pkg/family/$family/index.js"
+  done
 fi
 
 # ---- pkg/ as an npm package ---------------------------------------------------------------------

@@ -6,8 +6,8 @@
 // `?kinolab=parking` in its URL, see worker.js) and loads that family's own module,
 // pkg/family/<family>/ (scripts/build.sh): the same JS layer over a wasm with only that family's
 // planners, a fraction of the whole. A page that names none (the gallery, the benchmark page),
-// `?kinolab=all` in the page's address, or a build without the per-family modules
-// (KINOLAB_SPLIT=0) loads the whole module, pkg/.
+// or `?kinolab=all` in the page's address loads the whole module, pkg/ (as does every page of a
+// build without the per-family modules, KINOLAB_SPLIT=0, whose family entries forward to it).
 
 const FAMILIES = new Set(['eta', 'velocity', 'agv', 'parking', 'trailer', 'dubins', 'tracking', 'raceline', 'tiles']);
 
@@ -24,7 +24,7 @@ async function open(family) {
     try {
       return { layer: await import(new URL(`../pkg/family/${family}/index.js`, import.meta.url).href), family };
     } catch {
-      // Not built (KINOLAB_SPLIT=0): the whole module below.
+      // Missing (a copy without pkg/family/): the whole module below.
     }
   }
   return { layer: await import(new URL('../pkg/index.js', import.meta.url).href), family: null };
