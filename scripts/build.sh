@@ -17,10 +17,12 @@ if [ ! -f "$wasm_opt" ]; then
   echo "[build] $wasm_opt is missing: run bash scripts/setup.sh" >&2
   exit 1
 fi
-# The features rustc enables by default for wasm32-unknown-unknown.
-node "$wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-  --enable-mutable-globals --enable-reference-types --enable-multivalue \
-  pkg/kinolab_bg.wasm -o pkg/kinolab_bg.wasm
+# -O3, with the features rustc enables by default for wasm32-unknown-unknown.
+opt() {
+  node "$wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-reference-types --enable-multivalue "$1" -o "$1"
+}
+opt pkg/kinolab_bg.wasm
 size=$(stat -c %s pkg/kinolab_bg.wasm)
 gz=$(gzip -9 -c pkg/kinolab_bg.wasm | wc -c)
 printf '\033[1m[build]\033[0m pkg/kinolab_bg.wasm: %s bytes (%s before wasm-opt), %s bytes gzipped\n' "$size" "$raw" "$gz"
@@ -34,16 +36,16 @@ cp js/index.js js/fast.js js/index.d.ts pkg/
 # with only that family's bindings; see the features in Cargo.toml and www/lib/kinolab.js), a
 # fraction of the whole. KINOLAB_SPLIT=0 skips them (a quicker build; each family's entry then
 # forwards to the whole module).
+# The features of Cargo.toml, one per family.
+families="eta velocity agv parking trailer dubins tracking raceline tiles"
 rm -rf pkg/family
 if [ "${KINOLAB_SPLIT:-1}" != 0 ]; then
   target="${CARGO_TARGET_DIR:-target}/wasm32-unknown-unknown/release/kinolab.wasm"
-  for family in eta velocity agv parking trailer dubins tracking raceline tiles; do
+  for family in $families; do
     out="pkg/family/$family"
     cargo build --quiet --lib --release --target wasm32-unknown-unknown --no-default-features --features "$family"
     wasm-bindgen --target web --out-dir "$out" --out-name kinolab --no-typescript "$target"
-    node "$wasm_opt" -O3 --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
-      --enable-mutable-globals --enable-reference-types --enable-multivalue \
-      "$out/kinolab_bg.wasm" -o "$out/kinolab_bg.wasm"
+    opt "$out/kinolab_bg.wasm"
     cp js/index.js js/fast.js "$out/"
     printf '\033[1m[build]\033[0m %s: %s bytes, %s bytes gzipped\n' "$out/kinolab_bg.wasm" \
       "$(stat -c %s "$out/kinolab_bg.wasm")" "$(gzip -9 -c "$out/kinolab_bg.wasm" | wc -c)"
@@ -52,7 +54,7 @@ if [ "${KINOLAB_SPLIT:-1}" != 0 ]; then
   cargo build --quiet --lib --release --target wasm32-unknown-unknown
 else
   # Each family's entry forwards to the whole module, so that the pages load it without a 404.
-  for family in eta velocity agv parking trailer dubins tracking raceline tiles; do
+  for family in $families; do
     mkdir -p "pkg/family/$family"
     echo "export * from '../../index.js';" > "pkg/family/$family/index.js"
   done

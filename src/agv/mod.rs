@@ -610,23 +610,9 @@ impl Plan {
     }
 
     /// Remarks for a person: where the AGV comes to a stop (v = 0), and a steering angle close
-    /// to ±π/2 (above 1.2 rad: the path is very tight for the wheelbase).
+    /// to ±π/2 (see [`remarks`], which takes what a caller has already computed).
     pub fn warnings(&self) -> Vec<String> {
-        let mut out = Vec::new();
-        let stops = self.stops();
-        if !stops.is_empty() {
-            let ts: Vec<String> = stops.iter().map(|t| format!("{t:.3} s")).collect();
-            out.push(format!(
-                "the AGV comes to a stop at t = {} (v = 0): the steering stays defined there, since it depends on the distance travelled, and δ̇ = 0",
-                ts.join(", ")
-            ));
-        }
-        let (dmin, dmax) = self.steering_extremes();
-        let big = dmin.delta.abs().max(dmax.delta.abs());
-        if big > 1.2 {
-            out.push(format!("the steering angle reaches {big:.3} rad, close to ±π/2: the path is very tight for this wheelbase"));
-        }
-        out
+        remarks(&self.stops(), self.steering_extremes())
     }
 
     /// Times strictly inside (0, tf) at which the planned speed touches 0 (the AGV stops; the
@@ -716,4 +702,23 @@ fn golden_max(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
         }
     }
     0.5 * (lo + hi)
+}
+
+/// The remarks of a plan from its [`Plan::stops`] and [`Plan::steering_extremes`]: where the AGV
+/// comes to a stop (v = 0), and a steering angle above 1.2 rad (close to ±π/2: the path is very
+/// tight for the wheelbase).
+pub fn remarks(stops: &[f64], (dmin, dmax): (SteeringExtreme, SteeringExtreme)) -> Vec<String> {
+    let mut out = Vec::new();
+    if !stops.is_empty() {
+        let ts: Vec<String> = stops.iter().map(|t| format!("{t:.3} s")).collect();
+        out.push(format!(
+            "the AGV comes to a stop at t = {} (v = 0): the steering stays defined there, since it depends on the distance travelled, and δ̇ = 0",
+            ts.join(", ")
+        ));
+    }
+    let big = dmin.delta.abs().max(dmax.delta.abs());
+    if big > 1.2 {
+        out.push(format!("the steering angle reaches {big:.3} rad, close to ±π/2: the path is very tight for this wheelbase"));
+    }
+    out
 }

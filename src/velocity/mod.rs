@@ -492,7 +492,7 @@ pub fn plan(req: &Request) -> Result<Plan> {
         Method::Exact => {
             let mut plan = plan_exact(req)?;
             // The teaching table (jerk-only problems) is built beside the hot path only when asked for.
-            if req.teaching && plan.switches.is_some() {
+            if req.teaching && plan.velocity_unbounded {
                 plan.jerk_only = Some(jerk_only::solve_problem(&Problem::from_request(req)?)?);
             }
             Ok(plan)

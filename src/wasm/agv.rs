@@ -192,7 +192,7 @@ pub fn agv_inversion(#[wasm_bindgen(unchecked_param_type = "AgvOptions")] option
     let rp = rear.path;
     let max_abs = |v: &[f64]| v.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
 
-    let warnings = inv.warnings();
+    let warnings = agv::remarks(&stops, (dmin, dmax));
     let open_loop = if o.simulate {
         let ol = inv.open_loop(OPEN_LOOP_STEPS)?;
         let stride = (OPEN_LOOP_STEPS / o.samples.max(1)).max(1);

@@ -18,21 +18,22 @@ function wanted() {
   return FAMILIES.has(asked) ? asked : null;
 }
 
-/** The layer of `family`'s module (or of the whole module), and which one it is. */
+/** The family whose module this page (or worker) loads, or null for the whole module; worker.js
+ *  passes it on to the page's workers. */
+export const requested = wanted();
+
+/** The JS layer of `family`'s module, else of the whole module. */
 async function open(family) {
   if (family !== null) {
     try {
-      return { layer: await import(new URL(`../pkg/family/${family}/index.js`, import.meta.url).href), family };
+      return await import(new URL(`../pkg/family/${family}/index.js`, import.meta.url).href);
     } catch {
       // Missing (a copy without pkg/family/): the whole module below.
     }
   }
-  return { layer: await import(new URL('../pkg/index.js', import.meta.url).href), family: null };
+  return import(new URL('../pkg/index.js', import.meta.url).href);
 }
 
-/** The family whose own module this page loaded, or null when it loaded the whole module (set
- *  when `ready` resolves). */
-export let family = null;
 /** The JS layer's `call`, `planner` and raw exports (set when `ready` resolves; live bindings,
  *  so that a module importing them sees them once the module is loaded). The module is chosen and
  *  loaded without a top-level await, so that a page's own modules run as soon as they are
@@ -42,8 +43,7 @@ export let planner = null;
 export let wasm = null;
 
 /** Resolves when the module is instantiated. */
-export const ready = open(wanted()).then(async (opened) => {
-  await opened.layer.load();
-  ({ call, planner, raw: wasm } = opened.layer);
-  family = opened.family;
+export const ready = open(requested).then(async (layer) => {
+  await layer.load();
+  ({ call, planner, raw: wasm } = layer);
 });

@@ -23,6 +23,8 @@
 //   w.busy;       // true while a call runs
 //   w.terminate();
 
+import * as kinolab from './kinolab.js';
+
 const IN_WORKER = typeof window === 'undefined' && typeof self !== 'undefined' && typeof self.postMessage === 'function';
 
 /**
@@ -34,7 +36,6 @@ const IN_WORKER = typeof window === 'undefined' && typeof self !== 'undefined' &
 export const PROGRESS = { planParking: { how: 'argument', everyMs: 40 }, raceLine: { how: 'option', everyMs: 0 } };
 
 if (IN_WORKER) {
-  const lib = import('./kinolab.js');
   const cancelled = new Set();
   /** Call `fn(options)` as kinolab.js `call` does, forwarding the planner's progress reports. */
   const run = ({ call, wasm }, m) => {
@@ -60,7 +61,7 @@ if (IN_WORKER) {
     const m = e.data;
     if (m.type === 'cancel') { cancelled.add(m.id); return; }
     if (m.type !== 'start') return;
-    const k = await lib;
+    const k = kinolab;
     await k.ready;
     if (cancelled.delete(m.id)) {
       self.postMessage({ type: 'result', id: m.id, ok: false, cancelled: true, error: { message: 'cancelled', kind: 'cancelled' }, ms: 0 });
@@ -79,9 +80,7 @@ if (IN_WORKER) {
  *  the worker loads the same module. */
 function workerUrl() {
   const url = new URL('./worker.js', import.meta.url);
-  const family = new URL(globalThis.location?.href ?? 'file:///').searchParams.get('kinolab')
-    ?? globalThis.document?.documentElement?.dataset.kinolab;
-  if (family) url.searchParams.set('kinolab', family);
+  if (kinolab.requested !== null) url.searchParams.set('kinolab', kinolab.requested);
   return url;
 }
 
