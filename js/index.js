@@ -14,8 +14,9 @@ import * as fast from './fast.js';
 
 export { dubinsPath, dubinsAirplane, eta3Spline, planVelocity } from './fast.js';
 
-/** The planners as this layer offers them: the raw exports, with the fast ones in their place. */
-const api = { ...raw, ...fast };
+/** The planners as this layer offers them: the raw exports, with the fast ones in their place
+ *  (those of this module's build: a per-family module has only its family's exports). */
+const api = { ...raw, ...Object.fromEntries(Object.entries(fast).filter(([name]) => typeof raw[name] === 'function')) };
 
 let loading = null;
 

@@ -36,6 +36,10 @@ test('each family module is at most 250 KiB gzipped and exports only its family'
     await layer.load(readFileSync(`${dir}kinolab_bg.wasm`));
     const present = PLANNERS.filter((f) => typeof layer.raw[f] === 'function');
     assert.deepEqual(present.sort(), [...fns].sort(), `${family} exports`);
+    // Another family's planner (a fast-path one too) is missing, not a broken call.
+    for (const other of PLANNERS.filter((f) => !fns.includes(f))) {
+      assert.throws(() => layer.call(other, {}), new RegExp(`kinolab has no function ${other}`), `${family}: ${other}`);
+    }
     assert.equal(typeof layer.raw.version(), 'string');
   }
   // The whole module has every planner.
