@@ -57,10 +57,17 @@ export function measure(k, cases, { batches = 15, n = 300, layer = null, planner
     const variants = { full: () => k[fn](opts) };
     if (layer) variants.layer = () => layer(fn, opts);
     if (kept) variants.reuse = () => kept.plan();
+    // `count` calls, repeated until the clock has moved (a browser's clock is coarse, and a
+    // short batch of fast calls could otherwise read as 0 µs).
     const batch = (f) => {
       const t0 = performance.now();
-      for (let i = 0; i < count; i++) f();
-      return ((performance.now() - t0) / count) * 1000;
+      let calls = 0, elapsed = 0;
+      do {
+        for (let i = 0; i < count; i++) f();
+        calls += count;
+        elapsed = performance.now() - t0;
+      } while (elapsed <= 0);
+      return (elapsed / calls) * 1000;
     };
     for (const f of Object.values(variants)) for (let i = 0; i < Math.min(count, 300, n); i++) f(); // warm up
     const timed = CORE_TIMED.has(fn);
