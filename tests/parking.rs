@@ -730,6 +730,19 @@ mod campaign {
         assert!(failures.is_empty(), "{name}: {} failures:\n{}", failures.len(), failures.join("\n"));
     }
 
+    /// A wide garage (car + 1.1 m) from a 7.5 m street (variation 11): the lattice's seeds of
+    /// the 2-path "− +" all end in infeasible minima (κ up to 1.7 κM); the spread guesses find
+    /// one, where the default used to return a 3-path maneuver.
+    #[test]
+    fn a_wide_garage_is_entered_in_two_paths() {
+        let (what, r) = variation(2, 11);
+        let m = parking::plan(&r).unwrap();
+        assert_eq!(m.pattern.label(), "− +", "{what}: J {}", m.cost);
+        assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9));
+        // The reference's best "− +" there has J 7.838: within 10 % of it, or better.
+        assert!(m.cost < 1.1 * 7.8384, "J {}", m.cost);
+    }
+
     #[test]
     fn parallel() {
         run(0, "parallel");
@@ -745,5 +758,23 @@ mod campaign {
     #[test]
     fn three_point_turn() {
         run(3, "three-point turn");
+    }
+}
+
+/// `KINOLAB_LONG=1`: the independent reference (fewest paths first, then J) on every preset,
+/// next to the default plan.
+#[test]
+fn reference_on_the_presets() {
+    if !std::env::var("KINOLAB_LONG").is_ok_and(|v| v == "1") {
+        return;
+    }
+    for p in presets::all() {
+        let only = std::env::var("KINOLAB_PRESET").unwrap_or_default();
+        if !only.is_empty() && only != p.id {
+            continue;
+        }
+        let b = reference::reference(&p.request);
+        let (_, m) = &solved()[p.id];
+        println!("{}: default {} J {:.4}; reference {b:?}", p.id, m.pattern.label(), m.cost);
     }
 }

@@ -443,6 +443,17 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             // heuristic search and usually in the better basin.)
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
             let (mut found, reason) = verify_first(ctx, r, p, cands);
+            // A 2-path pattern also gets the spread guesses (its seeds can all end in
+            // infeasible minima, or in a costlier basin); the cheaper maneuver stands.
+            if h == 2 && e.spread_runs > 0 && !ctx.stopped {
+                let cands = ctx.search_spread(p, e);
+                if let (Some((c, v)), _) = verify_first(ctx, r, p, cands) {
+                    let better = found.as_ref().map_or(true, |(_, fv)| ctx.cost(v.kappa_max, v.dkappa_max, v.length) < ctx.cost(fv.kappa_max, fv.dkappa_max, fv.length));
+                    if better {
+                        found = Some((c, v));
+                    }
+                }
+            }
             if found.is_none() && fallback && !ctx.stopped {
                 let cands = ctx.search_pattern(p, e);
                 // If these fail too, the seeded near miss's reason stands (it is the closer one).

@@ -5,7 +5,8 @@
 //!
 //! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
-//! first; a 2-path pattern's best guess also gets one with a wide simplex, [`Effort::wide_runs`]),
+//! first; a 2-path pattern's best guess also gets one with a wide simplex, [`Effort::wide_runs`],
+//! and a 2-path pattern a second search from guesses spread over the scene, [`Effort::spread_runs`]),
 //! polishes to the best short runs of distinct seeds, and a final run with a small simplex
 //! restarts from the best polished optimum.
 //!
@@ -108,6 +109,12 @@ pub struct Effort {
     pub wide_runs: usize,
     /// Simplex factor of the `wide_runs` (the standard short runs use 1).
     pub wide_factor: f64,
+    /// Short runs (wide simplex) of a 2-path pattern from its best-ranked spread guesses
+    /// ([`Context::spread_guesses`]), after its seeded ones; the cheaper verified maneuver of the
+    /// two searches is kept (0: none).
+    pub spread_runs: usize,
+    /// Poses of the spread guesses tried (those with a clear body are ranked).
+    pub spread_poses: usize,
     /// Best short runs polished.
     pub polish_runs: usize,
     /// Evaluations of each polish run.
@@ -132,7 +139,8 @@ pub struct Effort {
 }
 
 impl Default for Effort {
-    /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider), 2
+    /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
+    /// 2 from the spread guesses of 300 poses, with their own polishes), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
     /// without seeds); seeds from two lattices; at most
     /// 40 000 evaluations in all.
@@ -143,6 +151,8 @@ impl Default for Effort {
             short_evals: 500,
             wide_runs: 1,
             wide_factor: 3.0,
+            spread_runs: 2,
+            spread_poses: 300,
             polish_runs: 2,
             polish_evals: 1500,
             warm_evals: 400,
@@ -166,6 +176,8 @@ impl Effort {
             short_evals: 1500,
             wide_runs: 2,
             wide_factor: 3.0,
+            spread_runs: 4,
+            spread_poses: 600,
             polish_runs: 4,
             polish_evals: 8000,
             warm_evals: 400,
@@ -441,27 +453,28 @@ impl<'a, 'p> Context<'a, 'p> {
                 v
             }
         };
-        cusp_sets
-            .into_iter()
-            .map(|cusps| {
-                let mut z = vec![0.0; p.dim()];
-                for (c, (pos, heading)) in cusps.iter().enumerate() {
-                    let k = p.cusp_pos(c);
-                    z[k] = pos.x;
-                    z[k + 1] = pos.y;
-                    z[p.cusp_theta(c)] = heading + if p.direction(c) < 0.0 { PI } else { 0.0 };
-                }
-                let mut pts = vec![ps];
-                pts.extend(cusps.iter().map(|c| c.0));
-                pts.push(pg);
-                for i in 0..p.h {
-                    let chord = pts[i].distance(pts[i + 1]).max(0.3 * len);
-                    z[p.eta(i, false)] = chord;
-                    z[p.eta(i, true)] = chord;
-                }
-                z
-            })
-            .collect()
+        cusp_sets.iter().map(|cusps| self.cusps_z(p, cusps)).collect()
+    }
+
+    /// The z of a set of cusp poses (rear axle, car heading): Θ from the heading (+π after a
+    /// backward path), κ̇ = 0, K = 0, η = the chord of each spline (at least 0.3 car lengths).
+    fn cusps_z(&self, p: &Pattern, cusps: &[(DVec2, f64)]) -> Vec<f64> {
+        let mut z = vec![0.0; p.dim()];
+        for (c, (pos, heading)) in cusps.iter().enumerate() {
+            let k = p.cusp_pos(c);
+            z[k] = pos.x;
+            z[k + 1] = pos.y;
+            z[p.cusp_theta(c)] = heading + if p.direction(c) < 0.0 { PI } else { 0.0 };
+        }
+        let mut pts = vec![DVec2::new(self.start.x, self.start.y)];
+        pts.extend(cusps.iter().map(|c| c.0));
+        pts.push(DVec2::new(self.goal.x, self.goal.y));
+        for i in 0..p.h {
+            let chord = pts[i].distance(pts[i + 1]).max(0.3 * self.car.length());
+            z[p.eta(i, false)] = chord;
+            z[p.eta(i, true)] = chord;
+        }
+        z
     }
 
     /// The z of a geometric seed (§4.6 item 5 with the seed's cusps): Θ from the car heading
@@ -510,6 +523,42 @@ impl<'a, 'p> Context<'a, 'p> {
             guesses.extend(self.guesses(p).into_iter().enumerate().map(|(k, z)| (seeds.len() + k, z)));
         }
         self.optimise_guesses(p, guesses, effort, seeds.is_empty(), seeds.len())
+    }
+
+    /// Cusp guesses spread over the whole scene for a 1-cusp pattern (the thesis' stochastic
+    /// multistart, spec §4.5, made deterministic): `n` poses of a Halton sequence in (x, y, θ)
+    /// over the start–goal box padded by a car length + 3 m, each kept where the car body is
+    /// clear of every obstacle by 5 cm; κ̇ = 0, K = 0, η = the chords. Where the cusps of the
+    /// geometric seeds lie in a basin with no feasible η³ maneuver (wide garages: the lattice
+    /// turns tighter than a κ̇-bounded spline), these reach the other basins.
+    pub fn spread_guesses(&mut self, p: &Pattern, n: usize) -> Vec<Vec<f64>> {
+        if p.h != 2 {
+            return Vec::new();
+        }
+        let a = DVec2::new(self.start.x, self.start.y);
+        let b = DVec2::new(self.goal.x, self.goal.y);
+        let pad = DVec2::splat(self.car.length() + 3.0);
+        let (lo, hi) = (a.min(b) - pad, a.max(b) + pad);
+        let per = placement_work(self.scene);
+        let mut out = Vec::new();
+        for i in 1..=n as u64 {
+            let q = DVec2::new(lo.x + (hi.x - lo.x) * halton(i, 2), lo.y + (hi.y - lo.y) * halton(i, 3));
+            let th = 2.0 * PI * halton(i, 5);
+            let body = self.car.body(q, unit(th));
+            self.charge(per);
+            if self.scene.gap(&body, body.radius(), 1.0).0 > 0.05 {
+                out.push(self.cusps_z(p, &[(q, th)]));
+            }
+        }
+        out
+    }
+
+    /// Optimise a 2-path pattern from its spread guesses: `effort.spread_runs` short runs with
+    /// the wide simplex from the best-ranked ones, then the usual polishes; best first.
+    pub fn search_spread(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
+        let guesses = self.spread_guesses(p, effort.spread_poses).into_iter().enumerate().collect();
+        let e = Effort { short_runs: 0, wide_runs: effort.spread_runs, ..*effort };
+        self.optimise_guesses(p, guesses, &e, true, 0)
     }
 
     /// Optimise one pattern from its heuristic guesses; returns the polished candidates, best first.
@@ -598,5 +647,29 @@ impl<'a, 'p> Context<'a, 'p> {
         let (v, used) = verify_within(self.car, self.scene, &self.paths(&c.pattern, &c.z), &self.sampling, factor, eps, self.work_left());
         self.charge(used);
         v
+    }
+}
+
+/// The `i`-th element of the van der Corput sequence in `base` (one coordinate of a Halton
+/// sequence), in [0, 1).
+fn halton(mut i: u64, base: u64) -> f64 {
+    let (mut f, mut x) = (1.0, 0.0);
+    while i > 0 {
+        f /= base as f64;
+        x += f * (i % base) as f64;
+        i /= base;
+    }
+    x
+}
+
+#[cfg(test)]
+mod tests {
+    use super::halton;
+
+    #[test]
+    fn halton_is_the_radical_inverse() {
+        assert_eq!([halton(1, 2), halton(2, 2), halton(3, 2), halton(6, 2)], [0.5, 0.25, 0.75, 0.375]);
+        assert!((halton(1, 3) - 1.0 / 3.0).abs() < 1e-15 && (halton(5, 3) - 7.0 / 9.0).abs() < 1e-15);
+        assert_eq!(halton(0, 5), 0.0);
     }
 }
