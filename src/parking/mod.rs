@@ -478,6 +478,26 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
+    // Nelder–Mead stalls in 12–18 dimensions: restarts from the winner with shrinking
+    // simplexes, while the budget lasts; a cheaper verified maneuver replaces it.
+    if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
+        ctx.begin_stage(format!("restarts {}", c.pattern.label()), 1.0, 0.0, 3 * e.restart_evals);
+        let mut z = c.z.clone();
+        for factor in [0.4, 0.15, 0.05] {
+            if ctx.stopped {
+                break;
+            }
+            let n = ctx.optimise(&c.pattern, &z, factor, e.restart_evals);
+            let nv = ctx.verify(&n, VERIFY_FACTOR, r.verify_eps);
+            if nv.failure.is_none() {
+                let nc = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
+                if nc < *cost {
+                    (*c, *v, *cost) = (n.clone(), nv, nc);
+                }
+            }
+            z = n.z;
+        }
+    }
     if let Some((c, v, _)) = best {
         return finish(ctx, r, &c, v, false, attempts);
     }

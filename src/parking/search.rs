@@ -134,6 +134,9 @@ pub struct Effort {
     pub heuristic_guesses: bool,
     /// Evaluations of the final run from the best polished candidate (0: none).
     pub final_evals: usize,
+    /// Evaluations of each of the three restarts (simplex 0.4, 0.15, 0.05) from the winning
+    /// maneuver, within the budget left: a cheaper verified one replaces it (0: none).
+    pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
 }
@@ -142,8 +145,8 @@ impl Default for Effort {
     /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
     /// 2 from the spread guesses of 300 poses, with their own polishes), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
-    /// without seeds); seeds from two lattices; at most
-    /// 40 000 evaluations in all.
+    /// without seeds), three restarts of 1 500 from the winner; seeds from two lattices; at
+    /// most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
@@ -161,6 +164,7 @@ impl Default for Effort {
             seed: SeedSettings::default(),
             heuristic_guesses: true,
             final_evals: 1000,
+            restart_evals: 1500,
             fine_seed: Some(SeedSettings::fine()),
         }
     }
@@ -186,6 +190,7 @@ impl Effort {
             seed: SeedSettings { cell: 0.35, headings: 96, step: 0.7, max_expansions: 20_000, max_seeds: 8, greed: 1.2, ..SeedSettings::default() },
             heuristic_guesses: true,
             final_evals: 4000,
+            restart_evals: 4000,
             fine_seed: Some(SeedSettings { cell: 0.25, headings: 120, step: 0.5, max_expansions: 30_000, max_seeds: 8, greed: 1.1, ..SeedSettings::default() }),
         }
     }
