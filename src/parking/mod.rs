@@ -478,12 +478,13 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
-    // Nelder–Mead stalls in 12–18 dimensions: restarts from the winner with shrinking
-    // simplexes, while the budget lasts; a cheaper verified maneuver replaces it.
+    // Nelder–Mead stalls in 12–18 dimensions: restarts from the winner, the first with the
+    // full simplex (it can leave a poor local minimum), then shrinking ones, while the budget
+    // lasts; a cheaper verified maneuver replaces the winner.
     if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
-        ctx.begin_stage(format!("restarts {}", c.pattern.label()), 1.0, 0.0, 3 * e.restart_evals);
+        ctx.begin_stage(format!("restarts {}", c.pattern.label()), 1.0, 0.0, 4 * e.restart_evals);
         let mut z = c.z.clone();
-        for factor in [0.4, 0.15, 0.05] {
+        for factor in [1.0, 0.4, 0.15, 0.05] {
             if ctx.stopped {
                 break;
             }

@@ -134,7 +134,7 @@ pub struct Effort {
     pub heuristic_guesses: bool,
     /// Evaluations of the final run from the best polished candidate (0: none).
     pub final_evals: usize,
-    /// Evaluations of each of the three restarts (simplex 0.4, 0.15, 0.05) from the winning
+    /// Evaluations of each of the four restarts (simplex 1, 0.4, 0.15, 0.05) from the winning
     /// maneuver, within the budget left: a cheaper verified one replaces it (0: none).
     pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
@@ -145,7 +145,7 @@ impl Default for Effort {
     /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
     /// 2 from the spread guesses of 300 poses, with their own polishes), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
-    /// without seeds), three restarts of 1 500 from the winner; seeds from two lattices; at
+    /// without seeds), four restarts of 1 500 from the winner; seeds from two lattices; at
     /// most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
