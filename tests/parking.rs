@@ -202,6 +202,11 @@ fn thesis_examples_sequences_and_indices() {
     }
     assert_eq!(m1.pattern.label(), "− +");
     assert_eq!(m2.pattern.label(), "+ − +");
+    // The winner's attempt reports the cost returned (after the restarts from it).
+    for m in [m1, m2] {
+        let a = m.attempts.iter().rfind(|a| a.feasible && a.sequence == m.pattern.label()).unwrap();
+        assert_eq!(a.cost, Some(m.cost));
+    }
     // Ex. 1: the placeholder garage is less cramped than the thesis' scene; the optimum is
     // cheaper than the spec's §5.3 prototype (J = 6.3447).
     assert!(m1.cost < 6.3447, "J = {}", m1.cost);

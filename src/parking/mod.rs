@@ -443,15 +443,12 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             // heuristic search and usually in the better basin.)
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
             let (mut found, reason) = verify_first(ctx, r, p, cands);
-            // A 2-path pattern also gets the spread guesses (its seeds can all end in
-            // infeasible minima, or in a costlier basin); the cheaper maneuver stands.
-            if h == 2 && e.spread_runs > 0 && !ctx.stopped {
+            // A 2-path pattern whose seeds all end in infeasible minima (wide garages: the
+            // lattice turns tighter than a κ̇-bounded spline can): the spread guesses.
+            if found.is_none() && h == 2 && e.spread_runs > 0 && !ctx.stopped {
                 let cands = ctx.search_spread(p, e);
-                if let (Some((c, v)), _) = verify_first(ctx, r, p, cands) {
-                    let better = found.as_ref().map_or(true, |(_, fv)| ctx.cost(v.kappa_max, v.dkappa_max, v.length) < ctx.cost(fv.kappa_max, fv.dkappa_max, fv.length));
-                    if better {
-                        found = Some((c, v));
-                    }
+                if let (Some(f), _) = verify_first(ctx, r, p, cands) {
+                    found = Some(f);
                 }
             }
             if found.is_none() && fallback && !ctx.stopped {
@@ -494,6 +491,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 let nc = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
                 if nc < *cost {
                     (*c, *v, *cost) = (n.clone(), nv, nc);
+                    // The winner's attempt reports the cost returned.
+                    if let Some(a) = attempts.iter_mut().rev().find(|a| a.feasible && a.sequence == c.pattern.label()) {
+                        a.cost = Some(nc);
+                    }
                 }
             }
             z = n.z;

@@ -6,7 +6,8 @@
 //! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
 //! first; a 2-path pattern's best guess also gets one with a wide simplex, [`Effort::wide_runs`],
-//! and a 2-path pattern a second search from guesses spread over the scene, [`Effort::spread_runs`]),
+//! and a 2-path pattern whose seeds fail a second search from guesses spread over the scene,
+//! [`Effort::spread_runs`]),
 //! polishes to the best short runs of distinct seeds, and a final run with a small simplex
 //! restarts from the best polished optimum.
 //!
@@ -110,8 +111,7 @@ pub struct Effort {
     /// Simplex factor of the `wide_runs` (the standard short runs use 1).
     pub wide_factor: f64,
     /// Short runs (wide simplex) of a 2-path pattern from its best-ranked spread guesses
-    /// ([`Context::spread_guesses`]), after its seeded ones; the cheaper verified maneuver of the
-    /// two searches is kept (0: none).
+    /// ([`Context::spread_guesses`]) when none of its seeded candidates verifies (0: none).
     pub spread_runs: usize,
     /// Poses of the spread guesses tried (those with a clear body are ranked).
     pub spread_poses: usize,
@@ -143,7 +143,7 @@ pub struct Effort {
 
 impl Default for Effort {
     /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
-    /// 2 from the spread guesses of 300 poses, with their own polishes), 2
+    /// where those fail, 2 from the spread guesses of 300 poses, with their own polishes), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
     /// without seeds), four restarts of 1 500 from the winner; seeds from two lattices; at
     /// most 40 000 evaluations in all.
