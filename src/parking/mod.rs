@@ -481,11 +481,15 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
         ctx.begin_stage(format!("restarts {}", c.pattern.label()), 1.0, 0.0, 4 * e.restart_evals);
         let mut z = c.z.clone();
+        let mut f = c.f;
         for factor in [1.0, 0.4, 0.15, 0.05] {
             if ctx.stopped {
                 break;
             }
             let n = ctx.optimise(&c.pattern, &z, factor, e.restart_evals);
+            // A restart that gains less than 0.2 % ends the ladder.
+            let stalled = n.f > f * (1.0 - 2e-3);
+            f = f.min(n.f);
             let nv = ctx.verify(&n, VERIFY_FACTOR, r.verify_eps);
             if nv.failure.is_none() {
                 let nc = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
@@ -496,6 +500,9 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                         a.cost = Some(nc);
                     }
                 }
+            }
+            if stalled {
+                break;
             }
             z = n.z;
         }

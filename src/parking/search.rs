@@ -135,7 +135,8 @@ pub struct Effort {
     /// Evaluations of the final run from the best polished candidate (0: none).
     pub final_evals: usize,
     /// Evaluations of each of the four restarts (simplex 1, 0.4, 0.15, 0.05) from the winning
-    /// maneuver, within the budget left: a cheaper verified one replaces it (0: none).
+    /// maneuver, within the budget left, until one gains less than 0.2 %: a cheaper verified
+    /// one replaces it (0: none).
     pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
@@ -145,7 +146,7 @@ impl Default for Effort {
     /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
     /// where those fail, 2 from the spread guesses of 300 poses, with their own polishes), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
-    /// without seeds), four restarts of 1 500 from the winner; seeds from two lattices; at
+    /// without seeds), up to four restarts of 1 500 from the winner; seeds from two lattices; at
     /// most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
