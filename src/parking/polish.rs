@@ -20,8 +20,8 @@ use super::seed::Seed;
 use super::{Request, VERIFY_FACTOR};
 
 /// Sort seeds by their geometric length, shortest first (stable: ties keep their order).
-pub fn by_length(seeds: &mut [Seed]) {
-    seeds.sort_by(|a, b| a.length().total_cmp(&b.length()));
+pub fn by_length(seeds: &mut Vec<Seed>) {
+    crate::numeric::order::sort_by_key(seeds, |s| s.length());
 }
 
 /// Reorder `order` (indices of the best guess of each group, best ranked first) to take turns
@@ -30,7 +30,7 @@ pub fn by_length(seeds: &mut [Seed]) {
 /// shortest first), each group once, the best-ranked one first.
 pub fn seeds_first(order: &mut Vec<usize>, group: impl Fn(usize) -> usize, seed_groups: usize) {
     let mut by_seed: Vec<usize> = order.iter().copied().filter(|&k| group(k) < seed_groups).collect();
-    by_seed.sort_by_key(|&k| group(k));
+    crate::numeric::order::sort_by_key(&mut by_seed, |&k| group(k) as f64);
     let mut by_rank = std::mem::take(order).into_iter();
     let mut by_seed = by_seed.into_iter();
     let n = by_rank.len();

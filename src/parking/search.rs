@@ -24,7 +24,7 @@ use super::car::Car;
 use super::evaluate::{evaluate, placement_work, verify_within, Metrics, Sampling, Verification};
 use super::maneuver::{path_data, Config, PathData, Pattern};
 use super::seed::{Seed, SeedSettings};
-use crate::numeric::optim;
+use crate::numeric::{optim, order};
 use crate::collision::Scene;
 use crate::geometry::{unit, DVec2};
 use std::f64::consts::PI;
@@ -589,7 +589,7 @@ impl<'a, 'p> Context<'a, 'p> {
                 (f, g, z)
             })
             .collect();
-        ranked.sort_by(|a, b| a.0.total_cmp(&b.0));
+        order::sort_by_key(&mut ranked, |r| r.0);
         // The best guess of each group first, then the rest in rank order.
         let mut order: Vec<usize> = Vec::new();
         let mut seen: Vec<usize> = Vec::new();
@@ -612,7 +612,7 @@ impl<'a, 'p> Context<'a, 'p> {
         for &k in order.iter().take(wide) {
             short.push((ranked[k].1, self.optimise(p, &ranked[k].2, effort.wide_factor, effort.short_evals)));
         }
-        short.sort_by(|a, b| a.1.f.total_cmp(&b.1.f));
+        order::sort_by_key(&mut short, |s| s.1.f);
         // A pattern without seeds whose best short run is still far from feasible (κ 30 % over
         // the bound or 0.3 m of penetration) is not worth polishing: report it as it is.
         let km = self.car.max_curvature();
@@ -636,7 +636,7 @@ impl<'a, 'p> Context<'a, 'p> {
             }
         }
         let mut polished: Vec<Candidate> = picks.iter().map(|&k| self.optimise(p, &short[k].1.z, 0.5, effort.polish_evals)).collect();
-        polished.sort_by(|a, b| a.f.total_cmp(&b.f));
+        order::sort_by_key(&mut polished, |c| c.f);
         if effort.final_evals > 0 {
             if let Some(b) = polished.first() {
                 let c = self.optimise(p, &b.z.clone(), 0.15, effort.final_evals);

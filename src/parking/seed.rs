@@ -407,7 +407,7 @@ impl<'a> SeedSearch<'a> {
             }
         }
         self.expansions += used;
-        seeds.sort_by(|a, b| a.cost.total_cmp(&b.cost));
+        crate::numeric::order::sort_by_key(&mut seeds, |s| s.cost);
         seeds
     }
 
