@@ -90,27 +90,73 @@ const num = () => {
 const bool = () => h[at++] === 1;
 const text = () => label(h[at++]);
 const optional = (read) => (h[at++] === 1 ? read() : null);
+/** Copies the `n` numbers at the cursor into `dst` from index `off`, and moves the cursor past
+ *  them: a few one by one, more through one view of the memory (`subarray` costs more than a
+ *  new view, and more than a short loop). */
+function copy(dst, off, n) {
+  if (n <= 16) for (let i = 0; i < n; i++) dst[off + i] = h[at + i];
+  else dst.set(new Float64Array(buffer, at * 8, n), off);
+  at += n;
+}
 /** `n` numbers as a `Float64Array`: `old`, refilled, when it has that length. */
 function floats(n, old) {
-  const from = h.subarray(at, at + n);
-  at += n;
-  if (old instanceof Float64Array && old.length === n) {
-    old.set(from);
-    return old;
-  }
-  return from.slice();
+  const out = old instanceof Float64Array && old.length === n ? old : new Float64Array(n);
+  copy(out, 0, n);
+  return out;
 }
-/** The consecutive arrays `keys` of `n` numbers each into `r`: refilled when every one of
- *  them has that length already, else views of one new buffer (one allocation and one copy
- *  for all of them). */
-function arrays(r, n, keys) {
-  if (keys.every((k) => r[k] instanceof Float64Array && r[k].length === n)) {
-    for (const k of keys) r[k] = floats(n, r[k]);
-    return;
+/** The sample blocks of the results written into (see `arrays`), by result: `{ n, block,
+ *  views }`, the `views` of `block` being the result's arrays as this module made them. */
+const blocks = new WeakMap();
+/** True while the result being read is one to write into (a planner's `{ reuse: true }`). */
+let keeping = false;
+/** True when `r`'s `keys` are all `Float64Array`s of `n` numbers. */
+function sized(r, n, keys) {
+  for (let j = 0; j < keys.length; j++) {
+    const a = r[keys[j]];
+    if (!(a instanceof Float64Array) || a.length !== n) return false;
   }
-  const block = h.slice(at, at + n * keys.length);
-  at += n * keys.length;
-  keys.forEach((k, j) => { r[k] = block.subarray(j * n, (j + 1) * n); });
+  return true;
+}
+/** The block of `r`'s `keys` arrays of `n` numbers each when they are still views, in order,
+ *  of one buffer that holds nothing else (as `arrays` makes them; kept in `blocks` after the
+ *  first look); else null (someone else's arrays, another sample count, a detached buffer). */
+function blockOf(r, n, keys) {
+  const kept = blocks.get(r);
+  if (kept !== undefined && kept.n === n) {
+    let j = 0;
+    while (j < keys.length && r[keys[j]] === kept.views[j]) j++;
+    if (j === keys.length) return kept.block;
+  }
+  if (!sized(r, n, keys)) return null;
+  const b = r[keys[0]].buffer;
+  if (b.byteLength !== 8 * n * keys.length) return null;
+  const views = new Array(keys.length);
+  for (let j = 0; j < keys.length; j++) {
+    const a = (views[j] = r[keys[j]]);
+    if (a.buffer !== b || a.byteOffset !== 8 * n * j) return null;
+  }
+  const block = new Float64Array(b);
+  blocks.set(r, { n, block, views });
+  return block;
+}
+/** The consecutive arrays `keys` of `n` numbers each into `r`. Into a result being written into:
+ *  its block refilled in one copy (see `blockOf`), or its arrays one by one when they all have
+ *  that length. Else (and for a new result) views of one new buffer: one allocation and one
+ *  copy for all of them. */
+function arrays(r, n, keys) {
+  const m = keys.length;
+  if (keeping) {
+    const block = blockOf(r, n, keys);
+    if (block !== null) return copy(block, 0, n * m);
+    if (sized(r, n, keys)) {
+      for (let j = 0; j < m; j++) copy(r[keys[j]], 0, n);
+      return;
+    }
+  }
+  const fresh = new Float64Array(n * m);
+  copy(fresh, 0, n * m);
+  const b = fresh.buffer;
+  for (let j = 0; j < m; j++) r[keys[j]] = new Float64Array(b, 8 * n * j, n);
 }
 /** `n` objects, each read by `read(prev)`: `prev` is `old`'s object at that index to write
  *  into (when `old` is a list of that length), else null. */
@@ -162,7 +208,9 @@ function call(options, into, write, fast, slow, read) {
   }
   counts.fast++;
   open(ptr);
-  return read(target(into) ?? {}, written);
+  const r = target(into);
+  keeping = r !== null;
+  return read(r ?? {}, written);
 }
 
 // ---- dubinsPath ---------------------------------------------------------------------------
