@@ -139,24 +139,31 @@ function blockOf(r, n, keys) {
   blocks.set(r, { n, block, views });
   return block;
 }
-/** The consecutive arrays `keys` of `n` numbers each into `r`. Into a result being written into:
- *  its block refilled in one copy (see `blockOf`), or its arrays one by one when they all have
- *  that length. Else (and for a new result) views of one new buffer: one allocation and one
- *  copy for all of them. */
+/** The consecutive arrays `keys` of `n` numbers each, for `r`. Into a result being written
+ *  into: its block refilled in one copy (see `blockOf`), or its arrays one by one when they all
+ *  have that length; then null. Else (and for a new result) views of one new buffer (one
+ *  allocation and one copy for all of them), in `keys`' order, which the caller stores by name
+ *  (a store by a computed key that adds a property can turn an object with many of them into a
+ *  slow dictionary). */
 function arrays(r, n, keys) {
   const m = keys.length;
   if (keeping) {
     const block = blockOf(r, n, keys);
-    if (block !== null) return copy(block, 0, n * m);
+    if (block !== null) {
+      copy(block, 0, n * m);
+      return null;
+    }
     if (sized(r, n, keys)) {
       for (let j = 0; j < m; j++) copy(r[keys[j]], 0, n);
-      return;
+      return null;
     }
   }
   const fresh = new Float64Array(n * m);
   copy(fresh, 0, n * m);
   const b = fresh.buffer;
-  for (let j = 0; j < m; j++) r[keys[j]] = new Float64Array(b, 8 * n * j, n);
+  const views = new Array(m);
+  for (let j = 0; j < m; j++) views[j] = new Float64Array(b, 8 * n * j, n);
+  return views;
 }
 /** `n` objects, each read by `read(prev)`: `prev` is `old`'s object at that index to write
  *  into (when `old` is a list of that length), else null. */
@@ -246,7 +253,8 @@ function readDubinsPath(r, n) {
     words[w] = num();
   }
   r.words = words;
-  arrays(r, n, PATH_ARRAYS);
+  const a = arrays(r, n, PATH_ARRAYS);
+  if (a !== null) { r.s = a[0]; r.x = a[1]; r.y = a[2]; r.theta = a[3]; r.kappa = a[4]; }
   return r;
 }
 
@@ -316,7 +324,8 @@ function readDubinsAirplane(r, n) {
   fw.duration = num();
   fw.flightPathAngle = num();
   r.fixedWing = fw;
-  arrays(r, n, AIRPLANE_ARRAYS);
+  const a = arrays(r, n, AIRPLANE_ARRAYS);
+  if (a !== null) { r.t = a[0]; r.x = a[1]; r.y = a[2]; r.z = a[3]; r.theta = a[4]; }
   return r;
 }
 
@@ -348,7 +357,8 @@ function writeEta3(o) {
 
 function readEta3(r, n) {
   r.length = num();
-  arrays(r, n, ETA_ARRAYS);
+  const a = arrays(r, n, ETA_ARRAYS);
+  if (a !== null) { r.s = a[0]; r.x = a[1]; r.y = a[2]; r.theta = a[3]; r.kappa = a[4]; r.dkappa = a[5]; r.u = a[6]; }
   const m = h[at++];
   const control = r.control ?? {};
   control.x = floats(m, control.x);
@@ -393,7 +403,8 @@ function readVelocity(r) {
     return g;
   });
   const n = h[at++];
-  arrays(r, n, VELOCITY_ARRAYS);
+  const a = arrays(r, n, VELOCITY_ARRAYS);
+  if (a !== null) { r.t = a[0]; r.s = a[1]; r.v = a[2]; r.a = a[3]; r.j = a[4]; }
   r.switches = floats(h[at++], r.switches);
   r.t1 = optional(num);
   r.t2 = optional(num);
