@@ -22,10 +22,12 @@ export const counts = { fast: 0, raw: 0 };
 const labels = [];
 const labelIds = new Map();
 
-/** The wasm memory as `Float64Array`, renewed when the memory has grown. */
+/** The wasm memory as `Float64Array`, renewed when the memory has grown: the buffer it
+ *  replaced is detached, and a view of it reads as empty (a length is cheaper to read than the
+ *  memory's `buffer`). */
 function heap() {
-  memory ??= raw.fastMemory();
-  if (memory.buffer !== buffer) {
+  if (mem === null || mem.length === 0) {
+    memory ??= raw.fastMemory();
     buffer = memory.buffer;
     mem = new Float64Array(buffer);
   }
@@ -51,11 +53,12 @@ function label(id) {
 
 const OBJECT = Object.prototype;
 const isNumber = (v) => typeof v === 'number' && v - v === 0;
-/** A plain object whose enumerable keys are all in `allowed` (an enumerable key someone put on
- *  `Object.prototype` counts too, and sends the call to the raw export). */
+/** A plain object whose enumerable keys all pass `allowed` (an enumerable key someone put on
+ *  `Object.prototype` counts too, and sends the call to the raw export). Each `allowed` below
+ *  compares a key with the known ones (cheaper than a `Set` lookup). */
 function plainWith(o, allowed) {
   if (o === null || typeof o !== 'object' || Object.getPrototypeOf(o) !== OBJECT) return false;
-  for (const k in o) if (!allowed.has(k)) return false;
+  for (const k in o) if (!allowed(k)) return false;
   return true;
 }
 /** A required number (or `undefined` for a bad one). */
@@ -222,8 +225,8 @@ function call(options, into, write, fast, slow, read) {
 
 // ---- dubinsPath ---------------------------------------------------------------------------
 
-const POSE = new Set(['x', 'y', 'theta']);
-const DUBINS_PATH = new Set(['start', 'goal', 'radius', 'samples']);
+const POSE = (k) => k === 'x' || k === 'y' || k === 'theta';
+const DUBINS_PATH = (k) => k === 'start' || k === 'goal' || k === 'radius' || k === 'samples';
 const PATH_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa'];
 
 /** `dubinsPath(options)`, as the raw export (see its documentation). */
@@ -260,8 +263,15 @@ function readDubinsPath(r, n) {
 
 // ---- dubinsAirplane -----------------------------------------------------------------------
 
-const POSE3 = new Set(['x', 'y', 'z', 'theta']);
-const DUBINS_AIRPLANE = new Set(['start', 'goal', 'radius', 'speed', 'climbRate', 'sinkRate', 'helix', 'medium', 'prefer', 'warmStart', 'airspeed', 'samples']);
+const POSE3 = (k) => k === 'x' || k === 'y' || k === 'z' || k === 'theta';
+const DUBINS_AIRPLANE = (k) => {
+  switch (k) {
+    case 'start': case 'goal': case 'radius': case 'speed': case 'climbRate': case 'sinkRate': case 'helix': case 'medium': case 'prefer': case 'warmStart': case 'airspeed': case 'samples':
+      return true;
+    default:
+      return false;
+  }
+};
 const HELIX = { single: 0, owen: 1 };
 const AIRPLANE_ARRAYS = ['t', 'x', 'y', 'z', 'theta'];
 const MEDIUM = { smoothest: 0, first: 1 };
@@ -331,8 +341,15 @@ function readDubinsAirplane(r, n) {
 
 // ---- eta3Spline ---------------------------------------------------------------------------
 
-const ETA_END = new Set(['x', 'y', 'theta', 'kappa', 'dkappa', 'ddkappa']);
-const ETA3 = new Set(['start', 'end', 'eta', 'samples']);
+const ETA_END = (k) => {
+  switch (k) {
+    case 'x': case 'y': case 'theta': case 'kappa': case 'dkappa': case 'ddkappa':
+      return true;
+    default:
+      return false;
+  }
+};
+const ETA3 = (k) => k === 'start' || k === 'end' || k === 'eta' || k === 'samples';
 const ETA_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa', 'dkappa', 'u'];
 /** An optional end value: 0 when not given. */
 const zero = (v) => (v === undefined ? 0 : isNumber(v) ? v + 0 : undefined);
@@ -377,7 +394,14 @@ function readEta3(r, n) {
 // ---- planVelocity -------------------------------------------------------------------------
 
 const VELOCITY_ARRAYS = ['t', 's', 'v', 'a', 'j'];
-const VELOCITY = new Set(['distance', 'v0', 'a0', 'vf', 'af', 'jMax', 'aMax', 'vMax', 'vMin', 'method', 'ts', 'steps', 'samples', 'teaching']);
+const VELOCITY = (k) => {
+  switch (k) {
+    case 'distance': case 'v0': case 'a0': case 'vf': case 'af': case 'jMax': case 'aMax': case 'vMax': case 'vMin': case 'method': case 'ts': case 'steps': case 'samples': case 'teaching':
+      return true;
+    default:
+      return false;
+  }
+};
 
 /** `planVelocity(options)`, as the raw export (see its documentation); the fast path takes
  *  the exact method without the teaching table. */

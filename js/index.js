@@ -64,7 +64,7 @@ export function planner(name, base = {}, { reuse = false } = {}) {
   const fn = api[name];
   if (typeof fn !== 'function') throw new Error(`kinolab has no function ${name}`);
   const into = reuse && Object.hasOwn(fast, name);
-  let options = { ...base };
+  let options = assign({}, base ?? {});
   let last = null;
   return {
     /** The options the next call starts from. */
@@ -81,11 +81,28 @@ export function planner(name, base = {}, { reuse = false } = {}) {
   };
 }
 
+const OBJECT = Object.prototype;
+const plain = (x) => x !== null && typeof x === 'object' && Object.getPrototypeOf(x) === OBJECT;
+
+/** `out[k] = v` as a spread copies it: an own data property, whatever `Object.prototype` has
+ *  under `k` (the `__proto__` accessor). */
+function define(out, k, v) {
+  if (k in OBJECT) Object.defineProperty(out, k, { value: v, writable: true, enumerable: true, configurable: true });
+  else out[k] = v;
+}
+
+/** `from`'s own enumerable keys copied into `out`, as `{ ...from }` does. (A spread, and a key
+ *  added to its copy, cost microseconds each in V8 where these stores cost nanoseconds.) */
+function assign(out, from) {
+  for (const k of Object.keys(from)) define(out, k, from[k]);
+  return out;
+}
+
 function merge(a, b) {
-  const out = { ...a };
-  for (const [k, v] of Object.entries(b)) {
-    const plain = (x) => x !== null && typeof x === 'object' && Object.getPrototypeOf(x) === Object.prototype;
-    out[k] = plain(v) && plain(a[k]) ? { ...a[k], ...v } : v;
+  const out = assign({}, a);
+  for (const k of Object.keys(b)) {
+    const v = b[k];
+    out[k] = plain(v) && plain(a[k]) ? assign(assign({}, a[k]), v) : v;
   }
   return out;
 }

@@ -81,9 +81,50 @@ pub(super) fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
 }
 
+/// The number of slots of the label cache.
+const CACHED: usize = 64;
+
+thread_local! {
+    /// A cache in front of the label table, by the text's address and length: most labels are
+    /// static strings (words, segment kinds, regimes, families), met at the same address on
+    /// every call, and a text compared with the one kept in its slot costs less than a hash
+    /// lookup in the table. A slot holds (address, text, id).
+    static CACHE: RefCell<Vec<(usize, String, f64)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// The cache slot of a text at address `at` with `len` bytes.
+fn slot(at: usize, len: usize) -> usize {
+    // Fibonacci hashing of the address (wasm32: 32 bits) to 6 bits.
+    (((at ^ len.rotate_left(16)) as u32).wrapping_mul(0x9E37_79B9) >> 26) as usize % CACHED
+}
+
 /// The label id of `s` (see [`fastLabel`](fast_label)); an error when the label table is full.
 pub(super) fn label(s: &str) -> Result<f64, Error> {
-    tape::label_id(s).ok_or_else(|| Error::numerical("the label table is full"))
+    let at = s.as_ptr() as usize;
+    let k = slot(at, s.len());
+    let hit = CACHE.with(|c| {
+        let c = c.try_borrow().ok()?;
+        let (p, text, id) = c.get(k)?;
+        (*p == at && text == s).then_some(*id)
+    });
+    if let Some(id) = hit {
+        return Ok(id);
+    }
+    let id = tape::label_id(s).ok_or_else(|| Error::numerical("the label table is full"))?;
+    CACHE.with(|c| {
+        if let Ok(mut c) = c.try_borrow_mut() {
+            if c.len() < CACHED {
+                c.resize(CACHED, (0, String::new(), f64::NAN));
+            }
+            if let Some(e) = c.get_mut(k) {
+                e.0 = at;
+                e.1.clear();
+                e.1.push_str(s);
+                e.2 = id;
+            }
+        }
+    });
+    Ok(id)
 }
 
 /// An optional value as `[0]` (none) or `[1, v]`.
