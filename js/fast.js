@@ -180,14 +180,16 @@ function list(old, n, read) {
   return out;
 }
 /** The segments (count, then kind, length, radius each), reusing `old`'s objects. */
-const segments = (old) => list(old, h[at++], (s) => {
+const segments = (old) => list(old, h[at++], segment);
+/** One Dubins segment (kind, length, radius), into `s` when given. */
+function segment(s) {
   const kind = text(), length = num(), radius = num();
   if (s === null) return { kind, length, radius };
   s.kind = kind;
   s.length = length;
   s.radius = radius;
   return s;
-});
+}
 /** `into` when it is a result object to write into, else a new object. */
 const target = (into) => (into !== null && typeof into === 'object' ? into : null);
 
@@ -385,9 +387,7 @@ function readEta3(r, n) {
   r.dkappaMax = num();
   r.minSpeed = num();
   r.regular = bool();
-  const warnings = [];
-  for (let j = 0, k = h[at++]; j < k; j++) warnings.push(text());
-  r.warnings = warnings;
+  r.warnings = list(r.warnings, h[at++], text);
   return r;
 }
 
@@ -415,17 +415,20 @@ function writeVelocity(o) {
   return true;
 }
 
+/** One velocity segment (duration, jerk), into `g` when given. */
+function jerkSegment(g) {
+  const duration = num(), jerk = num();
+  if (g === null) return { duration, jerk };
+  g.duration = duration;
+  g.jerk = jerk;
+  return g;
+}
+
 function readVelocity(r) {
   r.tf = num();
   r.method = text();
   r.family = text();
-  r.segments = list(r.segments, h[at++], (g) => {
-    const duration = num(), jerk = num();
-    if (g === null) return { duration, jerk };
-    g.duration = duration;
-    g.jerk = jerk;
-    return g;
-  });
+  r.segments = list(r.segments, h[at++], jerkSegment);
   const n = h[at++];
   const a = arrays(r, n, VELOCITY_ARRAYS);
   if (a !== null) { r.t = a[0]; r.s = a[1]; r.v = a[2]; r.a = a[3]; r.j = a[4]; }

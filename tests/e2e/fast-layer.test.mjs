@@ -232,6 +232,46 @@ test('planner({ reuse: true }) writes into its last result: same object and arra
   }
 });
 
+test('planner({ reuse: true }): arrays a user replaced are refilled, others stay; a plain call after a kept one is new', () => {
+  const base = { start: { x: 0, y: 0, theta: 0 }, radius: 1, samples: 40 };
+  const p = k.planner('dubinsPath', base, { reuse: true });
+  const goal = (x) => ({ goal: { x, y: 2, theta: 1 } });
+  const first = p.plan(goal(4));
+  p.plan(goal(5)); // the kept block, refilled in one copy
+  const mine = new Float64Array(40);
+  first.x = mine; // a user's own array of the right length: refilled one by one with the rest
+  const { s } = first;
+  const got = p.plan(goal(6));
+  assert.equal(got.x, mine);
+  assert.equal(got.s, s);
+  const want = raw.dubinsPath({ ...base, ...goal(6) });
+  assert.deepStrictEqual({ ...got, segments: got.segments.map((g) => ({ ...g })) }, want);
+  first.y = new Float64Array(3); // the wrong length: new arrays
+  const again = p.plan(goal(7));
+  assert.equal(again.y.length, 40);
+  assert.deepStrictEqual({ ...again, segments: again.segments.map((g) => ({ ...g })) }, raw.dubinsPath({ ...base, ...goal(7) }));
+  // A call without `into` never writes into a kept result.
+  const fresh = k.dubinsPath({ ...base, ...goal(8) });
+  assert.notEqual(fresh.x, again.x);
+  assert.deepStrictEqual(again.x, raw.dubinsPath({ ...base, ...goal(7) }).x);
+});
+
+test('planner merges options as a spread would: nested poses one level deep, own keys only, `__proto__` as data', () => {
+  const p = k.planner('dubinsPath', { start: { x: 0, y: 0, theta: 0 }, goal: { x: 4, y: 4, theta: 1.57 }, radius: 1, samples: 10 });
+  assert.deepStrictEqual(p.plan({ start: { x: 1 } }), raw.dubinsPath({ start: { x: 1, y: 0, theta: 0 }, goal: { x: 4, y: 4, theta: 1.57 }, radius: 1, samples: 10 }));
+  assert.deepStrictEqual(p.options.start, { x: 0, y: 0, theta: 0 }, 'a call\'s changes are not kept');
+  p.set({ radius: 2, goal: { y: 3 } });
+  assert.deepStrictEqual(p.options, { start: { x: 0, y: 0, theta: 0 }, goal: { x: 4, y: 3, theta: 1.57 }, radius: 2, samples: 10 });
+  assert.equal(Object.getPrototypeOf(p.options), Object.prototype);
+  // A base with an own `__proto__` key (from JSON.parse) keeps it as a key, as `{ ...base }` does;
+  // the raw export then names it.
+  const q = k.planner('dubinsPath', JSON.parse('{"__proto__": {"x": 1}, "radius": 1}'));
+  assert.equal(Object.getPrototypeOf(q.options), Object.prototype);
+  assert.ok(Object.hasOwn(q.options, '__proto__'));
+  const spread = { ...JSON.parse('{"__proto__": {"x": 1}, "radius": 1}') };
+  assert.deepStrictEqual(outcome(() => q.plan(), null), outcome(() => raw.dubinsPath(spread), null));
+});
+
 test('the fast path reads wasm memory again after it has grown', () => {
   const o = { start: { x: 0, y: 0, theta: 0 }, goal: { x: 4, y: 4, theta: 1.57 }, radius: 1, samples: 100 };
   const before = k.dubinsPath(o);
