@@ -53,14 +53,11 @@ function label(id) {
 
 const OBJECT = Object.prototype;
 const isNumber = (v) => typeof v === 'number' && v - v === 0;
-/** A plain object whose enumerable keys all pass `allowed` (an enumerable key someone put on
- *  `Object.prototype` counts too, and sends the call to the raw export). Each `allowed` below
- *  compares a key with the known ones (cheaper than a `Set` lookup). */
-function plainWith(o, allowed) {
-  if (o === null || typeof o !== 'object' || Object.getPrototypeOf(o) !== OBJECT) return false;
-  for (const k in o) if (!allowed(k)) return false;
-  return true;
-}
+/** A plain object (its own prototype `Object.prototype`). Each `is…` test below is one and
+ *  has only the keys it names among its enumerable keys (an enumerable key someone put on
+ *  `Object.prototype` counts too, and sends the call to the raw export); each compares the keys
+ *  itself, with no shared callback (cheaper than a `Set` lookup or a call per key). */
+const plain = (o) => o !== null && typeof o === 'object' && Object.getPrototypeOf(o) === OBJECT;
 /** A required number (or `undefined` for a bad one). */
 const need = (v) => (isNumber(v) ? v + 0 : undefined);
 /** An optional number: NaN when not given, `undefined` for a bad one. */
@@ -79,6 +76,16 @@ function begin() {
 function put(v) {
   if (v === undefined) good = false;
   else mem[w++] = v;
+}
+/** `put(need(v))` in one step (fewer calls for the optimiser to inline). */
+function putNeed(v) {
+  if (typeof v === 'number' && v - v === 0) mem[w++] = v + 0;
+  else good = false;
+}
+/** `put(maybe(v))` in one step. */
+function putMaybe(v) {
+  if (v === undefined) mem[w++] = NaN;
+  else putNeed(v);
 }
 
 // ---- writing the result -------------------------------------------------------------------
@@ -227,19 +234,29 @@ function call(options, into, write, fast, slow, read) {
 
 // ---- dubinsPath ---------------------------------------------------------------------------
 
-const POSE = (k) => k === 'x' || k === 'y' || k === 'theta';
-const DUBINS_PATH = (k) => k === 'start' || k === 'goal' || k === 'radius' || k === 'samples';
+/** A pose: x, y, theta. */
+function isPose(o) {
+  if (!plain(o)) return false;
+  for (const k in o) if (k !== 'x' && k !== 'y' && k !== 'theta') return false;
+  return true;
+}
+/** `dubinsPath`'s options. */
+function isDubinsPath(o) {
+  if (!plain(o)) return false;
+  for (const k in o) if (k !== 'start' && k !== 'goal' && k !== 'radius' && k !== 'samples') return false;
+  return true;
+}
 const PATH_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa'];
 
 /** `dubinsPath(options)`, as the raw export (see its documentation). */
 export const dubinsPath = (options, into) => call(options, into, writeDubinsPath, raw.dubinsPathFast, raw.dubinsPath, readDubinsPath);
 
 function writeDubinsPath(o) {
-  if (!(plainWith(o, DUBINS_PATH) && plainWith(o.start, POSE) && plainWith(o.goal, POSE))) return false;
+  if (!(isDubinsPath(o) && isPose(o.start) && isPose(o.goal))) return false;
   const s = o.start, g = o.goal;
-  put(need(s.x)); put(need(s.y)); put(need(s.theta));
-  put(need(g.x)); put(need(g.y)); put(need(g.theta));
-  put(need(o.radius));
+  putNeed(s.x); putNeed(s.y); putNeed(s.theta);
+  putNeed(g.x); putNeed(g.y); putNeed(g.theta);
+  putNeed(o.radius);
   const samples = maybe(o.samples);
   put(samples);
   return Number.isNaN(samples) ? 200 : samples;
@@ -265,15 +282,25 @@ function readDubinsPath(r, n) {
 
 // ---- dubinsAirplane -----------------------------------------------------------------------
 
-const POSE3 = (k) => k === 'x' || k === 'y' || k === 'z' || k === 'theta';
-const DUBINS_AIRPLANE = (k) => {
-  switch (k) {
-    case 'start': case 'goal': case 'radius': case 'speed': case 'climbRate': case 'sinkRate': case 'helix': case 'medium': case 'prefer': case 'warmStart': case 'airspeed': case 'samples':
-      return true;
-    default:
-      return false;
+/** A 3-D pose: x, y, z, theta. */
+function isPose3(o) {
+  if (!plain(o)) return false;
+  for (const k in o) if (k !== 'x' && k !== 'y' && k !== 'z' && k !== 'theta') return false;
+  return true;
+}
+/** `dubinsAirplane`'s options. */
+function isDubinsAirplane(o) {
+  if (!plain(o)) return false;
+  for (const k in o) {
+    switch (k) {
+      case 'start': case 'goal': case 'radius': case 'speed': case 'climbRate': case 'sinkRate': case 'helix': case 'medium': case 'prefer': case 'warmStart': case 'airspeed': case 'samples':
+        break;
+      default:
+        return false;
+    }
   }
-};
+  return true;
+}
 const HELIX = { single: 0, owen: 1 };
 const AIRPLANE_ARRAYS = ['t', 'x', 'y', 'z', 'theta'];
 const MEDIUM = { smoothest: 0, first: 1 };
@@ -282,7 +309,7 @@ const MEDIUM = { smoothest: 0, first: 1 };
 export const dubinsAirplane = (options, into) => call(options, into, writeDubinsAirplane, raw.dubinsAirplaneFast, raw.dubinsAirplane, readDubinsAirplane);
 
 function writeDubinsAirplane(o) {
-  if (!(plainWith(o, DUBINS_AIRPLANE) && plainWith(o.start, POSE3) && plainWith(o.goal, POSE3))) return false;
+  if (!(isDubinsAirplane(o) && isPose3(o.start) && isPose3(o.goal))) return false;
   const s = o.start, g = o.goal;
   const helix = o.helix === undefined ? 0 : typeof o.helix === 'string' && Object.hasOwn(HELIX, o.helix) ? HELIX[o.helix] : undefined;
   const medium = o.medium === undefined ? 0 : typeof o.medium === 'string' && Object.hasOwn(MEDIUM, o.medium) ? MEDIUM[o.medium] : undefined;
@@ -290,10 +317,10 @@ function writeDubinsAirplane(o) {
   // A family the fast path has written before (the page passes back `family`).
   const prefer = p === undefined || p === null || p === '' ? NaN : typeof p === 'string' && labelIds.has(p) ? labelIds.get(p) : undefined;
   const warm = o.warmStart === null ? NaN : maybe(o.warmStart);
-  put(need(s.x)); put(need(s.y)); put(need(s.z)); put(need(s.theta));
-  put(need(g.x)); put(need(g.y)); put(need(g.z)); put(need(g.theta));
-  put(need(o.radius)); put(need(o.speed)); put(need(o.climbRate)); put(maybe(o.sinkRate));
-  put(helix); put(medium); put(prefer); put(warm); put(maybe(o.airspeed));
+  putNeed(s.x); putNeed(s.y); putNeed(s.z); putNeed(s.theta);
+  putNeed(g.x); putNeed(g.y); putNeed(g.z); putNeed(g.theta);
+  putNeed(o.radius); putNeed(o.speed); putNeed(o.climbRate); putMaybe(o.sinkRate);
+  put(helix); put(medium); put(prefer); put(warm); putMaybe(o.airspeed);
   const samples = maybe(o.samples);
   put(samples);
   return Number.isNaN(samples) ? 400 : samples;
@@ -343,20 +370,30 @@ function readDubinsAirplane(r, n) {
 
 // ---- eta3Spline ---------------------------------------------------------------------------
 
-const ETA_END = (k) => {
-  switch (k) {
-    case 'x': case 'y': case 'theta': case 'kappa': case 'dkappa': case 'ddkappa':
-      return true;
-    default:
-      return false;
+/** An η-spline end: x, y, theta, kappa, dkappa, ddkappa. */
+function isEtaEnd(o) {
+  if (!plain(o)) return false;
+  for (const k in o) {
+    switch (k) {
+      case 'x': case 'y': case 'theta': case 'kappa': case 'dkappa': case 'ddkappa':
+        break;
+      default:
+        return false;
+    }
   }
-};
-const ETA3 = (k) => k === 'start' || k === 'end' || k === 'eta' || k === 'samples';
+  return true;
+}
+/** `eta3Spline`'s options. */
+function isEta3(o) {
+  if (!plain(o)) return false;
+  for (const k in o) if (k !== 'start' && k !== 'end' && k !== 'eta' && k !== 'samples') return false;
+  return true;
+}
 const ETA_ARRAYS = ['s', 'x', 'y', 'theta', 'kappa', 'dkappa', 'u'];
 /** An optional end value: 0 when not given. */
-const zero = (v) => (v === undefined ? 0 : isNumber(v) ? v + 0 : undefined);
+const putZero = (v) => putNeed(v === undefined ? 0 : v);
 function putEnd(e) {
-  put(need(e.x)); put(need(e.y)); put(need(e.theta)); put(zero(e.kappa)); put(zero(e.dkappa)); put(zero(e.ddkappa));
+  putNeed(e.x); putNeed(e.y); putNeed(e.theta); putZero(e.kappa); putZero(e.dkappa); putZero(e.ddkappa);
 }
 
 /** `eta3Spline(options)`, as the raw export (see its documentation). */
@@ -364,11 +401,11 @@ export const eta3Spline = (options, into) => call(options, into, writeEta3, raw.
 
 function writeEta3(o) {
   const eta = o?.eta;
-  if (!(plainWith(o, ETA3) && plainWith(o.start, ETA_END) && plainWith(o.end, ETA_END) && Array.isArray(eta) && eta.length <= 6)) return false;
+  if (!(isEta3(o) && isEtaEnd(o.start) && isEtaEnd(o.end) && Array.isArray(eta) && eta.length <= 6)) return false;
   putEnd(o.start);
   putEnd(o.end);
   put(eta.length);
-  for (let j = 0; j < 6; j++) put(j < eta.length ? need(eta[j]) : 0);
+  for (let j = 0; j < 6; j++) putNeed(j < eta.length ? eta[j] : 0);
   const samples = maybe(o.samples);
   put(samples);
   return Number.isNaN(samples) ? 200 : samples;
@@ -394,24 +431,29 @@ function readEta3(r, n) {
 // ---- planVelocity -------------------------------------------------------------------------
 
 const VELOCITY_ARRAYS = ['t', 's', 'v', 'a', 'j'];
-const VELOCITY = (k) => {
-  switch (k) {
-    case 'distance': case 'v0': case 'a0': case 'vf': case 'af': case 'jMax': case 'aMax': case 'vMax': case 'vMin': case 'method': case 'ts': case 'steps': case 'samples': case 'teaching':
-      return true;
-    default:
-      return false;
+/** `planVelocity`'s options. */
+function isVelocity(o) {
+  if (!plain(o)) return false;
+  for (const k in o) {
+    switch (k) {
+      case 'distance': case 'v0': case 'a0': case 'vf': case 'af': case 'jMax': case 'aMax': case 'vMax': case 'vMin': case 'method': case 'ts': case 'steps': case 'samples': case 'teaching':
+        break;
+      default:
+        return false;
+    }
   }
-};
+  return true;
+}
 
 /** `planVelocity(options)`, as the raw export (see its documentation); the fast path takes
  *  the exact method without the teaching table. */
 export const planVelocity = (options, into) => call(options, into, writeVelocity, raw.planVelocityFast, raw.planVelocity, readVelocity);
 
 function writeVelocity(o) {
-  if (!(plainWith(o, VELOCITY) && (o.method === undefined || o.method === 'exact') && (o.teaching === undefined || o.teaching === false)
+  if (!(isVelocity(o) && (o.method === undefined || o.method === 'exact') && (o.teaching === undefined || o.teaching === false)
     && o.ts === undefined && o.steps === undefined)) return false;
-  put(need(o.distance)); put(need(o.v0)); put(need(o.a0)); put(need(o.vf)); put(need(o.af)); put(need(o.jMax));
-  put(maybe(o.aMax)); put(maybe(o.vMax)); put(maybe(o.vMin)); put(maybe(o.samples));
+  putNeed(o.distance); putNeed(o.v0); putNeed(o.a0); putNeed(o.vf); putNeed(o.af); putNeed(o.jMax);
+  putMaybe(o.aMax); putMaybe(o.vMax); putMaybe(o.vMin); putMaybe(o.samples);
   return true;
 }
 
