@@ -91,8 +91,9 @@ function define(out, k, v) {
   else out[k] = v;
 }
 
-/** `from`'s own enumerable keys copied into `out`, as `{ ...from }` does. (A spread, and a key
- *  added to its copy, cost microseconds each in V8 where these stores cost nanoseconds.) */
+/** `from`'s own enumerable keys copied into `out`, as `{ ...from }` does. (In V8 a key added
+ *  to a spread's copy, or a second spread into it, costs about a microsecond; these stores cost
+ *  nanoseconds.) */
 function assign(out, from) {
   for (const k of Object.keys(from)) define(out, k, from[k]);
   return out;
