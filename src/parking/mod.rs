@@ -342,6 +342,10 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
     cold_search(&mut ctx, r, attempts)
 }
 
+/// Share of the work cap below which the restarts from the winner may run (see
+/// [`search::Effort::restart_evals`]).
+const RESTART_SHARE: f64 = 0.6;
+
 /// The cold search, the thesis' sequence search (spec §4.2): for h = 1, 2, … maxPaths, the
 /// patterns of h paths allowed by the goal mode get their geometric seeds ([`seed`]) and are
 /// refined by the η³ multi-optimisation; the first h with a verified maneuver wins, and among
@@ -483,7 +487,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         let mut z = c.z.clone();
         let mut f = c.f;
         for factor in [1.0, 0.4, 0.15, 0.05] {
-            if ctx.stopped {
+            // Only within RESTART_SHARE of the work cap, at the search's cost per evaluation so
+            // far: the restarts refine, they must not make a long search longer.
+            let per = ctx.work as f64 / ctx.evaluations.max(1) as f64;
+            if ctx.stopped || ctx.work as f64 + per * e.restart_evals as f64 > RESTART_SHARE * ctx.work_limit as f64 {
                 break;
             }
             let n = ctx.optimise(&c.pattern, &z, factor, e.restart_evals);

@@ -135,8 +135,9 @@ pub struct Effort {
     /// Evaluations of the final run from the best polished candidate (0: none).
     pub final_evals: usize,
     /// Evaluations of each of the four restarts (simplex 1, 0.4, 0.15, 0.05) from the winning
-    /// maneuver, within the budget left, until one gains less than 0.2 %: a cheaper verified
-    /// one replaces it (0: none).
+    /// maneuver, while the search's work stays below 60 % of its cap (so that they never make a
+    /// long search longer), until one gains less than 0.2 %: a cheaper verified one replaces
+    /// it (0: none).
     pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
