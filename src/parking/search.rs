@@ -490,27 +490,21 @@ impl<'a, 'p> Context<'a, 'p> {
     /// K = σ·tan δ / l), and η of each path its seed length (`by_length`) or its chord (the
     /// thesis' heuristic), at least 0.3 car lengths.
     pub fn seed_z(&self, p: &Pattern, seed: &Seed, by_length: bool, seed_curvature: bool) -> Vec<f64> {
-        let mut z = vec![0.0; p.dim()];
-        let mut pts = vec![DVec2::new(self.start.x, self.start.y)];
-        let km = self.car.max_curvature();
-        for (c, (pos, heading)) in seed.cusps.iter().enumerate().take(p.h - 1) {
-            let k = p.cusp_pos(c);
-            z[k] = pos.x;
-            z[k + 1] = pos.y;
-            z[p.cusp_theta(c)] = heading + if p.direction(c) < 0.0 { PI } else { 0.0 };
-            if seed_curvature {
+        let cusps = &seed.cusps[..seed.cusps.len().min(p.h - 1)];
+        let mut z = self.cusps_z(p, cusps);
+        if seed_curvature {
+            let km = self.car.max_curvature();
+            for c in 0..cusps.len() {
                 let (arrive, leave) = seed.cusp_curvatures.get(c).copied().unwrap_or((0.0, 0.0));
                 z[p.cusp_kappa(c)] = (p.direction(c) * 0.5 * (arrive + leave)).clamp(-0.95 * km, 0.95 * km);
             }
-            pts.push(*pos);
         }
-        pts.push(DVec2::new(self.goal.x, self.goal.y));
-        let min = 0.3 * self.car.length();
-        for i in 0..p.h {
-            let chord = pts[i].distance(pts[i + 1]);
-            let eta = if by_length { seed.lengths.get(i).copied().unwrap_or(chord) } else { chord };
-            z[p.eta(i, false)] = eta.max(min);
-            z[p.eta(i, true)] = eta.max(min);
+        if by_length {
+            let min = 0.3 * self.car.length();
+            for (i, len) in seed.lengths.iter().enumerate().take(p.h) {
+                z[p.eta(i, false)] = len.max(min);
+                z[p.eta(i, true)] = len.max(min);
+            }
         }
         z
     }
