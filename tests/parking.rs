@@ -496,6 +496,28 @@ fn the_search_honours_its_budget_and_a_cancel() {
 }
 
 #[test]
+fn the_progress_bar_keeps_room_for_the_restarts() {
+    // The thesis' examples, a 2-path and a 3-path winner: the restarts from the winner move the
+    // bar on from where its h ended (at most 85 %) instead of holding it at 100 %, and the
+    // fractions never go back.
+    for (id, label) in [("thesis-garage", "− +"), ("thesis-parallel", "+ − +")] {
+        let p = presets::all().into_iter().find(|p| p.id == id).expect("preset");
+        let mut seen: Vec<(f64, String)> = Vec::new();
+        let mut cb = |pr: &parking::Progress| {
+            seen.push((pr.fraction, pr.stage.clone()));
+            true
+        };
+        let m = parking::plan_with_progress(&p.request, Some(&mut cb)).unwrap();
+        assert_eq!(m.pattern.label(), label);
+        assert!(seen.windows(2).all(|w| w[1].0 >= w[0].0) && seen.iter().all(|f| (0.0..=1.0).contains(&f.0)), "{id}: {seen:?}");
+        let restarts: Vec<f64> = seen.iter().filter(|s| s.1.starts_with("restarts")).map(|s| s.0).collect();
+        assert!(restarts.len() > 1, "{id}: the restarts report progress: {seen:?}");
+        assert!(restarts[0] <= 0.85 + 1e-12, "{id}: the restarts start at 85 % or below: {restarts:?}");
+        assert!(restarts[restarts.len() - 1] > restarts[0], "{id}: and move the bar: {restarts:?}");
+    }
+}
+
+#[test]
 fn a_stage_cut_short_by_its_caps_resumes_but_a_cancel_stays_a_stop() {
     use kinolab::parking::evaluate::Sampling;
     use kinolab::parking::search::Context;

@@ -346,6 +346,10 @@ pub fn plan_with_progress<'p>(r: &Request, progress: Option<&'p mut ProgressFn<'
 /// [`search::Effort::restart_evals`]).
 const RESTART_SHARE: f64 = 0.6;
 
+/// Share of the progress bar kept for the restarts from the winner (they take up to about a
+/// quarter of a cold search).
+const RESTART_PROGRESS: f64 = 0.15;
+
 /// The cold search, the thesis' sequence search (spec §4.2): for h = 1, 2, … maxPaths, the
 /// patterns of h paths allowed by the goal mode get their geometric seeds ([`seed`]) and are
 /// refined by the η³ multi-optimisation; the first h with a verified maneuver wins, and among
@@ -365,7 +369,9 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let mut seeder = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, e.seed);
     let mut best: Option<(Candidate, Verification, f64)> = None;
     let mut last_reason = String::new();
-    let n = patterns.len().max(1) as f64;
+    // The progress fraction: the patterns share [0, 1], or [0, 0.85] when the restarts from
+    // the winner take the rest (from wherever the winning h ends).
+    let n = patterns.len().max(1) as f64 / if e.restart_evals > 0 { 1.0 - RESTART_PROGRESS } else { 1.0 };
     let mut done = 0usize;
     let caps = (ctx.limit, ctx.work_limit);
     // Some h was cut short by its share of the caps.
@@ -483,7 +489,8 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     // full simplex (it can leave a poor local minimum), then shrinking ones, while the budget
     // lasts; a cheaper verified maneuver replaces the winner.
     if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
-        ctx.begin_stage(format!("restarts {}", c.pattern.label()), 1.0, 0.0, 4 * e.restart_evals);
+        let at = done as f64 / n;
+        ctx.begin_stage(format!("restarts {}", c.pattern.label()), at, 1.0 - at, 4 * e.restart_evals);
         let mut z = c.z.clone();
         let mut f = c.f;
         for factor in [1.0, 0.4, 0.15, 0.05] {
