@@ -757,17 +757,22 @@ mod campaign {
         assert!(failures.is_empty(), "{name}: {} failures:\n{}", failures.len(), failures.join("\n"));
     }
 
-    /// A wide garage (car + 1.1 m) from a 7.5 m street (variation 11): the lattice's seeds of
-    /// the 2-path "− +" all end in infeasible minima (κ up to 1.7 κM); the spread guesses find
-    /// one, where the default used to return a 3-path maneuver.
+    /// Wide garages (car + 1.1 m) from 7.5–7.8 m streets, where the lattice's seeds of the
+    /// 2-path "− +" end in infeasible minima (κ up to 1.7–2 κM) and the default used to return
+    /// a 3-path maneuver: variation 11, whose "− +" the spread guesses find (they need the
+    /// budget that the repair of the seeds' far near miss used to take first), and variation
+    /// 38, whose "− +" only the wide-simplex runs of a third seed reach (the long reference
+    /// found it from 1 of its 20 starts).
     #[test]
     fn a_wide_garage_is_entered_in_two_paths() {
-        let (what, r) = variation(2, 11);
-        let m = parking::plan(&r).unwrap();
-        assert_eq!(m.pattern.label(), "− +", "{what}: J {}", m.cost);
-        assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9));
-        // The reference's best "− +" there has J 7.838: within 10 % of it, or better.
-        assert!(m.cost < 1.1 * 7.8384, "J {}", m.cost);
+        // The reference's best "− +" J there: within 10 % of it, or better.
+        for (k, best) in [(11, 7.8384), (38, 7.3383)] {
+            let (what, r) = variation(2, k);
+            let m = parking::plan(&r).unwrap();
+            assert_eq!(m.pattern.label(), "− +", "{what}: J {}", m.cost);
+            assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9));
+            assert!(m.cost < 1.1 * best, "{what}: J {}", m.cost);
+        }
     }
 
     #[test]

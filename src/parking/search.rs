@@ -5,9 +5,10 @@
 //!
 //! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
-//! first; a 2-path pattern's best guess also gets one with a wide simplex, [`Effort::wide_runs`],
-//! and a 2-path pattern whose seeds fail a second search from guesses spread over the scene,
-//! [`Effort::spread_runs`]),
+//! first; the best guesses of a 2-path pattern's first three also get one with a wide simplex,
+//! [`Effort::wide_runs`], and a 2-path pattern whose seeds fail a second search from guesses
+//! spread over the scene, [`Effort::spread_runs`], before the near-miss repairs of its far
+//! misses),
 //! polishes to the best short runs of distinct seeds, and a final run with a small simplex
 //! restarts from the best polished optimum.
 //!
@@ -106,12 +107,16 @@ pub struct Effort {
     /// `wide_factor` times the standard one: a 2-path seed's cusp often lies metres from where
     /// an η³ path can make the turn (the lattice's arcs turn tighter), and the standard simplex
     /// then ends in an infeasible minimum of the penalised objective near it (κ over κM, the
-    /// body at the clearance margin).
+    /// body at the clearance margin). The second and later ones only while no short run is
+    /// close to feasible ([`Context::close_to_feasible`]).
     pub wide_runs: usize,
     /// Simplex factor of the `wide_runs` (the standard short runs use 1).
     pub wide_factor: f64,
     /// Short runs (wide simplex) of a 2-path pattern from its best-ranked spread guesses
-    /// ([`Context::spread_guesses`]) when none of its seeded candidates verifies (0: none).
+    /// ([`Context::spread_guesses`]) when none of its seeded candidates verifies (0: none);
+    /// the best of them gets one polish. A seeded near miss that is not close (κ more than 10 %
+    /// over κM, or 5 cm of penetration) waits for these: the budget goes to the other basins
+    /// first, and the near-miss repairs then take the better of the two misses.
     pub spread_runs: usize,
     /// Poses of the spread guesses tried (those with a clear body are ranked).
     pub spread_poses: usize,
@@ -144,8 +149,8 @@ pub struct Effort {
 }
 
 impl Default for Effort {
-    /// 3 short runs of 500 evaluations (a 2-path pattern one more with a simplex 3× wider, and
-    /// where those fail, 2 from the spread guesses of 300 poses, with their own polishes), 2
+    /// 3 short runs of 500 evaluations (a 2-path pattern three more with a simplex 3× wider,
+    /// and where those fail, 2 from the spread guesses of 300 poses, with one polish), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
     /// without seeds), up to four restarts of 1 500 from the winner; seeds from two lattices; at
     /// most 40 000 evaluations in all.
@@ -154,7 +159,7 @@ impl Default for Effort {
             short_runs: 3,
             unseeded_runs: 0,
             short_evals: 500,
-            wide_runs: 1,
+            wide_runs: 3,
             wide_factor: 3.0,
             spread_runs: 2,
             spread_poses: 300,
@@ -180,7 +185,7 @@ impl Effort {
             short_runs: 10,
             unseeded_runs: 10,
             short_evals: 1500,
-            wide_runs: 2,
+            wide_runs: 4,
             wide_factor: 3.0,
             spread_runs: 4,
             spread_poses: 600,
@@ -555,10 +560,10 @@ impl<'a, 'p> Context<'a, 'p> {
     }
 
     /// Optimise a 2-path pattern from its spread guesses: `effort.spread_runs` short runs with
-    /// the wide simplex from the best-ranked ones, then the usual polishes; best first.
+    /// the wide simplex from the best-ranked ones, then one polish and the final run; best first.
     pub fn search_spread(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
         let guesses = self.spread_guesses(p, effort.spread_poses).into_iter().enumerate().collect();
-        let e = Effort { short_runs: 0, wide_runs: effort.spread_runs, ..*effort };
+        let e = Effort { short_runs: 0, wide_runs: effort.spread_runs, polish_runs: 1, ..*effort };
         self.optimise_guesses(p, guesses, &e, true, 0)
     }
 
@@ -603,8 +608,12 @@ impl<'a, 'p> Context<'a, 'p> {
             .map(|&k| (ranked[k].1, self.optimise(p, &ranked[k].2, 1.0, effort.short_evals)))
             .collect();
         // A 2-path pattern's best-ranked guesses also get runs with a wide simplex.
+        // After the first, only while no short run is close to feasible.
         let wide = if p.h == 2 { effort.wide_runs } else { 0 };
-        for &k in order.iter().take(wide) {
+        for (i, &k) in order.iter().take(wide).enumerate() {
+            if i > 0 && short.iter().any(|(_, c)| self.close_to_feasible(c)) {
+                break;
+            }
             short.push((ranked[k].1, self.optimise(p, &ranked[k].2, effort.wide_factor, effort.short_evals)));
         }
         order::sort_by_key(&mut short, |s| s.1.f);
@@ -641,6 +650,12 @@ impl<'a, 'p> Context<'a, 'p> {
             }
         }
         polished
+    }
+
+    /// Whether a candidate's kernel metrics are close to feasible: κ within 10 % of κM and at
+    /// most 5 cm of penetration (such a near miss usually verifies after a polish).
+    pub fn close_to_feasible(&self, c: &Candidate) -> bool {
+        c.metrics.kappa_max <= 1.1 * self.car.max_curvature() && c.metrics.min_gap >= -0.05
     }
 
     /// Dense verification of a candidate, within the work left (it fails when that runs out).
