@@ -446,36 +446,25 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 });
                 continue;
             };
-            // The candidates in turn, then the near-miss polishes of the best one. Seeds whose
-            // refinement still does not verify while no pattern of this h has a maneuver yet:
-            // the heuristic guesses next (h = 3 has none among the seeded ones), with their
-            // near-miss polishes. (The seeded near misses first: they are cheaper than the
-            // heuristic search and usually in the better basin.)
+            // The candidates in turn, then the near-miss polishes of the best one if it is close
+            // to feasible. Seeds whose refinement still does not verify while no pattern of this
+            // h has a maneuver yet: the heuristic guesses next (h = 3 has none among the seeded
+            // ones), with their near-miss polishes. (The seeded near misses first: they are
+            // cheaper than the heuristic search and usually in the better basin.)
             let fallback = !seeds.is_empty() && h == 3 && best.is_none();
+            let (mut found, reason) = verify_first(ctx, r, p, cands);
             // A 2-path pattern whose seeds all end in infeasible minima (wide garages: the
-            // lattice turns tighter than a κ̇-bounded spline can): the spread guesses, before
-            // the near-miss polishes (which then take the better of the two near misses).
-            let spread = h == 2 && e.spread_runs > 0;
-            let (mut found, mut reason, mut miss) = verify_first(ctx, r, p, cands, !spread);
-            if found.is_none() && spread {
-                if !ctx.stopped {
-                    let cands = ctx.search_spread(p, e);
-                    let (f, _, m) = verify_first(ctx, r, p, cands, false);
-                    found = f;
-                    if let (Some(a), Some(b)) = (&m, &miss) {
-                        if a.0.f < b.0.f {
-                            miss = m;
-                        }
-                    }
-                }
-                if let (None, Some((c, v))) = (&found, miss) {
-                    found = near_miss(ctx, r, p, c, &v, &mut reason);
+            // lattice turns tighter than a κ̇-bounded spline can): the spread guesses.
+            if found.is_none() && h == 2 && e.spread_runs > 0 && !ctx.stopped {
+                let cands = ctx.search_spread(p, e);
+                if let (Some(f), _) = verify_first(ctx, r, p, cands) {
+                    found = Some(f);
                 }
             }
             if found.is_none() && fallback && !ctx.stopped {
                 let cands = ctx.search_pattern(p, e);
                 // If these fail too, the seeded near miss's reason stands (it is the closer one).
-                if let (Some(f), _, _) = verify_first(ctx, r, p, cands, true) {
+                if let (Some(f), _) = verify_first(ctx, r, p, cands) {
                     found = Some(f);
                 }
             }
@@ -549,49 +538,39 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     )))
 }
 
-/// Verify the candidates in turn; the first that verifies wins. Otherwise, with `near_miss`,
-/// the near-miss repairs of the best one ([`near_miss`]). Returns the winner, the last
-/// failure's reason and the best candidate with its verification (for a later near miss).
-fn verify_first(
-    ctx: &mut Context,
-    r: &Request,
-    p: &Pattern,
-    cands: Vec<Candidate>,
-    near_miss_now: bool,
-) -> (Option<(Candidate, Verification)>, String, Option<(Candidate, Verification)>) {
+/// The first candidate that passes the dense verification; if none does, the best one, if it
+/// is a close miss ([`Context::close_to_feasible`]: penalty optima sit on the constraint
+/// boundary), gets its near-miss repairs ([`near_miss`]). Otherwise the last reason.
+fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>) -> (Option<(Candidate, Verification)>, String) {
     let mut reason = String::from("no candidate");
     let first = cands.first().cloned();
     let mut first_v = None;
     for c in cands {
         let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
         match &v.failure {
-            None => return (Some((c, v)), reason, None),
+            None => return (Some((c, v)), reason),
             Some(why) => reason = why.clone(),
         }
         first_v.get_or_insert(v);
     }
-    let miss = first.zip(first_v);
-    // A close miss (κ within 10 % of κM, at most 5 cm of penetration) is repaired now even
-    // when a fallback could follow: it usually verifies, and more cheaply.
-    let close = miss.as_ref().is_some_and(|(c, _)| ctx.close_to_feasible(c));
-    if let (true, Some((c, v))) = (near_miss_now || close, &miss) {
-        let found = near_miss(ctx, r, p, c.clone(), v, &mut reason);
-        return (found, reason, None);
+    match (first, first_v) {
+        (Some(c), Some(v)) if ctx.close_to_feasible(&c) => (near_miss(ctx, r, p, c, &v, &mut reason), reason),
+        _ => (None, reason),
     }
-    (None, reason, miss)
 }
 
-/// The near-miss repairs of a candidate that failed its verification `v`: a collision-free
+/// The near-miss repairs of a close miss that failed its verification `v`: a collision-free
 /// one over κM or κ̇M by a few per cent gets the kernel's bound tightened by the measured
-/// overshoot (cheap); then up to three polishes (simplex 0.3, 0.15, 0.3) while it stays within
-/// 30 % of κM and 0.15 m of penetration. `reason` becomes the last failure's.
+/// overshoot (cheap); then up to three polishes (simplex 0.3, 0.15, 0.3) while it stays close.
+/// Only close misses: over the campaign's 200 variations, no miss more than 10 % over κM was
+/// ever repaired, and each such attempt took 15–25 % of the search's work cap. `reason`
+/// becomes the last failure's.
 fn near_miss(ctx: &mut Context, r: &Request, p: &Pattern, mut c: Candidate, v: &Verification, reason: &mut String) -> Option<(Candidate, Verification)> {
     if let Some(found) = polish::repair_bounds(ctx, r, &c, v, r.effort.polish_evals / 2) {
         return Some(found);
     }
     for factor in [0.3, 0.15, 0.3] {
-        let km = ctx.car.max_curvature();
-        if ctx.stopped || c.metrics.kappa_max > 1.3 * km || c.metrics.min_gap < -0.15 {
+        if ctx.stopped || !ctx.close_to_feasible(&c) {
             break;
         }
         c = ctx.optimise(p, &c.z, factor, r.effort.polish_evals);

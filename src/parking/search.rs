@@ -7,8 +7,7 @@
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
 //! first; the best guesses of a 2-path pattern's first three also get one with a wide simplex,
 //! [`Effort::wide_runs`], and a 2-path pattern whose seeds fail a second search from guesses
-//! spread over the scene, [`Effort::spread_runs`], before the near-miss repairs of its far
-//! misses),
+//! spread over the scene, [`Effort::spread_runs`]),
 //! polishes to the best short runs of distinct seeds, and a final run with a small simplex
 //! restarts from the best polished optimum.
 //!
@@ -114,9 +113,7 @@ pub struct Effort {
     pub wide_factor: f64,
     /// Short runs (wide simplex) of a 2-path pattern from its best-ranked spread guesses
     /// ([`Context::spread_guesses`]) when none of its seeded candidates verifies (0: none);
-    /// the best of them gets one polish. A seeded near miss that is not close (κ more than 10 %
-    /// over κM, or 5 cm of penetration) waits for these: the budget goes to the other basins
-    /// first, and the near-miss repairs then take the better of the two misses.
+    /// the best of them gets one polish.
     pub spread_runs: usize,
     /// Poses of the spread guesses tried (those with a clear body are ranked).
     pub spread_poses: usize,
