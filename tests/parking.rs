@@ -775,6 +775,24 @@ mod campaign {
         }
     }
 
+    /// The same wide garage as variation 38 with `Prefer::LowestCost`: the thesis' rule keeps
+    /// its "− +" (J 7.6), the lowest J over every h is a "+ − +" at about 0.6× that, and the
+    /// attempts show both.
+    #[test]
+    fn lowest_cost_may_take_one_more_cusp() {
+        let (what, r) = variation(2, 38);
+        let fewest = parking::plan(&r).unwrap();
+        let lowest = parking::plan(&Request { prefer: parking::Prefer::LowestCost, ..r.clone() }).unwrap();
+        assert_eq!(fewest.pattern.h, 2, "{what}");
+        assert_eq!(lowest.pattern.h, 3, "{what}: {:?}", lowest.attempts);
+        assert!(lowest.cost < 0.75 * fewest.cost, "{what}: J {} vs {}", lowest.cost, fewest.cost);
+        assert!(lowest.clearance.is_some_and(|c| c > 0.0) && lowest.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9));
+        let feasible: Vec<&str> = lowest.attempts.iter().filter(|a| a.feasible).map(|a| a.sequence.as_str()).collect();
+        assert!(feasible.contains(&"− +") && feasible.contains(&lowest.pattern.label().as_str()), "{feasible:?}");
+        // Every feasible attempt's cost is at least the returned one.
+        assert!(lowest.attempts.iter().filter_map(|a| a.cost).all(|c| c >= lowest.cost - 1e-12), "{:?}", lowest.attempts);
+    }
+
     #[test]
     fn parallel() {
         run(0, "parallel");

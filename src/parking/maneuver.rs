@@ -52,6 +52,19 @@ pub enum GoalMode {
     Any,
 }
 
+/// Which verified maneuver the cold search returns.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Prefer {
+    /// The thesis' rule (§4.2): try h = 1, 2, … and stop at the first h with a maneuver; the
+    /// lowest J among the patterns of that h.
+    #[default]
+    FewestPaths,
+    /// The lowest J over every h up to `maxPaths`: a maneuver with one more cusp can cost much
+    /// less (in garages wider than the car by about 1 m, "+ − +" often costs 0.5–0.65× the
+    /// "− +"). The search then also refines the patterns of more paths (slower).
+    LowestCost,
+}
+
 impl GoalMode {
     /// Whether a last path with direction `last` (+1 forward, −1 backward) satisfies the mode.
     pub fn allows(self, last: f64) -> bool {

@@ -31,7 +31,7 @@ pub mod seed;
 pub mod timing;
 
 pub use car::Car;
-pub use maneuver::{Config, GoalMode, PathData, Pattern};
+pub use maneuver::{Config, GoalMode, PathData, Pattern, Prefer};
 pub use crate::collision::Scene;
 pub use search::{Effort, Progress};
 pub use seed::SeedSettings;
@@ -76,6 +76,8 @@ pub struct Request {
     pub goal_mode: GoalMode,
     /// λ1, λ2, λ3 ≥ 0 (not all zero) of J = λ1 κ_max + λ2 κ̇_max + λ3 s_tot.
     pub weights: [f64; 3],
+    /// Fewest paths first (the thesis' rule, default) or the lowest J over every h.
+    pub prefer: Prefer,
     /// 1 … 3.
     pub max_paths: usize,
     /// A previous result to re-plan from (skips the cold search when it still fits).
@@ -101,6 +103,7 @@ impl Default for Request {
             goal: Config::default(),
             goal_mode: GoalMode::Any,
             weights: [0.5, 0.2, 0.3],
+            prefer: Prefer::FewestPaths,
             max_paths: MAX_PATHS,
             warm_start: None,
             speed: SpeedLimits::default(),
@@ -279,7 +282,8 @@ fn finish(ctx: &Context, r: &Request, c: &Candidate, v: Verification, warm: bool
 /// Plan a parking maneuver: warm start (if given and still compatible), else the cold search
 /// over every pattern of h = 1 … maxPaths paths allowed by the goal mode, seeded by the
 /// geometric search ([`seed`]); the first h with a verified maneuver wins, and among its
-/// patterns the lowest J (the thesis' sequence search, spec §4.2).
+/// patterns the lowest J (the thesis' sequence search, spec §4.2), or with
+/// [`Prefer::LowestCost`] the lowest J over every h.
 pub fn plan(r: &Request) -> Result<Plan> {
     plan_with_progress(r, None)
 }
@@ -353,7 +357,7 @@ const RESTART_PROGRESS: f64 = 0.15;
 /// The cold search, the thesis' sequence search (spec §4.2): for h = 1, 2, … maxPaths, the
 /// patterns of h paths allowed by the goal mode get their geometric seeds ([`seed`]) and are
 /// refined by the η³ multi-optimisation; the first h with a verified maneuver wins, and among
-/// its patterns the lowest J.
+/// its patterns the lowest J ([`Prefer::LowestCost`]: every h is searched, the lowest J wins).
 fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Result<Plan> {
     let mut patterns = Vec::new();
     for h in 1..=r.max_paths {
@@ -380,7 +384,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         // The patterns of fewer paths leave the last h its reserve of the caps.
         let share = if h < r.max_paths { 1.0 - LAST_H_RESERVE } else { 1.0 };
         ctx.resume((caps.0 as f64 * share) as usize, (caps.1 as f64 * share) as u64);
-        if best.is_some() || ctx.cancelled {
+        if (best.is_some() && r.prefer == Prefer::FewestPaths) || ctx.cancelled {
             break;
         }
         if ctx.stopped {
@@ -430,7 +434,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             // variations), so they get `unseeded_runs` short runs from the heuristic guesses
             // (default none); the last h (maxPaths) gets the full heuristic search as a last
             // resort when none of its patterns has a seed (for h = 3 they are 625).
-            let last_resort = h == r.max_paths && seeded.iter().all(|(_, s)| s.is_empty());
+            let last_resort = h == r.max_paths && best.is_none() && seeded.iter().all(|(_, s)| s.is_empty());
             let cands = if !seeds.is_empty() {
                 ctx.search_seeded(p, seeds, e)
             } else if last_resort {

@@ -122,6 +122,17 @@ enum ParkingGoalMode {
     Any,
 }
 
+/// Which verified maneuver the cold search returns: "fewestPaths" (the thesis' rule, default:
+/// the first number of paths with a maneuver, then the lowest J) or "lowestCost" (the lowest J
+/// over every number of paths up to `maxPaths`; slower, and a maneuver with one more cusp can
+/// cost much less).
+#[derive(Deserialize, Serialize, Tsify)]
+#[serde(rename_all = "camelCase")]
+enum ParkingPrefer {
+    FewestPaths,
+    LowestCost,
+}
+
 /// Options of {@link planParking}.
 #[derive(Deserialize, Serialize, Tsify)]
 #[serde(rename_all = "camelCase", deny_unknown_fields)]
@@ -141,6 +152,9 @@ struct ParkingOptions {
     /// [λ1, λ2, λ3] ≥ 0 of J = λ1·max|κ| + λ2·max|κ̇| + λ3·length (default [0.5, 0.2, 0.3]).
     #[serde(skip_serializing_if = "Option::is_none")]
     weights: Option<[f64; 3]>,
+    /// Fewest paths first (default "fewestPaths") or the lowest J ("lowestCost").
+    #[serde(skip_serializing_if = "Option::is_none")]
+    prefer: Option<ParkingPrefer>,
     /// 1 … 3 (default 3).
     #[serde(skip_serializing_if = "Option::is_none")]
     max_paths: Option<usize>,
@@ -182,6 +196,10 @@ fn request(o: ParkingOptions) -> Request {
             Some(ParkingGoalMode::Any) | None => GoalMode::Any,
         },
         weights: o.weights.unwrap_or(def.weights),
+        prefer: match o.prefer {
+            Some(ParkingPrefer::LowestCost) => parking::Prefer::LowestCost,
+            Some(ParkingPrefer::FewestPaths) | None => parking::Prefer::FewestPaths,
+        },
         max_paths: o.max_paths.unwrap_or(def.max_paths),
         warm_start: o.warm_start.map(|w| WarmStart { directions: w.directions, z: w.z }),
         speed,
@@ -406,6 +424,7 @@ impl From<&presets::Preset> for ParkingPreset {
                 GoalMode::Any => ParkingGoalMode::Any,
             }),
             weights: Some(r.weights),
+            prefer: None,
             max_paths: Some(r.max_paths),
             bounds: None, warm_start: None, speed: None, samples: None, eps: None, verify_eps: None,
             budget: None,

@@ -168,6 +168,39 @@ test('parking page: an obstacle can be selected, rotated with its knob and delet
   }
 });
 
+/** The parking page, loaded and settled, for `body(page, problems)`; closed afterwards. */
+async function onParkingPage(body) {
+  const { base, context, close } = await launch();
+  try {
+    const { page, problems } = await openPage(context, `${base}/demos/parking/`);
+    await page.waitForSelector('body[data-ready="true"]');
+    await settle(page);
+    await body(page, problems);
+  } finally {
+    await close();
+  }
+}
+
+test('parking page: "prefer lowest J" trades the thesis rule\'s 2-path garage entry for a cheaper 3-path one', () => onParkingPage(async (page, problems) => {
+  // A garage 1.1 m wider than a mid-size car, from a 7.8 m street (the campaign's variation 38).
+  await page.evaluate(() => {
+    const k = window.kinolab;
+    Object.assign(k.state.car, { wheelbase: 2.6, width: 1.8, rearOverhang: 0.9, frontOverhang: 0.9, maxSteer: 0.55, maxCurvatureRate: 2.5 });
+    Object.assign(k.state.family, { family: 'garage', width: 2.9219072184660213, street: 7.783337548938571, startOffset: -7.156213481562979 });
+    k.buildFamilyScene();
+  });
+  await settle(page);
+  const read = () => page.evaluate(() => { const r = window.kinolab.result; return r && { sequence: r.sequence, cost: r.cost, clearance: r.clearance }; });
+  const fewest = await read();
+  assert.equal(fewest.sequence, '− +');
+  await page.selectOption('select[aria-label="prefer"]', 'lowestCost');
+  await settle(page);
+  const lowest = await read();
+  assert.equal(lowest.sequence.split(' ').length, 3, JSON.stringify(lowest));
+  assert.ok(lowest.cost < 0.75 * fewest.cost && lowest.clearance > 0, JSON.stringify({ fewest, lowest }));
+  assert.deepEqual(problems, []);
+}));
+
 test('parking page: a scene family built for a custom car plans, and a cold search can be cancelled', async () => {
   const { base, context, close } = await launch();
   try {

@@ -76,12 +76,13 @@ fn plan_parking_errors_are_readable() {
         (with(GARAGE, "goal", r#"{"x": -3.0, "y": 0, "theta": 3.14}"#), "no collision-free maneuver with 3 paths or fewer: the goal pose overlaps obstacle 1"),
         (with(GARAGE, "maxPaths", "7"), "maxPaths must be between 1 and 3 (got 7)"),
         (with(GARAGE, "goalMode", r#""sideways""#), "options.goalMode: unknown variant `sideways`, expected one of `forward`, `backward`, `any`"),
+        (with(GARAGE, "prefer", r#""cheapest""#), "options.prefer: unknown variant `cheapest`, expected `fewestPaths` or `lowestCost`"),
         (with(GARAGE, "car", r#"{"width": -1}"#), "car.width must be > 0 (got -1)"),
         (with(GARAGE, "car", r#"{"wheelbse": 2}"#), "options.car: unknown field `wheelbse`, expected one of `wheelbase`, `maxSteer`, `maxCurvatureRate`, `rearOverhang`, `frontOverhang`, `width`"),
         (with(GARAGE, "weights", "[0, 0, 0]"), "weights: at least one of λ1, λ2, λ3 must be > 0"),
         (with(GARAGE, "obstacles", "[[[0, 5], [1, 5]]]"), "obstacle 1 must have between 3 and 200 vertices (got 2)"),
         (with(GARAGE, "samples", "1"), "samples must be between 2 and 10000 (got 1)"),
-        (with(GARAGE, "colour", "1"), "options: unknown field `colour`, expected one of `car`, `obstacles`, `bounds`, `start`, `goal`, `goalMode`, `weights`, `maxPaths`, `warmStart`, `speed`, `samples`, `eps`, `verifyEps`, `budget`"),
+        (with(GARAGE, "colour", "1"), "options: unknown field `colour`, expected one of `car`, `obstacles`, `bounds`, `start`, `goal`, `goalMode`, `weights`, `prefer`, `maxPaths`, `warmStart`, `speed`, `samples`, `eps`, `verifyEps`, `budget`"),
         (with(GARAGE, "car", r#"{"wheelbase": 1e-6}"#), "car.wheelbase must be between 0.1 and 100 m (got 0.000001)"),
         (with(GARAGE, "budget", r#"{"evaluations": 5}"#), "budget.evaluations must be between 100 and 1000000 (got 5)"),
         (with(GARAGE, "budget", r#"{"timeMs": -1}"#), "budget.timeMs must be > 0 (got -1)"),
@@ -94,6 +95,22 @@ fn plan_parking_errors_are_readable() {
     assert_eq!(message(e), "an options object is required");
     // The module keeps working after errors.
     assert!(wasm::plan_parking(with(GARAGE, "maxPaths", "2"), None).is_ok());
+}
+
+#[wasm_bindgen_test]
+fn plan_parking_prefer_lowest_cost_searches_every_number_of_paths() {
+    let sequences = |r: &JsValue| -> Vec<String> {
+        let a: Array = get(r, "attempts").dyn_into().unwrap();
+        a.iter().map(|x| get(&x, "sequence").as_string().unwrap()).collect()
+    };
+    let fewest = wasm::plan_parking(js(GARAGE), None).unwrap();
+    let lowest = wasm::plan_parking(with(GARAGE, "prefer", r#""lowestCost""#), None).unwrap();
+    let three = |v: &[String]| v.iter().filter(|s| s.split(' ').count() == 3).count();
+    // The thesis' rule stops at the 2-path "− +"; "lowestCost" also refines the 3-path patterns.
+    assert_eq!(three(&sequences(&fewest)), 0, "{:?}", sequences(&fewest));
+    assert!(three(&sequences(&lowest)) > 0, "{:?}", sequences(&lowest));
+    assert!(num(&lowest, "cost") <= num(&fewest, "cost") * (1.0 + 1e-9));
+    assert!(num(&lowest, "clearance") > 0.0);
 }
 
 #[wasm_bindgen_test]

@@ -37,6 +37,8 @@ export default defineDemo({
     start: { x: 7, y: -6, theta: 3 * Math.PI / 4, delta: 0 },
     goal: { x: 0.7, y: 0, theta: Math.PI, delta: 0 },
     goalMode: 'forward',
+    /** Which maneuver the cold search returns: 'fewestPaths' (the thesis' rule) or 'lowestCost'. */
+    prefer: 'fewestPaths',
     weights: [0.5, 0.2, 0.3],
     /** The warm start the shown maneuver was planned from (null: a full search). */
     warmStart: null,
@@ -187,6 +189,7 @@ export default defineDemo({
         maxPaths: state.maxPaths,
         samples: 200,
       };
+      if (state.prefer !== 'fewestPaths') o.prefer = state.prefer;
       if (withWarm && warm) o.warmStart = warm;
       return o;
     }
@@ -278,6 +281,14 @@ export default defineDemo({
     modeSel.value = state.goalMode;
     modeSel.addEventListener('change', () => { state.goalMode = modeSel.value; requestPlan(); });
     panel.append(modeRow);
+    const preferRow = document.createElement('label');
+    preferRow.className = 'param';
+    preferRow.innerHTML = `<span class="param-name">prefer</span><select aria-label="prefer" style="grid-column: span 3">
+  <option value="fewestPaths">fewest paths (thesis)</option><option value="lowestCost">lowest J (any number of paths)</option></select>`;
+    const preferSel = preferRow.querySelector('select');
+    preferSel.value = state.prefer;
+    preferSel.addEventListener('change', () => { state.prefer = preferSel.value; requestPlan({ cold: true }); });
+    panel.append(preferRow);
     const maxPathsSlider = slider(panel, { label: 'max paths', min: 1, max: 3, step: 1, value: state.maxPaths, onInput: (v) => { state.maxPaths = v; requestPlan(); } });
 
     h('Weights of J = λ1·max|κ| + λ2·max|κ̇| + λ3·length');
@@ -490,6 +501,7 @@ export default defineDemo({
       handles.start.set(state.start, { silent: true });
       handles.goal.set(state.goal, { silent: true });
       modeSel.value = state.goalMode;
+      preferSel.value = state.prefer;
       maxPathsSlider.set(state.maxPaths);
       weightSliders.forEach((s, i) => s.set(state.weights[i]));
       steerSlider.set(state.car.maxSteer);
