@@ -5,11 +5,10 @@
 //!
 //! **Budget split of one pattern** ([`Effort`]): the guesses are ranked by their penalised
 //! objective; short runs go to the best guess of each seed in turn (distinct cusp patterns
-//! first; the best guesses of a 2-path pattern's first three also get one with a wide simplex,
-//! [`Effort::wide_runs`], and a 2-path pattern whose seeds fail a second search from guesses
-//! spread over the scene, [`Effort::spread_runs`]),
-//! polishes to the best short runs of distinct seeds, and a final run with a small simplex
-//! restarts from the best polished optimum.
+//! first; the best guesses of a 2-path pattern's first three groups also get one with a wide
+//! simplex, [`Effort::wide_runs`], and a 2-path pattern whose seeds fail a second search from
+//! guesses spread over the scene, [`Effort::spread_runs`]), polishes to the best short runs of
+//! distinct seeds, and a final run with a small simplex restarts from the best polished optimum.
 //!
 //! **Scaled variables.** κ̇ / κ̇M, ln(η / R), cusp position relative to the start–goal midpoint
 //! in units of R (R = start–goal distance + car length), Θ in radians (unbounded, wrapped by

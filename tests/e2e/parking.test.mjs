@@ -201,6 +201,21 @@ test('parking page: "prefer lowest J" trades the thesis rule\'s 2-path garage en
   assert.deepEqual(problems, []);
 }));
 
+test('parking page: the scene builder follows a family preset and a scene built from code', () => onParkingPage(async (page, problems) => {
+  const builder = () => page.evaluate(() => ({ family: document.querySelector('select[aria-label="scene family"]').value, state: window.kinolab.state.family.family }));
+  await page.selectOption('select[aria-label="preset scene"]', 'garage');
+  await settle(page);
+  assert.deepEqual(await builder(), { family: 'garage', state: 'garage' });
+  await page.evaluate(() => { const k = window.kinolab; k.state.family.family = 'perpendicular'; k.buildFamilyScene(); });
+  await settle(page);
+  assert.deepEqual(await builder(), { family: 'perpendicular', state: 'perpendicular' });
+  // A hand-drawn preset leaves the builder as it was.
+  await page.selectOption('select[aria-label="preset scene"]', 'tight-garage');
+  await settle(page);
+  assert.deepEqual(await builder(), { family: 'perpendicular', state: 'perpendicular' });
+  assert.deepEqual(problems, []);
+}));
+
 test('parking page: a scene family built for a custom car plans, and a cold search can be cancelled', async () => {
   const { base, context, close } = await launch();
   try {

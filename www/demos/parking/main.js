@@ -318,14 +318,19 @@ export default defineDemo({
       street: slider(panel, { label: 'street', min: 4.5, max: 14, step: 0.1, value: state.family.street, unit: 'm', title: 'garage / three-point turn: street width', onInput: (v) => { state.family.street = v; } }),
       startOffset: slider(panel, { label: 'start', min: -12, max: 12, step: 0.1, value: state.family.startOffset, unit: 'm', title: 'start offset along the street', onInput: (v) => { state.family.startOffset = v; } }),
     };
-    famSel.addEventListener('change', () => {
-      state.family.family = famSel.value;
-      const d = { parallel: 0, perpendicular: -6, garage: -6, 'three-point-turn': 0 }[famSel.value];
-      state.family.startOffset = d;
-      famSliders.startOffset.set(d);
-      state.family.street = famSel.value === 'garage' ? 6 : 10;
-      famSliders.street.set(state.family.street);
-    });
+    /** Switch the builder to `family`, with that family's default start offset and street. */
+    function setFamily(family) {
+      state.family.family = family;
+      state.family.startOffset = { parallel: 0, perpendicular: -6, garage: -6, 'three-point-turn': 0 }[family];
+      state.family.street = family === 'garage' ? 6 : 10;
+      syncFamilyPanel();
+    }
+    /** Show the builder's state (after a family preset or a scene built from code). */
+    function syncFamilyPanel() {
+      famSel.value = state.family.family;
+      for (const [k, sl] of Object.entries(famSliders)) sl.set(state.family[k]);
+    }
+    famSel.addEventListener('change', () => setFamily(famSel.value));
     buttons(panel, { 'build scene': () => buildFamilyScene() });
 
     /** The parkingScene options of the builder's family and sizes, for the current car. */
@@ -496,6 +501,8 @@ export default defineDemo({
       state.goalMode = o.goalMode;
       state.weights = [...o.weights];
       state.maxPaths = o.maxPaths;
+      // A family's preset (or a scene built by the builder) selects that family in the builder.
+      if ([...famSel.options].some((x) => x.value === p.id) && state.family.family !== p.id) setFamily(p.id);
       if (overrides) mergeState(state, overrides);
       setObstacles(o.obstacles.map(fromPolygon));
       handles.start.set(state.start, { silent: true });
@@ -507,6 +514,7 @@ export default defineDemo({
       steerSlider.set(state.car.maxSteer);
       rateSlider.set(state.car.maxCurvatureRate);
       for (const [k, sl] of Object.entries(carSliders)) sl.set(state.car[k]);
+      syncFamilyPanel();
       noteEl.textContent = presetNote(p);
       fitView();
       fitOnResult = true;
