@@ -373,9 +373,10 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let mut seeder = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, e.seed);
     let mut best: Option<(Candidate, Verification, f64)> = None;
     let mut last_reason = String::new();
-    // The progress fraction: the patterns share [0, 1], or [0, 0.85] when the restarts from
-    // the winner take the rest (from wherever the winning h ends).
-    let n = patterns.len().max(1) as f64 / if e.restart_evals > 0 { 1.0 - RESTART_PROGRESS } else { 1.0 };
+    let n = patterns.len().max(1) as f64;
+    // Progress: the patterns share [0, bar], the restarts from the winner the rest (from
+    // wherever the winning h ends).
+    let bar = if e.restart_evals > 0 { 1.0 - RESTART_PROGRESS } else { 1.0 };
     let mut done = 0usize;
     let caps = (ctx.limit, ctx.work_limit);
     // Some h was cut short by its share of the caps.
@@ -396,7 +397,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         // them, on every campaign variation), then their refinement.
         let mut seeded: Vec<(Pattern, Vec<seed::Seed>)> = Vec::new();
         for p in patterns.iter().filter(|p| p.h == h) {
-            ctx.begin_stage(format!("seed search {}", p.label()), done as f64 / n, 0.0, 1);
+            ctx.begin_stage(format!("seed search {}", p.label()), bar * done as f64 / n, 0.0, 1);
             if ctx.stopped {
                 break;
             }
@@ -428,7 +429,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             if ctx.stopped {
                 break;
             }
-            ctx.begin_stage(format!("refining {}", p.label()), (done - 1) as f64 / n, 1.0 / n, per_pattern);
+            ctx.begin_stage(format!("refining {}", p.label()), bar * (done - 1) as f64 / n, bar / n, per_pattern);
             // Patterns without a geometric seed: where the curvature-bounded lattice finds no
             // maneuver, the η³ refinement from local guesses rarely does (never on the campaign's
             // variations), so they get `unseeded_runs` short runs from the heuristic guesses
@@ -493,7 +494,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     // full simplex (it can leave a poor local minimum), then shrinking ones, while the budget
     // lasts; a cheaper verified maneuver replaces the winner.
     if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
-        let at = done as f64 / n;
+        let at = bar * done as f64 / n;
         ctx.begin_stage(format!("restarts {}", c.pattern.label()), at, 1.0 - at, 4 * e.restart_evals);
         let mut z = c.z.clone();
         let mut f = c.f;
@@ -544,7 +545,11 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
 
 /// The first candidate that passes the dense verification; if none does, the best one, if it
 /// is a close miss ([`Context::close_to_feasible`]: penalty optima sit on the constraint
-/// boundary), gets its near-miss repairs ([`near_miss`]). Otherwise the last reason.
+/// boundary), gets its near-miss repairs: a collision-free one over κM or κ̇M by a few per cent
+/// gets the kernel's bound tightened by the measured overshoot (cheap), then up to three
+/// polishes (simplex 0.3, 0.15, 0.3) while it stays close. Only close misses: over the
+/// campaign's 200 variations no miss more than 10 % over κM was ever repaired, and each such
+/// attempt took 15–25 % of the search's work cap. Otherwise the last reason.
 fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>) -> (Option<(Candidate, Verification)>, String) {
     let mut reason = String::from("no candidate");
     let first = cands.first().cloned();
@@ -557,21 +562,12 @@ fn verify_first(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidat
         }
         first_v.get_or_insert(v);
     }
-    match (first, first_v) {
-        (Some(c), Some(v)) if ctx.close_to_feasible(&c) => (near_miss(ctx, r, p, c, &v, &mut reason), reason),
-        _ => (None, reason),
+    let (Some(mut c), Some(v)) = (first, first_v) else { return (None, reason) };
+    if !ctx.close_to_feasible(&c) {
+        return (None, reason);
     }
-}
-
-/// The near-miss repairs of a close miss that failed its verification `v`: a collision-free
-/// one over κM or κ̇M by a few per cent gets the kernel's bound tightened by the measured
-/// overshoot (cheap); then up to three polishes (simplex 0.3, 0.15, 0.3) while it stays close.
-/// Only close misses: over the campaign's 200 variations, no miss more than 10 % over κM was
-/// ever repaired, and each such attempt took 15–25 % of the search's work cap. `reason`
-/// becomes the last failure's.
-fn near_miss(ctx: &mut Context, r: &Request, p: &Pattern, mut c: Candidate, v: &Verification, reason: &mut String) -> Option<(Candidate, Verification)> {
-    if let Some(found) = polish::repair_bounds(ctx, r, &c, v, r.effort.polish_evals / 2) {
-        return Some(found);
+    if let Some(found) = polish::repair_bounds(ctx, r, &c, &v, r.effort.polish_evals / 2) {
+        return (Some(found), reason);
     }
     for factor in [0.3, 0.15, 0.3] {
         if ctx.stopped || !ctx.close_to_feasible(&c) {
@@ -580,11 +576,11 @@ fn near_miss(ctx: &mut Context, r: &Request, p: &Pattern, mut c: Candidate, v: &
         c = ctx.optimise(p, &c.z, factor, r.effort.polish_evals);
         let v = ctx.verify(&c, VERIFY_FACTOR, r.verify_eps);
         match &v.failure {
-            None => return Some((c, v)),
-            Some(why) => *reason = why.clone(),
+            None => return (Some((c, v)), reason),
+            Some(why) => reason = why.clone(),
         }
     }
-    None
+    (None, reason)
 }
 
 /// The pattern of a warm start, or `None` when it no longer fits the request.

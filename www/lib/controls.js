@@ -1,4 +1,4 @@
-// Labelled sliders bound to numeric inputs, the error banner, and small readouts.
+// Labelled sliders bound to numeric inputs, labelled selects, the error banner, and small readouts.
 
 /**
  * A parameter control: a range slider and a numeric input showing the same value.
@@ -105,6 +105,28 @@ export class Readout {
       dd.textContent = v;
     }
   }
+}
+
+/**
+ * A labelled select in a parameter row (the layout of {@link slider}); `options` are
+ * [value, text] pairs, `ariaLabel` names it for assistive technology and tests.
+ * @returns {HTMLSelectElement}
+ */
+export function choice(parent, { label, ariaLabel = label, options, value, onChange }) {
+  const row = document.createElement('label');
+  row.className = 'param';
+  const name = document.createElement('span');
+  name.className = 'param-name';
+  name.textContent = label;
+  const sel = document.createElement('select');
+  sel.setAttribute('aria-label', ariaLabel);
+  sel.style.gridColumn = 'span 3';
+  for (const [v, text] of options) sel.append(new Option(text, v));
+  sel.value = value;
+  sel.addEventListener('change', () => onChange?.(sel.value));
+  row.append(name, sel);
+  parent.append(row);
+  return sel;
 }
 
 /** A row of buttons; `items` maps label → handler. */

@@ -6,7 +6,7 @@
 import { ready, call } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
 import { PoseHandle, handleHooks } from '../../lib/handles.js';
-import { slider, buttons, format } from '../../lib/controls.js';
+import { slider, choice, buttons, format } from '../../lib/controls.js';
 import { defineDemo, layout, mergeState } from '../../lib/shell.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt } from '../../lib/anim.js';
@@ -273,22 +273,16 @@ export default defineDemo({
       'delete selected': () => deleteSelected(),
       'search all sequences': () => requestPlan({ cold: true }),
     });
-    const modeRow = document.createElement('label');
-    modeRow.className = 'param';
-    modeRow.innerHTML = `<span class="param-name">last move</span><select aria-label="goal mode" style="grid-column: span 3">
-  <option value="forward">forward (front parking)</option><option value="backward">backward</option><option value="any">either</option></select>`;
-    const modeSel = modeRow.querySelector('select');
-    modeSel.value = state.goalMode;
-    modeSel.addEventListener('change', () => { state.goalMode = modeSel.value; requestPlan(); });
-    panel.append(modeRow);
-    const preferRow = document.createElement('label');
-    preferRow.className = 'param';
-    preferRow.innerHTML = `<span class="param-name">prefer</span><select aria-label="prefer" style="grid-column: span 3">
-  <option value="fewestPaths">fewest paths (thesis)</option><option value="lowestCost">lowest J (any number of paths)</option></select>`;
-    const preferSel = preferRow.querySelector('select');
-    preferSel.value = state.prefer;
-    preferSel.addEventListener('change', () => { state.prefer = preferSel.value; requestPlan({ cold: true }); });
-    panel.append(preferRow);
+    const modeSel = choice(panel, {
+      label: 'last move', ariaLabel: 'goal mode', value: state.goalMode,
+      options: [['forward', 'forward (front parking)'], ['backward', 'backward'], ['any', 'either']],
+      onChange: (v) => { state.goalMode = v; requestPlan(); },
+    });
+    const preferSel = choice(panel, {
+      label: 'prefer', value: state.prefer,
+      options: [['fewestPaths', 'fewest paths (thesis)'], ['lowestCost', 'lowest J (any number of paths)']],
+      onChange: (v) => { state.prefer = v; requestPlan({ cold: true }); },
+    });
     const maxPathsSlider = slider(panel, { label: 'max paths', min: 1, max: 3, step: 1, value: state.maxPaths, onInput: (v) => { state.maxPaths = v; requestPlan(); } });
 
     h('Weights of J = λ1·max|κ| + λ2·max|κ̇| + λ3·length');
@@ -303,14 +297,11 @@ export default defineDemo({
     panel.append(mixed);
 
     h('Scene family (builder)');
-    const famRow = document.createElement('label');
-    famRow.className = 'param';
-    famRow.innerHTML = `<span class="param-name">family</span><select aria-label="scene family" style="grid-column: span 3">
-  <option value="parallel">parallel parking</option><option value="perpendicular">perpendicular bay</option>
-  <option value="garage">garage from a street</option><option value="three-point-turn">three-point turn</option></select>`;
-    const famSel = famRow.querySelector('select');
-    famSel.value = state.family.family;
-    panel.append(famRow);
+    const famSel = choice(panel, {
+      label: 'family', ariaLabel: 'scene family', value: state.family.family,
+      options: [['parallel', 'parallel parking'], ['perpendicular', 'perpendicular bay'], ['garage', 'garage from a street'], ['three-point-turn', 'three-point turn']],
+      onChange: (v) => setFamily(v),
+    });
     const famSliders = {
       gap: slider(panel, { label: 'gap', min: 4.5, max: 12, step: 0.05, value: state.family.gap, unit: 'm', title: 'parallel: gap between the parked cars', onInput: (v) => { state.family.gap = v; } }),
       bay: slider(panel, { label: 'bay', min: 2.0, max: 4, step: 0.05, value: state.family.bay, unit: 'm', title: 'perpendicular: bay width', onInput: (v) => { state.family.bay = v; } }),
@@ -330,7 +321,6 @@ export default defineDemo({
       famSel.value = state.family.family;
       for (const [k, sl] of Object.entries(famSliders)) sl.set(state.family[k]);
     }
-    famSel.addEventListener('change', () => setFamily(famSel.value));
     buttons(panel, { 'build scene': () => buildFamilyScene() });
 
     /** The parkingScene options of the builder's family and sizes, for the current car. */
