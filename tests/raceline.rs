@@ -106,6 +106,19 @@ fn bad_tracks_get_clear_errors() {
     let yr: Vec<f64> = y.iter().rev().copied().collect();
     let e = err(Shape::Centerline { x: xr, y: yr }, 2.0);
     assert!(e.message().contains("clockwise"), "{}", e.message());
+    // A closed ring (the last point repeats the first) is the same track.
+    let (mut xc, mut yc) = (x.clone(), y.clone());
+    xc.push(x[0]);
+    yc.push(y[0]);
+    let ring = raceline::Track::new(&Shape::Centerline { x: xc, y: yc }, 2.0).unwrap();
+    let open = raceline::Track::new(&Shape::Centerline { x: x.clone(), y: y.clone() }, 2.0).unwrap();
+    assert_eq!(ring.length(), open.length());
+    // Any other repeated point is an error.
+    let (mut xd, mut yd) = (x.clone(), y.clone());
+    xd.insert(4, x[4]);
+    yd.insert(4, y[4]);
+    let e = err(Shape::Centerline { x: xd, y: yd }, 2.0);
+    assert!(e.message().starts_with("centre-line points 4 and 5 coincide"), "{}", e.message());
     let mut xn = x.clone();
     xn[3] = f64::NAN;
     let e = err(Shape::Centerline { x: xn, y: y.clone() }, 2.0);

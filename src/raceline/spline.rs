@@ -27,7 +27,8 @@ pub struct PeriodicSpline {
 }
 
 impl PeriodicSpline {
-    /// Fit the spline through `x[k], y[k]` (closed implicitly: the first point is not repeated).
+    /// Fit the spline through `x[k], y[k]`, closed implicitly. A last point equal to the first
+    /// (a closed ring, as track files and GeoJSON write it) is dropped.
     pub fn new(x: &[f64], y: &[f64]) -> Result<Self> {
         if x.len() != y.len() {
             return Err(Error::invalid(format!(
@@ -36,6 +37,9 @@ impl PeriodicSpline {
                 y.len()
             )));
         }
+        let given = x.len();
+        let ring = given > MIN_POINTS && x[given - 1] == x[0] && y[given - 1] == y[0];
+        let (x, y) = if ring { (&x[..given - 1], &y[..given - 1]) } else { (x, y) };
         let n = x.len();
         if n < MIN_POINTS {
             return Err(Error::invalid(format!("a centre line needs at least {MIN_POINTS} points (got {n})")));

@@ -40,7 +40,8 @@ pub enum Shape {
     },
     /// The thesis' flower `ρ = 200 − 40 cos 4t` (m).
     Flower,
-    /// A closed counter-clockwise curve through the points (the first is not repeated).
+    /// A closed counter-clockwise curve through the points (closed implicitly; a last point
+    /// equal to the first is dropped).
     Centerline {
         /// x of the points (m).
         x: Vec<f64>,

@@ -12,9 +12,9 @@ use wasm_bindgen::JsCast;
 
 /// A track of {@link raceLine}: the thesis ellipse (semi-axes `a` along x, default 45 m, and
 /// `b` along y, default 95 m), the thesis flower (ρ = 200 − 40 cos 4t), or any closed
-/// counter-clockwise centre line through at least 8 points (closed implicitly: do not repeat
-/// the first point; the start is the first point). `width` is the full track width (m),
-/// default 10.
+/// counter-clockwise centre line through at least 8 points (closed implicitly; a last point
+/// equal to the first is dropped; the start is the first point). `width` is the full track
+/// width (m), default 10.
 #[derive(Deserialize, Tsify)]
 #[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
 enum RaceTrack {
