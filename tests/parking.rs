@@ -711,7 +711,10 @@ mod campaign {
             }
             println!(
                 "  {name} {k}: {what}: default {}, reference {}",
-                m.as_ref().map_or_else(|e| format!("error ({e})"), |m| format!("{} J {:.4}", m.pattern.label(), m.cost)),
+                m.as_ref().map_or_else(
+                    |e| format!("error ({e})"),
+                    |m| format!("{} J {:.4} ({} evaluations, {:.2} of the work cap)", m.pattern.label(), m.cost, m.evaluations, m.work as f64 / r.effort.max_work as f64)
+                ),
                 reference.as_ref().map_or_else(|| "none".to_string(), |b| format!("{} J {:.4}", b.label, b.cost)),
             );
             if let (Ok(m), true) = (&m, std::env::var("KINOLAB_CAMPAIGN_VERBOSE").is_ok_and(|v| v == "1")) {
@@ -765,11 +768,24 @@ mod campaign {
     /// found it from 1 of its 20 starts).
     #[test]
     fn a_wide_garage_is_entered_in_two_paths() {
-        // The reference's best "− +" J there: within 10 % of it, or better.
-        for (k, best) in [(11, 7.8384), (38, 7.3383)] {
-            let (what, r) = variation(2, k);
+        within_of_best(2, "− +", &[(11, 7.8384), (38, 7.3383)]);
+    }
+
+    /// Long parallel gaps (2.06 car lengths), where the seeds' cusp is steeper than the best one
+    /// and their basin's "+ −" costs 11–14 % more than the reference's (J 7.54 and 7.34): the
+    /// spread guesses of the 2-path winner reach a cusp nearly parallel to the kerb.
+    #[test]
+    fn a_long_parallel_gap_gets_the_flatter_cusp() {
+        within_of_best(0, "+ −", &[(96, 6.5974), (108, 6.6064)]);
+    }
+
+    /// The default plans variations `cases` (index, the reference's best J) of `family` as
+    /// `label`, collision-free, within κM, within 10 % of the reference's J or better.
+    fn within_of_best(family: usize, label: &str, cases: &[(u64, f64)]) {
+        for &(k, best) in cases {
+            let (what, r) = variation(family, k);
             let m = parking::plan(&r).unwrap();
-            assert_eq!(m.pattern.label(), "− +", "{what}: J {}", m.cost);
+            assert_eq!(m.pattern.label(), label, "{what}: J {}", m.cost);
             assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= r.car.max_curvature() * (1.0 + 1e-9));
             assert!(m.cost < 1.1 * best, "{what}: J {}", m.cost);
         }

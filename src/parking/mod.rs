@@ -461,7 +461,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             // A 2-path pattern whose seeds all end in infeasible minima (wide garages: the
             // lattice turns tighter than a κ̇-bounded spline can): the spread guesses.
             if found.is_none() && h == 2 && e.spread_runs > 0 && !ctx.stopped {
-                let cands = ctx.search_spread(p, e);
+                let cands = ctx.search_spread(p, e, 0, e.spread_runs);
                 if let (Some(f), _) = verify_first(ctx, r, p, cands) {
                     found = Some(f);
                 }
@@ -490,6 +490,26 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
+    // A 2-path winner: its spread guesses with the standard simplex too, while the search is
+    // below WINNER_SPREAD_SHARE of the work cap (and within RESTART_SHARE while they run). The
+    // seeds' cusp in a long parallel gap is steeper than the best one; a cusp nearly parallel
+    // to the kerb, which only a guess away from the seeds reaches, costs 10–15 % less.
+    if let Some((c, v, cost)) = &mut best {
+        let p = c.pattern;
+        if p.h == 2 && e.winner_spread_runs > 0 && (ctx.work as f64) < search::WINNER_SPREAD_SHARE * ctx.work_limit as f64 {
+            ctx.begin_stage(format!("spread guesses {}", p.label()), bar * done as f64 / n, 0.0, 1);
+            ctx.resume(caps.0, (caps.1 as f64 * RESTART_SHARE) as u64);
+            let cands = ctx.search_spread(&p, e, e.winner_spread_runs, 0);
+            if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
+                let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
+                if ncost < *cost {
+                    (*c, *v, *cost) = (nc, nv, ncost);
+                    report_cost(&mut attempts, &p, ncost);
+                }
+            }
+            ctx.resume(caps.0, caps.1);
+        }
+    }
     // Nelder–Mead stalls in 12–18 dimensions: restarts from the winner, the first with the
     // full simplex (it can leave a poor local minimum), then shrinking ones, while the budget
     // lasts; a cheaper verified maneuver replaces the winner.
@@ -514,10 +534,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 let nc = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
                 if nc < *cost {
                     (*c, *v, *cost) = (n.clone(), nv, nc);
-                    // The winner's attempt reports the cost returned.
-                    if let Some(a) = attempts.iter_mut().rev().find(|a| a.feasible && a.sequence == c.pattern.label()) {
-                        a.cost = Some(nc);
-                    }
+                    report_cost(&mut attempts, &c.pattern, nc);
                 }
             }
             if stalled {
@@ -541,6 +558,13 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     Err(Error::infeasible(format!(
         "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
     )))
+}
+
+/// A cheaper maneuver of pattern `p` replaced the winner: its attempt reports the cost returned.
+fn report_cost(attempts: &mut [Attempt], p: &Pattern, cost: f64) {
+    if let Some(a) = attempts.iter_mut().rev().find(|a| a.feasible && a.sequence == p.label()) {
+        a.cost = Some(cost);
+    }
 }
 
 /// The first candidate that passes the dense verification; if none does, the best one, if it

@@ -9,6 +9,9 @@
 //! simplex, [`Effort::wide_runs`], and a 2-path pattern whose seeds fail a second search from
 //! guesses spread over the scene, [`Effort::spread_runs`]), polishes to the best short runs of
 //! distinct seeds, and a final run with a small simplex restarts from the best polished optimum.
+//! A 2-path winner then gets short runs from its spread guesses with the standard simplex,
+//! [`Effort::winner_spread_runs`], while the search is below [`WINNER_SPREAD_SHARE`] of its
+//! work cap.
 //!
 //! **Scaled variables.** κ̇ / κ̇M, ln(η / R), cusp position relative to the start–goal midpoint
 //! in units of R (R = start–goal distance + car length), Θ in radians (unbounded, wrapped by
@@ -116,6 +119,12 @@ pub struct Effort {
     pub spread_runs: usize,
     /// Poses of the spread guesses tried (those with a clear body are ranked).
     pub spread_poses: usize,
+    /// Short runs (standard simplex) from the best-ranked spread guesses of a 2-path winner,
+    /// while the search is below [`WINNER_SPREAD_SHARE`] of its work cap (0: none); the best
+    /// gets one polish and the final run, and a cheaper verified maneuver replaces the winner.
+    /// In long parallel gaps the seeds' cusp is steeper than the best one, and the seeds'
+    /// basin costs 10–15 % more.
+    pub winner_spread_runs: usize,
     /// Best short runs polished.
     pub polish_runs: usize,
     /// Evaluations of each polish run.
@@ -148,8 +157,9 @@ impl Default for Effort {
     /// 3 short runs of 500 evaluations (a 2-path pattern three more with a simplex 3× wider,
     /// and where those fail, 2 from the spread guesses of 300 poses, with one polish), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
-    /// without seeds), up to four restarts of 1 500 from the winner; seeds from two lattices; at
-    /// most 40 000 evaluations in all.
+    /// without seeds), 3 short runs from the spread guesses of a 2-path winner, up to four
+    /// restarts of 1 500 from the winner; seeds from two lattices; at most 40 000 evaluations in
+    /// all.
     fn default() -> Self {
         Self {
             short_runs: 3,
@@ -159,6 +169,7 @@ impl Default for Effort {
             wide_factor: 3.0,
             spread_runs: 2,
             spread_poses: 300,
+            winner_spread_runs: 3,
             polish_runs: 2,
             polish_evals: 1500,
             warm_evals: 400,
@@ -185,6 +196,7 @@ impl Effort {
             wide_factor: 3.0,
             spread_runs: 4,
             spread_poses: 600,
+            winner_spread_runs: 6,
             polish_runs: 4,
             polish_evals: 8000,
             warm_evals: 400,
@@ -201,6 +213,10 @@ impl Effort {
 
 /// Default and largest [`Effort::max_work`] of a default-effort search (work units).
 pub const MAX_WORK: u64 = 80_000_000;
+
+/// Share of the work cap below which a 2-path winner's spread guesses are searched
+/// ([`Effort::winner_spread_runs`]).
+pub const WINNER_SPREAD_SHARE: f64 = 0.3;
 
 /// Work units between two progress reports.
 const REPORT_WORK: u64 = 1 << 22;
@@ -555,11 +571,13 @@ impl<'a, 'p> Context<'a, 'p> {
         out
     }
 
-    /// Optimise a 2-path pattern from its spread guesses: `effort.spread_runs` short runs with
-    /// the wide simplex from the best-ranked ones, then one polish and the final run; best first.
-    pub fn search_spread(&mut self, p: &Pattern, effort: &Effort) -> Vec<Candidate> {
+    /// Optimise a 2-path pattern from its spread guesses: `short` short runs with the standard
+    /// simplex and `wide` with the wide one ([`Effort::spread_runs`] when its seeds fail,
+    /// [`Effort::winner_spread_runs`] after it won) from the best-ranked ones, then one polish
+    /// and the final run; best first.
+    pub fn search_spread(&mut self, p: &Pattern, effort: &Effort, short: usize, wide: usize) -> Vec<Candidate> {
         let guesses = self.spread_guesses(p, effort.spread_poses).into_iter().enumerate().collect();
-        let e = Effort { short_runs: 0, wide_runs: effort.spread_runs, polish_runs: 1, ..*effort };
+        let e = Effort { short_runs: short, wide_runs: wide, polish_runs: 1, ..*effort };
         self.optimise_guesses(p, guesses, &e, true, 0)
     }
 
