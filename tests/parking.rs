@@ -497,10 +497,10 @@ fn the_search_honours_its_budget_and_a_cancel() {
 
 #[test]
 fn the_progress_bar_keeps_room_for_the_restarts() {
-    // The thesis' examples, a 2-path and a 3-path winner: the restarts from the winner move the
-    // bar on from where its h ended (at most 85 %) instead of holding it at 100 %, and the
-    // fractions never go back.
-    for (id, label) in [("thesis-garage", "− +"), ("thesis-parallel", "+ − +")] {
+    // The thesis' examples, a 2-path and a 3-path winner, and a 2-path winner whose spread
+    // guesses run (parallel-two-cars): the restarts from the winner move the bar on from where
+    // its h ended (at most 85 %) instead of holding it at 100 %, and the fractions never go back.
+    for (id, label) in [("thesis-garage", "− +"), ("thesis-parallel", "+ − +"), ("parallel-two-cars", "− +")] {
         let p = presets::all().into_iter().find(|p| p.id == id).expect("preset");
         let mut seen: Vec<(f64, String)> = Vec::new();
         let mut cb = |pr: &parking::Progress| {
@@ -514,6 +514,11 @@ fn the_progress_bar_keeps_room_for_the_restarts() {
         assert!(restarts.len() > 1, "{id}: the restarts report progress: {seen:?}");
         assert!(restarts[0] <= 0.85 + 1e-12, "{id}: the restarts start at 85 % or below: {restarts:?}");
         assert!(restarts[restarts.len() - 1] > restarts[0], "{id}: and move the bar: {restarts:?}");
+        // The winner's spread guesses move it too, before the restarts.
+        let spread: Vec<f64> = seen.iter().filter(|s| s.1.starts_with("spread guesses")).map(|s| s.0).collect();
+        if id == "parallel-two-cars" {
+            assert!(spread.len() > 1 && spread[spread.len() - 1] > spread[0] && spread[spread.len() - 1] <= restarts[0], "{id}: {spread:?} {restarts:?}");
+        }
     }
 }
 

@@ -494,10 +494,15 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     // below WINNER_SPREAD_SHARE of the work cap (and within RESTART_SHARE while they run). The
     // seeds' cusp in a long parallel gap is steeper than the best one; a cusp nearly parallel
     // to the kerb, which only a guess away from the seeds reaches, costs 10–15 % less.
+    // Progress: the spread guesses take a third of what the patterns left, the restarts the rest.
+    let mut at = bar * done as f64 / n;
     if let Some((c, v, cost)) = &mut best {
         let p = c.pattern;
-        if p.h == 2 && e.winner_spread_runs > 0 && (ctx.work as f64) < search::WINNER_SPREAD_SHARE * ctx.work_limit as f64 {
-            ctx.begin_stage(format!("spread guesses {}", p.label()), bar * done as f64 / n, 0.0, 1);
+        if p.h == 2 && e.winner_spread_runs > 0 && (ctx.work as f64) < search::WINNER_SPREAD_SHARE * caps.1 as f64 {
+            let share = (1.0 - at) / 3.0;
+            let budget = e.winner_spread_runs * e.short_evals + e.polish_evals + e.final_evals;
+            ctx.begin_stage(format!("spread guesses {}", p.label()), at, share, budget);
+            at += share;
             ctx.resume(caps.0, (caps.1 as f64 * RESTART_SHARE) as u64);
             let cands = ctx.search_spread(&p, e, e.winner_spread_runs, 0);
             if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
@@ -514,7 +519,6 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     // full simplex (it can leave a poor local minimum), then shrinking ones, while the budget
     // lasts; a cheaper verified maneuver replaces the winner.
     if let (Some((c, v, cost)), true) = (&mut best, e.restart_evals > 0) {
-        let at = bar * done as f64 / n;
         ctx.begin_stage(format!("restarts {}", c.pattern.label()), at, 1.0 - at, 4 * e.restart_evals);
         let mut z = c.z.clone();
         let mut f = c.f;

@@ -109,7 +109,7 @@ export class Readout {
 
 /**
  * A labelled select in a parameter row (the layout of {@link slider}); `options` are
- * [value, text] pairs, `ariaLabel` names it for assistive technology and tests.
+ * [value, text] pairs, `ariaLabel` (also its name) names it for assistive technology and tests.
  * @returns {HTMLSelectElement}
  */
 export function choice(parent, { label, ariaLabel = label, options, value, onChange }) {
@@ -120,6 +120,7 @@ export function choice(parent, { label, ariaLabel = label, options, value, onCha
   name.textContent = label;
   const sel = document.createElement('select');
   sel.setAttribute('aria-label', ariaLabel);
+  sel.name = ariaLabel;
   sel.style.gridColumn = 'span 3';
   for (const [v, text] of options) sel.append(new Option(text, v));
   sel.value = value;

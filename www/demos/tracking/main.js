@@ -9,7 +9,7 @@
 import { ready } from '../../lib/kinolab.js';
 import { WorldView } from '../../lib/view.js';
 import { clientPoint, localPoint } from '../../lib/canvas.js';
-import { slider, buttons, format } from '../../lib/controls.js';
+import { slider, choice, buttons, format } from '../../lib/controls.js';
 import { defineDemo } from '../../lib/shell.js';
 import { SignalPlot } from '../../lib/plot.js';
 import { Animator, sampleAt, bracket } from '../../lib/anim.js';
@@ -121,24 +121,8 @@ export default defineDemo({
 
     // ---- controls -----------------------------------------------------------------------------------
     const h = ctx.section;
-    const select = (label, options, value, onChange, name) => {
-      const row = document.createElement('label');
-      row.className = 'row';
-      row.innerHTML = `<span>${label}</span>`;
-      const s = document.createElement('select');
-      s.name = name;
-      s.setAttribute('aria-label', name);
-      for (const [k, text] of Object.entries(options)) {
-        const o = document.createElement('option');
-        o.value = k; o.textContent = text;
-        s.append(o);
-      }
-      s.value = String(value);
-      s.addEventListener('change', () => onChange(s.value));
-      row.append(s);
-      panel.append(row);
-      return s;
-    };
+    const select = (label, options, value, onChange, name) =>
+      choice(panel, { label, ariaLabel: name, options: Object.entries(options), value: String(value), onChange });
 
     h('Presets (spec §9)');
     buttons(panel, Object.fromEntries(Object.keys(PRESETS).map((k) => [k, () => loadPreset(PRESETS[k])])));
