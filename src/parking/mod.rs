@@ -119,6 +119,11 @@ impl Default for Request {
 /// near misses and their curvature repair on a denser grid can take most of the cap).
 pub const LAST_H_RESERVE: f64 = 0.3;
 
+/// Share of the caps that the last h leaves for the refinement of full-curvature seeds
+/// ([`Effort::tight_seed`]) when a smaller h has them and nothing has been found yet (it takes
+/// about a quarter of the cap).
+pub const TIGHT_RESERVE: f64 = 0.3;
+
 /// Verification grid density relative to the optimiser's.
 pub const VERIFY_FACTOR: usize = 10;
 
@@ -381,9 +386,18 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let caps = (ctx.limit, ctx.work_limit);
     // Some h was cut short by its share of the caps.
     let mut cut = false;
+    // The full-curvature seeds of each 1 < h < maxPaths none of whose patterns had a seed,
+    // refined only if nothing else is found.
+    let mut tight_seeds: Vec<Vec<(Pattern, Vec<seed::Seed>)>> = Vec::new();
     for h in 1..=r.max_paths {
         // The patterns of fewer paths leave the last h its reserve of the caps.
-        let share = if h < r.max_paths { 1.0 - LAST_H_RESERVE } else { 1.0 };
+        let share = if h < r.max_paths {
+            1.0 - LAST_H_RESERVE
+        } else if best.is_none() && !tight_seeds.is_empty() {
+            1.0 - TIGHT_RESERVE
+        } else {
+            1.0
+        };
         ctx.resume((caps.0 as f64 * share) as usize, (caps.1 as f64 * share) as u64);
         if (best.is_some() && r.prefer == Prefer::FewestPaths) || ctx.cancelled {
             break;
@@ -423,6 +437,26 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             }
             polish::by_length(&mut seeds);
             seeded.push((*p, seeds));
+        }
+        // No pattern of this h has a seed: the full-curvature lattice (a large car's bay, see
+        // SeedSettings::tight); its seeds wait for the end, in case nothing else is found.
+        if let (Some(tight), true) = (e.tight_seed, h > 1 && h < r.max_paths && best.is_none()) {
+            if !seeded.is_empty() && seeded.iter().all(|(_, s)| s.is_empty()) && !ctx.stopped {
+                let mut group = Vec::new();
+                for (p, _) in &seeded {
+                    let mut s = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, tight);
+                    s.work_limit = ctx.work_left();
+                    let mut seeds = s.search(p);
+                    ctx.charge(s.work.get());
+                    if !seeds.is_empty() {
+                        polish::by_length(&mut seeds);
+                        group.push((*p, seeds));
+                    }
+                }
+                if !group.is_empty() {
+                    tight_seeds.push(group);
+                }
+            }
         }
         for (p, seeds) in &seeded {
             done += 1;
@@ -490,6 +524,40 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
+    // Nothing found: the full-curvature seeds, fewest paths first.
+    if best.is_none() {
+        for group in &tight_seeds {
+            for (p, seeds) in group {
+                if ctx.stopped {
+                    break;
+                }
+                ctx.begin_stage(format!("refining {} (full-curvature seeds)", p.label()), bar * done as f64 / n, 0.0, per_pattern);
+                let cands = ctx.search_seeded(p, seeds, e);
+                let (found, reason) = verify_first(ctx, r, p, cands);
+                let attempt = attempts.iter_mut().rev().find(|a| a.sequence == p.label());
+                match found {
+                    Some((c, v)) => {
+                        let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
+                        if let Some(a) = attempt {
+                            (a.feasible, a.cost, a.reason) = (true, Some(cost), String::new());
+                        }
+                        if best.as_ref().map_or(true, |(_, _, bc)| cost < *bc) {
+                            best = Some((c, v, cost));
+                        }
+                    }
+                    None => {
+                        last_reason = format!("best candidate {} {}", p.label(), reason);
+                        if let Some(a) = attempt {
+                            a.reason = reason;
+                        }
+                    }
+                }
+            }
+            if best.is_some() {
+                break;
+            }
+        }
+    }
     // A 2-path winner: its spread guesses with the standard simplex too, while the search is
     // below WINNER_SPREAD_SHARE of the work cap (and within RESTART_SHARE while they run). The
     // seeds' cusp in a long parallel gap is steeper than the best one; a cusp nearly parallel

@@ -151,6 +151,11 @@ pub struct Effort {
     pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
+    /// A last resort: a number of paths 1 < h < maxPaths none of whose patterns has a seed
+    /// runs the lattice again with these settings ([`SeedSettings::tight`]); if it finds seeds,
+    /// the last h leaves [`super::TIGHT_RESERVE`] of the caps, and they are refined if no
+    /// maneuver is found otherwise.
+    pub tight_seed: Option<SeedSettings>,
 }
 
 impl Default for Effort {
@@ -158,8 +163,8 @@ impl Default for Effort {
     /// and where those fail, 2 from the spread guesses of 300 poses, with one polish), 2
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
     /// without seeds), 3 short runs from the spread guesses of a 2-path winner, up to four
-    /// restarts of 1 500 from the winner; seeds from two lattices; at most 40 000 evaluations in
-    /// all.
+    /// restarts of 1 500 from the winner; seeds from two lattices (and, where nothing is found,
+    /// a third at full curvature); at most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
@@ -180,6 +185,7 @@ impl Default for Effort {
             final_evals: 1000,
             restart_evals: 1500,
             fine_seed: Some(SeedSettings::fine()),
+            tight_seed: Some(SeedSettings::tight()),
         }
     }
 }
@@ -207,6 +213,7 @@ impl Effort {
             final_evals: 4000,
             restart_evals: 4000,
             fine_seed: Some(SeedSettings { cell: 0.25, headings: 120, step: 0.5, max_expansions: 30_000, max_seeds: 8, greed: 1.1, ..SeedSettings::default() }),
+            tight_seed: Some(SeedSettings { max_expansions: 12_000, max_seeds: 8, ..SeedSettings::tight() }),
         }
     }
 }

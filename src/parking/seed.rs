@@ -37,7 +37,8 @@
 //!   (a weighted A*: seeds need not be optimal, the refinement optimises).
 //!
 //! The default search adds the seeds of a second, finer lattice ([`SeedSettings::fine`]) to a
-//! pattern that has seeds (distinct cusp patterns only).
+//! pattern that has seeds (distinct cusp patterns only). Where it finds nothing at all, a third
+//! lattice at full curvature ([`SeedSettings::tight`]) seeds the numbers of paths that had none.
 //!
 //! Several distinct solutions (different cusp cells) are collected, best first, until
 //! `max_seeds` or 1.5× the expansions of the first one. Everything is capped by
@@ -104,6 +105,15 @@ impl SeedSettings {
     /// less greedy search): its seeds place the cusps where the coarse lattice cannot.
     pub fn fine() -> Self {
         Self { cell: 0.35, headings: 96, step: 0.7, max_expansions: 8_000, max_seeds: 4, greed: 1.2, ..Self::default() }
+    }
+
+    /// The lattice at full curvature (κₐ = κM) with half the margin and a quarter of the
+    /// expansions, the default search's last resort for a number of paths none of whose
+    /// patterns has a seed: a car with a large
+    /// turning radius (5.5 m) enters a bay only 0.7 m wider than itself at nearly full lock,
+    /// which an η³ maneuver can do (its curvature reaches κM) and the 0.95 κM lattice cannot.
+    pub fn tight() -> Self {
+        Self { curvature_fraction: 1.0, margin: 0.03, max_expansions: 3_000, ..Self::default() }
     }
 }
 
