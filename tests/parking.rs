@@ -496,15 +496,18 @@ fn the_search_honours_its_budget_and_a_cancel() {
 }
 
 /// A large car (5 m long, wheelbase 3 m, turning radius 5.5 m) reversing into perpendicular
-/// bays 0.71 and 0.76 m wider than itself: the 0.95 κM seed lattice finds no "+ −" (nor the
-/// reference's lattices), the "− + −" refinements end over κM, and the default used to report
-/// no maneuver; the full-curvature lattice ([`parking::SeedSettings::tight`]) seeds the "+ −"
-/// that the reference's random multistart found (J 7.2463 and 7.3363).
+/// bays 0.71–0.87 m wider than itself: the 0.95 κM seed lattice finds no "+ −" (nor the
+/// reference's lattices). In the first two bays the "− + −" refinements end over κM and the
+/// default used to report no maneuver; in the third it returned a "− + −" of J 12.2. The
+/// full-curvature lattice ([`parking::SeedSettings::tight`]) seeds the "+ −" that the
+/// reference's random multistart found (J 7.2463, 7.3363 and 7.6426): refined when nothing
+/// else is found (the first two), probed under the 3-path winner (the third).
 #[test]
 fn a_large_car_reverses_into_a_bay_at_full_lock() {
     use kinolab::parking::scenes::{build, Family};
     let car = Car { wheelbase: 3.0, max_steer: 0.5, max_curvature_rate: 2.0, rear_overhang: 1.0, front_overhang: 1.0, width: 1.95 };
-    for (bay, offset, best) in [(2.6581615344377703, -4.6156754956372605, 7.2463), (2.706718674748629, -4.227188317548338, 7.3363)] {
+    let bays = [(2.6581615344377703, -4.6156754956372605, 7.2463), (2.706718674748629, -4.227188317548338, 7.3363), (2.8188933989789264, -6.62422328658878, 7.6426)];
+    for (bay, offset, best) in bays {
         let r = build(&car, Family::Perpendicular { bay }, offset).unwrap();
         let m = parking::plan(&r).unwrap_or_else(|e| panic!("bay {bay}: {e}"));
         assert_eq!(m.pattern.label(), "+ −", "bay {bay}: {:?}", m.attempts);

@@ -524,39 +524,9 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
-    // Nothing found: the full-curvature seeds, fewest paths first.
+    // Nothing found: the full-curvature seeds get their full refinement.
     if best.is_none() {
-        for group in &tight_seeds {
-            for (p, seeds) in group {
-                if ctx.stopped {
-                    break;
-                }
-                ctx.begin_stage(format!("refining {} (full-curvature seeds)", p.label()), bar * done as f64 / n, 0.0, per_pattern);
-                let cands = ctx.search_seeded(p, seeds, e);
-                let (found, reason) = verify_first(ctx, r, p, cands);
-                let attempt = attempts.iter_mut().rev().find(|a| a.sequence == p.label());
-                match found {
-                    Some((c, v)) => {
-                        let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
-                        if let Some(a) = attempt {
-                            (a.feasible, a.cost, a.reason) = (true, Some(cost), String::new());
-                        }
-                        if best.as_ref().map_or(true, |(_, _, bc)| cost < *bc) {
-                            best = Some((c, v, cost));
-                        }
-                    }
-                    None => {
-                        last_reason = format!("best candidate {} {}", p.label(), reason);
-                        if let Some(a) = attempt {
-                            a.reason = reason;
-                        }
-                    }
-                }
-            }
-            if best.is_some() {
-                break;
-            }
-        }
+        tight_refinement(ctx, r, &tight_seeds, &mut best, &mut attempts, &mut last_reason, false);
     }
     // A 2-path winner: its spread guesses with the standard simplex too, while the search is
     // below WINNER_SPREAD_SHARE of the work cap (and within RESTART_SHARE while they run). The
@@ -615,6 +585,11 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             z = n.z;
         }
     }
+    // A winner of more paths than the full-curvature seeds: after its restarts, while the search
+    // is below TIGHT_PROBE_SHARE of the work cap, the seeds get a probe.
+    if best.is_some() && (ctx.work as f64) < TIGHT_PROBE_SHARE * caps.1 as f64 {
+        tight_refinement(ctx, r, &tight_seeds, &mut best, &mut attempts, &mut last_reason, true);
+    }
     if let Some((c, v, _)) = best {
         return finish(ctx, r, &c, v, false, attempts);
     }
@@ -630,6 +605,59 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     Err(Error::infeasible(format!(
         "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
     )))
+}
+
+/// Share of the work cap below which a winner of more paths than the full-curvature seeds lets
+/// them have a probe ([`tight_refinement`]).
+const TIGHT_PROBE_SHARE: f64 = 0.8;
+
+/// The full-curvature seeds ([`Effort::tight_seed`]), fewest paths first. Without a winner,
+/// their full refinement; as a `probe` under a winner of more paths, short runs that are
+/// polished only if one comes close to feasible. A verified maneuver of fewer paths replaces the
+/// winner (the thesis' rule; with [`Prefer::LowestCost`], only a cheaper one), one of as many
+/// paths if it is cheaper.
+fn tight_refinement(
+    ctx: &mut Context,
+    r: &Request,
+    tight_seeds: &[Vec<(Pattern, Vec<seed::Seed>)>],
+    best: &mut Option<(Candidate, Verification, f64)>,
+    attempts: &mut [Attempt],
+    last_reason: &mut String,
+    probe: bool,
+) {
+    let e = &r.effort;
+    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals + e.final_evals;
+    let at = ctx.fraction();
+    for group in tight_seeds {
+        for (p, seeds) in group {
+            if ctx.stopped || best.as_ref().is_some_and(|(w, _, _)| w.pattern.h < p.h) {
+                return;
+            }
+            ctx.begin_stage(format!("refining {} (full-curvature seeds)", p.label()), at, 0.0, per_pattern);
+            let cands = if probe { ctx.probe_seeded(p, seeds, e) } else { ctx.search_seeded(p, seeds, e) };
+            let (found, reason) = verify_first(ctx, r, p, cands);
+            let attempt = attempts.iter_mut().rev().find(|a| a.sequence == p.label());
+            match found {
+                Some((c, v)) => {
+                    let cost = ctx.cost(v.kappa_max, v.dkappa_max, v.length);
+                    if let Some(a) = attempt {
+                        (a.feasible, a.cost, a.reason) = (true, Some(cost), String::new());
+                    }
+                    if best.as_ref().map_or(true, |(w, _, bc)| (r.prefer == Prefer::FewestPaths && w.pattern.h > p.h) || cost < *bc) {
+                        *best = Some((c, v, cost));
+                    }
+                }
+                None => {
+                    if best.is_none() {
+                        *last_reason = format!("best candidate {} {}", p.label(), reason);
+                    }
+                    if let Some(a) = attempt {
+                        a.reason = reason;
+                    }
+                }
+            }
+        }
+    }
 }
 
 /// A cheaper maneuver of pattern `p` replaced the winner: its attempt reports the cost returned.

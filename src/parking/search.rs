@@ -284,9 +284,8 @@ impl<'a, 'p> Context<'a, 'p> {
 
     /// Call the progress callback; a `false` answer stops the search.
     pub fn report(&mut self) {
-        let in_stage = (self.evaluations - self.stage_evals.0) as f64 / self.stage_evals.1 as f64;
         let p = Progress {
-            fraction: (self.stage.0 + self.stage.1 * in_stage.min(1.0)).clamp(0.0, 1.0),
+            fraction: self.fraction(),
             evaluations: self.evaluations,
             stage: self.stage_label.clone(),
         };
@@ -296,6 +295,13 @@ impl<'a, 'p> Context<'a, 'p> {
                 self.cancelled = true;
             }
         }
+    }
+
+    /// The progress bar's position: the current stage's start plus its share times the part of
+    /// its budget spent.
+    pub fn fraction(&self) -> f64 {
+        let in_stage = (self.evaluations - self.stage_evals.0) as f64 / self.stage_evals.1 as f64;
+        (self.stage.0 + self.stage.1 * in_stage.min(1.0)).clamp(0.0, 1.0)
     }
 
     /// The interpolation data of each path of pattern `p` for z ([`path_data`]).
@@ -537,6 +543,16 @@ impl<'a, 'p> Context<'a, 'p> {
     /// and h ≤ 2, the local heuristic guesses); returns the polished candidates, best first.
     /// The guesses of one seed form one group (its cusp pattern), each heuristic guess its own.
     pub fn search_seeded(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort) -> Vec<Candidate> {
+        self.search_seeds(p, seeds, effort, seeds.is_empty())
+    }
+
+    /// As [`Context::search_seeded`], but a pattern whose short runs all stay far from feasible
+    /// is not polished (a cheap probe of seeds that may not lead anywhere).
+    pub fn probe_seeded(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort) -> Vec<Candidate> {
+        self.search_seeds(p, seeds, effort, true)
+    }
+
+    fn search_seeds(&mut self, p: &Pattern, seeds: &[Seed], effort: &Effort, give_up: bool) -> Vec<Candidate> {
         let mut guesses: Vec<(usize, Vec<f64>)> = Vec::new();
         for (g, s) in seeds.iter().enumerate() {
             for k in [false, true] {
@@ -547,7 +563,7 @@ impl<'a, 'p> Context<'a, 'p> {
         if effort.heuristic_guesses && p.h <= 2 {
             guesses.extend(self.guesses(p).into_iter().enumerate().map(|(k, z)| (seeds.len() + k, z)));
         }
-        self.optimise_guesses(p, guesses, effort, seeds.is_empty(), seeds.len())
+        self.optimise_guesses(p, guesses, effort, give_up, seeds.len())
     }
 
     /// Cusp guesses spread over the whole scene for a 1-cusp pattern (the thesis' stochastic
