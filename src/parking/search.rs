@@ -151,10 +151,11 @@ pub struct Effort {
     pub restart_evals: usize,
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
-    /// A last resort: a number of paths 1 < h < maxPaths none of whose patterns has a seed
-    /// runs the lattice again with these settings ([`SeedSettings::tight`]); if it finds seeds,
-    /// the last h leaves [`super::TIGHT_RESERVE`] of the caps, and they are refined if no
-    /// maneuver is found otherwise.
+    /// A number of paths 1 < h < maxPaths none of whose patterns has a seed runs the lattice
+    /// again with these settings ([`SeedSettings::tight`]). Its seeds get the full refinement
+    /// if no maneuver is found otherwise (the last h then leaves [`super::TIGHT_RESERVE`] of
+    /// the caps for it), and a probe after the restarts of a winner of more paths; a verified
+    /// maneuver of fewer paths replaces that winner.
     pub tight_seed: Option<SeedSettings>,
 }
 

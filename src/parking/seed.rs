@@ -37,8 +37,8 @@
 //!   (a weighted A*: seeds need not be optimal, the refinement optimises).
 //!
 //! The default search adds the seeds of a second, finer lattice ([`SeedSettings::fine`]) to a
-//! pattern that has seeds (distinct cusp patterns only). Where it finds nothing at all, a third
-//! lattice at full curvature ([`SeedSettings::tight`]) seeds the numbers of paths that had none.
+//! pattern that has seeds (distinct cusp patterns only). A number of paths none of whose
+//! patterns has a seed gets a third lattice at full curvature ([`SeedSettings::tight`]).
 //!
 //! Several distinct solutions (different cusp cells) are collected, best first, until
 //! `max_seeds` or 1.5× the expansions of the first one. Everything is capped by
@@ -108,8 +108,7 @@ impl SeedSettings {
     }
 
     /// The lattice at full curvature (κₐ = κM) with half the margin and a quarter of the
-    /// expansions, the default search's last resort for a number of paths none of whose
-    /// patterns has a seed: a car with a large
+    /// expansions, for a number of paths none of whose patterns has a seed: a car with a large
     /// turning radius (5.5 m) enters a bay only 0.7 m wider than itself at nearly full lock,
     /// which an η³ maneuver can do (its curvature reaches κM) and the 0.95 κM lattice cannot.
     pub fn tight() -> Self {
