@@ -374,7 +374,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         }
     }
     let e = &r.effort;
-    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals + e.final_evals;
+    let per_pattern = e.pattern_evals();
     let mut seeder = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, e.seed);
     let mut best: Option<(Candidate, Verification, f64)> = None;
     let mut last_reason = String::new();
@@ -426,36 +426,29 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             ctx.charge(seeder.work.get() - before);
             // The finer lattice adds its distinct cusp patterns to a pattern that has seeds.
             if let (Some(fine), false) = (e.fine_seed, seeds.is_empty()) {
-                let mut f = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, fine);
-                f.work_limit = ctx.work_left();
-                for s in f.search(p) {
+                for s in lattice_seeds(ctx, r, fine, p) {
                     if seeds.iter().all(|o| o.distinct_from(&s)) {
                         seeds.push(s);
                     }
                 }
-                ctx.charge(f.work.get());
             }
             polish::by_length(&mut seeds);
             seeded.push((*p, seeds));
         }
         // No pattern of this h has a seed: the full-curvature lattice (a large car's bay, see
         // SeedSettings::tight); its seeds wait for the end, in case nothing else is found.
-        if let (Some(tight), true) = (e.tight_seed, h > 1 && h < r.max_paths && best.is_none()) {
-            if !seeded.is_empty() && seeded.iter().all(|(_, s)| s.is_empty()) && !ctx.stopped {
-                let mut group = Vec::new();
-                for (p, _) in &seeded {
-                    let mut s = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, tight);
-                    s.work_limit = ctx.work_left();
-                    let mut seeds = s.search(p);
-                    ctx.charge(s.work.get());
-                    if !seeds.is_empty() {
-                        polish::by_length(&mut seeds);
-                        group.push((*p, seeds));
-                    }
+        let unseeded = !seeded.is_empty() && seeded.iter().all(|(_, s)| s.is_empty());
+        if let (Some(tight), true) = (e.tight_seed, unseeded && h > 1 && h < r.max_paths && best.is_none() && !ctx.stopped) {
+            let mut group = Vec::new();
+            for (p, _) in &seeded {
+                let mut seeds = lattice_seeds(ctx, r, tight, p);
+                if !seeds.is_empty() {
+                    polish::by_length(&mut seeds);
+                    group.push((*p, seeds));
                 }
-                if !group.is_empty() {
-                    tight_seeds.push(group);
-                }
+            }
+            if !group.is_empty() {
+                tight_seeds.push(group);
             }
         }
         for (p, seeds) in &seeded {
@@ -607,6 +600,15 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     )))
 }
 
+/// The seeds of pattern `p` from a lattice with settings `s`, within the work left (charged).
+fn lattice_seeds(ctx: &mut Context, r: &Request, s: seed::SeedSettings, p: &Pattern) -> Vec<seed::Seed> {
+    let mut lattice = SeedSearch::new(ctx.car, ctx.scene, r.start, r.goal, s);
+    lattice.work_limit = ctx.work_left();
+    let seeds = lattice.search(p);
+    ctx.charge(lattice.work.get());
+    seeds
+}
+
 /// Share of the work cap below which a winner of more paths than the full-curvature seeds lets
 /// them have a probe ([`tight_refinement`]).
 const TIGHT_PROBE_SHARE: f64 = 0.8;
@@ -626,7 +628,7 @@ fn tight_refinement(
     probe: bool,
 ) {
     let e = &r.effort;
-    let per_pattern = e.short_runs * e.short_evals + e.polish_runs * e.polish_evals + e.final_evals;
+    let per_pattern = e.pattern_evals();
     let at = ctx.fraction();
     for group in tight_seeds {
         for (p, seeds) in group {

@@ -192,6 +192,12 @@ impl Default for Effort {
 }
 
 impl Effort {
+    /// Evaluations of one pattern's refinement from its guesses: the short runs, the polishes
+    /// and the final run (the progress bar's measure of a stage).
+    pub fn pattern_evals(&self) -> usize {
+        self.short_runs * self.short_evals + self.polish_runs * self.polish_evals + self.final_evals
+    }
+
     /// A long search for reference (tests, benchmarks): finer seed lattice, more seeds, more
     /// and longer runs.
     pub fn exhaustive() -> Self {
