@@ -500,8 +500,9 @@ fn the_search_honours_its_budget_and_a_cancel() {
 /// reference's lattices). In the first two bays the "− + −" refinements end over κM and the
 /// default used to report no maneuver; in the third it returned a "− + −" of J 12.2. The
 /// full-curvature lattice ([`parking::SeedSettings::tight`]) seeds the "+ −" that the
-/// reference's random multistart found (J 7.2463, 7.3363 and 7.6426): refined when nothing
-/// else is found (the first two), probed under the 3-path winner (the third).
+/// reference's random multistart found (J 7.2463, 7.3363 and 7.6426), and their probe, right
+/// after the 2-path patterns, finds it within 0.6 of the work cap (it used to wait for the 3-path
+/// search: 0.79–0.90 of the cap).
 #[test]
 fn a_large_car_reverses_into_a_bay_at_full_lock() {
     use kinolab::parking::scenes::{build, Family};
@@ -513,7 +514,8 @@ fn a_large_car_reverses_into_a_bay_at_full_lock() {
         assert_eq!(m.pattern.label(), "+ −", "bay {bay}: {:?}", m.attempts);
         assert!(m.clearance.is_some_and(|c| c > 0.0) && m.kappa_max <= car.max_curvature() * (1.0 + 1e-9), "bay {bay}");
         assert!(m.cost < 1.1 * best, "bay {bay}: J {} vs the reference's {best}", m.cost);
-        assert!(m.work <= r.effort.max_work, "bay {bay}: {} work units", m.work);
+        // Counted work, not time: the same on every machine.
+        assert!(m.work as f64 <= 0.7 * r.effort.max_work as f64, "bay {bay}: {:.2} of the work cap", m.work as f64 / r.effort.max_work as f64);
     }
 }
 

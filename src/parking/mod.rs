@@ -386,9 +386,14 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let caps = (ctx.limit, ctx.work_limit);
     // Some h was cut short by its share of the caps.
     let mut cut = false;
-    // The full-curvature seeds of each 1 < h < maxPaths none of whose patterns had a seed,
-    // refined only if nothing else is found.
+    // The full-curvature seeds of each 1 < h < maxPaths none of whose patterns had a seed:
+    // probed right after that h (`tight_h`: the last h that has them), fully refined only if
+    // nothing else is found.
     let mut tight_seeds: Vec<Vec<(Pattern, Vec<seed::Seed>)>> = Vec::new();
+    let mut tight_h = None;
+    // What a probe that found nothing spent (work, evaluations): the gates of the winner's
+    // spread guesses and restarts leave it out, so that it costs the later winner nothing.
+    let mut probe = (0u64, 0usize);
     for h in 1..=r.max_paths {
         // The patterns of fewer paths leave the last h its reserve of the caps.
         let share = if h < r.max_paths {
@@ -449,6 +454,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             }
             if !group.is_empty() {
                 tight_seeds.push(group);
+                tight_h = Some(h);
             }
         }
         for (p, seeds) in &seeded {
@@ -514,6 +520,16 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 }
             }
         }
+        // This h's full-curvature seeds, if it has them and nothing is found yet: a probe now
+        // (a maneuver of this h ends the search by the thesis' rule, before the next h's
+        // search spends its share of the caps), their full refinement only at the end.
+        if let (Some(group), true, false) = (tight_seeds.last(), tight_h == Some(h), best.is_some() || ctx.stopped) {
+            let before = (ctx.work, ctx.evaluations);
+            tight_refinement(ctx, r, std::slice::from_ref(group), &mut best, &mut attempts, &mut last_reason, true);
+            if best.is_none() {
+                probe = (ctx.work - before.0, ctx.evaluations - before.1);
+            }
+        }
         cut |= ctx.stopped;
     }
     ctx.resume(caps.0, caps.1);
@@ -529,7 +545,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     let mut at = bar * done as f64 / n;
     if let Some((c, v, cost)) = &mut best {
         let p = c.pattern;
-        if p.h == 2 && e.winner_spread_runs > 0 && (ctx.work as f64) < search::WINNER_SPREAD_SHARE * caps.1 as f64 {
+        if p.h == 2 && e.winner_spread_runs > 0 && ((ctx.work - probe.0) as f64) < search::WINNER_SPREAD_SHARE * caps.1 as f64 {
             let share = (1.0 - at) / 3.0;
             let budget = e.winner_spread_runs * e.short_evals + e.polish_evals + e.final_evals;
             ctx.begin_stage(format!("spread guesses {}", p.label()), at, share, budget);
@@ -556,8 +572,9 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         for factor in [1.0, 0.4, 0.15, 0.05] {
             // Only within RESTART_SHARE of the work cap, at the search's cost per evaluation so
             // far: the restarts refine, they must not make a long search longer.
-            let per = ctx.work as f64 / ctx.evaluations.max(1) as f64;
-            if ctx.stopped || ctx.work as f64 + per * e.restart_evals as f64 > RESTART_SHARE * ctx.work_limit as f64 {
+            let work = (ctx.work - probe.0) as f64;
+            let per = work / (ctx.evaluations - probe.1).max(1) as f64;
+            if ctx.stopped || work + per * e.restart_evals as f64 > RESTART_SHARE * ctx.work_limit as f64 {
                 break;
             }
             let n = ctx.optimise(&c.pattern, &z, factor, e.restart_evals);
@@ -577,11 +594,6 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             }
             z = n.z;
         }
-    }
-    // A winner of more paths than the full-curvature seeds: after its restarts, while the search
-    // is below TIGHT_PROBE_SHARE of the work cap, the seeds get a probe.
-    if best.is_some() && (ctx.work as f64) < TIGHT_PROBE_SHARE * caps.1 as f64 {
-        tight_refinement(ctx, r, &tight_seeds, &mut best, &mut attempts, &mut last_reason, true);
     }
     if let Some((c, v, _)) = best {
         return finish(ctx, r, &c, v, false, attempts);
@@ -609,15 +621,9 @@ fn lattice_seeds(ctx: &mut Context, r: &Request, s: seed::SeedSettings, p: &Patt
     seeds
 }
 
-/// Share of the work cap below which a winner of more paths than the full-curvature seeds lets
-/// them have a probe ([`tight_refinement`]).
-const TIGHT_PROBE_SHARE: f64 = 0.8;
-
-/// The full-curvature seeds ([`Effort::tight_seed`]), fewest paths first. Without a winner,
-/// their full refinement; as a `probe` under a winner of more paths, short runs that are
-/// polished only if one comes close to feasible. A verified maneuver of fewer paths replaces the
-/// winner (the thesis' rule; with [`Prefer::LowestCost`], only a cheaper one), one of as many
-/// paths if it is cheaper.
+/// The full-curvature seeds ([`Effort::tight_seed`]) of one or more h, fewest paths first, while
+/// no maneuver of fewer paths is found: their full refinement, or as a `probe` short runs that
+/// are polished only if one comes close to feasible. The cheapest verified maneuver wins.
 fn tight_refinement(
     ctx: &mut Context,
     r: &Request,
@@ -645,7 +651,7 @@ fn tight_refinement(
                     if let Some(a) = attempt {
                         (a.feasible, a.cost, a.reason) = (true, Some(cost), String::new());
                     }
-                    if best.as_ref().map_or(true, |(w, _, bc)| (r.prefer == Prefer::FewestPaths && w.pattern.h > p.h) || cost < *bc) {
+                    if best.as_ref().map_or(true, |(_, _, bc)| cost < *bc) {
                         *best = Some((c, v, cost));
                     }
                 }

@@ -152,10 +152,11 @@ pub struct Effort {
     /// A second, finer seed lattice whose seeds join the first one's (distinct cusp patterns).
     pub fine_seed: Option<SeedSettings>,
     /// A number of paths 1 < h < maxPaths none of whose patterns has a seed runs the lattice
-    /// again with these settings ([`SeedSettings::tight`]). Its seeds get the full refinement
-    /// if no maneuver is found otherwise (the last h then leaves [`super::TIGHT_RESERVE`] of
-    /// the caps for it), and a probe after the restarts of a winner of more paths; a verified
-    /// maneuver of fewer paths replaces that winner.
+    /// again with these settings ([`SeedSettings::tight`]). Its seeds get a probe right after
+    /// that h (short runs, polished only if one comes close to feasible): a maneuver found there
+    /// ends the search by the thesis' rule before the next h spends its share of the caps. If
+    /// the probe finds none, and no maneuver is found otherwise, they get the full refinement at
+    /// the end (the last h then leaves [`super::TIGHT_RESERVE`] of the caps for it).
     pub tight_seed: Option<SeedSettings>,
 }
 
