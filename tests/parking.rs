@@ -808,6 +808,15 @@ mod campaign {
         within_of_best(0, "+ −", &[(96, 6.5974), (108, 6.6064)]);
     }
 
+    /// A narrow garage (car + 0.67 m, 7.45 m street), where the seeds of the greedy lattices
+    /// lead to a "+ − +" of J 5.24, 1.12 × the reference's 4.67 (which its shortest-path lattice
+    /// seeded): the same lattice's seeds, probed with the work the search has left
+    /// ([`parking::Effort::shortest_seed`]), give J 5.01.
+    #[test]
+    fn a_narrow_garage_gets_the_shortest_path_seeds() {
+        within_of_best(2, "+ − +", &[(124, 4.6688)]);
+    }
+
     /// The default plans variations `cases` (index, the reference's best J) of `family` as
     /// `label`, collision-free, within κM, within 10 % of the reference's J or better.
     fn within_of_best(family: usize, label: &str, cases: &[(u64, f64)]) {

@@ -39,10 +39,11 @@ pub use timing::{SpeedLimits, Timing};
 
 use crate::error::{check, Error, Result};
 use crate::eta::EtaSpline;
-use crate::geometry::DVec2;
+use crate::geometry::{wrap_angle, DVec2};
 use evaluate::{Sampling, Verification};
 use search::{Candidate, Context, ProgressFn};
 use seed::SeedSearch;
+use std::f64::consts::PI;
 
 /// Largest distance between start and goal (m).
 pub const MAX_DISTANCE: f64 = 200.0;
@@ -593,6 +594,30 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                 break;
             }
             z = n.z;
+        }
+    }
+    // Work left: the winner's pattern gets the seeds of the shortest-path lattice, and a probe
+    // from them (cusps where the greedy lattices put none).
+    if let (Some((c, v, cost)), Some(s)) = (&mut best, e.shortest_seed) {
+        if !ctx.stopped && (ctx.work as f64) < RESTART_SHARE * caps.1 as f64 {
+            let p = c.pattern;
+            // Only seeds of another cusp pattern than the winner's (whose basin is refined).
+            let winner: Vec<(DVec2, f64)> = (0..p.h - 1)
+                .map(|k| (DVec2::new(c.z[p.cusp_pos(k)], c.z[p.cusp_pos(k) + 1]), c.z[p.cusp_theta(k)] - if p.direction(k) < 0.0 { PI } else { 0.0 }))
+                .collect();
+            let mut seeds = lattice_seeds(ctx, r, s, &p);
+            seeds.retain(|sd| sd.cusps.iter().zip(&winner).any(|(a, b)| a.0.distance(b.0) > 1.0 || wrap_angle(a.1 - b.1).abs() > 0.3));
+            if !seeds.is_empty() {
+                ctx.begin_stage(format!("shortest-path seeds {}", p.label()), ctx.fraction(), 0.0, per_pattern);
+                let cands = ctx.probe_seeded(&p, &seeds, &Effort { wide_runs: 0, polish_runs: 1, heuristic_guesses: false, ..*e });
+                if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
+                    let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
+                    if ncost < *cost {
+                        (*c, *v, *cost) = (nc, nv, ncost);
+                        report_cost(&mut attempts, &p, ncost);
+                    }
+                }
+            }
         }
     }
     if let Some((c, v, _)) = best {

@@ -158,6 +158,13 @@ pub struct Effort {
     /// the probe finds none, and no maneuver is found otherwise, they get the full refinement at
     /// the end (the last h then leaves [`super::TIGHT_RESERVE`] of the caps for it).
     pub tight_seed: Option<SeedSettings>,
+    /// After the winner's restarts, while the search is below the restarts' 60 % of its work
+    /// cap (so that they never make a long search longer): seeds of the winner's pattern from a lattice with these settings
+    /// ([`SeedSettings::shortest`]) whose cusps are not the winner's (another basin), and a
+    /// probe from them (the standard short runs, one polish and the final run, polished only if
+    /// a run comes close to feasible); a cheaper verified maneuver replaces the winner. Over the
+    /// campaign it costs 0.01–0.08 of the work cap on average (garages the most).
+    pub shortest_seed: Option<SeedSettings>,
 }
 
 impl Default for Effort {
@@ -166,7 +173,8 @@ impl Default for Effort {
     /// polishes of 1 500 and a final run of 1 000 per pattern (none for a pattern of h < 3
     /// without seeds), 3 short runs from the spread guesses of a 2-path winner, up to four
     /// restarts of 1 500 from the winner; seeds from two lattices (and, where nothing is found,
-    /// a third at full curvature); at most 40 000 evaluations in all.
+    /// a third at full curvature), then, with work left, the winner's seeds from a fourth
+    /// (shortest-path) lattice; at most 40 000 evaluations in all.
     fn default() -> Self {
         Self {
             short_runs: 3,
@@ -188,6 +196,7 @@ impl Default for Effort {
             restart_evals: 1500,
             fine_seed: Some(SeedSettings::fine()),
             tight_seed: Some(SeedSettings::tight()),
+            shortest_seed: Some(SeedSettings::shortest()),
         }
     }
 }
@@ -222,6 +231,7 @@ impl Effort {
             restart_evals: 4000,
             fine_seed: Some(SeedSettings { cell: 0.25, headings: 120, step: 0.5, max_expansions: 30_000, max_seeds: 8, greed: 1.1, ..SeedSettings::default() }),
             tight_seed: Some(SeedSettings { max_expansions: 12_000, max_seeds: 8, ..SeedSettings::tight() }),
+            shortest_seed: Some(SeedSettings { max_expansions: 40_000, max_seeds: 8, ..SeedSettings::shortest() }),
         }
     }
 }

@@ -107,6 +107,16 @@ impl SeedSettings {
         Self { cell: 0.35, headings: 96, step: 0.7, max_expansions: 8_000, max_seeds: 4, greed: 1.2, ..Self::default() }
     }
 
+    /// A nearly shortest-path lattice (0.25 m cells, 128 headings, 0.5 m primitives, heuristic
+    /// weight 1.05, a small cusp penalty, 4 cm margin: the settings of the campaign's reference
+    /// lattice, with a tenth of its expansions), for the winner's pattern when the search has
+    /// work left ([`super::search::Effort::shortest_seed`]). Its cusps lie where the greedy
+    /// lattices' do not: over the campaign's 526 planned variations its probe lowered J in 28
+    /// (by 0.2–9 %, median 3.6 %; 15 garages, 10 parallel gaps, 3 bays).
+    pub fn shortest() -> Self {
+        Self { cell: 0.25, headings: 128, step: 0.5, margin: 0.04, cusp_penalty: 0.5, greed: 1.05, max_expansions: 12_000, max_seeds: 4, ..Self::default() }
+    }
+
     /// The lattice at full curvature (κₐ = κM) with half the margin and a quarter of the
     /// expansions, for a number of paths none of whose patterns has a seed: a car with a large
     /// turning radius (5.5 m) enters a bay only 0.7 m wider than itself at nearly full lock,

@@ -12,6 +12,10 @@
 //!   poses drawn uniformly (seeded) around start and goal where the body is clear, ranked by
 //!   the penalised objective of their initial z, the best distinct ones optimised.
 //!
+//! The default search's fourth lattice (`SeedSettings::shortest`, used only with work left)
+//! has the first lattice's settings with a tenth of its expansions; the random multistart and
+//! the long runs below are the reference's own.
+//!
 //! Every start gets three Nelder–Mead runs with shrinking simplexes (3 000 + 2 500 + 1 500
 //! evaluations), far more than the default's per-candidate budget. Deterministic.
 
