@@ -609,6 +609,8 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             seeds.retain(|sd| sd.cusps.iter().zip(&winner).any(|(a, b)| a.0.distance(b.0) > 1.0 || wrap_angle(a.1 - b.1).abs() > 0.3));
             if !seeds.is_empty() {
                 ctx.begin_stage(format!("shortest-path seeds {}", p.label()), ctx.fraction(), 0.0, per_pattern);
+                // Within SHORTEST_CAP of the work cap: a probe cut short finds nothing.
+                ctx.resume(caps.0, (caps.1 as f64 * SHORTEST_CAP) as u64);
                 let cands = ctx.probe_seeded(&p, &seeds, &Effort { wide_runs: 0, polish_runs: 1, heuristic_guesses: false, ..*e });
                 if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
                     let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
@@ -617,6 +619,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
                         report_cost(&mut attempts, &p, ncost);
                     }
                 }
+                ctx.resume(caps.0, caps.1);
             }
         }
     }
@@ -636,6 +639,11 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
         "no collision-free maneuver with {paths} was found ({last_reason}); try moving the start, more paths, or removing an obstacle"
     )))
 }
+
+/// Share of the work cap at which the probe from the shortest-path seeds
+/// ([`Effort::shortest_seed`]) stops: it starts below the restarts' share, and never takes a
+/// search to its cap.
+const SHORTEST_CAP: f64 = 0.8;
 
 /// The seeds of pattern `p` from a lattice with settings `s`, within the work left (charged).
 fn lattice_seeds(ctx: &mut Context, r: &Request, s: seed::SeedSettings, p: &Pattern) -> Vec<seed::Seed> {
