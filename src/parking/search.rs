@@ -159,11 +159,12 @@ pub struct Effort {
     /// the end (the last h then leaves [`super::TIGHT_RESERVE`] of the caps for it).
     pub tight_seed: Option<SeedSettings>,
     /// After the winner's restarts, while the search is below the restarts' 60 % of its work
-    /// cap (so that they never make a long search longer): seeds of the winner's pattern from a lattice with these settings
-    /// ([`SeedSettings::shortest`]) whose cusps are not the winner's (another basin), and a
-    /// probe from them (the standard short runs, one polish and the final run, polished only if
-    /// a run comes close to feasible); a cheaper verified maneuver replaces the winner. Over the
-    /// campaign it costs 0.01–0.08 of the work cap on average (garages the most).
+    /// cap (so that they never make a long search longer): seeds of the winner's pattern from
+    /// a lattice with these settings ([`SeedSettings::shortest`]) whose cusps are not the
+    /// winner's (another basin), and a probe from them (the standard short runs, one polish and
+    /// the final run, polished only if a run comes close to feasible; it stops at 0.8 of the
+    /// cap); a cheaper verified maneuver replaces the winner. Over the campaign it costs
+    /// 0.01–0.07 of the work cap on average (garages the most).
     pub shortest_seed: Option<SeedSettings>,
 }
 

@@ -111,8 +111,8 @@ impl SeedSettings {
     /// weight 1.05, a small cusp penalty, 4 cm margin: the settings of the campaign's reference
     /// lattice, with a tenth of its expansions), for the winner's pattern when the search has
     /// work left ([`super::search::Effort::shortest_seed`]). Its cusps lie where the greedy
-    /// lattices' do not: over the campaign's 526 planned variations its probe lowered J in 28
-    /// (by 0.2–9 %, median 3.6 %; 15 garages, 10 parallel gaps, 3 bays).
+    /// lattices' do not: over the campaign's 526 planned variations its probe lowered J in 27
+    /// (by 0.2–7.9 %, median 3.4 %; 14 garages, 10 parallel gaps, 3 bays).
     pub fn shortest() -> Self {
         Self { cell: 0.25, headings: 128, step: 0.5, margin: 0.04, cusp_penalty: 0.5, greed: 1.05, max_expansions: 12_000, max_seeds: 4, ..Self::default() }
     }
