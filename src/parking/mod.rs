@@ -553,13 +553,7 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
             at += share;
             ctx.resume(caps.0, (caps.1 as f64 * RESTART_SHARE) as u64);
             let cands = ctx.search_spread(&p, e, e.winner_spread_runs, 0);
-            if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
-                let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
-                if ncost < *cost {
-                    (*c, *v, *cost) = (nc, nv, ncost);
-                    report_cost(&mut attempts, &p, ncost);
-                }
-            }
+            keep_cheaper(ctx, r, &p, cands, (c, v, cost), &mut attempts);
             ctx.resume(caps.0, caps.1);
         }
     }
@@ -598,29 +592,23 @@ fn cold_search(ctx: &mut Context, r: &Request, mut attempts: Vec<Attempt>) -> Re
     }
     // Work left: the winner's pattern gets the seeds of the shortest-path lattice, and a probe
     // from them (cusps where the greedy lattices put none).
-    if let (Some((c, v, cost)), Some(s)) = (&mut best, e.shortest_seed) {
-        if !ctx.stopped && (ctx.work as f64) < RESTART_SHARE * caps.1 as f64 {
-            let p = c.pattern;
-            // Only seeds of another cusp pattern than the winner's (whose basin is refined).
-            let winner: Vec<(DVec2, f64)> = (0..p.h - 1)
-                .map(|k| (DVec2::new(c.z[p.cusp_pos(k)], c.z[p.cusp_pos(k) + 1]), c.z[p.cusp_theta(k)] - if p.direction(k) < 0.0 { PI } else { 0.0 }))
-                .collect();
-            let mut seeds = lattice_seeds(ctx, r, s, &p);
-            seeds.retain(|sd| sd.cusps.iter().zip(&winner).any(|(a, b)| a.0.distance(b.0) > 1.0 || wrap_angle(a.1 - b.1).abs() > 0.3));
-            if !seeds.is_empty() {
-                ctx.begin_stage(format!("shortest-path seeds {}", p.label()), ctx.fraction(), 0.0, per_pattern);
-                // Within SHORTEST_CAP of the work cap: a probe cut short finds nothing.
-                ctx.resume(caps.0, (caps.1 as f64 * SHORTEST_CAP) as u64);
-                let cands = ctx.probe_seeded(&p, &seeds, &Effort { wide_runs: 0, polish_runs: 1, heuristic_guesses: false, ..*e });
-                if let (Some((nc, nv)), _) = verify_first(ctx, r, &p, cands) {
-                    let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
-                    if ncost < *cost {
-                        (*c, *v, *cost) = (nc, nv, ncost);
-                        report_cost(&mut attempts, &p, ncost);
-                    }
-                }
-                ctx.resume(caps.0, caps.1);
-            }
+    let work_left = !ctx.stopped && (ctx.work as f64) < RESTART_SHARE * caps.1 as f64;
+    if let (Some((c, v, cost)), Some(s), true) = (&mut best, e.shortest_seed, work_left) {
+        let p = c.pattern;
+        // Only seeds of another cusp pattern than the winner's (whose basin is refined).
+        let winner: Vec<(DVec2, f64)> = (0..p.h.saturating_sub(1))
+            .map(|k| (DVec2::new(c.z[p.cusp_pos(k)], c.z[p.cusp_pos(k) + 1]), c.z[p.cusp_theta(k)] - if p.direction(k) < 0.0 { PI } else { 0.0 }))
+            .collect();
+        // (A 1-path winner has no cusp to move: no lattice.)
+        let mut seeds = if winner.is_empty() { Vec::new() } else { lattice_seeds(ctx, r, s, &p) };
+        seeds.retain(|sd| sd.cusps.iter().zip(&winner).any(|(a, b)| a.0.distance(b.0) > 1.0 || wrap_angle(a.1 - b.1).abs() > 0.3));
+        if !seeds.is_empty() {
+            ctx.begin_stage(format!("shortest-path seeds {}", p.label()), ctx.fraction(), 0.0, per_pattern);
+            // Within SHORTEST_CAP of the work cap: a probe cut short finds nothing.
+            ctx.resume(caps.0, (caps.1 as f64 * SHORTEST_CAP) as u64);
+            let cands = ctx.probe_seeded(&p, &seeds, &Effort { wide_runs: 0, polish_runs: 1, heuristic_guesses: false, ..*e });
+            keep_cheaper(ctx, r, &p, cands, (c, v, cost), &mut attempts);
+            ctx.resume(caps.0, caps.1);
         }
     }
     if let Some((c, v, _)) = best {
@@ -697,6 +685,18 @@ fn tight_refinement(
                     }
                 }
             }
+        }
+    }
+}
+
+/// The first of `cands` that verifies replaces the winner `(c, v, cost)` of the same pattern
+/// `p` if it is cheaper.
+fn keep_cheaper(ctx: &mut Context, r: &Request, p: &Pattern, cands: Vec<Candidate>, (c, v, cost): (&mut Candidate, &mut Verification, &mut f64), attempts: &mut [Attempt]) {
+    if let (Some((nc, nv)), _) = verify_first(ctx, r, p, cands) {
+        let ncost = ctx.cost(nv.kappa_max, nv.dkappa_max, nv.length);
+        if ncost < *cost {
+            (*c, *v, *cost) = (nc, nv, ncost);
+            report_cost(attempts, p, ncost);
         }
     }
 }
